@@ -25,7 +25,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# The planner uses OpenCV's EM for the goals' Gaussian mixture (DESIGN §3.2).
+# The planner uses OpenCV's EM for the goals' Gaussian mixture (docs/design.md §3.2).
 find_package(OpenCV REQUIRED COMPONENTS core ml imgproc imgcodecs videoio)
 find_package(box2d REQUIRED)
 find_package(PkgConfig REQUIRED)

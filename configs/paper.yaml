@@ -1,4 +1,4 @@
-# The paper's study (DESIGN §7): all seven worlds, every method, 100 paired trials, simulated.
+# The paper's study (docs/design.md §7): all seven worlds, every method, 100 paired trials, simulated.
 #   build/relayfleet batch configs/paper.yaml -o out/paper && build/relayfleet report out/paper -o out/paper-report
 # docs/results.md is that report, set beside the paper's claims.
 name: paper

@@ -1,5 +1,5 @@
 # relayfleet_planner: scenario and plan types, geometry, sampling, methods, bounds, validator.
-# No YAML, JSON, Box2D or GL here (DESIGN §2).
+# No YAML, JSON, Box2D or GL here (docs/design.md §2).
 add_library(relayfleet_planner STATIC
   core/error.cpp
   core/plan.cpp

@@ -1,5 +1,5 @@
 # relayfleet_render: GL-free scene building, OSMesa off-screen drawing, PNG and MP4 output
-# (DESIGN §6). Reads Plans and SimLogs only, never a live Box2D world.
+# (docs/design.md §6). Reads Plans and SimLogs only, never a live Box2D world.
 add_library(relayfleet_render STATIC
   scene.cpp
   scene_parts.cpp

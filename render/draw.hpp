@@ -1,5 +1,5 @@
 #pragma once
-// Stage two of rendering (DESIGN §6): draws a Scene (scene.hpp) off-screen with OpenGL 3.3 core
+// Stage two of rendering (docs/design.md §6): draws a Scene (scene.hpp) off-screen with OpenGL 3.3 core
 // on OSMesa, orthographic and top-down, then writes its text with OpenCV's Hershey fonts.
 //
 // Geometry is tessellated on the CPU into one triangle list per frame: lines of any width

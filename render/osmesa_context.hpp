@@ -1,5 +1,5 @@
 #pragma once
-// An off-screen OpenGL context (DESIGN §6) on Mesa's OSMesa (llvmpipe): no display, no window,
+// An off-screen OpenGL context (docs/design.md §6) on Mesa's OSMesa (llvmpipe): no display, no window,
 // no environment variable. The image lands in a buffer this object owns.
 //
 // Profile: OpenGL 3.3 core. Core rules out the fixed-function pipeline (glBegin, wide lines),

@@ -1,5 +1,5 @@
 #pragma once
-// The renderer's entry points (DESIGN §6): an MP4 replay of a logged run, a still summary image,
+// The renderer's entry points (docs/design.md §6): an MP4 replay of a logged run, a still summary image,
 // and a side-by-side comparison of several methods on one scenario. Rendering reads a Plan and a
 // SimLog only, so any logged run can be replayed later. Nothing here prints: progress goes
 // through a callback.

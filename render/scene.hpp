@@ -1,5 +1,5 @@
 #pragma once
-// Stage one of rendering (DESIGN §6): a GL-free draw list of what one frame shows, built from a
+// Stage one of rendering (docs/design.md §6): a GL-free draw list of what one frame shows, built from a
 // Scenario, its Plan and a SimLog at sim time t. draw.hpp turns it into pixels; tests read it.
 //
 // Coordinates: world items are in metres; screen items are in "frame units" with the origin at

@@ -1,5 +1,5 @@
 #pragma once
-// Renderer output (DESIGN §6): RGB images, PNG files and browser-playable MP4 (H.264, yuv420p)
+// Renderer output (docs/design.md §6): RGB images, PNG files and browser-playable MP4 (H.264, yuv420p)
 // encoded by the ffmpeg command line. Every file is written to a temporary name next to its
 // destination and renamed on success, so a reader never sees half a file.
 

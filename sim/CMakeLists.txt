@@ -1,5 +1,5 @@
 # relayfleet_sim: Box2D world, timeline executor, relay depots, odometry, event log and the
-# plan-vs-sim check (DESIGN §2, §5). Box2D is seen by physics.cpp only, hence PRIVATE.
+# plan-vs-sim check (docs/design.md §2, §5). Box2D is seen by physics.cpp only, hence PRIVATE.
 add_library(relayfleet_sim STATIC
   physics.cpp
   custody.cpp

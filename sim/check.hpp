@@ -1,5 +1,5 @@
 #pragma once
-// Plan-vs-simulation check (DESIGN §5, §8 `relayfleet check`): the logged summary against the
+// Plan-vs-simulation check (docs/design.md §5, §8 `relayfleet check`): the logged summary against the
 // plan's predictions. The outcome is data; the command line turns a failure into exit code 3.
 
 #include <optional>

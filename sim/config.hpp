@@ -1,5 +1,5 @@
 #pragma once
-// Simulator settings (DESIGN §5). Defaults are the documented ones; units in every comment.
+// Simulator settings (docs/design.md §5). Defaults are the documented ones; units in every comment.
 
 namespace relayfleet::sim {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Custody of every package during a simulation (DESIGN §5): at the depot, at a relay depot
+// Custody of every package during a simulation (docs/design.md §5): at the depot, at a relay depot
 // with the time it became available there, on a robot, or delivered.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Runs every robot's timeline as a state machine (DESIGN §5): services, waits for relay
+// Runs every robot's timeline as a state machine (docs/design.md §5): services, waits for relay
 // packages, custody and the checks that are enforced, never assumed. Travel itself is driven
 // by the simulation loop (simulate.cpp); the executor only starts and ends it.
 

@@ -1,5 +1,5 @@
 #pragma once
-// What a simulation leaves behind (DESIGN §5): events, sampled poses and a summary. Plain data:
+// What a simulation leaves behind (docs/design.md §5): events, sampled poses and a summary. Plain data:
 // the simulator fills it, the renderer and the checker read it, sim/io writes and reads it.
 
 #include <cstdint>

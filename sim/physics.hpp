@@ -1,5 +1,5 @@
 #pragma once
-// The Box2D world behind a relayfleet-typed interface (DESIGN §5). This header and physics.cpp
+// The Box2D world behind a relayfleet-typed interface (docs/design.md §5). This header and physics.cpp
 // are the only places that know Box2D: the rest of sim/ speaks Vec2 and robot indices.
 
 #include <memory>

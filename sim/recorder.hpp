@@ -1,6 +1,6 @@
 #pragma once
 // Collects the log while a simulation runs: events as they happen, and pose samples at the
-// trajectory rate and at every event time (DESIGN §5), so that a replay shows each event with
+// trajectory rate and at every event time (docs/design.md §5), so that a replay shows each event with
 // the positions and loads of that instant.
 
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The simulator's entry point (DESIGN §5): a plan executed in a time-stepped Box2D world.
+// The simulator's entry point (docs/design.md §5): a plan executed in a time-stepped Box2D world.
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
@@ -9,7 +9,7 @@
 namespace relayfleet::sim {
 
 /// Executes every robot's timeline of `plan` on `scenario` with fixed steps of config.dt
-/// seconds, jumping straight to the next event while no robot travels (DESIGN §5). Capacity,
+/// seconds, jumping straight to the next event while no robot travels (docs/design.md §5). Capacity,
 /// presence of packages, custody, goals and service places are enforced: each breach is a
 /// "violation" event and the run continues where it can; a deadlock or the time limit
 /// (time_limit_factor x the plan's last planned time + 600 s) ends it. Deterministic: the same

@@ -1,4 +1,4 @@
-# The relayfleet command line: one executable with subcommands (DESIGN §8).
+# The relayfleet command line: one executable with subcommands (docs/design.md §8).
 add_library(relayfleet_cli STATIC
   relayfleet/scenario_arg.cpp
   relayfleet/output.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Linear assignment problem (DESIGN §4: the Hungarian baselines, GMM-Lloyd matching).
+// Linear assignment problem (docs/design.md §4: the Hungarian baselines, GMM-Lloyd matching).
 
 #include <vector>
 

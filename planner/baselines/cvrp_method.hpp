@@ -1,5 +1,5 @@
 #pragma once
-// The CVRP baseline (DESIGN §4): capacitated trips from the depot by the route solver, then
+// The CVRP baseline (docs/design.md §4): capacitated trips from the depot by the route solver, then
 // trips assigned to robots that start at their own positions.
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Direct-delivery baselines on optimal assignment rounds (DESIGN §4).
+// Direct-delivery baselines on optimal assignment rounds (docs/design.md §4).
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Proven lower bounds on any plan's fleet distance (DESIGN §4; proofs in docs/bounds.md).
+// Proven lower bounds on any plan's fleet distance (docs/design.md §4; proofs in docs/bounds.md).
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// What a method returns: per-robot timelines with predictions (DESIGN §3.7–3.8, plan keys in §8).
+// What a method returns: per-robot timelines with predictions (docs/design.md §3.7–3.8, plan keys in §8).
 
 #include <string>
 #include <utility>
@@ -32,7 +32,7 @@ struct Timeline {
   std::vector<Action> actions;
 };
 
-/// A trunk edge between two graph nodes (DESIGN §3.5). Node ids: 0 is the depot, 1..N are
+/// A trunk edge between two graph nodes (docs/design.md §3.5). Node ids: 0 is the depot, 1..N are
 /// goals 0..N-1, N+1+r is relay r.
 struct TrunkEdge {
   int from = -1;

@@ -1,5 +1,5 @@
 #pragma once
-// One concrete problem instance (DESIGN §1, scenario keys in §8).
+// One concrete problem instance (docs/design.md §1, scenario keys in §8).
 
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Closed capacitated vehicle routing (DESIGN §4, CVRP baseline): the problem and solution types
+// Closed capacitated vehicle routing (docs/design.md §4, CVRP baseline): the problem and solution types
 // the route solver reads and returns, and a checker that reports violations as data.
 
 #include <functional>
@@ -11,7 +11,7 @@
 namespace relayfleet::cvrp {
 
 /// How many vehicles may be used. Only an unlimited fleet is supported: the number of routes is
-/// free, and trips are assigned to robots later (DESIGN §4).
+/// free, and trips are assigned to robots later (docs/design.md §4).
 enum class Fleet { kUnlimited };
 
 /// Node 0 is the depot, nodes 1..num_customers the customers. Every route starts and ends at the

@@ -1,5 +1,5 @@
 #pragma once
-// The CVRP route solver (DESIGN §4, CVRP baseline): a hybrid genetic search in the style of
+// The CVRP route solver (docs/design.md §4, CVRP baseline): a hybrid genetic search in the style of
 // Vidal's HGS-CVRP — giant-tour chromosomes decoded by Split, ordered crossover, granular local
 // search (relocate, swap, 2-opt, 2-opt*, Or-opt) with SWAP*, penalised capacity infeasibility
 // with an adaptive penalty, and a population managed for cost and diversity, with restarts.

@@ -1,5 +1,5 @@
 #pragma once
-// Convex polygon predicates for the workspace (DESIGN §1).
+// Convex polygon predicates for the workspace (docs/design.md §1).
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Voronoi partition of the workspace by generators (DESIGN §3.1), clipped to the convex
-// workspace, and the boundary segments neighbouring cells share (DESIGN §3.2).
+// Voronoi partition of the workspace by generators (docs/design.md §3.1), clipped to the convex
+// workspace, and the boundary segments neighbouring cells share (docs/design.md §3.2).
 
 #include <vector>
 
@@ -38,7 +38,7 @@ struct SharedBoundary {
 /// Every pair of cells sharing a segment longer than `min_length` (m), sorted by (i, j).
 std::vector<SharedBoundary> shared_boundaries(const VoronoiDiagram& diagram, double min_length);
 
-/// Nearest-generator queries (DESIGN §3.2: a point equidistant from several generators
+/// Nearest-generator queries (docs/design.md §3.2: a point equidistant from several generators
 /// belongs to the lowest index).
 class GeneratorIndex {
  public:

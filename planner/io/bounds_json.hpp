@@ -1,5 +1,5 @@
 #pragma once
-// Lower bounds as JSON (DESIGN §8 bound keys).
+// Lower bounds as JSON (docs/design.md §8 bound keys).
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// CVRPLIB files (DESIGN §4, CVRP baseline benchmarks): instances (.vrp, TYPE CVRP with
+// CVRPLIB files (docs/design.md §4, CVRP baseline benchmarks): instances (.vrp, TYPE CVRP with
 // EDGE_WEIGHT_TYPE EUC_2D) and solutions (.sol). Node 1 of a .vrp file must be the depot; it
 // becomes node 0 of the CvrpProblem, and .vrp node k becomes customer k - 1, which is also the
 // customer numbering of .sol files.

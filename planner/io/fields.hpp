@@ -15,7 +15,7 @@ class Fields {
   /// Throws InputError "expected a mapping" unless `node` is an object. `path` is the key path of
   /// the node ("" for the root); `known_keys` lists every key the caller reads. An empty list makes
   /// the mapping open: any key may be read and reject_unknown() accepts every key (versioned JSON
-  /// readers accept extra keys, DESIGN section 8).
+  /// readers accept extra keys, docs/design.md §8).
   Fields(const Document& doc, const DocNode& node, std::string path,
          std::vector<std::string> known_keys);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Plan files (DESIGN §8): format "relayfleet-plan", version 1.
+// Plan files (docs/design.md §8): format "relayfleet-plan", version 1.
 
 #include <string>
 

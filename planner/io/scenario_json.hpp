@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files (DESIGN §8): format "relayfleet-scenario", version 1.
+// Scenario files (docs/design.md §8): format "relayfleet-scenario", version 1.
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// World YAML loader (DESIGN §2: "world YAML --sample(seed)--> Scenario"). Schema: docs/worlds.md.
+// World YAML loader (docs/design.md §2: "world YAML --sample(seed)--> Scenario"). Schema: docs/worlds.md.
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Every planning method by name, with its parameters (DESIGN §8 method names).
+// Every planning method by name, with its parameters (docs/design.md §8 method names).
 
 #include <functional>
 #include <string>

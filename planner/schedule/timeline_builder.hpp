@@ -1,5 +1,5 @@
 #pragma once
-// Builds one robot's timeline action by action with predicted times (DESIGN §3.7–3.8),
+// Builds one robot's timeline action by action with predicted times (docs/design.md §3.7–3.8),
 // and the fleet predictions of a finished plan.
 
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Demand model of VCST-RCP: a Gaussian mixture fitted to the goals (DESIGN §3.2, §3.3).
+// Demand model of VCST-RCP: a Gaussian mixture fitted to the goals (docs/design.md §3.2, §3.3).
 
 #include <cstdint>
 #include <random>
@@ -44,7 +44,7 @@ double gmm_density(const Gmm& gmm, Vec2 p);
 /// Total log-likelihood of the points under the mixture (the logL of Gmm::bic).
 double gmm_log_likelihood(const Gmm& gmm, const std::vector<Vec2>& points);
 
-/// sum_k w_k |q - mu_k|, the demand-aware relay objective (DESIGN §3.2).
+/// sum_k w_k |q - mu_k|, the demand-aware relay objective (docs/design.md §3.2).
 double relay_objective(const Gmm& gmm, Vec2 q);
 
 /// The point of segment [a, b] minimising relay_objective (convex along the segment).
@@ -61,7 +61,7 @@ struct LloydParams {
   int samples = 20000;   // Monte Carlo points from the GMM for the weighted centroids
 };
 
-/// Lloyd iterations (DESIGN §3.3): generators move to the GMM-weighted centroids of their
+/// Lloyd iterations (docs/design.md §3.3): generators move to the GMM-weighted centroids of their
 /// Voronoi cells, estimated from samples of the mixture. Returns the final generators (same
 /// count as `start`). A generator whose cell holds no sample stays where it is.
 std::vector<Vec2> lloyd_generators(const std::vector<Vec2>& start, const Gmm& gmm,

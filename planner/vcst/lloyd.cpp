@@ -1,4 +1,4 @@
-// Lloyd iterations toward GMM-weighted centroids (DESIGN §3.3).
+// Lloyd iterations toward GMM-weighted centroids (docs/design.md §3.3).
 
 #include <algorithm>
 #include <cstddef>
@@ -24,7 +24,7 @@ std::vector<Vec2> lloyd_generators(const std::vector<Vec2>& start, const Gmm& gm
   std::vector<Vec2> sum(generators.size());
   std::vector<int> count(generators.size());
   for (int it = 0; it < params.iterations; ++it) {
-    // Nearest generator = Voronoi cell membership, ties to the lowest index (DESIGN §3.2).
+    // Nearest generator = Voronoi cell membership, ties to the lowest index (docs/design.md §3.2).
     const geometry::GeneratorIndex index(generators);
     std::fill(sum.begin(), sum.end(), Vec2{});
     std::fill(count.begin(), count.end(), 0);

@@ -1,5 +1,5 @@
 #pragma once
-// The Voronoi-constrained graph and its Steiner trunk (DESIGN §3.4–3.6).
+// The Voronoi-constrained graph and its Steiner trunk (docs/design.md §3.4–3.6).
 
 #include <array>
 #include <vector>
@@ -40,14 +40,14 @@ struct Trunk {
   double cost = 0.0;                // s, sum of edge_cost over the edges
 };
 
-/// The shared last step of both heuristics (DESIGN §3.5–3.6): from the union of expanded
+/// The shared last step of both heuristics (docs/design.md §3.5–3.6): from the union of expanded
 /// shortest paths (graph edges {u, v}, duplicates allowed), takes its minimum spanning tree
 /// (Kruskal, ties by cost then ids), drops non-terminal leaves until none is left, roots the
 /// tree at the depot and sets flow = goals in the child's subtree. Edges come sorted by child.
 /// Precondition: every edge joins nodes with a common cell; the union connects all terminals.
 Trunk build_trunk(const RelayGraph& g, std::vector<std::array<int, 2>> union_edges);
 
-/// Reference metric-closure/MST heuristic (DESIGN §3.5) by brute force: Dijkstra from every
+/// Reference metric-closure/MST heuristic (docs/design.md §3.5) by brute force: Dijkstra from every
 /// terminal on the explicit graph, MST of the closure, union of expanded shortest paths,
 /// MST of the union, pruning of non-terminal leaves. For tests and small inputs only.
 Trunk steiner_trunk_reference(const RelayGraph& g);

@@ -212,7 +212,7 @@ std::vector<Timeline> build_timelines(const Scenario& s, const RelayGraph& g, co
   for (int r = 0; r < s.fleet_size(); ++r) builders.emplace_back(r, s.robots[r], s.speed, s.service_time);
   Availability avail{std::vector<int>(s.goals.size(), -1), std::vector<double>(s.goals.size(), 0.0)};
   // List scheduling: a robot advances while its next batch's packages have all been deposited.
-  // Entries are served nearest the depot first, so some robot can always advance (DESIGN §3.7).
+  // Entries are served nearest the depot first, so some robot can always advance (docs/design.md §3.7).
   for (bool progress = true; progress;) {
     progress = false;
     for (std::size_t r = 0; r < work.size(); ++r) {

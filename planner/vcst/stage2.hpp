@@ -1,5 +1,5 @@
 #pragma once
-// Stage 2 of VCST-RCP (DESIGN §3.7–3.8): roles, batches, tours and asynchronous relay
+// Stage 2 of VCST-RCP (docs/design.md §3.7–3.8): roles, batches, tours and asynchronous relay
 // timing, compiled into one timeline per robot.
 
 #include <vector>

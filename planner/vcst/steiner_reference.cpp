@@ -1,4 +1,4 @@
-// Brute-force metric-closure/MST Steiner heuristic (DESIGN §3.5): the yardstick the scalable
+// Brute-force metric-closure/MST Steiner heuristic (docs/design.md §3.5): the yardstick the scalable
 // steiner_trunk is tested against. O(V^2) memory and O(T V^2 log V) time; small inputs only.
 
 #include <cassert>

@@ -1,4 +1,4 @@
-// Metric-closure/MST Steiner heuristic in near-linear time (DESIGN §3.5), after K. Mehlhorn,
+// Metric-closure/MST Steiner heuristic in near-linear time (docs/design.md §3.5), after K. Mehlhorn,
 
 // "A faster approximation algorithm for the Steiner problem in graphs", IPL 27 (1988): one
 // multi-source Dijkstra splits the nodes into regions of their nearest terminal; an MST of the

@@ -1,5 +1,5 @@
 #pragma once
-// Visiting orders for one batch (DESIGN §3.7): MST-preorder, improved by 2-opt and Or-opt.
+// Visiting orders for one batch (docs/design.md §3.7): MST-preorder, improved by 2-opt and Or-opt.
 
 #include <optional>
 #include <vector>

@@ -14,7 +14,7 @@
 namespace relayfleet::vcst {
 namespace {
 
-// Cell c is served by the robot matched to generator c at least total distance (DESIGN §3.3).
+// Cell c is served by the robot matched to generator c at least total distance (docs/design.md §3.3).
 std::vector<int> match_robots(const std::vector<Vec2>& robots, const std::vector<Vec2>& gens) {
   assign::CostMatrix cm{static_cast<int>(gens.size()), static_cast<int>(robots.size()), {}};
   for (const Vec2& g : gens) {

@@ -1,5 +1,5 @@
 #pragma once
-// VCST-RCP and its ablations (DESIGN §3): partition, relays, trunk, Stage 2.
+// VCST-RCP and its ablations (docs/design.md §3): partition, relays, trunk, Stage 2.
 
 #include <cstdint>
 
@@ -18,7 +18,7 @@ enum class Variant {
 };
 
 struct VcstParams {
-  double lambda_svc = 1.0;    // weight of relay service time in the trunk cost (DESIGN §3.4)
+  double lambda_svc = 1.0;    // weight of relay service time in the trunk cost (docs/design.md §3.4)
   int gmm_k = 0;              // GMM components; 0 = chosen by BIC over 1..gmm_k_max
   int gmm_k_max = 8;          // upper end of the BIC search
   int gmm_points = 500;       // the GMM is fitted to at most this many goals (a seeded random subset)
@@ -29,7 +29,7 @@ struct VcstParams {
 };
 
 /// The geometric relay of a shared boundary: argmin over the segment of
-/// max(|q - p_i|, |q - p_j|) (DESIGN §3.2).
+/// max(|q - p_i|, |q - p_j|) (docs/design.md §3.2).
 Vec2 geometric_relay_point(const geometry::SharedBoundary& boundary,
                            const std::vector<Vec2>& generators);
 
@@ -45,10 +45,10 @@ struct Structure {
   Trunk trunk;
 };
 
-/// Stage 1 (DESIGN §3.1–3.6): partition, relay candidates, graph, Steiner trunk with flows.
+/// Stage 1 (docs/design.md §3.1–3.6): partition, relay candidates, graph, Steiner trunk with flows.
 Structure build_structure(const Scenario& scenario, Variant variant, const VcstParams& params);
 
-/// Stage 2 on a built structure: timelines and predictions (DESIGN §3.7–3.8).
+/// Stage 2 on a built structure: timelines and predictions (docs/design.md §3.7–3.8).
 Plan plan_from_structure(const Scenario& scenario, Structure structure, const VcstParams& params);
 
 /// Plans the scenario with the given variant. Precondition: find_scenario_problems is empty.

@@ -1,4 +1,4 @@
-// Scenario sampling from a world (DESIGN §2). The procedure, draw by draw, is specified in
+// Scenario sampling from a world (docs/design.md §2). The procedure, draw by draw, is specified in
 // docs/worlds.md so that it can be reproduced elsewhere; keep the two in step.
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// A world: the distributions a scenario is drawn from (DESIGN §1, §2: world --sample(seed)-->
+// A world: the distributions a scenario is drawn from (docs/design.md §1, §2: world --sample(seed)-->
 // Scenario). The YAML form and the exact sampling procedure are in docs/worlds.md.
 
 #include <cstdint>

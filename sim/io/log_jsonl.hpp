@@ -1,5 +1,5 @@
 #pragma once
-// Simulation logs as JSON Lines and run summaries as JSON (DESIGN §5, §8).
+// Simulation logs as JSON Lines and run summaries as JSON (docs/design.md §5, §8).
 //
 // Log ("relayfleet-simlog", version 1), one JSON object per line:
 //   {"format","version","method","robots","packages","scenario_hash","plan_hash","config":{...}}

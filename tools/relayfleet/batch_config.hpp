@@ -1,5 +1,5 @@
 #pragma once
-// Batch study files (`relayfleet batch BATCH.yaml`, DESIGN §7): worlds x methods x trials.
+// Batch study files (`relayfleet batch BATCH.yaml`, docs/design.md §7): worlds x methods x trials.
 
 #include <cstdint>
 #include <string>

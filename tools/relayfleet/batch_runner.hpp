@@ -1,5 +1,5 @@
 #pragma once
-// Runs a batch (DESIGN §7): paired trials, resumable, shardable, on a pool of threads.
+// Runs a batch (docs/design.md §7): paired trials, resumable, shardable, on a pool of threads.
 
 #include <functional>
 #include <string>

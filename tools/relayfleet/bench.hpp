@@ -1,5 +1,5 @@
 #pragma once
-// The measurements behind `relayfleet bench sim|render|cvrp` (DESIGN §8; `planner` lives in
+// The measurements behind `relayfleet bench sim|render|cvrp` (docs/design.md §8; `planner` lives in
 // cmd_bench.cpp). Each prints one table to stdout and its progress to stderr; speed is measured
 // here, never asserted by tests.
 

@@ -9,7 +9,7 @@
 
 namespace relayfleet::cli {
 
-/// Exit codes (DESIGN §8).
+/// Exit codes (docs/design.md §8).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;

@@ -1,5 +1,5 @@
 #pragma once
-// The results table of a batch (DESIGN §7): one row per (world, trial, method), kept in a
+// The results table of a batch (docs/design.md §7): one row per (world, trial, method), kept in a
 // journal (results.jsonl) that survives the process being killed at any moment.
 
 #include <cstdint>

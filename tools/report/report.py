@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Statistics, figures and the written report of a relayfleet batch (DESIGN section 7).
+"""Statistics, figures and the written report of a relayfleet batch (docs/design.md §7).
 
 Called by `relayfleet report` with the merged results table; usable on its own:
     /usr/bin/python3 tools/report/report.py REPORT/results.csv --batch OUT/batch.json -o REPORT

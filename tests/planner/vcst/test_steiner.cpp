@@ -110,7 +110,7 @@ bool cells_connected(const RelayGraph& g) {
   return std::all_of(label.begin(), label.end(), [](int l) { return l == 0; });
 }
 
-// Every structural promise of a trunk (DESIGN §3.5–3.6).
+// Every structural promise of a trunk (docs/design.md §3.5–3.6).
 void check_trunk(const RelayGraph& g, const Trunk& trunk) {
   const int n = g.size();
   REQUIRE(static_cast<int>(trunk.parent.size()) == n);

@@ -32,7 +32,7 @@ void require_valid(const Scenario& s, const Plan& p) {
   REQUIRE(p.predicted.fleet_distance >= bounds::compute_lower_bounds(s).lower_bound * (1 - 1e-12));
 }
 
-// The structural properties DESIGN §3 promises, checked on one scenario.
+// The structural properties docs/design.md §3 promises, checked on one scenario.
 void require_structure(const Scenario& s, const vcst::Structure& st) {
   const double tol = 1e-9 * scale_of(s);
   const auto& g = st.graph;
