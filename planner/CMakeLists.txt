@@ -2,6 +2,7 @@
 # No YAML, JSON, Box2D or GL here (docs/design.md §2).
 add_library(relayfleet_planner STATIC
   core/error.cpp
+  core/param_value.cpp
   core/plan.cpp
   core/scenario.cpp
   core/suggest.cpp
@@ -46,12 +47,14 @@ add_library(relayfleet_io STATIC
   io/yaml_doc.cpp
   io/fields.cpp
   io/text_file.cpp
+  io/jsonl.cpp
+  io/csv.cpp
   io/json_write.cpp
   io/bounds_json.cpp
   io/world_yaml.cpp
   io/scenario_json.cpp
   io/plan_json.cpp
-  io/run_config.cpp
+  io/method_params.cpp
   io/cvrplib.cpp
 )
 target_link_libraries(relayfleet_io PUBLIC relayfleet_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

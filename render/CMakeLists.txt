@@ -16,3 +16,7 @@ target_link_libraries(relayfleet_render PUBLIC relayfleet_planner relayfleet_sim
 target_link_libraries(relayfleet_render PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
 target_include_directories(relayfleet_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(relayfleet_render PRIVATE GL_GLEXT_PROTOTYPES)
+
+# relayfleet_render_io: the `render:` settings of run and batch files.
+add_library(relayfleet_render_io STATIC io/options_io.cpp)
+target_link_libraries(relayfleet_render_io PUBLIC relayfleet_render relayfleet_io)

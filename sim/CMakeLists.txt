@@ -11,8 +11,9 @@ add_library(relayfleet_sim STATIC
 )
 target_link_libraries(relayfleet_sim PUBLIC relayfleet_planner PRIVATE box2d::box2d)
 
-# relayfleet_sim_io: logs as JSON Lines and summaries as JSON. Only here does sim/ see the JSON
-# library.
-add_library(relayfleet_sim_io STATIC io/log_jsonl.cpp)
+# relayfleet_sim_io: logs as JSON Lines, summaries as JSON, the simulator's settings read from
+# config files, and the hashes that tie a log to its scenario and plan. Only here does sim/ see
+# the JSON library.
+add_library(relayfleet_sim_io STATIC io/log_jsonl.cpp io/config_io.cpp)
 target_link_libraries(relayfleet_sim_io PUBLIC relayfleet_sim relayfleet_io
                       PRIVATE nlohmann_json::nlohmann_json)

@@ -4,7 +4,8 @@ add_executable(relayfleet_tests
   planner/io/test_doc.cpp
   planner/io/test_world_yaml.cpp
   planner/io/test_scenario_plan_json.cpp
-  planner/io/test_run_config.cpp
+  planner/io/test_method_params.cpp
+  planner/io/test_csv_jsonl.cpp
   planner/world/test_sampler.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
@@ -20,14 +21,17 @@ add_executable(relayfleet_tests
   planner/cvrp/test_cvrp.cpp
   render/test_render_gl.cpp
   render/test_scene.cpp
+  render/io/test_options_io.cpp
   sim/test_check.cpp
   sim/test_log_io.cpp
   sim/test_simulate.cpp
+  sim/io/test_config_io.cpp
   tools/test_batch.cpp
+  tools/test_study_config.cpp
   tools/test_cli.cpp
   support/scenarios.cpp
 )
-target_link_libraries(relayfleet_tests PRIVATE relayfleet_cli relayfleet_io relayfleet_sim_io relayfleet_render Catch2::Catch2WithMain)
+target_link_libraries(relayfleet_tests PRIVATE relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render Catch2::Catch2WithMain)
 target_include_directories(relayfleet_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(relayfleet_tests PRIVATE
   RELAYFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

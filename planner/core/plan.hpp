@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/core/param_value.hpp"
 #include "planner/core/vec2.hpp"
 
 namespace relayfleet {
@@ -55,7 +56,7 @@ bool parse_plan_status(const std::string& name, PlanStatus* status);
 
 struct Plan {
   std::string method;
-  std::vector<std::pair<std::string, std::string>> params;  // resolved parameters, in order
+  ParamList params;                 // resolved parameters, in declaration order
   PlanStatus status = PlanStatus::kOk;
   std::vector<Timeline> timelines;  // one per robot, timelines[m].robot == m
   std::vector<Vec2> relays;         // relay positions by relay id, m

@@ -363,9 +363,10 @@ double as_double(const Document& doc, const DocNode& node, const std::string& ke
 }
 
 double as_double(const Document& doc, const DocNode& node, const std::string& key_path, double min,
-                 double max) {
+                 double max, std::string_view unit) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const std::string what = bounded<double>("a number", min, max, -kInf, kInf);
+  std::string what = bounded<double>("a number", min, max, -kInf, kInf);
+  if (!unit.empty()) what += " (" + std::string(unit) + ")";
   const double v = read_finite(doc, node, key_path, what);
   if (v < min || v > max) fail_expected(doc, node, key_path, what);
   return v;

@@ -71,9 +71,9 @@ bool is_bool(const DocNode& node);
 
 /// A finite number.
 double as_double(const Document& doc, const DocNode& node, const std::string& key_path);
-/// A finite number in [min, max]; the message says "expected a number >= min" etc.
+/// A finite number in [min, max]; the message says "expected a number >= min (unit)" etc.
 double as_double(const Document& doc, const DocNode& node, const std::string& key_path, double min,
-                 double max);
+                 double max, std::string_view unit = "");
 /// An integral value in the long long range (3, 3.0 and 3e2 are fine; 1.5 is not).
 long long as_integer(const Document& doc, const DocNode& node, const std::string& key_path);
 /// An integral value in [min, max]; the message says "expected an integer >= min" etc.

@@ -5,25 +5,48 @@
 #include <utility>
 
 namespace relayfleet::io {
+namespace {
 
-Fields::Fields(const Document& doc, const DocNode& node, std::string path,
-               std::vector<std::string> known_keys)
-    : doc_(&doc), node_(&node), path_(std::move(path)), known_keys_(std::move(known_keys)) {
+void require_mapping(const Document& doc, const DocNode& node, const std::string& path) {
   if (node.kind == DocKind::kObject) return;
   // An empty file reads as a null root; say that rather than "got null".
   const bool empty_file = &node == &doc.root && node.kind == DocKind::kNull;
-  fail(doc, node, path_,
+  fail(doc, node, path,
        "expected a mapping, got " +
            (empty_file ? std::string("an empty document") : describe_value(node)));
 }
 
+std::string listed(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) out += (i > 0 ? ", " : "") + words[i];
+  return out;
+}
+
+}  // namespace
+
+Fields::Fields(const Document& doc, const DocNode& node, std::string path,
+               std::vector<std::string> known_keys)
+    : doc_(&doc), node_(&node), path_(std::move(path)), known_keys_(std::move(known_keys)) {
+  require_mapping(doc, node, path_);
+  reject_unknown();
+}
+
+Fields::Fields(const Document* doc, const DocNode& node, std::string path)
+    : doc_(doc), node_(&node), path_(std::move(path)), any_keys_(true) {
+  require_mapping(*doc, node, path_);
+}
+
+Fields Fields::any_keys(const Document& doc, const DocNode& node, std::string path) {
+  return Fields(&doc, node, std::move(path));
+}
+
 bool Fields::is_known(const std::string& key) const {
-  return std::find(known_keys_.begin(), known_keys_.end(), key) != known_keys_.end();
+  return any_keys_ || std::find(known_keys_.begin(), known_keys_.end(), key) != known_keys_.end();
 }
 
 const DocNode* Fields::optional(const std::string& key) const {
-  // A key read but not listed would be rejected by reject_unknown(): a bug in the loader.
-  assert((is_open() || is_known(key)) && "Fields: key missing from known_keys");
+  // A key read but not listed would have been refused as unknown: a bug in the loader.
+  assert(is_known(key) && "Fields: key missing from known_keys");
   return node_->find(key);
 }
 
@@ -49,23 +72,103 @@ InputLocation Fields::key_location(const std::string& key) const {
 }
 
 void Fields::reject_unknown() const {
-  if (is_open()) return;
   for (const auto& [key, value] : node_->members) {
     if (is_known(key)) continue;
     std::string message = "unknown key '" + key + "'";
     const std::string guess = suggest(key, known_keys_);
     if (!guess.empty()) message += " (did you mean '" + guess + "'?)";
-    message += "; expected one of: ";
-    for (std::size_t i = 0; i < known_keys_.size(); ++i) {
-      if (i > 0) message += ", ";
-      message += known_keys_[i];
-    }
+    message += known_keys_.empty() ? "; this mapping takes no keys"
+                                   : "; expected one of: " + listed(known_keys_);
     throw InputError(key_location(key), message);
   }
 }
 
 void Fields::forbid(const std::string& key, const std::string& why) const {
   if (node_->find(key) != nullptr) throw InputError(key_location(key), why);
+}
+
+void Fields::fail_at(const std::string& key, const std::string& message) const {
+  if (const DocNode* v = node_->find(key)) fail(*doc_, *v, path_of(key), message);
+  fail(*doc_, *node_, path_of(key), message);
+}
+
+double Fields::number(const std::string& key, Range r) const {
+  return as_double(*doc_, required(key), path_of(key), r.min, r.max, r.unit);
+}
+
+bool Fields::read(const std::string& key, double* out, Range r) const {
+  const DocNode* v = optional(key);
+  if (v != nullptr) *out = as_double(*doc_, *v, path_of(key), r.min, r.max, r.unit);
+  return v != nullptr;
+}
+
+long long Fields::integer(const std::string& key, long long min, long long max) const {
+  return as_integer(*doc_, required(key), path_of(key), min, max);
+}
+
+bool Fields::read(const std::string& key, int* out, long long min, long long max) const {
+  const DocNode* v = optional(key);
+  if (v != nullptr) {
+    min = std::max<long long>(min, std::numeric_limits<int>::min());
+    max = std::min<long long>(max, std::numeric_limits<int>::max());
+    *out = static_cast<int>(as_integer(*doc_, *v, path_of(key), min, max));
+  }
+  return v != nullptr;
+}
+
+std::uint64_t Fields::uint64(const std::string& key) const {
+  return as_uint64(*doc_, required(key), path_of(key));
+}
+
+bool Fields::read(const std::string& key, std::uint64_t* out) const {
+  const DocNode* v = optional(key);
+  if (v != nullptr) *out = as_uint64(*doc_, *v, path_of(key));
+  return v != nullptr;
+}
+
+bool Fields::boolean(const std::string& key) const {
+  return as_bool(*doc_, required(key), path_of(key));
+}
+
+bool Fields::read(const std::string& key, bool* out) const {
+  const DocNode* v = optional(key);
+  if (v != nullptr) *out = as_bool(*doc_, *v, path_of(key));
+  return v != nullptr;
+}
+
+std::string Fields::text(const std::string& key) const {
+  return as_string(*doc_, required(key), path_of(key));
+}
+
+bool Fields::read(const std::string& key, std::string* out) const {
+  const DocNode* v = optional(key);
+  if (v != nullptr) *out = as_string(*doc_, *v, path_of(key));
+  return v != nullptr;
+}
+
+std::string Fields::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const DocNode& v = required(key);
+  std::string value = as_string(*doc_, v, path_of(key));
+  if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
+    fail(*doc_, v, path_of(key), "expected one of " + listed(choices) + ", got " + describe_value(v));
+  }
+  return value;
+}
+
+Vec2 Fields::point(const std::string& key) const {
+  return as_point(*doc_, required(key), path_of(key));
+}
+
+std::vector<Vec2> Fields::points(const std::string& key) const {
+  return as_points(*doc_, required(key), path_of(key));
+}
+
+std::vector<double> Fields::numbers(const std::string& key) const {
+  return as_double_list(*doc_, required(key), path_of(key));
+}
+
+std::vector<int> Fields::integers(const std::string& key) const {
+  return as_int_list(*doc_, required(key), path_of(key));
 }
 
 }  // namespace relayfleet::io

@@ -71,18 +71,8 @@ Json points_json(const std::vector<Vec2>& points) {
   return a;
 }
 
-Json param_value_json(const std::string& text) {
-  if (text == "true") return true;
-  if (text == "false") return false;
-  long long i = 0;
-  const char* end = text.data() + text.size();
-  if (auto [p, ec] = std::from_chars(text.data(), end, i); ec == std::errc() && p == end) return i;
-  double d = 0.0;
-  if (auto [p, ec] = std::from_chars(text.data(), end, d);
-      ec == std::errc() && p == end && std::isfinite(d)) {
-    return d;
-  }
-  return text;
+Json param_value_json(const ParamValue& value) {
+  return std::visit([](const auto& v) { return Json(v); }, value);
 }
 
 }  // namespace relayfleet::io

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/core/param_value.hpp"
 #include "planner/core/vec2.hpp"
 
 namespace relayfleet::io {
@@ -18,7 +19,7 @@ std::string to_json_text(const Json& value);
 
 Json point_json(Vec2 p);
 Json points_json(const std::vector<Vec2>& points);
-/// A parameter value as JSON: true/false as booleans, numbers as numbers, anything else a string.
-Json param_value_json(const std::string& text);
+/// A parameter value as JSON: a boolean, an integer, a number or a string, as typed.
+Json param_value_json(const ParamValue& value);
 
 }  // namespace relayfleet::io

@@ -37,8 +37,18 @@ int as_int(const Document& doc, const DocNode& n, const std::string& path, long 
   return static_cast<int>(v);
 }
 
+// A parameter as the plan wrote it: a boolean, an integer (digits only), a number or a word.
+ParamValue param_value_from(const Document& doc, const DocNode& n, const std::string& path) {
+  if (n.kind == DocKind::kBool) return n.boolean;
+  if (n.kind == DocKind::kNumber) {
+    if (n.text.find_first_of(".eE") == std::string::npos) return as_integer(doc, n, path);
+    return as_double(doc, n, path);
+  }
+  return as_string(doc, n, path);
+}
+
 Action action_from(const Document& doc, const DocNode& n, const std::string& path) {
-  Fields f(doc, n, path, {});
+  const Fields f(doc, n, path, {"kind", "to", "packages", "relay", "t_start", "t_end"});
   Action a;
   const DocNode& kind = f.required("kind");
   if (!parse_action_kind(as_string(doc, kind, f.path_of("kind")), &a.kind)) {
@@ -53,7 +63,7 @@ Action action_from(const Document& doc, const DocNode& n, const std::string& pat
 }
 
 Timeline timeline_from(const Document& doc, const DocNode& n, const std::string& path) {
-  Fields f(doc, n, path, {});
+  const Fields f(doc, n, path, {"robot", "actions"});
   Timeline t;
   t.robot = as_int(doc, f.required("robot"), f.path_of("robot"), 0);
   const DocNode& actions = f.required("actions");
@@ -99,12 +109,14 @@ std::string plan_to_json(const Plan& plan) {
 
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
-  Fields f(doc, doc.root, "", {});
+  const Fields f(doc, doc.root, "",
+                 {"format", "version", "method", "params", "status", "planner_seconds", "predicted",
+                  "relays", "trunk", "generators", "cell_robot", "timelines"});
   Plan plan;
   plan.method = as_string(doc, f.required("method"), "method");
   if (const DocNode* p = f.optional("params")) {
-    Fields pf(doc, *p, "params", {});
-    for (const auto& [k, v] : p->members) plan.params.emplace_back(k, as_string(doc, v, pf.path_of(k)));
+    const Fields pf = Fields::any_keys(doc, *p, "params");
+    for (const auto& [k, v] : p->members) plan.params.emplace_back(k, param_value_from(doc, v, pf.path_of(k)));
   }
   if (const DocNode* st = f.optional("status")) {
     if (!parse_plan_status(as_string(doc, *st, "status"), &plan.status)) {
@@ -116,7 +128,9 @@ Plan plan_from_doc(const Document& doc) {
   }
   {
     const DocNode& pn = f.required("predicted");
-    Fields pf(doc, pn, "predicted", {});
+    const Fields pf(doc, pn, "predicted",
+                    {"fleet_distance", "makespan", "packages_per_km", "handoffs", "robot_distance",
+                     "robot_finish"});
     Predictions& p = plan.predicted;
     p.fleet_distance = as_double(doc, pf.required("fleet_distance"), pf.path_of("fleet_distance"));
     p.makespan = as_double(doc, pf.required("makespan"), pf.path_of("makespan"));
@@ -132,7 +146,7 @@ Plan plan_from_doc(const Document& doc) {
     if (tr->kind != DocKind::kArray) fail(doc, *tr, "trunk", "expected a list of edges");
     for (std::size_t i = 0; i < tr->items.size(); ++i) {
       const std::string path = "trunk[" + std::to_string(i) + "]";
-      Fields ef(doc, tr->items[i], path, {});
+      const Fields ef(doc, tr->items[i], path, {"from", "to", "flow"});
       plan.trunk.push_back({as_int(doc, ef.required("from"), ef.path_of("from"), 0),
                             as_int(doc, ef.required("to"), ef.path_of("to"), 0),
                             as_int(doc, ef.required("flow"), ef.path_of("flow"), 0)});

@@ -24,7 +24,7 @@ std::string scenario_to_json(const Scenario& s) {
 }
 
 void check_format(const Document& doc, const std::string& format, int max_version) {
-  Fields f(doc, doc.root, "", {});
+  const Fields f = Fields::any_keys(doc, doc.root, "");
   const DocNode& fmt = f.required("format");
   if (as_string(doc, fmt, "format") != format) {
     fail(doc, fmt, "format", "expected \"" + format + "\", got \"" + fmt.text + "\"");
@@ -40,7 +40,9 @@ void check_format(const Document& doc, const std::string& format, int max_versio
 
 Scenario scenario_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-scenario", kScenarioVersion);
-  Fields f(doc, doc.root, "", {});
+  const Fields f(doc, doc.root, "",
+                 {"format", "version", "world", "seed", "workspace", "depot", "capacity", "speed",
+                  "service_time", "robots", "goals"});
   Scenario s;
   if (const DocNode* n = f.optional("world")) s.world = as_string(doc, *n, "world");
   if (const DocNode* n = f.optional("seed")) s.seed = as_uint64(doc, *n, "seed");

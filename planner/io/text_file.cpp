@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "planner/io/json_doc.hpp"
 #include "planner/io/yaml_doc.hpp"
@@ -93,6 +95,18 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     ::unlink(temp_path.c_str());
     fail_io(path, "cannot write file", error);
   }
+}
+
+void write_file(const std::string& path, const std::string& content) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      throw InputError({path, 0, 0, ""}, "cannot create folder " + parent.string() + ": " + ec.message());
+    }
+  }
+  write_file_atomic(path, content);
 }
 
 Document load_json_file(const std::string& path) { return parse_json(read_text_file(path), path); }

@@ -16,6 +16,9 @@ std::string read_text_file(const std::string& path);
 /// removed and InputError{file = path} "cannot write file: <reason>" is thrown.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// write_file_atomic, creating the parent folders first when needed.
+void write_file(const std::string& path, const std::string& content);
+
 /// read_text_file + parse_json.
 Document load_json_file(const std::string& path);
 /// read_text_file + parse_yaml.

@@ -93,7 +93,6 @@ std::vector<Vec2> points_inside(const Document& doc, const DocNode& node, const 
 Region load_workspace(const Document& doc, const DocNode& node) {
   require_mapping(doc, node, "workspace", "rectangle or polygon");
   Fields f(doc, node, "workspace", {"rectangle", "polygon"});
-  f.reject_unknown();
   const DocNode* rectangle = f.optional("rectangle");
   const DocNode* polygon = f.optional("polygon");
   if ((rectangle == nullptr) == (polygon == nullptr)) {
@@ -104,7 +103,6 @@ Region load_workspace(const Document& doc, const DocNode& node) {
     const std::string path = f.path_of("rectangle");
     require_mapping(doc, *rectangle, path, "width, height and optional origin");
     Fields r(doc, *rectangle, path, {"width", "height", "origin"});
-    r.reject_unknown();
     const double width = positive(doc, r.required("width"), r.path_of("width"), "m");
     const double height = positive(doc, r.required("height"), r.path_of("height"), "m");
     Vec2 o;
@@ -129,7 +127,6 @@ Region load_workspace(const Document& doc, const DocNode& node) {
 world::DepotSpec load_depot(const Document& doc, const DocNode& node, const Region& region) {
   require_mapping(doc, node, "depot", "position, or placement: uniform");
   Fields f(doc, node, "depot", {"placement", "position"});
-  f.reject_unknown();
   world::DepotSpec depot;
   if (const DocNode* p = f.optional("placement")) {
     depot.placement = placement_of(doc, *p, f.path_of("placement"), {"explicit", "uniform"});
@@ -206,7 +203,6 @@ world::PointSpec load_points(const Document& doc, const DocNode& node, const std
                              const Region& region) {
   require_mapping(doc, node, key, "placement, count, ...");
   Fields f(doc, node, key, {"placement", "count", "clusters", "spread", "centres", "positions"});
-  f.reject_unknown();
   world::PointSpec spec;
   if (const DocNode* p = f.optional("placement")) {
     spec.placement =
@@ -239,7 +235,6 @@ world::World load_world(const Document& doc) {
   Fields f(doc, doc.root, "",
            {"name", "description", "workspace", "depot", "robots", "goals", "capacity", "speed",
             "service_time"});
-  f.reject_unknown();
   world::World w;
   w.source = doc.file;
   const DocNode& name = f.required("name");

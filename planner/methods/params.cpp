@@ -1,114 +1,94 @@
 #include "planner/methods/params.hpp"
 
+#include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 
 namespace relayfleet::methods {
 namespace {
 
-bool parse_bool(const std::string& v, bool* out) {
-  if (v == "true") {
-    *out = true;
-    return true;
-  }
-  if (v == "false") {
-    *out = false;
-    return true;
-  }
-  return false;
-}
-
-bool parse_int(const std::string& v, long long* out) {
-  const char* end = v.data() + v.size();
-  auto [p, ec] = std::from_chars(v.data(), end, *out);
-  return ec == std::errc() && p == end && !v.empty();
-}
-
-bool parse_double(const std::string& v, double* out) {
-  const char* end = v.data() + v.size();
-  auto [p, ec] = std::from_chars(v.data(), end, *out);
-  return ec == std::errc() && p == end && !v.empty() && std::isfinite(*out);
-}
-
-std::string quoted(const std::string& v) { return "\"" + v + "\""; }
-
 std::string range_text(const ParamSpec& s) {
-  auto num = [](double x) {
-    std::string t = std::to_string(x);
-    t.erase(t.find_last_not_of('0') + 1);
-    if (!t.empty() && t.back() == '.') t.pop_back();
-    return t;
-  };
   std::string r;
-  if (s.min > -1e300) r += " >= " + num(s.min);
-  if (s.max < 1e300) r += (r.empty() ? " <= " : " and <= ") + num(s.max);
+  if (std::isfinite(s.min)) r += " >= " + param_text(s.min);
+  if (std::isfinite(s.max)) r += (r.empty() ? " <= " : " and <= ") + param_text(s.max);
   return r;
 }
 
 }  // namespace
 
-std::optional<std::string> check_param_value(const ParamSpec& spec, const std::string& value) {
+ParamSpec bool_param(std::string name, bool default_value, std::string doc) {
+  return {std::move(name), ParamType::kBool, default_value, std::move(doc), {}};
+}
+
+ParamSpec int_param(std::string name, long long default_value, double min, double max,
+                    std::string doc) {
+  return {std::move(name), ParamType::kInt, default_value, std::move(doc), {}, min, max};
+}
+
+ParamSpec double_param(std::string name, double default_value, double min, double max,
+                       std::string doc) {
+  return {std::move(name), ParamType::kDouble, default_value, std::move(doc), {}, min, max};
+}
+
+ParamSpec choice_param(std::string name, std::string default_value,
+                       std::vector<std::string> choices, std::string doc) {
+  return {std::move(name), ParamType::kChoice, std::move(default_value), std::move(doc),
+          std::move(choices)};
+}
+
+std::optional<std::string> check_param_value(const ParamSpec& spec, const ParamValue& value) {
+  const std::string got = ", got " + param_text(value);
   switch (spec.type) {
-    case ParamType::kBool: {
-      bool b = false;
-      if (!parse_bool(value, &b)) return "expected true or false, got " + quoted(value);
+    case ParamType::kBool:
+      if (!std::holds_alternative<bool>(value)) return "expected true or false" + got;
       return std::nullopt;
-    }
     case ParamType::kInt: {
-      long long i = 0;
-      if (!parse_int(value, &i) || static_cast<double>(i) < spec.min ||
-          static_cast<double>(i) > spec.max) {
-        return "expected an integer" + range_text(spec) + ", got " + quoted(value);
+      const long long* i = std::get_if<long long>(&value);
+      if (i == nullptr || static_cast<double>(*i) < spec.min ||
+          static_cast<double>(*i) > spec.max) {
+        return "expected an integer" + range_text(spec) + got;
       }
       return std::nullopt;
     }
     case ParamType::kDouble: {
-      double d = 0.0;
-      if (!parse_double(value, &d) || d < spec.min || d > spec.max) {
-        return "expected a number" + range_text(spec) + ", got " + quoted(value);
+      const double* d = std::get_if<double>(&value);
+      if (d == nullptr || !std::isfinite(*d) || *d < spec.min || *d > spec.max) {
+        return "expected a number" + range_text(spec) + got;
       }
       return std::nullopt;
     }
     case ParamType::kChoice: {
-      for (const auto& c : spec.choices) {
-        if (c == value) return std::nullopt;
+      const std::string* s = std::get_if<std::string>(&value);
+      if (s != nullptr && std::find(spec.choices.begin(), spec.choices.end(), *s) != spec.choices.end()) {
+        return std::nullopt;
       }
       std::string list;
       for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
-      return "expected one of " + list + ", got " + quoted(value);
+      return "expected one of " + list + got;
     }
   }
   return std::nullopt;
 }
 
-const std::string& ParamValues::raw(const std::string& key) const {
+const ParamValue& ParamValues::raw(const std::string& key) const {
   for (const auto& [k, v] : values_) {
     if (k == key) return v;
   }
   assert(false && "parameter not declared by the method");
-  static const std::string kEmpty;
-  return kEmpty;
+  static const ParamValue kNone;
+  return kNone;
 }
 
-bool ParamValues::get_bool(const std::string& key) const {
-  bool b = false;
-  parse_bool(raw(key), &b);
-  return b;
-}
+bool ParamValues::get_bool(const std::string& key) const { return std::get<bool>(raw(key)); }
 
 long long ParamValues::get_int(const std::string& key) const {
-  long long i = 0;
-  parse_int(raw(key), &i);
-  return i;
+  return std::get<long long>(raw(key));
 }
 
-double ParamValues::get_double(const std::string& key) const {
-  double d = 0.0;
-  parse_double(raw(key), &d);
-  return d;
-}
+double ParamValues::get_double(const std::string& key) const { return std::get<double>(raw(key)); }
 
-const std::string& ParamValues::get_string(const std::string& key) const { return raw(key); }
+const std::string& ParamValues::get_string(const std::string& key) const {
+  return std::get<std::string>(raw(key));
+}
 
 }  // namespace relayfleet::methods

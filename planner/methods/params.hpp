@@ -1,11 +1,14 @@
 #pragma once
-// Method parameters: declared with type, default and meaning; given as key=value strings by
-// the command line (--set) or a config file, checked here, read back typed by the method.
+// Method parameters: declared with type, default, range and meaning; read typed from a config
+// file or the command line by the I/O layer (planner/io/method_params.hpp), read back typed by
+// the method.
 
+#include <limits>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "planner/core/param_value.hpp"
 
 namespace relayfleet::methods {
 
@@ -14,19 +17,26 @@ enum class ParamType { kBool, kInt, kDouble, kChoice };
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kDouble;
-  std::string default_value;         // as text, e.g. "false", "1.0", "mst"
+  ParamValue default_value;          // of the declared type (kChoice: a std::string)
   std::string doc;                   // one line with units
   std::vector<std::string> choices;  // kChoice only
-  double min = -1e300;               // inclusive, kInt/kDouble
-  double max = 1e300;                // inclusive, kInt/kDouble
+  double min = -std::numeric_limits<double>::infinity();  // inclusive, kInt/kDouble
+  double max = std::numeric_limits<double>::infinity();   // inclusive, kInt/kDouble
 };
 
-using ParamList = std::vector<std::pair<std::string, std::string>>;  // key, value text
+ParamSpec bool_param(std::string name, bool default_value, std::string doc);
+ParamSpec int_param(std::string name, long long default_value, double min, double max,
+                    std::string doc);
+ParamSpec double_param(std::string name, double default_value, double min, double max,
+                       std::string doc);
+ParamSpec choice_param(std::string name, std::string default_value,
+                       std::vector<std::string> choices, std::string doc);
 
-/// Why `value` is not acceptable for `spec` ("expected true or false, got \"yes\""), or nullopt.
-std::optional<std::string> check_param_value(const ParamSpec& spec, const std::string& value);
+/// Why `value` is not acceptable for `spec` (wrong type, out of range, not a choice), or
+/// nullopt. The reader converts text and document values to the declared type first.
+std::optional<std::string> check_param_value(const ParamSpec& spec, const ParamValue& value);
 
-/// Resolved, validated parameters of one method: every declared key has a value.
+/// Resolved, validated parameters of one method: every declared key has a value of its type.
 class ParamValues {
  public:
   ParamValues() = default;
@@ -38,7 +48,7 @@ class ParamValues {
   const ParamList& list() const { return values_; }
 
  private:
-  const std::string& raw(const std::string& key) const;
+  const ParamValue& raw(const std::string& key) const;
   ParamList values_;
 };
 

@@ -13,8 +13,7 @@ namespace relayfleet::methods {
 namespace {
 
 ParamSpec return_param() {
-  return {"return", ParamType::kBool, "false",
-          "after its last delivery each robot drives back to the depot", {}, -1e300, 1e300};
+  return bool_param("return", false, "after its last delivery each robot drives back to the depot");
 }
 
 baselines::HungarianParams hungarian_params(const ParamValues& v) {
@@ -23,26 +22,26 @@ baselines::HungarianParams hungarian_params(const ParamValues& v) {
 
 std::vector<ParamSpec> vcst_param_specs(vcst::Variant variant) {
   std::vector<ParamSpec> p = {
-      {"lambda_svc", ParamType::kDouble, "1.0",
-       "weight of relay service time in the trunk edge cost (each relay crossed adds lambda_svc * T_s)",
-       {}, 0.0, 1e6},
-      {"tour", ParamType::kChoice, "mst",
-       "batch tour order: mst (MST preorder, as in the paper) or 2opt (then 2-opt and Or-opt)",
-       {"mst", "2opt"}, -1e300, 1e300},
+      double_param("lambda_svc", 1.0, 0.0, 1e6,
+                   "weight of relay service time in the trunk edge cost (each relay crossed adds "
+                   "lambda_svc * T_s)"),
+      choice_param("tour", "mst", {"mst", "2opt"},
+                   "batch tour order: mst (MST preorder, as in the paper) or 2opt (then 2-opt and "
+                   "Or-opt)"),
   };
   if (variant != vcst::Variant::kGeo) {
-    p.push_back({"gmm_k", ParamType::kInt, "0",
-                 "GMM components fitted to the goals; 0 = chosen by BIC over 1..gmm_k_max", {}, 0, 64});
-    p.push_back({"gmm_k_max", ParamType::kInt, "8", "upper end of the BIC search", {}, 1, 64});
-    p.push_back({"gmm_points", ParamType::kInt, "500",
-                 "fit the GMM to at most this many goals (a seeded random subset)", {}, 10, 1e7});
-    p.push_back({"seed", ParamType::kInt, "1",
-                 "seed of the EM initialisation and of Lloyd's Monte Carlo samples", {}, 0, 9007199254740992.0});
+    p.push_back(int_param("gmm_k", 0, 0, 64,
+                          "GMM components fitted to the goals; 0 = chosen by BIC over 1..gmm_k_max"));
+    p.push_back(int_param("gmm_k_max", 8, 1, 64, "upper end of the BIC search"));
+    p.push_back(int_param("gmm_points", 500, 10, 1e7,
+                          "fit the GMM to at most this many goals (a seeded random subset)"));
+    p.push_back(int_param("seed", 1, 0, 9007199254740992.0,
+                          "seed of the EM initialisation and of Lloyd's Monte Carlo samples"));
   }
   if (variant == vcst::Variant::kGmmLloyd) {
-    p.push_back({"lloyd_iters", ParamType::kInt, "20", "Lloyd iterations", {}, 0, 10000});
-    p.push_back({"lloyd_samples", ParamType::kInt, "10000",
-                 "Monte Carlo points drawn from the GMM to estimate weighted centroids", {}, 100, 1e7});
+    p.push_back(int_param("lloyd_iters", 20, 0, 10000, "Lloyd iterations"));
+    p.push_back(int_param("lloyd_samples", 10000, 100, 1e7,
+                          "Monte Carlo points drawn from the GMM to estimate weighted centroids"));
   }
   return p;
 }
@@ -66,17 +65,20 @@ vcst::VcstParams vcst_params(vcst::Variant variant, const ParamValues& v) {
 
 MethodInfo cvrp_method() {
   std::vector<ParamSpec> p = {
-      {"return", ParamType::kBool, "false", "every robot's last trip also returns to the depot", {}, -1e300, 1e300},
-      {"fleet", ParamType::kChoice, "min",
-       "min: the robots that minimise total distance; all: every robot gets a trip (shorter makespan)",
-       {"min", "all"}, -1e300, 1e300},
-      {"max_makespan", ParamType::kDouble, "0",
-       "s; when > 0, more robots are used until the makespan is at most this (0 = no limit)", {}, 0.0, 1e12},
-      {"seed", ParamType::kInt, "1", "route solver seed", {}, 0, 9007199254740992.0},
-      {"iterations", ParamType::kInt, "5000",
-       "route solver: stop after this many iterations without improvement (deterministic)", {}, 1, 1e9},
-      {"time_limit", ParamType::kDouble, "0",
-       "s of route-solver wall time, 0 = none (with a limit, results depend on machine speed)", {}, 0.0, 1e6},
+      bool_param("return", false, "every robot's last trip also returns to the depot"),
+      choice_param("fleet", "min", {"min", "all"},
+                   "min: the robots that minimise total distance; all: every robot gets a trip "
+                   "(shorter makespan)"),
+      double_param("max_makespan", 0.0, 0.0, 1e12,
+                   "s; when > 0, more robots are used until the makespan is at most this (0 = no "
+                   "limit)"),
+      int_param("seed", 1, 0, 9007199254740992.0, "route solver seed"),
+      int_param("iterations", 5000, 1, 1e9,
+                "route solver: stop after this many iterations without improvement "
+                "(deterministic)"),
+      double_param("time_limit", 0.0, 0.0, 1e6,
+                   "s of route-solver wall time, 0 = none (with a limit, results depend on "
+                   "machine speed)"),
   };
   return {"cvrp", "multi-trip capacitated routing from the depot (hybrid genetic search), trips assigned to robots",
           std::move(p), [](const Scenario& s, const ParamValues& v) {
@@ -159,13 +161,7 @@ ParamValues resolve_params(const MethodInfo& method, const ParamList& given,
   for (const auto& [key, value] : given) {
     auto it = std::find(known.begin(), known.end(), key);
     if (it == known.end()) {
-      std::string msg = "method " + method.name + " has no parameter '" + key + "'";
-      const std::string near = closest_match(key, known);
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      msg += known.empty() ? "; it takes none" : "; it takes: " + list;
-      problems->push_back({key, msg});
+      problems->push_back({key, unknown_param_message(method, key)});
       continue;
     }
     const auto index = static_cast<std::size_t>(it - known.begin());
@@ -176,6 +172,29 @@ ParamValues resolve_params(const MethodInfo& method, const ParamList& given,
     resolved[index].second = value;
   }
   return ParamValues(std::move(resolved));
+}
+
+ParamValues default_params(const MethodInfo& method) {
+  std::vector<ParamProblem> none;
+  return resolve_params(method, {}, &none);
+}
+
+std::string unknown_param_message(const MethodInfo& method, const std::string& key) {
+  std::vector<std::string> known;
+  for (const auto& spec : method.params) known.push_back(spec.name);
+  std::string msg = "method " + method.name + " has no parameter '" + key + "'";
+  const std::string near = closest_match(key, known);
+  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return msg + (known.empty() ? "; it takes none" : "; it takes: " + list);
+}
+
+const ParamSpec* find_param(const MethodInfo& method, const std::string& key) {
+  for (const auto& spec : method.params) {
+    if (spec.name == key) return &spec;
+  }
+  return nullptr;
 }
 
 Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params) {

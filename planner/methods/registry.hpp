@@ -32,10 +32,16 @@ struct ParamProblem {
   std::string message;  // includes a "did you mean" suggestion for unknown keys
 };
 
-/// Checks the given key=value pairs against the method's declared parameters (the last value
+/// Checks the given typed values against the method's declared parameters (the last value
 /// given for a key wins) and fills in defaults. Problems are returned, nothing is thrown.
 ParamValues resolve_params(const MethodInfo& method, const ParamList& given,
                            std::vector<ParamProblem>* problems);
+/// Every parameter at its default.
+ParamValues default_params(const MethodInfo& method);
+/// The declaration of parameter `key`, or nullptr.
+const ParamSpec* find_param(const MethodInfo& method, const std::string& key);
+/// "method cvrp has no parameter 'x' (did you mean 'y'?); it takes: ..." for an error message.
+std::string unknown_param_message(const MethodInfo& method, const std::string& key);
 
 /// Solves the scenario, stamping method name, resolved parameters and planner_seconds.
 /// Precondition: find_scenario_problems(scenario) is empty.

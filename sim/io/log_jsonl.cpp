@@ -4,10 +4,13 @@
 #include <string_view>
 
 #include "planner/io/fields.hpp"
+#include "planner/io/jsonl.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
+#include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
+#include "sim/io/config_io.hpp"
 
 namespace relayfleet::sim::io {
 namespace {
@@ -26,15 +29,8 @@ constexpr const char* kSummaryFormat = "relayfleet-summary";
 
 Json config_json(const SimConfig& c) {
   Json j;
-  j["dt"] = c.dt;
-  j["robot_radius"] = c.robot_radius;
-  j["arrival_tolerance"] = c.arrival_tolerance;
-  j["service_tolerance"] = c.service_tolerance;
-  j["max_acceleration"] = c.max_acceleration;
+  for (const SimNumberKey& k : sim_number_keys()) j[k.key] = c.*k.member;
   j["collisions"] = c.collisions;
-  j["service_radius"] = c.service_radius;
-  j["trajectory_rate"] = c.trajectory_rate;
-  j["time_limit_factor"] = c.time_limit_factor;
   return j;
 }
 
@@ -83,106 +79,77 @@ void add_summary(const SimSummary& s, Json* j) {
 
 // ---- reading -----------------------------------------------------------------------------------
 
-/// Moves every position in the tree down by `offset` lines: each log line is parsed as its own
-/// document, but errors must name the line of the file.
-void shift_lines(DocNode* node, int offset) {
-  node->line += offset;
-  for (auto& mark : node->key_marks) mark.first += offset;
-  for (DocNode& item : node->items) shift_lines(&item, offset);
-  for (auto& member : node->members) shift_lines(&member.second, offset);
-}
-
-Document parse_line(const std::string& text, const std::string& file, int line) {
-  try {
-    Document doc = rio::parse_json(text, file);
-    shift_lines(&doc.root, line - 1);
-    return doc;
-  } catch (const InputError& e) {
-    InputLocation where = e.where();
-    where.line = where.line > 0 ? where.line + line - 1 : line;
-    throw InputError(where, e.detail());
+/// The keys of a summary, after the "format"/"version" or "type" key that comes first.
+std::vector<std::string> summary_keys(const char* first, const char* second = nullptr) {
+  std::vector<std::string> keys = {first};
+  if (second != nullptr) keys.emplace_back(second);
+  for (const char* k : {"method", "fleet_distance", "makespan", "delivered", "packages",
+                        "robot_distance", "violations", "violation_kinds", "sim_seconds", "steps"}) {
+    keys.emplace_back(k);
   }
-}
-
-int as_int(const Document& doc, const DocNode& n, const std::string& key, long long min) {
-  return static_cast<int>(rio::as_integer(doc, n, key, min, std::numeric_limits<int>::max()));
-}
-
-SimConfig config_from(const Fields& f) {
-  const Document& doc = f.doc();
-  auto number = [&](const char* key) {
-    return rio::as_double(doc, f.required(key), f.path_of(key));
-  };
-  SimConfig c;
-  c.dt = number("dt");
-  c.robot_radius = number("robot_radius");
-  c.arrival_tolerance = number("arrival_tolerance");
-  c.service_tolerance = number("service_tolerance");
-  c.max_acceleration = number("max_acceleration");
-  c.collisions = rio::as_bool(doc, f.required("collisions"), f.path_of("collisions"));
-  c.service_radius = number("service_radius");
-  c.trajectory_rate = number("trajectory_rate");
-  c.time_limit_factor = number("time_limit_factor");
-  return c;
+  return keys;
 }
 
 SimSummary summary_from(const Fields& f) {
   const Document& doc = f.doc();
+  constexpr int kMaxInt = std::numeric_limits<int>::max();
   SimSummary s;
-  if (const DocNode* m = f.optional("method"))
-    s.method = rio::as_string(doc, *m, f.path_of("method"));
-  s.fleet_distance = rio::as_double(doc, f.required("fleet_distance"), f.path_of("fleet_distance"));
-  s.makespan = rio::as_double(doc, f.required("makespan"), f.path_of("makespan"));
-  s.delivered = as_int(doc, f.required("delivered"), f.path_of("delivered"), 0);
-  s.packages = as_int(doc, f.required("packages"), f.path_of("packages"), 0);
-  s.robot_distance = rio::as_double_list(doc, f.required("robot_distance"), f.path_of("robot_distance"));
-  s.violations = as_int(doc, f.required("violations"), f.path_of("violations"), 0);
+  f.read("method", &s.method);
+  s.fleet_distance = f.number("fleet_distance");
+  s.makespan = f.number("makespan");
+  s.delivered = static_cast<int>(f.integer("delivered", 0, kMaxInt));
+  s.packages = static_cast<int>(f.integer("packages", 0, kMaxInt));
+  s.robot_distance = f.numbers("robot_distance");
+  s.violations = static_cast<int>(f.integer("violations", 0, kMaxInt));
   if (const DocNode* k = f.optional("violation_kinds")) {
-    Fields kf(doc, *k, f.path_of("violation_kinds"), {});
+    const Fields kinds = Fields::any_keys(doc, *k, f.path_of("violation_kinds"));
     for (const auto& [name, count] : k->members) {
-      s.violation_kinds[name] = as_int(doc, count, kf.path_of(name), 0);
+      s.violation_kinds[name] = static_cast<int>(kinds.integer(name, 0, kMaxInt));
     }
   }
-  s.sim_seconds = rio::as_double(doc, f.required("sim_seconds"), f.path_of("sim_seconds"));
-  s.steps = rio::as_integer(doc, f.required("steps"), f.path_of("steps"), 0,
-                            std::numeric_limits<long long>::max());
+  s.sim_seconds = f.number("sim_seconds");
+  s.steps = f.integer("steps", 0);
   return s;
 }
 
 void read_header(const Document& doc, SimLog* log) {
   rio::check_format(doc, kLogFormat, kSimLogVersion);
-  Fields f(doc, doc.root, "", {});
-  log->method = rio::as_string(doc, f.required("method"), "method");
-  log->robots = as_int(doc, f.required("robots"), "robots", 0);
-  log->packages = as_int(doc, f.required("packages"), "packages", 0);
-  log->scenario_hash = rio::as_uint64(doc, f.required("scenario_hash"), "scenario_hash");
-  log->plan_hash = rio::as_uint64(doc, f.required("plan_hash"), "plan_hash");
-  log->config = config_from(Fields(doc, f.required("config"), "config", {}));
+  const Fields f(doc, doc.root, "",
+                 {"format", "version", "method", "robots", "packages", "scenario_hash", "plan_hash",
+                  "config"});
+  log->method = f.text("method");
+  log->robots = static_cast<int>(f.integer("robots", 0, std::numeric_limits<int>::max()));
+  log->packages = static_cast<int>(f.integer("packages", 0, std::numeric_limits<int>::max()));
+  log->scenario_hash = f.uint64("scenario_hash");
+  log->plan_hash = f.uint64("plan_hash");
+  log->config = logged_sim_config_from(Fields(doc, f.required("config"), "config", sim_config_keys()));
 }
 
-SimEvent event_from(const Fields& f) {
-  const Document& doc = f.doc();
+SimEvent event_from(const Document& doc) {
+  const Fields f(doc, doc.root, "",
+                 {"type", "t", "t_start", "robot", "kind", "packages", "relay", "pos", "action",
+                  "violation", "message"});
+  constexpr int kMaxInt = std::numeric_limits<int>::max();
   SimEvent e;
-  e.t = rio::as_double(doc, f.required("t"), "t");
-  e.t_start = rio::as_double(doc, f.required("t_start"), "t_start");
-  e.robot = as_int(doc, f.required("robot"), "robot", -1);
-  e.kind = rio::as_string(doc, f.required("kind"), "kind");
-  e.packages = rio::as_int_list(doc, f.required("packages"), "packages");
-  e.relay = as_int(doc, f.required("relay"), "relay", -1);
-  e.pos = rio::as_point(doc, f.required("pos"), "pos");
-  e.action = as_int(doc, f.required("action"), "action", -1);
-  if (const DocNode* v = f.optional("violation"))
-    e.violation = rio::as_string(doc, *v, "violation");
-  if (const DocNode* m = f.optional("message")) e.message = rio::as_string(doc, *m, "message");
+  e.t = f.number("t");
+  e.t_start = f.number("t_start");
+  e.robot = static_cast<int>(f.integer("robot", -1, kMaxInt));
+  e.kind = f.text("kind");
+  e.packages = f.integers("packages");
+  e.relay = static_cast<int>(f.integer("relay", -1, kMaxInt));
+  e.pos = f.point("pos");
+  e.action = static_cast<int>(f.integer("action", -1, kMaxInt));
+  f.read("violation", &e.violation);
+  f.read("message", &e.message);
   return e;
 }
 
-PoseSample poses_from(const Fields& f, int robots) {
-  const Document& doc = f.doc();
+PoseSample poses_from(const Document& doc, int robots) {
+  const Fields f(doc, doc.root, "", {"type", "t", "pos", "load"});
   PoseSample p;
-  p.t = rio::as_double(doc, f.required("t"), "t");
-  p.pos = rio::as_points(doc, f.required("pos"), "pos");
-  p.load = rio::as_int_list(doc, f.required("load"), "load");
+  p.t = f.number("t");
+  p.pos = f.points("pos");
+  p.load = f.integers("load");
   if (static_cast<int>(p.pos.size()) != robots) {
     rio::fail(doc, f.required("pos"), "pos",
               "expected " + std::to_string(robots) + " positions, one per robot");
@@ -195,18 +162,18 @@ PoseSample poses_from(const Fields& f, int robots) {
 
 /// Reads one body line into the log; returns true for the summary line.
 bool read_body_line(const Document& doc, SimLog* log) {
-  Fields f(doc, doc.root, "", {});
-  const DocNode& type_node = f.required("type");
-  const std::string type = rio::as_string(doc, type_node, "type");
+  const DocNode* type_node = doc.root.kind == DocKind::kObject ? doc.root.find("type") : nullptr;
+  if (type_node == nullptr) rio::fail(doc, doc.root, "type", "expected a line with a 'type' key");
+  const std::string type = rio::as_string(doc, *type_node, "type");
   if (type == "event") {
-    log->events.push_back(event_from(f));
+    log->events.push_back(event_from(doc));
   } else if (type == "poses") {
-    log->poses.push_back(poses_from(f, log->robots));
+    log->poses.push_back(poses_from(doc, log->robots));
   } else if (type == "summary") {
-    log->summary = summary_from(f);
+    log->summary = summary_from(Fields(doc, doc.root, "", summary_keys("type")));
     return true;
   } else {
-    rio::fail(doc, type_node, "type", "expected event, poses or summary, got \"" + type + "\"");
+    rio::fail(doc, *type_node, "type", "expected event, poses or summary, got \"" + type + "\"");
   }
   return false;
 }
@@ -245,18 +212,9 @@ SimLog log_from_jsonl(const std::string& text, const std::string& file) {
   SimLog log;
   bool have_header = false;
   bool have_summary = false;
-  int line_no = 0;
   int last_line = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const Document doc = parse_line(line, file, line_no);
-    last_line = line_no;
+  rio::read_json_lines(text, file, [&](const Document& doc, int line) {
+    last_line = line;
     if (!have_header) {
       read_header(doc, &log);
       have_header = true;
@@ -265,7 +223,7 @@ SimLog log_from_jsonl(const std::string& text, const std::string& file) {
     } else {
       have_summary = read_body_line(doc, &log);
     }
-  }
+  });
   if (!have_header) throw InputError({file, 1, 0, "format"}, "empty log: expected a header line");
   if (!have_summary) {
     throw InputError({file, last_line, 0, "type"}, "the log ends without its summary line");
@@ -291,7 +249,7 @@ std::string summary_to_json(const SimSummary& summary) {
 
 SimSummary summary_from_doc(const Document& doc) {
   rio::check_format(doc, kSummaryFormat, kSummaryVersion);
-  return summary_from(Fields(doc, doc.root, "", {}));
+  return summary_from(Fields(doc, doc.root, "", summary_keys("format", "version")));
 }
 
 SimSummary load_summary_file(const std::string& path) {
@@ -309,6 +267,23 @@ std::uint64_t fnv1a64(const std::string& text) {
     h *= 1099511628211ULL;
   }
   return h;
+}
+
+std::uint64_t scenario_hash(const Scenario& scenario) {
+  return fnv1a64(rio::scenario_to_json(scenario));
+}
+
+std::uint64_t plan_hash(const Plan& plan) {
+  // planner_seconds is wall-clock time: leave it out so a re-planned identical plan matches.
+  Plan canonical = plan;
+  canonical.planner_seconds = 0.0;
+  return fnv1a64(rio::plan_to_json(canonical));
+}
+
+SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan) {
+  log.scenario_hash = scenario_hash(scenario);
+  log.plan_hash = plan_hash(plan);
+  return log;
 }
 
 }  // namespace relayfleet::sim::io

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <string>
 
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
 #include "planner/io/doc.hpp"
 #include "sim/log.hpp"
 
@@ -38,7 +40,14 @@ SimSummary summary_from_doc(const relayfleet::io::Document& doc);
 SimSummary load_summary_file(const std::string& path);
 void save_summary_file(const std::string& path, const SimSummary& summary);
 
-/// 64-bit FNV-1a of the bytes of `text`; callers hash the canonical scenario and plan JSON.
+/// 64-bit FNV-1a of the bytes of `text`.
 std::uint64_t fnv1a64(const std::string& text);
+
+/// The hashes that tie a log to its scenario and plan: FNV-1a of their canonical JSON (the
+/// plan's wall-clock planner_seconds left out).
+std::uint64_t scenario_hash(const Scenario& scenario);
+std::uint64_t plan_hash(const Plan& plan);
+/// The log with its scenario and plan hashes filled in.
+SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan);
 
 }  // namespace relayfleet::sim::io

@@ -114,17 +114,18 @@ TEST_CASE("sim: the log reader refuses other formats and newer versions", "[sim]
         sim::io::log_from_jsonl(bad, "x.jsonl"),
         Catch::Matchers::StartsWith("x.jsonl:1:") && Catch::Matchers::Contains("'format'"));
   }
-  SECTION("a bad value on a later line names that line of the file") {
+  SECTION("an unknown key on a later line names that line of the file") {
     const std::string bad =
         replaced(text, "\"type\":\"poses\",\"t\":", "\"type\":\"poses\",\"t\":\"x\",\"u\":");
     const int line = line_of(text, "\"type\":\"poses\"");
     REQUIRE(line > 1);
     try {
       sim::io::log_from_jsonl(bad, "x.jsonl");
-      FAIL("accepted a string time");
+      FAIL("accepted an unknown key");
     } catch (const InputError& e) {
       CHECK(e.where().line == line);
-      CHECK(e.where().key == "t");
+      CHECK(e.where().key == "u");
+      CHECK_THAT(e.detail(), Catch::Matchers::Contains("unknown key 'u'"));
     }
   }
   SECTION("a syntax error names its line") {

@@ -357,8 +357,7 @@ TEST_CASE("sim: same inputs give the same bytes; the golden log hash", "[sim]") 
   const Scenario s = testing::sampled_scenarios(1, 4)[3];  // medium-balanced
   const methods::MethodInfo* m = methods::find_method("vcst-rcp");
   REQUIRE(m != nullptr);
-  std::vector<methods::ParamProblem> problems;
-  const Plan plan = methods::run_method(*m, s, methods::resolve_params(*m, {}, &problems));
+  const Plan plan = methods::run_method(*m, s, methods::default_params(*m));
   sim::SimConfig config;
   config.collisions = true;
   const auto x = sim::simulate(s, plan, config);
@@ -429,8 +428,8 @@ TEST_CASE("sim: every method's plans simulate cleanly across the worlds", "[sim]
     REQUIRE(m != nullptr);
     std::vector<methods::ParamProblem> problems;
     // The route solver's default budget is for quality; a small one keeps the sweep quick.
-    const methods::ParamList given =
-        name == "cvrp" ? methods::ParamList{{"iterations", "50"}, {"fleet", "all"}} : methods::ParamList{};
+    const ParamList given =
+        name == "cvrp" ? ParamList{{"iterations", 50LL}, {"fleet", std::string("all")}} : ParamList{};
     const auto params = methods::resolve_params(*m, given, &problems);
     REQUIRE(problems.empty());
     double worst = 0.0;

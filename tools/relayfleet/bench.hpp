@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/relayfleet/commands.hpp"
+
 namespace relayfleet::cli {
 
 /// Peak resident memory (MB) since the last reset_peak_rss, from /proc (Linux); -1 if unknown.

@@ -15,7 +15,7 @@
 #include "planner/io/cvrplib.hpp"
 #include "planner/io/text_file.hpp"
 #include "tools/relayfleet/bench.hpp"
-#include "tools/relayfleet/output.hpp"
+#include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
 namespace {

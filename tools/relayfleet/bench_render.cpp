@@ -19,7 +19,8 @@
 #include "render/video.hpp"
 #include "sim/simulate.hpp"
 #include "tools/relayfleet/bench.hpp"
-#include "tools/relayfleet/output.hpp"
+#include "tools/relayfleet/resources.hpp"
+#include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
 namespace {
@@ -42,10 +43,9 @@ struct Run {
 Run simulated_run() {
   Run run;
   run.scenario = world::sample_scenario(
-      io::load_world_file(RELAYFLEET_SOURCE_DIR "/worlds/medium-balanced.yaml"), 1);
+      io::load_world_file(share_path("worlds/medium-balanced.yaml")), 1);
   const methods::MethodInfo* m = methods::find_method("vcst-rcp");
-  std::vector<methods::ParamProblem> none;
-  run.plan = methods::run_method(*m, run.scenario, methods::resolve_params(*m, {}, &none));
+  run.plan = methods::run_method(*m, run.scenario, methods::default_params(*m));
   run.log = sim::simulate(run.scenario, run.plan, sim::SimConfig{});
   render::check_log_matches(run.scenario, run.plan, run.log);
   return run;

@@ -13,7 +13,8 @@
 #include "planner/world/world.hpp"
 #include "sim/simulate.hpp"
 #include "tools/relayfleet/bench.hpp"
-#include "tools/relayfleet/output.hpp"
+#include "tools/relayfleet/resources.hpp"
+#include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
 namespace {
@@ -32,7 +33,7 @@ double seconds_since(Clock::time_point t0) {
 // large-distribution seed 1 with `robots` robots and the world's ratio of 7.5 goals per robot
 // (300 goals for 40 robots).
 Scenario distribution_scenario(int robots) {
-  world::World w = io::load_world_file(RELAYFLEET_SOURCE_DIR "/worlds/large-distribution.yaml");
+  world::World w = io::load_world_file(share_path("worlds/large-distribution.yaml"));
   w.robots.count = robots;
   w.goals.count = robots * 15 / 2;
   return world::sample_scenario(w, 1);
@@ -40,8 +41,7 @@ Scenario distribution_scenario(int robots) {
 
 Plan plan_with(const std::string& method, const Scenario& s) {
   const methods::MethodInfo* m = methods::find_method(method);
-  std::vector<methods::ParamProblem> none;
-  return methods::run_method(*m, s, methods::resolve_params(*m, {}, &none));
+  return methods::run_method(*m, s, methods::default_params(*m));
 }
 
 // Every robot shuttles between the two ends of its own straight lane for kMovingSeconds, so all

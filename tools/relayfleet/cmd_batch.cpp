@@ -6,10 +6,10 @@
 #include <memory>
 #include <thread>
 
-#include "tools/relayfleet/batch_runner.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
-#include "tools/relayfleet/replay_files.hpp"
+#include "tools/study/batch.hpp"
+#include "tools/study/config.hpp"
+#include "tools/study/run_files.hpp"
 
 namespace relayfleet::cli {
 namespace {
@@ -22,11 +22,11 @@ std::string duration_text(double s) {
 }
 
 // A bar redrawn in place on a terminal; a plain line every 10 % (or minute) otherwise.
-std::function<void(const BatchProgress&)> progress_printer() {
+std::function<void(const study::BatchProgress&)> progress_printer() {
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   auto last_line = std::make_shared<double>(-1e9);
   auto last_decile = std::make_shared<std::size_t>(0);
-  return [tty, last_line, last_decile](const BatchProgress& p) {
+  return [tty, last_line, last_decile](const study::BatchProgress& p) {
     const double rate = p.elapsed > 0.0 ? static_cast<double>(p.done) / p.elapsed : 0.0;
     const double eta = rate > 0.0 ? static_cast<double>(p.todo - p.done) / rate : 0.0;
     const std::string figures = std::to_string(p.done) + "/" + std::to_string(p.todo) + " runs, " +
@@ -48,16 +48,44 @@ std::function<void(const BatchProgress&)> progress_printer() {
   };
 }
 
+struct BatchArgs {
+  std::string batch;
+  std::string out;
+  int threads = 0;
+  std::string shard = "1/1";
+};
+
+int batch_command(const BatchArgs& a) {
+  const study::Shard shard = study::parse_shard(a.shard);
+  const study::BatchConfig config = study::load_batch_config(a.batch);
+  const int threads = a.threads > 0 ? a.threads
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::cerr << "batch " << config.name << ": " << config.worlds.size() << " worlds x "
+            << config.methods.size() << " methods x " << config.trials << " trials"
+            << (config.simulate ? ", simulated" : "") << ", shard " << shard.index << "/"
+            << shard.count << ", " << threads << " threads\n";
+  study::BatchHooks hooks;
+  hooks.progress = progress_printer();
+  const auto& render = config.sections.render;
+  hooks.replay = [&render](const study::Trial& t, const study::PipelineResult& r, const std::string& dir) {
+    study::write_run_files(t.scenario, r, dir, render.enabled ? &render.options : nullptr);
+  };
+  const study::BatchSummary s = study::run_batch(config, a.out, threads, shard, hooks);
+  std::cerr << "batch: " << s.ran << " runs in " << fixed(s.wall_seconds, 1) << " s ("
+            << fixed(s.wall_seconds > 0 ? static_cast<double>(s.ran) / s.wall_seconds : 0.0, 2)
+            << " runs/s); " << s.skipped << " already done; results in " << a.out
+            << "/results.csv\n";
+  if (s.failed_checks > 0) {
+    std::cerr << "batch: " << s.failed_checks << " runs failed their check (column 'check')\n";
+    return kExitCheckFailed;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 Command add_batch_command(CLI::App& app) {
-  struct Args {
-    std::string batch;
-    std::string out;
-    int threads = 0;
-    std::string shard = "1/1";
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<BatchArgs>();
   CLI::App* sub = app.add_subcommand(
       "batch", "run a study: worlds x methods x trials, resumable after any interruption");
   sub->add_option("BATCH", a->batch, "batch YAML (see configs/quick.yaml)")->required();
@@ -66,31 +94,7 @@ Command add_batch_command(CLI::App& app) {
   sub->add_option("--threads", a->threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", a->shard, "run only shard K of N (1-based), e.g. 3/8");
-  return {sub, [a] {
-            const Shard shard = parse_shard(a->shard);
-            const BatchConfig config = load_batch_config(a->batch);
-            const int threads = a->threads > 0 ? a->threads
-                                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-            std::cerr << "batch " << config.name << ": " << config.worlds.size() << " worlds x "
-                      << config.methods.size() << " methods x " << config.trials << " trials"
-                      << (config.simulate ? ", simulated" : "") << ", shard " << shard.index << "/"
-                      << shard.count << ", " << threads << " threads\n";
-            BatchHooks hooks;
-            hooks.progress = progress_printer();
-            hooks.replay = [&config](const Scenario& s, const PipelineResult& r, const std::string& dir) {
-              write_run_files(s, r, dir, config.render.enabled ? &config.render.options : nullptr);
-            };
-            const BatchSummary s = run_batch(config, a->out, threads, shard, hooks);
-            std::cerr << "batch: " << s.ran << " runs in " << fixed(s.wall_seconds, 1) << " s ("
-                      << fixed(s.wall_seconds > 0 ? static_cast<double>(s.ran) / s.wall_seconds : 0.0, 2)
-                      << " runs/s); " << s.skipped << " already done; results in " << a->out
-                      << "/results.csv\n";
-            if (s.failed_checks > 0) {
-              std::cerr << "batch: " << s.failed_checks << " runs failed their check (column 'check')\n";
-              return kExitCheckFailed;
-            }
-            return kExitOk;
-          }};
+  return {sub, [a] { return batch_command(*a); }};
 }
 
 }  // namespace relayfleet::cli

@@ -18,7 +18,8 @@
 #include "planner/methods/registry.hpp"
 #include "tools/relayfleet/bench.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
+#include "tools/relayfleet/resources.hpp"
+#include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
 
@@ -64,8 +65,7 @@ void bench_planner(const std::vector<std::string>& only, bool quick) {
     const Scenario s = bench_scenario(n, m, 1);
     for (const auto& method : methods::all_methods()) {
       if (!only.empty() && std::find(only.begin(), only.end(), method.name) == only.end()) continue;
-      std::vector<methods::ParamProblem> none;
-      const auto params = methods::resolve_params(method, {}, &none);
+      const auto params = methods::default_params(method);
       reset_peak_rss();
       const auto t0 = std::chrono::steady_clock::now();
       const Plan plan = methods::run_method(method, s, params);
@@ -91,18 +91,40 @@ void check_options_apply(const std::string& what, const CLI::App& sub) {
   }
 }
 
+struct BenchArgs {
+  std::string what = "planner";
+  std::vector<std::string> methods;
+  std::vector<double> seconds;
+  std::string data;  // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
+  bool quick = false;
+};
+
+int bench_command(const BenchArgs& a, const CLI::App& sub) {
+  check_options_apply(a.what, sub);
+  for (const auto& m : a.methods) {
+    if (!methods::find_method(m)) {
+      throw InputError({"command line", 0, 0, "--method"},
+                       methods::unknown_method_message(m));
+    }
+  }
+  std::cerr << "bench " << a.what << " (" << std::thread::hardware_concurrency()
+            << " cores; planner, simulator and CVRP solver use one)\n";
+  if (a.what == "sim") {
+    bench_sim(a.quick);
+  } else if (a.what == "render") {
+    bench_render(a.quick);
+  } else if (a.what == "cvrp") {
+    bench_cvrp(a.seconds, a.data.empty() ? share_path("cvrplib") : a.data, a.quick);
+  } else {
+    bench_planner(a.methods, a.quick);
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 Command add_bench_command(CLI::App& app) {
-  struct Args {
-    std::string what = "planner";
-    std::vector<std::string> methods;
-    std::vector<double> seconds;
-    std::string data =
-        std::filesystem::path(RELAYFLEET_SOURCE_DIR "/../shared/data/cvrplib").lexically_normal();
-    bool quick = false;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "print speed and memory figures");
   sub->add_option("WHAT", a->what, "what to measure: planner, sim, render or cvrp")
       ->check(CLI::IsMember({"planner", "sim", "render", "cvrp"}));
@@ -110,32 +132,13 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--data", a->data, "cvrp: directory of CVRPLIB .vrp files and bks.csv")
-      ->capture_default_str();
+  sub->add_option("--data", a->data,
+                  "cvrp: directory of CVRPLIB .vrp files and bks.csv (default: the bundled X "
+                  "instances)");
   sub->add_flag("--quick", a->quick,
                 "smaller runs: planner the two smallest sizes, sim 20 and 100 robots, render 60 "
                 "frames, cvrp instances up to 200 customers at 2 s");
-  return {sub, [a, sub] {
-            check_options_apply(a->what, *sub);
-            for (const auto& m : a->methods) {
-              if (!methods::find_method(m)) {
-                throw InputError({"command line", 0, 0, "--method"},
-                                 methods::unknown_method_message(m));
-              }
-            }
-            std::cerr << "bench " << a->what << " (" << std::thread::hardware_concurrency()
-                      << " cores; planner, simulator and CVRP solver use one)\n";
-            if (a->what == "sim") {
-              bench_sim(a->quick);
-            } else if (a->what == "render") {
-              bench_render(a->quick);
-            } else if (a->what == "cvrp") {
-              bench_cvrp(a->seconds, a->data, a->quick);
-            } else {
-              bench_planner(a->methods, a->quick);
-            }
-            return kExitOk;
-          }};
+  return {sub, [a, sub] { return bench_command(*a, *sub); }};
 }
 
 }  // namespace relayfleet::cli

@@ -3,22 +3,41 @@
 #include <iostream>
 #include <memory>
 
+#include "planner/io/text_file.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
+#include "tools/study/text.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 
 namespace relayfleet::cli {
 
+namespace {
+
+struct PlanArgs {
+  ScenarioArg scenario;
+  std::string method;
+  std::vector<std::string> sets;
+  std::string out;
+};
+
+int plan_command(const PlanArgs& a) {
+  methods::ParamValues params;
+  const auto& method = method_from_args(a.method, a.sets, &params);
+  const Scenario s = load_scenario_arg(a.scenario);
+  const Plan plan = methods::run_method(method, s, params);
+  io::write_file(a.out, io::plan_to_json(plan));
+  std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "
+            << fixed(plan.predicted.fleet_distance, 1) << " m, makespan "
+            << fixed(plan.predicted.makespan, 1) << " s, planned in "
+            << fixed(plan.planner_seconds, 3) << " s -> " << a.out << "\n";
+  return plan.status == PlanStatus::kOk ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
 Command add_plan_command(CLI::App& app) {
-  struct Args {
-    ScenarioArg scenario;
-    std::string method;
-    std::vector<std::string> sets;
-    std::string out;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<PlanArgs>();
   CLI::App* sub = app.add_subcommand("plan", "plan a scenario with one method and write the plan JSON");
   add_scenario_arg(sub, &a->scenario);
   std::string names;
@@ -26,18 +45,7 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("-m,--method", a->method, "one of: " + names)->required();
   sub->add_option("--set", a->sets, "method parameter key=value (repeatable; see docs/method.md)");
   sub->add_option("-o,--output", a->out, "plan JSON to write")->required();
-  return {sub, [a] {
-            methods::ParamValues params;
-            const auto& method = method_from_args(a->method, a->sets, &params);
-            const Scenario s = load_scenario_arg(a->scenario);
-            const Plan plan = methods::run_method(method, s, params);
-            write_output(a->out, io::plan_to_json(plan));
-            std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "
-                      << fixed(plan.predicted.fleet_distance, 1) << " m, makespan "
-                      << fixed(plan.predicted.makespan, 1) << " s, planned in "
-                      << fixed(plan.planner_seconds, 3) << " s -> " << a->out << "\n";
-            return plan.status == PlanStatus::kOk ? kExitOk : kExitCheckFailed;
-          }};
+  return {sub, [a] { return plan_command(*a); }};
 }
 
 }  // namespace relayfleet::cli

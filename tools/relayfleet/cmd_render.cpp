@@ -11,11 +11,12 @@
 #include "render/replay.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
-#include "tools/relayfleet/replay_files.hpp"
+#include "render/io/options_io.hpp"
+#include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 
 namespace relayfleet::cli {
+namespace {
 
 // An output path that cannot be written is an error before any rendering.
 void require_writable(const std::string& path, const char* key) {
@@ -28,13 +29,39 @@ void require_writable(const std::string& path, const char* key) {
   }
 }
 
+struct RenderArgs {
+  ScenarioArg scenario;
+  std::string plan, log, out, still, frames;
+  render::RenderOptions options;
+};
+
+int render_command(const RenderArgs& a) {
+  require_writable(a.out, "--output");
+  if (!a.still.empty()) require_writable(a.still, "--still");
+  render::RenderOptions options = a.options;
+  options.frames_dir = a.frames;
+  const Scenario s = load_scenario_arg(a.scenario);
+  const Plan plan = io::load_plan_file(a.plan);
+  const sim::SimLog log = sim::io::load_log_file(a.log);
+  render::check_log_matches(s, plan, log,
+                            {sim::io::scenario_hash(s), sim::io::plan_hash(plan), a.log});
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  render::render_replay(s, plan, log, options, a.out, [tty](int frame, int total) {
+    if (!tty && frame % 300 == 0) std::cerr << "render: frame " << frame << "/" << total << "\n";
+    if (tty && (frame == total || frame % 30 == 0)) {
+      std::cerr << "\rrender: frame " << frame << "/" << total << std::flush;
+    }
+    if (tty && frame == total) std::cerr << "\n";
+  });
+  if (!a.still.empty()) render::render_still(s, plan, log, options, a.still);
+  std::cerr << "wrote " << a.out << (a.still.empty() ? "" : " and " + a.still) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
 Command add_render_command(CLI::App& app) {
-  struct Args {
-    ScenarioArg scenario;
-    std::string plan, log, out, still, frames;
-    render::RenderOptions options;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "render a logged run as an MP4 replay (and a still)");
   add_scenario_arg(sub, &a->scenario);
   sub->add_option("PLAN", a->plan, "plan JSON")->required();
@@ -42,36 +69,8 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("-o,--output", a->out, "MP4 to write (H.264, yuv420p)")->required();
   sub->add_option("--still", a->still, "also write the summary still as PNG");
   sub->add_option("--frames", a->frames, "also write every frame as PNG into this folder");
-  sub->add_option("--width", a->options.width, "pixels (even)")->check(CLI::Range(16, 8192));
-  sub->add_option("--height", a->options.height, "pixels (even)")->check(CLI::Range(16, 8192));
-  sub->add_option("--fps", a->options.fps, "video frames per second")->check(CLI::Range(1.0, 240.0));
-  sub->add_option("--speed", a->options.playback_speed,
-                  "sim seconds per video second (0 = fit the run into about 40 s)")
-      ->check(CLI::NonNegativeNumber);
-  return {sub, [a] {
-            if (a->options.width % 2 || a->options.height % 2) {
-              throw InputError({"command line", 0, 0, "--width/--height"},
-                               "H.264 yuv420p needs an even width and height");
-            }
-            require_writable(a->out, "--output");
-            if (!a->still.empty()) require_writable(a->still, "--still");
-            a->options.frames_dir = a->frames;
-            const Scenario s = load_scenario_arg(a->scenario);
-            const Plan plan = io::load_plan_file(a->plan);
-            const sim::SimLog log = sim::io::load_log_file(a->log);
-            render::check_log_matches(s, plan, log, {scenario_hash(s), plan_hash(plan), a->log});
-            const bool tty = ::isatty(STDERR_FILENO) != 0;
-            render::render_replay(s, plan, log, a->options, a->out, [tty](int frame, int total) {
-              if (!tty && frame % 300 == 0) std::cerr << "render: frame " << frame << "/" << total << "\n";
-              if (tty && (frame == total || frame % 30 == 0)) {
-                std::cerr << "\rrender: frame " << frame << "/" << total << std::flush;
-              }
-              if (tty && frame == total) std::cerr << "\n";
-            });
-            if (!a->still.empty()) render::render_still(s, plan, log, a->options, a->still);
-            std::cerr << "wrote " << a->out << (a->still.empty() ? "" : " and " + a->still) << "\n";
-            return kExitOk;
-          }};
+  add_render_options(sub, &a->options);
+  return {sub, [a] { return render_command(*a); }};
 }
 
 }  // namespace relayfleet::cli

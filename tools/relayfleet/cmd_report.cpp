@@ -1,5 +1,5 @@
 // relayfleet report OUT... -o REPORT: merge batch outputs (shards), then statistics, figures,
-// report.md and report.html through tools/report/report.py.
+// report.md and report.html through the report script shipped in share/relayfleet/report/.
 
 #include <sys/wait.h>
 
@@ -12,20 +12,23 @@
 
 #include "planner/core/error.hpp"
 #include "planner/io/fields.hpp"
+#include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
-#include "tools/relayfleet/results.hpp"
+#include "tools/relayfleet/resources.hpp"
+#include "tools/study/results.hpp"
 
 namespace relayfleet::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string report_script() {
-  if (const char* env = std::getenv("RELAYFLEET_REPORT_SCRIPT")) return env;
-  return RELAYFLEET_SOURCE_DIR "/tools/report/report.py";
-}
+using study::ResultRow;
+using study::merge_rows;
+using study::read_journal;
+using study::rows_to_csv;
+
+std::string report_script() { return share_path("report/report.py"); }
 
 std::string quoted(const std::string& s) {
   std::string q = "'";
@@ -48,69 +51,76 @@ StudyOrder study_order(const std::vector<std::string>& dirs) {
     }
   }
   const io::Document doc = io::load_json_file((fs::path(dirs[0]) / "batch.json").string());
-  io::Fields f(doc, doc.root, "", {});
+  io::check_format(doc, "relayfleet-batch", 1);
+  const io::Fields f(doc, doc.root, "",
+                     {"format", "version", "name", "trials", "seed", "simulate", "worlds", "methods"});
   StudyOrder order;
   const io::DocNode& worlds = f.required("worlds");
+  if (worlds.kind != io::DocKind::kArray) io::fail(doc, worlds, "worlds", "expected a list of world labels");
   for (std::size_t i = 0; i < worlds.items.size(); ++i) {
     order.world[io::as_string(doc, worlds.items[i], io::index_key("worlds", i))] = i;
   }
   const io::DocNode& methods = f.required("methods");
+  if (methods.kind != io::DocKind::kArray) io::fail(doc, methods, "methods", "expected a list of methods");
   for (std::size_t i = 0; i < methods.items.size(); ++i) {
-    io::Fields m(doc, methods.items[i], io::index_key("methods", i), {});
-    order.method[io::as_string(doc, m.required("label"), m.path_of("label"))] = i;
+    const io::Fields m(doc, methods.items[i], io::index_key("methods", i), {"label", "method", "params"});
+    order.method[m.text("label")] = i;
   }
   return order;
+}
+
+struct ReportArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+int report_command(const ReportArgs& a) {
+  std::vector<std::vector<ResultRow>> parts;
+  for (const auto& d : a.dirs) parts.push_back(read_journal((fs::path(d) / "results.jsonl").string()));
+  const StudyOrder order = study_order(a.dirs);
+  std::vector<ResultRow> rows = merge_rows(parts, a.dirs);
+  for (const auto& r : rows) {
+    if (!order.world.count(r.world) || !order.method.count(r.method)) {
+      throw InputError({a.dirs[0], 0, 0, ""}, "row names world '" + r.world + "' or method '" +
+                                                   r.method + "' that batch.json does not list");
+    }
+  }
+  std::sort(rows.begin(), rows.end(), [&](const ResultRow& x, const ResultRow& y) {
+    return std::tuple(order.world.at(x.world), x.trial, order.method.at(x.method)) <
+           std::tuple(order.world.at(y.world), y.trial, order.method.at(y.method));
+  });
+  // Build the whole report beside its destination, then swap it in.
+  const fs::path final_dir(a.out);
+  const fs::path partial = final_dir.string() + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  io::write_file((partial / "results.csv").string(), rows_to_csv(rows));
+  std::string cmd = "/usr/bin/python3 " + quoted(report_script()) + " " +
+                    quoted((partial / "results.csv").string()) + " --batch " +
+                    quoted((fs::path(a.dirs[0]) / "batch.json").string()) + " -o " +
+                    quoted(partial.string()) + " --sources";
+  for (const auto& d : a.dirs) cmd += " " + quoted(d);
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fs::remove_all(partial);
+    throw std::runtime_error("the report script failed: " + cmd);
+  }
+  fs::remove_all(final_dir);
+  fs::rename(partial, final_dir);
+  std::cerr << "report: " << rows.size() << " rows from " << a.dirs.size()
+            << " folder(s) -> " << a.out << "/report.md, report.html\n";
+  return kExitOk;
 }
 
 }  // namespace
 
 Command add_report_command(CLI::App& app) {
-  struct Args {
-    std::vector<std::string> dirs;
-    std::string out;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<ReportArgs>();
   CLI::App* sub = app.add_subcommand(
       "report", "merge batch outputs (shards) and write statistics, figures and report.md/html");
   sub->add_option("OUT", a->dirs, "batch output folders (several shards merge)")->required();
   sub->add_option("-o,--output", a->out, "report folder")->required();
-  return {sub, [a] {
-            std::vector<std::vector<ResultRow>> parts;
-            for (const auto& d : a->dirs) parts.push_back(read_journal((fs::path(d) / "results.jsonl").string()));
-            const StudyOrder order = study_order(a->dirs);
-            std::vector<ResultRow> rows = merge_rows(parts, a->dirs);
-            for (const auto& r : rows) {
-              if (!order.world.count(r.world) || !order.method.count(r.method)) {
-                throw InputError({a->dirs[0], 0, 0, ""}, "row names world '" + r.world + "' or method '" +
-                                                             r.method + "' that batch.json does not list");
-              }
-            }
-            std::sort(rows.begin(), rows.end(), [&](const ResultRow& x, const ResultRow& y) {
-              return std::tuple(order.world.at(x.world), x.trial, order.method.at(x.method)) <
-                     std::tuple(order.world.at(y.world), y.trial, order.method.at(y.method));
-            });
-            // Build the whole report beside its destination, then swap it in.
-            const fs::path final_dir(a->out);
-            const fs::path partial = final_dir.string() + ".partial";
-            fs::remove_all(partial);
-            fs::create_directories(partial);
-            write_output((partial / "results.csv").string(), rows_to_csv(rows));
-            std::string cmd = "/usr/bin/python3 " + quoted(report_script()) + " " +
-                              quoted((partial / "results.csv").string()) + " --batch " +
-                              quoted((fs::path(a->dirs[0]) / "batch.json").string()) + " -o " +
-                              quoted(partial.string()) + " --sources";
-            for (const auto& d : a->dirs) cmd += " " + quoted(d);
-            const int status = std::system(cmd.c_str());
-            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-              fs::remove_all(partial);
-              throw std::runtime_error("the report script failed: " + cmd);
-            }
-            fs::remove_all(final_dir);
-            fs::rename(partial, final_dir);
-            std::cerr << "report: " << rows.size() << " rows from " << a->dirs.size()
-                      << " folder(s) -> " << a->out << "/report.md, report.html\n";
-            return kExitOk;
-          }};
+  return {sub, [a] { return report_command(*a); }};
 }
 
 }  // namespace relayfleet::cli

@@ -5,76 +5,87 @@
 #include <iostream>
 #include <memory>
 
+#include "planner/io/text_file.hpp"
 #include "planner/io/plan_json.hpp"
 #include "sim/check.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "tools/relayfleet/output.hpp"
-#include "tools/relayfleet/replay_files.hpp"
+#include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 
 namespace relayfleet::cli {
 
-void add_sim_options(CLI::App* sub, sim::SimConfig* c) {
-  sub->add_option("--dt", c->dt, "time step (s)")->check(CLI::PositiveNumber);
-  sub->add_option("--robot-radius", c->robot_radius, "robot radius (m)")->check(CLI::PositiveNumber);
-  sub->add_option("--arrival-tolerance", c->arrival_tolerance, "travel ends this close (m)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--max-acceleration", c->max_acceleration, "m/s^2, 0 = unlimited")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_flag("--collisions", c->collisions, "robots collide with each other");
-  sub->add_option("--trajectory-rate", c->trajectory_rate, "pose samples per second in the log")
-      ->check(CLI::PositiveNumber);
+namespace {
+
+struct SimArgs {
+  ScenarioArg scenario;
+  std::string plan;
+  std::string log;
+  std::string summary;
+  sim::SimConfig config;
+};
+
+int sim_command(const SimArgs& a) {
+  const Scenario s = load_scenario_arg(a.scenario);
+  const Plan plan = io::load_plan_file(a.plan);
+  if (static_cast<int>(plan.timelines.size()) != s.fleet_size()) {
+    throw InputError({a.plan, 0, 0, "timelines"},
+                     "the plan has " + std::to_string(plan.timelines.size()) +
+                         " timelines, the scenario " + std::to_string(s.fleet_size()) + " robots");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::SimLog log = sim::io::stamped(sim::simulate(s, plan, a.config), s, plan);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::write_file(a.log, sim::io::log_to_jsonl(log));
+  if (!a.summary.empty()) io::write_file(a.summary, sim::io::summary_to_json(log.summary));
+  const auto& sum = log.summary;
+  std::cerr << "sim " << plan.method << ": fleet distance " << fixed(sum.fleet_distance, 1)
+            << " m (planned " << fixed(plan.predicted.fleet_distance, 1) << "), makespan "
+            << fixed(sum.makespan, 1) << " s, " << sum.delivered << "/" << sum.packages
+            << " delivered, " << sum.violations << " violations; " << sum.steps << " steps in "
+            << fixed(wall, 2) << " s (" << fixed(wall > 0 ? sum.sim_seconds / wall : 0.0, 0)
+            << "x real time)\n";
+  return sum.violations == 0 ? kExitOk : kExitCheckFailed;
 }
 
+}  // namespace
+
 Command add_sim_command(CLI::App& app) {
-  struct Args {
-    ScenarioArg scenario;
-    std::string plan;
-    std::string log;
-    std::string summary;
-    sim::SimConfig config;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<SimArgs>();
   CLI::App* sub = app.add_subcommand("sim", "execute a plan in the Box2D world and log what happened");
   add_scenario_arg(sub, &a->scenario);
   sub->add_option("PLAN", a->plan, "plan JSON")->required();
   sub->add_option("-o,--output", a->log, "event log to write (JSON Lines)")->required();
   sub->add_option("--summary", a->summary, "summary JSON to write");
   add_sim_options(sub, &a->config);
-  return {sub, [a] {
-            const Scenario s = load_scenario_arg(a->scenario);
-            const Plan plan = io::load_plan_file(a->plan);
-            if (static_cast<int>(plan.timelines.size()) != s.fleet_size()) {
-              throw InputError({a->plan, 0, 0, "timelines"},
-                               "the plan has " + std::to_string(plan.timelines.size()) +
-                                   " timelines, the scenario " + std::to_string(s.fleet_size()) + " robots");
-            }
-            const auto t0 = std::chrono::steady_clock::now();
-            const sim::SimLog log = stamped(sim::simulate(s, plan, a->config), s, plan);
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            write_output(a->log, sim::io::log_to_jsonl(log));
-            if (!a->summary.empty()) write_output(a->summary, sim::io::summary_to_json(log.summary));
-            const auto& sum = log.summary;
-            std::cerr << "sim " << plan.method << ": fleet distance " << fixed(sum.fleet_distance, 1)
-                      << " m (planned " << fixed(plan.predicted.fleet_distance, 1) << "), makespan "
-                      << fixed(sum.makespan, 1) << " s, " << sum.delivered << "/" << sum.packages
-                      << " delivered, " << sum.violations << " violations; " << sum.steps << " steps in "
-                      << fixed(wall, 2) << " s (" << fixed(wall > 0 ? sum.sim_seconds / wall : 0.0, 0)
-                      << "x real time)\n";
-            return sum.violations == 0 ? kExitOk : kExitCheckFailed;
-          }};
+  return {sub, [a] { return sim_command(*a); }};
 }
 
+namespace {
+
+struct CheckArgs {
+  std::string plan;
+  std::string summary;
+  double tol_distance = 0.01;
+  double tol_makespan = 0.0;
+};
+
+int check_command(const CheckArgs& a) {
+  const Plan plan = io::load_plan_file(a.plan);
+  const sim::SimSummary summary = sim::io::load_summary_file(a.summary);
+  sim::CheckTolerances tol;
+  tol.fleet_distance = tol.robot_distance = a.tol_distance;
+  if (a.tol_makespan > 0.0) tol.makespan = a.tol_makespan;
+  const sim::CheckReport report = sim::check_run(plan, summary, tol);
+  std::cout << sim::format_check_report(report);
+  return report.passed ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
 Command add_check_command(CLI::App& app) {
-  struct Args {
-    std::string plan;
-    std::string summary;
-    double tol_distance = 0.01;
-    double tol_makespan = 0.0;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand(
       "check", "compare a simulation summary with the plan's predictions (exit 3 when it fails)");
   sub->add_option("PLAN", a->plan, "plan JSON")->required();
@@ -83,16 +94,7 @@ Command add_check_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--tol-makespan", a->tol_makespan, "relative makespan tolerance (0 = report only)")
       ->check(CLI::NonNegativeNumber);
-  return {sub, [a] {
-            const Plan plan = io::load_plan_file(a->plan);
-            const sim::SimSummary summary = sim::io::load_summary_file(a->summary);
-            sim::CheckTolerances tol;
-            tol.fleet_distance = tol.robot_distance = a->tol_distance;
-            if (a->tol_makespan > 0.0) tol.makespan = a->tol_makespan;
-            const sim::CheckReport report = sim::check_run(plan, summary, tol);
-            std::cout << sim::format_check_report(report);
-            return report.passed ? kExitOk : kExitCheckFailed;
-          }};
+  return {sub, [a] { return check_command(*a); }};
 }
 
 }  // namespace relayfleet::cli

@@ -1,11 +1,14 @@
 #pragma once
-// Subcommands of the relayfleet executable. Each registers itself on the CLI11 app and
-// returns the function that runs it once the command line is parsed.
+// Subcommands of the relayfleet executable. Each registers its options on the CLI11 app and
+// returns the named function that runs it once the command line is parsed; the work itself is
+// done by the libraries (the study engine in tools/study/).
 
 #include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
 
@@ -14,6 +17,10 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitCheckFailed = 3;
+
+using study::fixed;
+using study::format_table;
+using study::format_violations;
 
 /// A registered subcommand and what runs it; `run` returns the exit code.
 struct Command {

@@ -6,12 +6,13 @@
 
 #include "planner/core/error.hpp"
 #include "tools/relayfleet/commands.hpp"
+#include "tools/relayfleet/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace relayfleet::cli;
   CLI::App app{"relayfleet: relay-based multi-robot pickup and delivery (VCST-RCP and baselines)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "relayfleet 0.1.0");
+  app.set_version_flag("--version", std::string("relayfleet ") + relayfleet::kVersion);
   const std::vector<Command> commands = {
       add_sample_command(app), add_plan_command(app),  add_bound_command(app),
       add_validate_command(app), add_sim_command(app), add_check_command(app),

@@ -442,22 +442,22 @@ TEST_CASE("Fields reads required, optional and unknown keys", "[io][fields]") {
   check_error(error_of([&] { root.forbid("legacy", "'legacy' was removed; use 'robots'"); }),
               "worlds/f.yaml", 4, 1, "legacy", "was removed");
   CHECK_NOTHROW(root.forbid("name", "never thrown"));
-  CHECK_NOTHROW(root.reject_unknown());
 
-  const Fields robots(doc, root.required("robots"), root.path_of("robots"),
-                      {"capacity", "speed", "count"});
-  CHECK(robots.path_of("speed") == "robots.speed");
-  CHECK(as_double(doc, robots.required("speed"), robots.path_of("speed")) == 1.2);
-  check_error(error_of([&] { robots.required("count"); }), "worlds/f.yaml", 2, 3, "robots.count",
-              "missing required key 'count'");
-  const InputError unknown = error_of([&] { robots.reject_unknown(); });
+  // An unknown key is refused as soon as the mapping is read, at the key itself.
+  const DocNode& robots_node = root.required("robots");
+  const InputError unknown =
+      error_of([&] { Fields(doc, robots_node, "robots", {"capacity", "speed", "count"}); });
   check_error(unknown, "worlds/f.yaml", 2, 3, "robots.cpacity",
               "unknown key 'cpacity' (did you mean 'capacity'?); expected one of: capacity, "
               "speed, count");
+  const Fields robots(doc, robots_node, root.path_of("robots"), {"cpacity", "speed", "count"});
+  CHECK(robots.path_of("speed") == "robots.speed");
+  CHECK(robots.number("speed") == 1.2);
+  check_error(error_of([&] { robots.required("count"); }), "worlds/f.yaml", 2, 3, "robots.count",
+              "missing required key 'count'");
 
   // No suggestion when nothing is close.
-  const Fields far(doc, root.required("robots"), "robots", {"alpha", "speed"});
-  const InputError no_guess = error_of([&] { far.reject_unknown(); });
+  const InputError no_guess = error_of([&] { Fields(doc, robots_node, "robots", {"alpha", "speed"}); });
   CHECK_THAT(no_guess.detail(), !Catch::Contains("did you mean"));
   CHECK_THAT(no_guess.detail(), Catch::Contains("expected one of: alpha, speed"));
 
@@ -466,17 +466,55 @@ TEST_CASE("Fields reads required, optional and unknown keys", "[io][fields]") {
   const Document empty = parse_yaml("", "empty.yaml");
   check_error(error_of([&] { Fields(empty, empty.root, "", {"a"}); }), "empty.yaml", 1, 1, "",
               "expected a mapping, got an empty document");
+  // A mapping that takes no keys says so.
+  check_error(error_of([&] { Fields(doc, robots_node, "robots", {}); }), "worlds/f.yaml", 2, 3,
+              "robots.cpacity", "this mapping takes no keys");
 
-  // An open mapping (no known keys) reads any key and accepts every key.
-  const Fields open(doc, root.required("robots"), "robots", {});
-  CHECK(open.optional("cpacity") != nullptr);
-  CHECK(open.optional("anything") == nullptr);
-  CHECK_NOTHROW(open.reject_unknown());
+  // A mapping whose keys are data reads any key.
+  const Fields any = Fields::any_keys(doc, robots_node, "robots");
+  CHECK(any.optional("cpacity") != nullptr);
+  CHECK(any.optional("anything") == nullptr);
+  check_error(error_of([&] { Fields::any_keys(doc, *doc.root.find("legacy"), "legacy"); }),
+              "worlds/f.yaml", 4, 9, "legacy", "expected a mapping");
 
+  // JSON readers are as strict as YAML ones.
   const Document json = parse_json("{\n  \"format\": \"x\",\n  \"verison\": 1\n}", "p.json");
-  const Fields top(json, json.root, "", {"format", "version"});
-  check_error(error_of([&] { top.reject_unknown(); }), "p.json", 3, 3, "verison",
-              "did you mean 'version'?");
+  check_error(error_of([&] { Fields(json, json.root, "", {"format", "version"}); }), "p.json", 3, 3,
+              "verison", "did you mean 'version'?");
+}
+
+TEST_CASE("Fields' typed readers keep range, unit and message in one call", "[io][fields]") {
+  const Document doc = parse_yaml(
+      "dt: 0.5\nsteps: 3e2\nbad_dt: 20\nname: abc\nflag: true\nodd: 1.5\nmode: fast\n"
+      "seed: 18446744073709551615\npts: [[1, 2], [3, 4]]\n",
+      "c.yaml");
+  const Fields f(doc, doc.root, "",
+                 {"dt", "steps", "bad_dt", "name", "flag", "odd", "mode", "seed", "pts", "absent"});
+  CHECK(f.number("dt", {0.0, 1.0, "s"}) == 0.5);
+  CHECK(f.integer("steps", 1, 1000) == 300);
+  check_error(error_of([&] { f.number("bad_dt", {1e-4, 10.0, "s"}); }), "c.yaml", 3, 9, "bad_dt",
+              "expected a number in [1e-04, 10] (s), got 20");
+  check_error(error_of([&] { f.integer("odd", 0, 10); }), "c.yaml", 6, 6, "odd", "expected an integer");
+  CHECK(f.text("name") == "abc");
+  CHECK(f.boolean("flag"));
+  CHECK(f.choice("mode", {"fast", "slow"}) == "fast");
+  check_error(error_of([&] { f.choice("name", {"fast", "slow"}); }), "c.yaml", 4, 7, "name",
+              "expected one of fast, slow, got \"abc\"");
+  CHECK(f.uint64("seed") == 18446744073709551615ULL);
+  CHECK(f.points("pts").size() == 2);
+  // Optional readers leave the value alone when the key is absent.
+  double dt = 7.0;
+  CHECK_FALSE(f.read("absent", &dt, {0.0, 1.0, "s"}));
+  CHECK(dt == 7.0);
+  CHECK(f.read("dt", &dt, {0.0, 1.0, "s"}));
+  CHECK(dt == 0.5);
+  int steps = 0;
+  CHECK(f.read("steps", &steps, 0, 1000));
+  CHECK(steps == 300);
+  check_error(error_of([&] { f.read("steps", &steps, 0, 10); }), "c.yaml", 2, 8, "steps",
+              "expected an integer in [0, 10]");
+  check_error(error_of([&] { f.fail_at("absent", "needed here"); }), "c.yaml", 1, 1, "absent",
+              "needed here");
 }
 
 TEST_CASE("suggest picks the closest candidate within the limit", "[io][doc]") {

@@ -22,8 +22,7 @@ const char* kGood = R"({
   "depot": [5, 5],
   "capacity": 2, "speed": 1.5, "service_time": 2,
   "robots": [[0, 0], [10, 10]],
-  "goals": [[1, 1], [9, 1]],
-  "comment": "extra keys are fine"
+  "goals": [[1, 1], [9, 1]]
 })";
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -81,6 +80,10 @@ TEST_CASE("bad scenario JSON names file, line, column and key", "[io][json]") {
              "'workspace'");
   fails_with(replace(kGood, R"("depot": [5, 5])", R"("depot": [5, 5, 5])"), "'depot'");
   fails_with(replace(kGood, R"("version": 1)", R"("version": 7)"), "'version'");
+  // An unknown key is a typo (a newer writer would have a newer version), never ignored.
+  fails_with(replace(kGood, R"("speed": 1.5)", R"("speeed": 1.5)"), "did you mean 'speed'");
+  fails_with(replace(kGood, R"("depot": [5, 5],)", R"("depot": [5, 5], "comment": "x",)"),
+             "unknown key 'comment'");
   fails_with(replace(kGood, R"("relayfleet-scenario")", R"("relayfleet-plan")"), "'format'");
   fails_with(replace(kGood, R"("depot": [5, 5],)", R"("depot": [5, 5])"), ":5:3:");  // syntax: the next key
 }
@@ -90,7 +93,7 @@ TEST_CASE("plan JSON round-trips exactly", "[io][json]") {
   for (const Scenario& s : scenarios) {
     Plan p = baselines::plan_hungarian_batched(s, {});
     p.method = "hungarian-batched";
-    p.params = {{"return", "false"}};
+    p.params = {{"return", false}, {"iterations", 5000LL}, {"lambda_svc", 1.0}, {"tour", std::string("mst")}};
     p.relays = {{1.5, 2.25}};
     p.trunk = {{0, 1, 3}};
     const std::string text = io::plan_to_json(p);

@@ -8,7 +8,7 @@
 #include <tuple>
 #include <vector>
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 
 struct ResultRow {
   std::string world;              // world label
@@ -38,6 +38,7 @@ struct ResultRow {
 
 /// Column names of results.csv, in order.
 const std::vector<std::string>& result_columns();
+/// One CSV record (RFC 4180 quoting: a world label with a comma round-trips).
 std::string row_to_csv(const ResultRow& row);
 std::string row_to_jsonl(const ResultRow& row);  // one line, ending in '\n'
 
@@ -73,4 +74,4 @@ std::vector<ResultRow> merge_rows(const std::vector<std::vector<ResultRow>>& par
 /// CSV text of the rows (header first) in the order given.
 std::string rows_to_csv(const std::vector<ResultRow>& rows);
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

@@ -1,23 +1,21 @@
-#include "tools/relayfleet/batch_runner.hpp"
+#include "tools/study/batch.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "planner/core/error.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/io/text_file.hpp"
 #include "planner/world/world.hpp"
-#include "tools/relayfleet/output.hpp"
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 namespace {
 
 struct RunId {
@@ -25,6 +23,12 @@ struct RunId {
   int trial = 0;
   std::size_t method = 0;
 };
+
+using RunKey = std::tuple<std::string, int, std::string>;
+
+RunKey key_of(const BatchConfig& c, const RunId& id) {
+  return {c.worlds[id.world].label, id.trial, c.methods[id.method].label};
+}
 
 std::vector<RunId> shard_runs(const BatchConfig& c, Shard shard) {
   std::vector<RunId> runs;
@@ -41,13 +45,6 @@ std::vector<RunId> shard_runs(const BatchConfig& c, Shard shard) {
   return runs;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // OUT/batch.yaml and OUT/shard remember what the journal belongs to.
 void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
   namespace fs = std::filesystem;
@@ -55,15 +52,17 @@ void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
   const std::string shard_text = std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n";
   const fs::path batch_copy = fs::path(out) / "batch.yaml", shard_file = fs::path(out) / "shard";
   if (fs::exists(batch_copy)) {
-    if (slurp(batch_copy.string()) != text || slurp(shard_file.string()) != shard_text) {
+    const bool same = io::read_text_file(batch_copy.string()) == text && fs::exists(shard_file) &&
+                      io::read_text_file(shard_file.string()) == shard_text;
+    if (!same) {
       throw InputError({out, 0, 0, ""},
                        "this folder holds results of a different batch file or shard; "
                        "use a new output folder (or delete this one)");
     }
     return;
   }
-  write_output(batch_copy.string(), text);
-  write_output(shard_file.string(), shard_text);
+  io::write_file(batch_copy.string(), text);
+  io::write_file(shard_file.string(), shard_text);
   // The order and identity of worlds and methods, for `relayfleet report`.
   io::Json meta;
   meta["format"] = "relayfleet-batch";
@@ -81,12 +80,12 @@ void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
   }
   meta["worlds"] = worlds;
   meta["methods"] = methods;
-  write_output((fs::path(out) / "batch.json").string(), io::to_json_text(meta));
+  io::write_file((fs::path(out) / "batch.json").string(), io::to_json_text(meta));
 }
 
 }  // namespace
 
-Shard parse_shard(const std::string& text) {
+Shard parse_shard(const std::string& text, const std::string& source) {
   Shard s;
   const auto slash = text.find('/');
   try {
@@ -97,10 +96,10 @@ Shard parse_shard(const std::string& text) {
     s.count = std::stoi(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("trailing");
   } catch (const std::exception&) {
-    throw InputError({"command line", 0, 0, "--shard"}, "expected K/N such as 2/8, got \"" + text + "\"");
+    throw InputError({"command line", 0, 0, source}, "expected K/N such as 2/8, got \"" + text + "\"");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count) {
-    throw InputError({"command line", 0, 0, "--shard"}, "expected 1 <= K <= N, got \"" + text + "\"");
+    throw InputError({"command line", 0, 0, source}, "expected 1 <= K <= N, got \"" + text + "\"");
   }
   return s;
 }
@@ -113,45 +112,58 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   Journal journal((std::filesystem::path(out) / "results.jsonl").string());
 
   const auto runs = shard_runs(c, shard);
-  std::set<std::tuple<std::string, int, std::string>> finished;
+  std::set<RunKey> finished;
   for (const ResultRow& r : journal.rows()) finished.insert(r.key());
-  std::vector<RunId> todo;
+  // The unfinished runs grouped by trial (in canonical order): a trial's scenario and bounds
+  // are computed once, by the thread that takes the group.
+  std::vector<std::vector<RunId>> groups;
+  std::size_t todo = 0;
   for (const RunId& id : runs) {
-    if (!finished.count({c.worlds[id.world].label, id.trial, c.methods[id.method].label})) todo.push_back(id);
+    if (finished.count(key_of(c, id))) continue;
+    const bool same_trial = !groups.empty() && groups.back().front().world == id.world &&
+                            groups.back().front().trial == id.trial;
+    if (!same_trial) groups.emplace_back();
+    groups.back().push_back(id);
+    ++todo;
   }
   BatchSummary summary;
   summary.runs = runs.size();
-  summary.skipped = runs.size() - todo.size();
+  summary.skipped = runs.size() - todo;
 
-  const PipelineOptions options{c.simulate, c.sim, c.tol_distance};
+  const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check};
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards the journal, the summary, progress and the first error
   std::exception_ptr error;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < todo.size(); i = next++) {
+  auto run_group = [&](const std::vector<RunId>& group) {
+    const StudyWorld& w = c.worlds[group.front().world];
+    const int t = group.front().trial;
+    const Trial trial = make_trial(
+        w.label, t, world::sample_scenario(w.world, c.base_seed + static_cast<std::uint64_t>(t)));
+    for (const RunId& id : group) {
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (error) return;
       }
+      const MethodRun& m = c.methods[id.method];
+      const PipelineResult r = run_pipeline(trial.scenario, m, options);
+      if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0) {
+        hooks.replay(trial, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
+      }
+      const ResultRow row = make_row(trial, m, r);
+      std::lock_guard<std::mutex> lock(mutex);
+      journal.append(row);
+      ++summary.ran;
+      if (row.check == "fail") ++summary.failed_checks;
+      if (hooks.progress) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        hooks.progress({summary.ran, todo, summary.skipped, el});
+      }
+    }
+  };
+  auto worker = [&] {
+    for (std::size_t i = next++; i < groups.size(); i = next++) {
       try {
-        const RunId id = todo[i];
-        const BatchWorld& w = c.worlds[id.world];
-        const io::MethodRun& m = c.methods[id.method];
-        const Scenario s = world::sample_scenario(w.world, c.base_seed + static_cast<std::uint64_t>(id.trial));
-        const auto lb = bounds::compute_lower_bounds(s);
-        const PipelineResult r = run_pipeline(s, m, options);
-        if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && id.trial == 0) {
-          hooks.replay(s, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
-        }
-        const ResultRow row = make_row(w.label, id.trial, s, m, lb, r);
-        std::lock_guard<std::mutex> lock(mutex);
-        journal.append(row);
-        ++summary.ran;
-        if (row.check == "fail") ++summary.failed_checks;
-        if (hooks.progress) {
-          const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          hooks.progress({summary.ran, todo.size(), summary.skipped, el});
-        }
+        run_group(groups[i]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
@@ -160,22 +172,22 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     }
   };
   std::vector<std::thread> pool;
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(todo.size())));
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(groups.size())));
   for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
 
   // The table in canonical order, whatever order the threads finished in.
-  std::map<std::tuple<std::string, int, std::string>, const ResultRow*> by_key;
+  std::map<RunKey, const ResultRow*> by_key;
   for (const ResultRow& r : journal.rows()) by_key.emplace(r.key(), &r);
   std::vector<ResultRow> ordered;
   for (const RunId& id : runs) {
-    auto it = by_key.find({c.worlds[id.world].label, id.trial, c.methods[id.method].label});
+    auto it = by_key.find(key_of(c, id));
     if (it != by_key.end()) ordered.push_back(*it->second);
   }
-  write_output((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
+  io::write_file((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

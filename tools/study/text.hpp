@@ -1,15 +1,12 @@
 #pragma once
-// Output files of the command line: written whole or not at all.
+// Text output of the command line: tables, violation lists, fixed-point numbers.
 
 #include <string>
 #include <vector>
 
 #include "planner/check/validator.hpp"
 
-namespace relayfleet::cli {
-
-/// Creates the parent folders if needed and writes the file atomically (temporary + rename).
-void write_output(const std::string& path, const std::string& content);
+namespace relayfleet::study {
 
 /// A fixed-width text table: first row is the header; numeric-looking cells align right.
 std::string format_table(const std::vector<std::vector<std::string>>& rows);
@@ -20,4 +17,4 @@ std::string format_violations(const std::vector<check::Violation>& violations, s
 /// A number with `decimals` digits after the point.
 std::string fixed(double value, int decimals);
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

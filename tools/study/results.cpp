@@ -1,19 +1,21 @@
-#include "tools/relayfleet/results.hpp"
+#include "tools/study/results.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <limits>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 #include "planner/core/error.hpp"
+#include "planner/io/csv.hpp"
 #include "planner/io/fields.hpp"
-#include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
+#include "planner/io/jsonl.hpp"
+#include "planner/io/text_file.hpp"
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 namespace {
 
 io::Json row_json(const ResultRow& r) {
@@ -43,66 +45,43 @@ io::Json row_json(const ResultRow& r) {
 }
 
 ResultRow row_from_doc(const io::Document& doc) {
-  io::Fields f(doc, doc.root, "", {});
+  const io::Fields f(doc, doc.root, "", result_columns());
+  constexpr long long kMaxInt = std::numeric_limits<int>::max();
+  auto integer = [&](const char* k) { return static_cast<int>(f.integer(k, -kMaxInt, kMaxInt)); };
   ResultRow r;
-  auto str = [&](const char* k) { return io::as_string(doc, f.required(k), k); };
-  auto num = [&](const char* k) { return io::as_double(doc, f.required(k), k); };
-  auto integer = [&](const char* k) { return static_cast<int>(io::as_integer(doc, f.required(k), k)); };
-  r.world = str("world");
+  r.world = f.text("world");
   r.trial = integer("trial");
-  r.seed = io::as_uint64(doc, f.required("seed"), "seed");
-  r.method = str("method");
-  r.method_name = str("method_name");
+  r.seed = f.uint64("seed");
+  r.method = f.text("method");
+  r.method_name = f.text("method_name");
   r.packages = integer("packages");
   r.robots = integer("robots");
-  r.status = str("status");
-  r.fleet_distance = num("fleet_distance");
-  r.makespan = num("makespan");
-  r.packages_per_km = num("packages_per_km");
+  r.status = f.text("status");
+  r.fleet_distance = f.number("fleet_distance");
+  r.makespan = f.number("makespan");
+  r.packages_per_km = f.number("packages_per_km");
   r.handoffs = integer("handoffs");
-  r.lower_bound = num("lower_bound");
-  r.gap = num("gap");
-  r.planner_seconds = num("planner_seconds");
+  r.lower_bound = f.number("lower_bound");
+  r.gap = f.number("gap");
+  r.planner_seconds = f.number("planner_seconds");
   r.plan_violations = integer("plan_violations");
-  r.simulated = io::as_bool(doc, f.required("simulated"), "simulated");
-  r.sim_fleet_distance = num("sim_fleet_distance");
-  r.sim_makespan = num("sim_makespan");
-  r.check = str("check");
+  r.simulated = f.boolean("simulated");
+  r.sim_fleet_distance = f.number("sim_fleet_distance");
+  r.sim_makespan = f.number("sim_makespan");
+  r.check = f.text("check");
   r.violations = integer("violations");
   return r;
 }
 
-// Complete lines of a journal and the byte length they cover (a partial last line excluded).
+// The complete rows of a journal's text; *complete_bytes receives the length they cover (a
+// partial last line, cut off by a kill, is left out and redone on resume).
 std::vector<ResultRow> parse_journal(const std::string& path, const std::string& text,
                                      std::size_t* complete_bytes) {
   std::vector<ResultRow> rows;
-  std::size_t start = 0;
-  int line = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // cut off by a kill: redone on resume
-    ++line;
-    const std::string one = text.substr(start, end - start);
-    if (!one.empty()) {
-      try {
-        rows.push_back(row_from_doc(io::parse_json(one, path)));
-      } catch (const InputError& e) {
-        InputLocation at = e.where();
-        at.line = line;
-        throw InputError(at, e.detail());
-      }
-    }
-    start = end + 1;
-  }
-  *complete_bytes = start;
+  *complete_bytes = io::read_json_lines(
+      text, path, [&](const io::Document& doc, int) { rows.push_back(row_from_doc(doc)); },
+      {.skip_partial_tail = true});
   return rows;
-}
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -119,19 +98,18 @@ const std::vector<std::string>& result_columns() {
 
 std::string row_to_csv(const ResultRow& row) {
   const io::Json j = row_json(row);
-  std::string line;
+  std::vector<std::string> fields;
   for (const std::string& key : result_columns()) {
     const io::Json& v = j.at(key);
-    if (!line.empty()) line += ",";
-    line += v.is_string() ? v.get<std::string>() : v.dump();
+    fields.push_back(v.is_string() ? v.get<std::string>() : v.dump());
   }
-  return line + "\n";
+  return io::csv_record(fields);
 }
 
 std::string row_to_jsonl(const ResultRow& row) { return row_json(row).dump() + "\n"; }
 
 Journal::Journal(const std::string& path) : path_(path) {
-  const std::string text = read_all(path);
+  const std::string text = std::filesystem::exists(path) ? io::read_text_file(path) : std::string();
   std::size_t complete = 0;
   rows_ = parse_journal(path, text, &complete);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -159,10 +137,8 @@ void Journal::append(const ResultRow& row) {
 }
 
 std::vector<ResultRow> read_journal(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw InputError({path, 0, 0, ""}, "cannot read the results journal");
   std::size_t complete = 0;
-  return parse_journal(path, read_all(path), &complete);
+  return parse_journal(path, io::read_text_file(path), &complete);
 }
 
 std::vector<ResultRow> merge_rows(const std::vector<std::vector<ResultRow>>& parts,
@@ -189,11 +165,9 @@ std::vector<ResultRow> merge_rows(const std::vector<std::vector<ResultRow>>& par
 }
 
 std::string rows_to_csv(const std::vector<ResultRow>& rows) {
-  std::string out;
-  for (const auto& c : result_columns()) out += (out.empty() ? "" : ",") + c;
-  out += "\n";
+  std::string out = io::csv_record(result_columns());
   for (const auto& r : rows) out += row_to_csv(r);
   return out;
 }
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

@@ -1,31 +1,35 @@
-#include "tools/relayfleet/pipeline.hpp"
+#include "tools/study/pipeline.hpp"
 
+#include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 
-PipelineResult run_pipeline(const Scenario& scenario, const io::MethodRun& method,
+Trial make_trial(std::string world, int index, Scenario scenario) {
+  Trial t{std::move(world), index, std::move(scenario), {}};
+  t.bounds = bounds::compute_lower_bounds(t.scenario);
+  return t;
+}
+
+PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
                             const PipelineOptions& options) {
   PipelineResult r;
   r.plan = methods::run_method(*method.method, scenario, method.params);
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;
-    r.log = sim::simulate(scenario, r.plan, options.sim);
-    sim::CheckTolerances tol;
-    tol.fleet_distance = options.tol_distance;
-    tol.robot_distance = options.tol_distance;
-    r.check = sim::check_run(r.plan, r.log.summary, tol);
+    r.log = sim::io::stamped(sim::simulate(scenario, r.plan, options.sim), scenario, r.plan);
+    r.check = sim::check_run(r.plan, r.log.summary, options.check);
   }
   return r;
 }
 
-ResultRow make_row(const std::string& world, int trial, const Scenario& s,
-                   const io::MethodRun& method, const bounds::LowerBounds& lb,
-                   const PipelineResult& r) {
+ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& r) {
+  const Scenario& s = trial.scenario;
+  const bounds::LowerBounds& lb = trial.bounds;
   ResultRow row;
-  row.world = world;
-  row.trial = trial;
+  row.world = trial.world;
+  row.trial = trial.index;
   row.seed = s.seed;
   row.method = method.label;
   row.method_name = method.method->name;
@@ -46,10 +50,10 @@ ResultRow make_row(const std::string& world, int trial, const Scenario& s,
   if (r.simulated) {
     row.sim_fleet_distance = r.log.summary.fleet_distance;
     row.sim_makespan = r.log.summary.makespan;
-    row.check = r.check.passed && row.plan_violations == 0 ? "pass" : "fail";
+    row.check = r.passed() ? "pass" : "fail";
     row.violations += r.log.summary.violations;
   }
   return row;
 }
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

@@ -1,14 +1,14 @@
 #pragma once
-// Runs a batch (docs/design.md §7): paired trials, resumable, shardable, on a pool of threads.
+// Runs a batch (docs/design.md §7, docs/batch.md): paired trials, resumable, shardable, on a
+// pool of threads.
 
 #include <functional>
 #include <string>
 
-#include "planner/core/scenario.hpp"
-#include "tools/relayfleet/batch_config.hpp"
-#include "tools/relayfleet/pipeline.hpp"
+#include "tools/study/config.hpp"
+#include "tools/study/pipeline.hpp"
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 
 /// Shard K of N (1-based K): the runs whose index in the canonical order (world, trial,
 /// method, as listed in the batch file) is K - 1 modulo N.
@@ -17,8 +17,8 @@ struct Shard {
   int count = 1;
 };
 
-/// Parses "K/N" with 1 <= K <= N; InputError otherwise.
-Shard parse_shard(const std::string& text);
+/// Parses "K/N" with 1 <= K <= N; InputError naming `source` (e.g. "--shard") otherwise.
+Shard parse_shard(const std::string& text, const std::string& source = "--shard");
 
 struct BatchProgress {
   std::size_t done = 0;     // runs finished in this invocation
@@ -29,9 +29,9 @@ struct BatchProgress {
 
 struct BatchHooks {
   std::function<void(const BatchProgress&)> progress;  // after every run (serialised)
-  /// Called for the first trial of each world and method when the batch asks for replays;
-  /// `dir` is OUT/replays/<world>/<method>. Runs on the worker thread.
-  std::function<void(const Scenario&, const PipelineResult&, const std::string& dir)> replay;
+  /// Called for trial 0 of each world and method when the batch asks for replays; `dir` is
+  /// OUT/replays/<world>/<method>. Runs on the worker thread.
+  std::function<void(const Trial&, const PipelineResult&, const std::string& dir)> replay;
 };
 
 struct BatchSummary {
@@ -43,9 +43,10 @@ struct BatchSummary {
 };
 
 /// Runs every unfinished run of the shard, appending rows to OUT/results.jsonl as they finish,
-/// then writes OUT/results.csv (sorted in canonical order). Refuses an OUT that holds results
-/// of a different batch file or shard.
+/// then writes OUT/results.csv (sorted in canonical order). Each trial's scenario and lower
+/// bounds are computed once for all of its methods. Refuses an OUT that holds results of a
+/// different batch file or shard.
 BatchSummary run_batch(const BatchConfig& config, const std::string& out, int threads, Shard shard,
                        const BatchHooks& hooks);
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

@@ -1,4 +1,4 @@
-#include "tools/relayfleet/output.hpp"
+#include "tools/study/text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,17 +8,7 @@
 #include "planner/core/error.hpp"
 #include "planner/io/text_file.hpp"
 
-namespace relayfleet::cli {
-
-void write_output(const std::string& path, const std::string& content) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) throw InputError({path, 0, 0, ""}, "cannot create folder " + parent.string() + ": " + ec.message());
-  }
-  io::write_file_atomic(path, content);
-}
+namespace relayfleet::study {
 
 std::string format_table(const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> width;
@@ -55,9 +45,9 @@ std::string fixed(double value, int decimals) {
   return buf;
 }
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study
 
-namespace relayfleet::cli {
+namespace relayfleet::study {
 
 std::string format_violations(const std::vector<check::Violation>& violations, std::size_t limit) {
   std::string out;
@@ -75,4 +65,4 @@ std::string format_violations(const std::vector<check::Violation>& violations, s
   return out;
 }
 
-}  // namespace relayfleet::cli
+}  // namespace relayfleet::study

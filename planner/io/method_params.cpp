@@ -1,0 +1,78 @@
+#include "planner/io/method_params.hpp"
+
+#include <algorithm>
+
+#include "planner/io/fields.hpp"
+
+namespace relayfleet::io {
+namespace {
+
+ParamValue read_value(const methods::ParamSpec& spec, const Document& doc, const DocNode& node,
+                      const std::string& path) {
+  switch (spec.type) {
+    case methods::ParamType::kBool:
+      return as_bool(doc, node, path);
+    case methods::ParamType::kInt: {
+      constexpr double kLimit = 9.2e18;  // within the long long range
+      return as_integer(doc, node, path, static_cast<long long>(std::max(spec.min, -kLimit)),
+                        static_cast<long long>(std::min(spec.max, kLimit)));
+    }
+    case methods::ParamType::kDouble:
+      return as_double(doc, node, path, spec.min, spec.max);
+    case methods::ParamType::kChoice:
+      if (node.kind == DocKind::kObject || node.kind == DocKind::kArray) {
+        fail(doc, node, path, "expected a word, got " + describe_value(node));
+      }
+      return as_string(doc, node, path);
+  }
+  return {};
+}
+
+}  // namespace
+
+methods::ParamValues read_method_params(const methods::MethodInfo& method, const Document& doc,
+                                        const DocNode* node, const std::string& path) {
+  ParamList given;
+  if (node != nullptr) {
+    const Fields f = Fields::any_keys(doc, *node, path);
+    for (const auto& [key, value] : node->members) {
+      const methods::ParamSpec* spec = methods::find_param(method, key);
+      if (spec == nullptr) throw InputError(f.key_location(key), methods::unknown_param_message(method, key));
+      ParamValue v = read_value(*spec, doc, value, f.path_of(key));
+      if (auto why = methods::check_param_value(*spec, v)) fail(doc, value, f.path_of(key), *why);
+      given.emplace_back(key, std::move(v));
+    }
+  }
+  std::vector<methods::ParamProblem> problems;
+  methods::ParamValues values = methods::resolve_params(method, given, &problems);
+  if (!problems.empty()) fail(doc, node != nullptr ? *node : doc.root, path, problems.front().message);
+  return values;
+}
+
+Document assignments_document(const std::vector<std::string>& assignments,
+                              const std::string& file) {
+  Document doc;
+  doc.file = file;
+  doc.root.kind = DocKind::kObject;
+  for (const std::string& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError({file, 0, 0, ""}, "expected key=value, got \"" + a + "\"");
+    }
+    const std::string key = a.substr(0, eq);
+    DocNode value;
+    value.kind = DocKind::kString;  // a YAML plain scalar: read as a number or boolean on demand
+    value.text = a.substr(eq + 1);
+    bool replaced = false;
+    for (auto& [k, v] : doc.root.members) {
+      if (k == key) {
+        v = value;
+        replaced = true;
+      }
+    }
+    if (!replaced) doc.root.members.emplace_back(key, std::move(value));
+  }
+  return doc;
+}
+
+}  // namespace relayfleet::io

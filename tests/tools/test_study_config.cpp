@@ -1,0 +1,124 @@
+#include <catch2/catch.hpp>
+
+#include "planner/core/error.hpp"
+#include "tools/study/config.hpp"
+#include "planner/io/yaml_doc.hpp"
+#include "sim/check.hpp"
+
+using namespace relayfleet;
+using Catch::Matchers::Contains;
+
+namespace {
+
+study::RunConfig read(const std::string& text) {
+  return study::run_config_from_doc(io::parse_yaml(text, "configs/c.yaml"));
+}
+
+void fails_with(const std::string& text, const std::string& part) {
+  try {
+    read(text);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    INFO(e.what());
+    CHECK_THAT(e.what(), Contains("configs/c.yaml:"));
+    CHECK_THAT(e.what(), Contains(part));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a run config resolves paths and method parameters", "[study][config]") {
+  const auto c = read(
+      "world: ../worlds/small-dense.yaml\nseed: 4\nmethods:\n  - hungarian\n"
+      "  - {method: hungarian, label: hungarian-return, params: {return: true}}\n");
+  CHECK(c.world_path == "worlds/small-dense.yaml");
+  CHECK(c.seed == 4);
+  CHECK(c.output == "out/c");
+  REQUIRE(c.methods.size() == 2);
+  CHECK(c.methods[0].label == "hungarian");
+  CHECK_FALSE(c.methods[0].params.get_bool("return"));
+  CHECK(c.methods[1].label == "hungarian-return");
+  CHECK(c.methods[1].params.get_bool("return"));
+}
+
+TEST_CASE("bad run configs name line, column and key", "[study][config]") {
+  fails_with("world: w.yaml\nmethods: [hungarain]\n", "did you mean 'hungarian'");
+  fails_with("world: w.yaml\nmethods:\n  - {method: hungarian, params: {retrun: true}}\n",
+             "did you mean 'return'");
+  fails_with("world: w.yaml\nmethods:\n  - {method: hungarian, params: {return: maybe}}\n",
+             ":3:");
+  fails_with("world: w.yaml\nmethods: [hungarian, hungarian]\n", "used twice");
+  fails_with("world: w.yaml\nscenario: s.json\nmethods: [hungarian]\n", "exactly one of");
+  fails_with("wrold: w.yaml\nmethods: [hungarian]\n", "did you mean 'world'");
+  fails_with("world: w.yaml\nmethods: []\n", "'methods'");
+  fails_with("world: w.yaml\nseed: -3\nmethods: [hungarian]\n", "'seed'");
+}
+
+namespace {
+
+const std::string kWorlds = std::string(RELAYFLEET_SOURCE_DIR) + "/worlds/";
+
+study::BatchConfig read_batch(const std::string& text) {
+  // Paths in a batch file are relative to it: place it in worlds/'s parent.
+  return study::batch_config_from_doc(
+      io::parse_yaml(text, std::string(RELAYFLEET_SOURCE_DIR) + "/configs/b.yaml"));
+}
+
+std::string batch_error(const std::string& text) {
+  try {
+    read_batch(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("expected an InputError");
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("run and batch files share one reader for methods and sections", "[study][config]") {
+  const std::string sections =
+      "sim: {dt: 0.25, collisions: true}\ncheck: {tol_distance: 0.02, tol_makespan: 0.1}\n"
+      "render: {enabled: false, width: 640, height: 360}\n";
+  const std::string methods = "methods:\n  - {method: cvrp, params: {iterations: 5e3, fleet: all}}\n";
+  const auto run = read("world: ../worlds/small-dense.yaml\n" + methods + sections);
+  const auto batch = read_batch("worlds: [../worlds/small-dense.yaml]\ntrials: 2\nsimulate: true\n" +
+                                methods + sections);
+  for (const study::Sections* s : {&run.sections, &batch.sections}) {
+    CHECK(s->sim.dt == 0.25);
+    CHECK(s->sim.collisions);
+    CHECK(s->check.fleet_distance == 0.02);
+    REQUIRE(s->check.makespan.has_value());
+    CHECK(*s->check.makespan == 0.1);
+    CHECK_FALSE(s->render.enabled);
+    CHECK(s->render.options.width == 640);
+  }
+  for (const auto* m : {&run.methods, &batch.methods}) {
+    REQUIRE(m->size() == 1);
+    CHECK((*m)[0].params.get_int("iterations") == 5000);
+    CHECK((*m)[0].params.get_string("fleet") == "all");
+  }
+  CHECK(batch.trials == 2);
+  REQUIRE(batch.worlds.size() == 1);
+  CHECK(batch.worlds[0].label == "small-dense");
+  CHECK(batch.worlds[0].path == kWorlds + "small-dense.yaml");
+}
+
+TEST_CASE("bad batch sections name the key, as in a run file", "[study][config]") {
+  const std::string head = "worlds: [../worlds/small-dense.yaml]\nmethods: [hungarian]\ntrials: 1\n";
+  CHECK_THAT(batch_error(head + "simulate: true\nsim: {dt: 0}\n"), Contains("'sim.dt'"));
+  CHECK_THAT(batch_error(head + "sim: {dt: 0.1}\n"), Contains("simulate: true"));
+  CHECK_THAT(batch_error(head + "check: {tol: 1}\n"), Contains("'check.tol'"));
+  CHECK_THAT(batch_error(head + "render: {width: 641}\n"), Contains("even"));
+  CHECK_THAT(batch_error(head + "replays: some\n"), Contains("expected one of none, first"));
+  CHECK_THAT(batch_error(head + "replays: first\n"), Contains("simulate: true"));
+  CHECK_THAT(batch_error(head + "trails: 3\n"), Contains("did you mean 'trials'"));
+  CHECK_THAT(batch_error("worlds: [../worlds/small-dense.yaml, ../worlds/small-dense.yaml]\n"
+                         "methods: [hungarian]\ntrials: 1\n"),
+             Contains("used twice"));
+  CHECK_THAT(batch_error("worlds: [../worlds/nowhere.yaml]\nmethods: [hungarian]\ntrials: 1\n"),
+             Contains("no world file"));
+  fails_with("world: w.yaml\nmethods: [hungarian]\nsim: {dt: 0}\n", "'sim.dt'");
+  fails_with("world: w.yaml\nmethods: [hungarian]\nrender: {fsp: 3}\n", "did you mean 'fps'");
+  fails_with("world: w.yaml\nmethods:\n  - {method: cvrp, label: a b}\n", "without spaces");
+}

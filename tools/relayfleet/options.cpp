@@ -1,0 +1,69 @@
+#include "tools/relayfleet/options.hpp"
+
+#include <string>
+
+#include "render/io/options_io.hpp"
+#include "sim/io/config_io.hpp"
+
+namespace relayfleet::cli {
+namespace {
+
+std::string flag_of(const char* key) {
+  std::string flag = std::string("--") + key;
+  for (char& c : flag) c = c == '_' ? '-' : c;
+  return flag;
+}
+
+// A CLI11 validator for a number within `range`, with its unit in the message.
+CLI::Validator range_check(const io::Range& range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        double v = 0.0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "expected a number, got " + text;
+        } catch (const std::exception&) {
+          return "expected a number, got " + text;
+        }
+        if (v < range.min || v > range.max) {
+          return "expected a number in [" + CLI::detail::to_string(range.min) + ", " +
+                 CLI::detail::to_string(range.max) + "]" +
+                 (*range.unit != '\0' ? std::string(" ") + range.unit : "") + ", got " + text;
+        }
+        return "";
+      },
+      "NUMBER");
+}
+
+}  // namespace
+
+void add_sim_options(CLI::App* sub, sim::SimConfig* config) {
+  for (const sim::io::SimNumberKey& k : sim::io::sim_number_keys()) {
+    sub->add_option(flag_of(k.key), config->*k.member, k.doc)->check(range_check(k.range));
+  }
+  sub->add_flag("--collisions", config->collisions, "robots collide with each other");
+}
+
+void add_render_options(CLI::App* sub, render::RenderOptions* options) {
+  const auto pixels = CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          return render::io::pixel_size_problem(std::stoll(text));
+        } catch (const std::exception&) {
+          return "expected a pixel count, got " + text;
+        }
+      },
+      "PIXELS");
+  sub->add_option("--width", options->width, "frame width in pixels (even)")->check(pixels);
+  sub->add_option("--height", options->height, "frame height in pixels (even)")->check(pixels);
+  for (const render::io::RenderNumberKey& k : render::io::render_number_keys()) {
+    std::string names = flag_of(k.key);
+    if (std::string(k.key) == "playback_speed") names += ",--speed";
+    sub->add_option(names, options->*k.member, k.doc)->check(range_check(k.range));
+  }
+  sub->add_option("--msaa", options->msaa, "multisample anti-aliasing samples (0 or 1 = off)")
+      ->check(CLI::Range(0, 16));
+}
+
+}  // namespace relayfleet::cli

@@ -1,0 +1,53 @@
+#pragma once
+// One run of one method on one scenario: plan, validate, and optionally simulate and check
+// (docs/design.md §2). Shared by `run` and `batch` so both report the same numbers.
+
+#include <string>
+#include <vector>
+
+#include "planner/bounds/lower_bound.hpp"
+#include "planner/check/validator.hpp"
+#include "planner/core/scenario.hpp"
+#include "sim/check.hpp"
+#include "sim/config.hpp"
+#include "sim/log.hpp"
+#include "tools/study/config.hpp"
+#include "tools/study/results.hpp"
+
+namespace relayfleet::study {
+
+struct PipelineOptions {
+  bool simulate = false;
+  sim::SimConfig sim;
+  sim::CheckTolerances check;  // plan-vs-sim tolerances
+};
+
+/// A scenario and what every method shares about it, computed once per trial.
+struct Trial {
+  std::string world;  // world label ("" for a scenario file)
+  int index = 0;      // 0-based trial
+  Scenario scenario;
+  bounds::LowerBounds bounds;
+};
+
+/// The scenario with its lower bounds.
+Trial make_trial(std::string world, int index, Scenario scenario);
+
+struct PipelineResult {
+  Plan plan;
+  std::vector<check::Violation> plan_violations;
+  bool simulated = false;
+  sim::SimLog log;         // when simulated; stamped with the scenario and plan hashes
+  sim::CheckReport check;  // when simulated
+
+  /// Valid, and (when simulated) the check passed.
+  bool passed() const { return plan_violations.empty() && (!simulated || check.passed); }
+};
+
+PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
+                            const PipelineOptions& options);
+
+/// The results-table row of a finished run.
+ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& result);
+
+}  // namespace relayfleet::study

@@ -1,0 +1,82 @@
+#include "tools/study/run_job.hpp"
+
+#include <filesystem>
+
+#include "planner/io/bounds_json.hpp"
+#include "planner/io/csv.hpp"
+#include "planner/io/scenario_json.hpp"
+#include "planner/io/text_file.hpp"
+#include "render/replay.hpp"
+#include "tools/study/run_files.hpp"
+#include "tools/study/scenario_source.hpp"
+#include "tools/study/text.hpp"
+
+namespace relayfleet::study {
+namespace {
+
+double pct(double a, double b) { return b != 0.0 ? 100.0 * (a - b) / b : 0.0; }
+
+std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOutcome>& outcomes,
+                                                      const bounds::LowerBounds& lb) {
+  std::vector<std::vector<std::string>> rows = {
+      {"method", "status", "fleet_distance_m", "sim_distance_m", "diff_pct", "makespan_s",
+       "sim_makespan_s", "packages_per_km", "lower_bound_m", "gap_pct", "handoffs", "planner_s",
+       "valid", "check"}};
+  for (const auto& o : outcomes) {
+    const Predictions& p = o.run.plan.predicted;
+    const auto& sum = o.run.log.summary;
+    const std::size_t bad = o.run.plan_violations.size();
+    rows.push_back({o.label, to_string(o.run.plan.status), fixed(p.fleet_distance, 1),
+                    fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
+                    fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
+                    fixed(lb.lower_bound, 1), fixed(pct(p.fleet_distance, lb.lower_bound), 1),
+                    std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
+                    bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
+                    o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"});
+  }
+  return rows;
+}
+
+}  // namespace
+
+RunJobResult run_job(const RunConfig& config, const std::string& out, bool render,
+                     const RunJobHooks& hooks) {
+  const bool from_world = !config.world_path.empty();
+  const std::string source = from_world ? config.world_path : config.scenario_path;
+  Scenario scenario = load_scenario_source(
+      source, from_world ? std::optional<std::uint64_t>(config.seed) : std::nullopt, "seed");
+  RunJobResult job;
+  job.trial = make_trial(scenario.world, 0, std::move(scenario));
+  const Scenario& s = job.trial.scenario;
+  const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
+  io::write_file(path("scenario.json"), io::scenario_to_json(s));
+  io::write_file(path("bound.json"), io::bounds_to_json(job.trial.bounds));
+  if (hooks.started) hooks.started(job.trial);
+
+  render = render && config.sections.render.enabled;
+  const render::RenderOptions& options = config.sections.render.options;
+  const PipelineOptions pipeline{true, config.sections.sim, config.sections.check};
+  for (const MethodRun& m : config.methods) {
+    if (hooks.planning) hooks.planning(m.label);
+    MethodOutcome o{m.label, run_pipeline(s, m, pipeline)};
+    const render::ProgressFn progress = [&](int frame, int total) {
+      if (hooks.rendering) hooks.rendering(m.label, frame, total);
+    };
+    write_run_files(s, o.run, path(m.label), render ? &options : nullptr, progress);
+    if (hooks.finished) hooks.finished(o, path(m.label));
+    job.passed = job.passed && o.run.passed();
+    job.outcomes.push_back(std::move(o));
+  }
+  if (render) {
+    std::vector<render::ComparisonEntry> panels;
+    for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
+    render::render_comparison(s, panels, path("comparison.png"), options);
+  }
+  job.comparison = comparison_rows(job.outcomes, job.trial.bounds);
+  std::string csv;
+  for (const auto& row : job.comparison) csv += io::csv_record(row);
+  io::write_file(path("comparison.csv"), csv);
+  return job;
+}
+
+}  // namespace relayfleet::study

@@ -1,0 +1,32 @@
+#include "tools/study/scenario_source.hpp"
+
+#include <filesystem>
+
+#include "planner/core/error.hpp"
+#include "planner/io/scenario_json.hpp"
+#include "planner/io/world_yaml.hpp"
+#include "planner/world/world.hpp"
+
+namespace relayfleet::study {
+
+bool is_world_file(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".yaml" || ext == ".yml";
+}
+
+Scenario load_scenario_source(const std::string& path, std::optional<std::uint64_t> seed,
+                              const std::string& seed_key) {
+  if (is_world_file(path)) {
+    if (!seed) throw InputError({path, 0, 0, seed_key}, "a world file needs a seed to sample a scenario");
+    Scenario s = world::sample_scenario(io::load_world_file(path), *seed);
+    io::require_usable(s, nullptr, path);
+    return s;
+  }
+  if (seed) {
+    throw InputError({path, 0, 0, seed_key},
+                     "a seed applies to world YAML files; a scenario JSON is already sampled");
+  }
+  return io::load_scenario_file(path);
+}
+
+}  // namespace relayfleet::study
