@@ -38,3 +38,9 @@ target_compile_definitions(relayfleet_tests PRIVATE
   RELAYFLEET_BINARY="$<TARGET_FILE:relayfleet>")
 add_dependencies(relayfleet_tests relayfleet)
 catch_discover_tests(relayfleet_tests)
+
+# The installed copy on its own (docs/design.md §8): install, then run, batch and report.
+add_test(NAME "install: an installed copy runs, batches and reports on its own"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("install: an installed copy runs, batches and reports on its own"
+                     PROPERTIES LABELS slow TIMEOUT 900)

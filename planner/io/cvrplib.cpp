@@ -1,17 +1,14 @@
 #include "planner/io/cvrplib.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string_view>
 #include <utility>
 
 #include "planner/core/error.hpp"
+#include "planner/io/text_file.hpp"
 
 namespace relayfleet::io {
 namespace {
@@ -67,17 +64,6 @@ std::optional<double> to_number(std::string_view s) {
     return std::nullopt;
   }
   return value;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(InputLocation{path, 0, 0, ""},
-                     std::string("cannot read file: ") + std::strerror(errno));
-  }
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
 }
 
 // Reads .vrp text line by line: "KEY : value" headers, then sections of DIMENSION entries.
@@ -379,7 +365,7 @@ CvrplibInstance parse_cvrplib_instance(const std::string& text, const std::strin
 }
 
 CvrplibInstance read_cvrplib_instance(const std::string& path) {
-  return parse_cvrplib_instance(read_file(path), path);
+  return parse_cvrplib_instance(read_text_file(path), path);
 }
 
 CvrplibSolution parse_cvrplib_solution(const std::string& text, const std::string& file) {
@@ -387,7 +373,7 @@ CvrplibSolution parse_cvrplib_solution(const std::string& text, const std::strin
 }
 
 CvrplibSolution read_cvrplib_solution(const std::string& path) {
-  return parse_cvrplib_solution(read_file(path), path);
+  return parse_cvrplib_solution(read_text_file(path), path);
 }
 
 }  // namespace relayfleet::io
