@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "planner/core/error.hpp"
+#include "tests/support/errors.hpp"
 #include "tools/study/config.hpp"
 #include "planner/io/yaml_doc.hpp"
 #include "sim/check.hpp"
@@ -15,14 +16,10 @@ study::RunConfig read(const std::string& text) {
 }
 
 void fails_with(const std::string& text, const std::string& part) {
-  try {
-    read(text);
-    FAIL("expected an InputError");
-  } catch (const InputError& e) {
-    INFO(e.what());
-    CHECK_THAT(e.what(), Contains("configs/c.yaml:"));
-    CHECK_THAT(e.what(), Contains(part));
-  }
+  const std::string what = testing::input_error_of([&] { read(text); }).what();
+  INFO(what);
+  CHECK_THAT(what, Contains("configs/c.yaml:"));
+  CHECK_THAT(what, Contains(part));
 }
 
 }  // namespace
@@ -65,13 +62,7 @@ study::BatchConfig read_batch(const std::string& text) {
 }
 
 std::string batch_error(const std::string& text) {
-  try {
-    read_batch(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("expected an InputError");
-  return "";
+  return testing::input_error_of([&] { read_batch(text); }).what();
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "planner/io/json_doc.hpp"
 #include "planner/io/text_file.hpp"
 #include "planner/io/yaml_doc.hpp"
+#include "tests/support/errors.hpp"
 
 namespace fs = std::filesystem;
 using relayfleet::InputError;
@@ -26,16 +27,8 @@ using namespace relayfleet::io;
 
 namespace {
 
-// The InputError that `f` throws; fails the test when it throws nothing.
-InputError error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("expected an InputError");
-  return InputError({}, "");
-}
+using relayfleet::testing::input_error_of;
+const auto error_of = input_error_of;
 
 // Checks an error's file, position, key path and that its message contains `part`.
 void check_error(const InputError& e, const std::string& file, int line, int column,

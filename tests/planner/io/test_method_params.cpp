@@ -2,6 +2,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/io/method_params.hpp"
+#include "tests/support/errors.hpp"
 #include "planner/io/yaml_doc.hpp"
 
 using namespace relayfleet;
@@ -23,15 +24,7 @@ methods::ParamValues from_set(const std::vector<std::string>& sets) {
   return io::read_method_params(cvrp(), doc, &doc.root, "");
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.detail();
-  }
-  FAIL("expected an InputError");
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::input_error_of(f).detail(); }
 
 }  // namespace
 

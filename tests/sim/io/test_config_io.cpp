@@ -3,6 +3,7 @@
 #include "planner/core/error.hpp"
 #include "planner/io/yaml_doc.hpp"
 #include "sim/io/config_io.hpp"
+#include "tests/support/errors.hpp"
 
 using namespace relayfleet;
 using Catch::Matchers::Contains;
@@ -15,13 +16,7 @@ sim::SimConfig read_sim(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    read_sim(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("expected an InputError");
-  return "";
+  return testing::input_error_of([&] { read_sim(yaml); }).what();
 }
 
 }  // namespace
