@@ -6,6 +6,8 @@ add_library(relayfleet_planner STATIC
   core/plan.cpp
   core/scenario.cpp
   core/suggest.cpp
+  limits/zones.cpp
+  limits/reach.cpp
   geometry/polygon.cpp
   world/sampler.cpp
   assign/lap.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planner/geometry/polygon.hpp"
+#include "planner/limits/zones.hpp"
 
 namespace relayfleet {
 namespace {
@@ -16,6 +17,15 @@ std::string indexed(const char* key, std::size_t i) {
 }
 
 }  // namespace
+
+int Scenario::zone_of_robot(int m) const {
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    if (std::find(zones[z].robots.begin(), zones[z].robots.end(), m) != zones[z].robots.end()) {
+      return static_cast<int>(z);
+    }
+  }
+  return -1;
+}
 
 std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
   std::vector<ScenarioProblem> problems;
@@ -66,6 +76,22 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
       add(indexed("goals", order[i]),
           "repeats goals[" + std::to_string(order[i - 1]) + "]; goals must be distinct");
     }
+  }
+
+  // Operating limits (docs/design.md §9).
+  if (!s.range.empty() && s.range.size() != s.robots.size()) {
+    add("range", "expected one number for the fleet or one per robot (" + std::to_string(s.robots.size()) +
+                     "), got a list of " + std::to_string(s.range.size()));
+  } else {
+    for (std::size_t i = 0; i < s.range.size(); ++i) {
+      if (!(s.range[i] > 0.0) || !std::isfinite(s.range[i])) {
+        add(s.range.size() == 1 ? "range" : indexed("range", i), "expected a finite number > 0 (m)");
+      }
+    }
+  }
+  if (!(s.deadline > 0.0)) add("deadline", "expected a number > 0 (s)");
+  if (workspace_ok && problems.empty()) {
+    for (ScenarioProblem& p : limits::find_zone_problems(s)) problems.push_back(std::move(p));
   }
   return problems;
 }

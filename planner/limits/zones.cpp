@@ -1,0 +1,257 @@
+#include "planner/limits/zones.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "planner/geometry/polygon.hpp"
+#include "planner/geometry/voronoi.hpp"
+
+namespace relayfleet::limits {
+namespace {
+
+double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+std::string ids_text(const std::vector<int>& ids) {
+  std::string out;
+  for (std::size_t i = 0; i < ids.size() && i < 8; ++i) out += (i ? ", " : "") + std::to_string(ids[i]);
+  if (ids.size() > 8) out += ", ... (" + std::to_string(ids.size()) + " in all)";
+  return out;
+}
+
+std::string zone_key(std::size_t z) { return "zones[" + std::to_string(z) + "]"; }
+
+// Keeps the part of the convex polygon on the left of the directed line a -> b.
+std::vector<Vec2> clip_half_plane(const std::vector<Vec2>& poly, Vec2 a, Vec2 b) {
+  std::vector<Vec2> out;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % n];
+    const double sp = cross(a, b, p), sq = cross(a, b, q);
+    if (sp >= 0) out.push_back(p);
+    if ((sp >= 0) != (sq >= 0)) {
+      const double t = sp / (sp - sq);
+      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double zone_tolerance(const Scenario& s) {
+  if (s.workspace.size() < 3) return 1e-9;
+  const auto box = geometry::bounding_box(s.workspace);
+  return 1e-9 * std::max({1.0, box.hi.x - box.lo.x, box.hi.y - box.lo.y});
+}
+
+std::vector<Vec2> clip_convex(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip) {
+  std::vector<Vec2> out = subject;
+  for (std::size_t i = 0; i < clip.size() && !out.empty(); ++i) {
+    out = clip_half_plane(out, clip[i], clip[(i + 1) % clip.size()]);
+  }
+  return out;
+}
+
+std::vector<Zone> voronoi_zones(const std::vector<Vec2>& robots, const std::vector<Vec2>& workspace) {
+  const geometry::VoronoiDiagram diagram = geometry::compute_voronoi(robots, workspace);
+  std::vector<Zone> zones;
+  std::vector<int> zone_of(robots.size(), -1);
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    if (!diagram.cells[r].polygon.empty()) {
+      zone_of[r] = static_cast<int>(zones.size());
+      zones.push_back({diagram.cells[r].polygon, {static_cast<int>(r)}});
+      continue;
+    }
+    // A start that coincides with a lower robot's shares that robot's cell.
+    for (std::size_t o = 0; o < r; ++o) {
+      if (robots[o] == robots[r] && zone_of[o] >= 0) {
+        zone_of[r] = zone_of[o];
+        zones[zone_of[o]].robots.push_back(static_cast<int>(r));
+        break;
+      }
+    }
+  }
+  return zones;
+}
+
+std::vector<Zone> grid_zones(const std::vector<Vec2>& workspace, int cols, int rows) {
+  const auto ccw = geometry::counter_clockwise(workspace);
+  const auto box = geometry::bounding_box(ccw);
+  const double w = (box.hi.x - box.lo.x) / cols, h = (box.hi.y - box.lo.y) / rows;
+  std::vector<Zone> zones;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double x0 = box.lo.x + c * w, y0 = box.lo.y + r * h;
+      const double x1 = c + 1 == cols ? box.hi.x : x0 + w, y1 = r + 1 == rows ? box.hi.y : y0 + h;
+      std::vector<Vec2> cell = clip_convex({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, ccw);
+      if (cell.size() >= 3 && geometry::signed_area2(cell) > 1e-12 * w * h) zones.push_back({cell, {}});
+    }
+  }
+  return zones;
+}
+
+bool zone_contains(const Zone& zone, Vec2 p, double tol) {
+  return geometry::convex_contains(zone.polygon, p, tol);
+}
+
+void assign_robots_by_start(std::vector<Zone>* zones, const std::vector<Vec2>& robots, double tol) {
+  for (Zone& z : *zones) z.robots.clear();
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    for (Zone& z : *zones) {
+      if (zone_contains(z, robots[r], tol)) {
+        z.robots.push_back(static_cast<int>(r));
+        break;
+      }
+    }
+  }
+}
+
+std::vector<int> zones_containing(const Scenario& s, Vec2 p) {
+  std::vector<int> out;
+  const double tol = zone_tolerance(s);
+  for (std::size_t z = 0; z < s.zones.size(); ++z) {
+    if (zone_contains(s.zones[z], p, tol)) out.push_back(static_cast<int>(z));
+  }
+  return out;
+}
+
+bool robot_may_be_at(const Scenario& s, int robot, Vec2 p) {
+  if (!s.has_zones()) return true;
+  const int z = s.zone_of_robot(robot);
+  return z >= 0 && zone_contains(s.zones[z], p, zone_tolerance(s));
+}
+
+std::vector<SharedEdge> shared_edges(const std::vector<Zone>& zones, double min_length) {
+  std::vector<SharedEdge> out;
+  for (std::size_t a = 0; a < zones.size(); ++a) {
+    const auto& pa = zones[a].polygon;
+    for (std::size_t b = a + 1; b < zones.size(); ++b) {
+      const auto& pb = zones[b].polygon;
+      double best = 0.0;
+      SharedEdge found{static_cast<int>(a), static_cast<int>(b), {}, {}};
+      for (std::size_t i = 0; i < pa.size(); ++i) {
+        const Vec2 u = pa[i], v = pa[(i + 1) % pa.size()];
+        const double len = std::hypot(v.x - u.x, v.y - u.y);
+        if (len <= 0.0) continue;
+        const Vec2 d{(v.x - u.x) / len, (v.y - u.y) / len};
+        const double tol = 1e-9 * std::max(1.0, len);
+        for (std::size_t j = 0; j < pb.size(); ++j) {
+          const Vec2 s0 = pb[j], s1 = pb[(j + 1) % pb.size()];
+          // Collinear: both ends of b's edge on a's edge line.
+          if (std::abs(cross(u, v, s0)) / len > tol || std::abs(cross(u, v, s1)) / len > tol) continue;
+          const double t0 = (s0.x - u.x) * d.x + (s0.y - u.y) * d.y;
+          const double t1 = (s1.x - u.x) * d.x + (s1.y - u.y) * d.y;
+          const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(len, std::max(t0, t1));
+          if (hi - lo > std::max(min_length, best)) {
+            best = hi - lo;
+            found.p = {u.x + lo * d.x, u.y + lo * d.y};
+            found.q = {u.x + hi * d.x, u.y + hi * d.y};
+          }
+        }
+      }
+      if (best > min_length) out.push_back(found);
+    }
+  }
+  return out;
+}
+
+std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
+  std::vector<ScenarioProblem> problems;
+  if (!s.has_zones()) return problems;
+  const double tol = zone_tolerance(s);
+  for (std::size_t z = 0; z < s.zones.size(); ++z) {
+    if (!geometry::is_convex(s.zones[z].polygon)) {
+      problems.push_back({zone_key(z), "expected a convex polygon of at least 3 distinct vertices with positive area"});
+    }
+  }
+  if (!problems.empty()) return problems;
+  for (std::size_t a = 0; a < s.zones.size(); ++a) {
+    for (std::size_t b = a + 1; b < s.zones.size(); ++b) {
+      const auto overlap = clip_convex(s.zones[a].polygon, s.zones[b].polygon);
+      const double area = overlap.size() >= 3 ? 0.5 * geometry::signed_area2(overlap) : 0.0;
+      const double smaller = 0.5 * std::min(geometry::signed_area2(s.zones[a].polygon),
+                                            geometry::signed_area2(s.zones[b].polygon));
+      if (area > 1e-9 * smaller) {
+        problems.push_back({zone_key(b), "overlaps " + zone_key(a) + " (" + std::to_string(area) +
+                                             " m^2 in common); zones may share edges, not area"});
+      }
+    }
+  }
+  if (zones_containing(s, s.depot).empty()) problems.push_back({"depot", "lies in no zone; zones must cover the depot"});
+  for (std::size_t g = 0; g < s.goals.size(); ++g) {
+    if (zones_containing(s, s.goals[g]).empty()) {
+      problems.push_back({"goals[" + std::to_string(g) + "]", "lies in no zone; zones must cover every goal"});
+    }
+  }
+  std::vector<int> count(s.robots.size(), 0);
+  for (std::size_t z = 0; z < s.zones.size(); ++z) {
+    for (int r : s.zones[z].robots) {
+      if (r < 0 || r >= s.fleet_size()) {
+        problems.push_back({zone_key(z) + ".robots", "names robot " + std::to_string(r) + ", but the scenario has " +
+                                                         std::to_string(s.fleet_size())});
+        continue;
+      }
+      ++count[r];
+      if (!zone_contains(s.zones[z], s.robots[r], tol)) {
+        problems.push_back({zone_key(z) + ".robots", "robot " + std::to_string(r) + " starts outside the zone it is confined to"});
+      }
+    }
+  }
+  for (std::size_t r = 0; r < count.size(); ++r) {
+    if (count[r] == 0) problems.push_back({"robots[" + std::to_string(r) + "]", "is confined to no zone"});
+    if (count[r] > 1) problems.push_back({"robots[" + std::to_string(r) + "]", "is confined to more than one zone"});
+  }
+  return problems;
+}
+
+std::vector<std::string> zone_infeasibility(const Scenario& s) {
+  std::vector<std::string> reasons;
+  if (!s.has_zones()) return reasons;
+  const std::size_t n = s.zones.size();
+  // Packages move only through zones that have robots, across edges of positive length.
+  std::vector<std::vector<int>> next(n);
+  for (const SharedEdge& e : shared_edges(s.zones, 1e3 * zone_tolerance(s))) {  // 1e-6 of the size
+    if (s.zones[e.a].robots.empty() || s.zones[e.b].robots.empty()) continue;
+    next[e.a].push_back(e.b);
+    next[e.b].push_back(e.a);
+  }
+  std::vector<bool> reached(n, false);
+  std::queue<int> todo;
+  for (int z : zones_containing(s, s.depot)) {
+    if (!s.zones[z].robots.empty()) {
+      reached[z] = true;
+      todo.push(z);
+    }
+  }
+  while (!todo.empty()) {
+    const int z = todo.front();
+    todo.pop();
+    for (int w : next[z]) {
+      if (!reached[w]) {
+        reached[w] = true;
+        todo.push(w);
+      }
+    }
+  }
+  // Per zone, the goals that no reached zone holds.
+  std::vector<std::vector<int>> stranded(n);
+  for (std::size_t g = 0; g < s.goals.size(); ++g) {
+    const auto in = zones_containing(s, s.goals[g]);
+    if (std::any_of(in.begin(), in.end(), [&](int z) { return reached[z]; })) continue;
+    if (!in.empty()) stranded[in.front()].push_back(static_cast<int>(g));
+  }
+  for (std::size_t z = 0; z < n; ++z) {
+    if (stranded[z].empty()) continue;
+    const std::string what = zone_key(z) + " holds goals " + ids_text(stranded[z]);
+    if (s.zones[z].robots.empty()) {
+      reasons.push_back(what + " but no robot");
+    } else {
+      reasons.push_back(what + " but is not connected to the depot's zone through zones with robots "
+                               "sharing edges of positive length");
+    }
+  }
+  return reasons;
+}
+
+}  // namespace relayfleet::limits

@@ -1,0 +1,62 @@
+#pragma once
+// Zones (docs/design.md §9): convex areas robots are confined to. Construction from the robots'
+// Voronoi cells or a grid, the default robot assignment, membership, shared edges, the input
+// checks and the certificate that no method can serve a scenario whose zones are disconnected.
+
+#include <string>
+#include <vector>
+
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::limits {
+
+/// How far outside a zone (m) a point still counts as in it: 1e-9 of the workspace size, the
+/// tolerance the scenario check uses for points on the workspace boundary.
+double zone_tolerance(const Scenario& scenario);
+
+/// The robots' Voronoi cells clipped to the workspace, one zone per distinct start; robots that
+/// start on the same spot share its cell. Zone order follows the lowest robot of each.
+std::vector<Zone> voronoi_zones(const std::vector<Vec2>& robots, const std::vector<Vec2>& workspace);
+
+/// The workspace cut by a cols x rows grid over its bounding box, row by row from the bottom
+/// left; cells that miss the workspace are dropped. Robots are not assigned.
+std::vector<Zone> grid_zones(const std::vector<Vec2>& workspace, int cols, int rows);
+
+/// Gives each zone the robots whose start lies in it (on a shared edge: the lowest-numbered
+/// zone). Robots that start in no zone are left out (find_scenario_problems reports them).
+void assign_robots_by_start(std::vector<Zone>* zones, const std::vector<Vec2>& robots, double tol);
+
+/// True when p lies in the closed zone (within tol metres).
+bool zone_contains(const Zone& zone, Vec2 p, double tol);
+
+/// The zones holding p, increasing.
+std::vector<int> zones_containing(const Scenario& scenario, Vec2 p);
+
+/// True when robot m may be at p: anywhere without zones, else inside its zone.
+bool robot_may_be_at(const Scenario& scenario, int robot, Vec2 p);
+
+/// A boundary segment of positive length that zones a < b share.
+struct SharedEdge {
+  int a = -1;
+  int b = -1;
+  Vec2 p;  // m, segment end
+  Vec2 q;  // m, segment end
+};
+
+/// Every shared edge longer than `min_length` (m), sorted by (a, b).
+std::vector<SharedEdge> shared_edges(const std::vector<Zone>& zones, double min_length);
+
+/// The intersection of two convex counter-clockwise polygons (empty when they do not overlap).
+std::vector<Vec2> clip_convex(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip);
+
+/// Input problems of the zones, in the form of find_scenario_problems: a zone that is not
+/// convex or has no area, two zones whose interiors overlap, a depot or goal in no zone, a robot
+/// in no zone or in two, a robot whose start lies outside its zone.
+std::vector<ScenarioProblem> find_zone_problems(const Scenario& scenario);
+
+/// Why no method can deliver every package (empty when the zones allow it): a goal only in
+/// zones that hold no robot, or in zones not connected to the depot's zone through zones with
+/// robots sharing edges of positive length. Each reason names the zone and the packages.
+std::vector<std::string> zone_infeasibility(const Scenario& scenario);
+
+}  // namespace relayfleet::limits
