@@ -173,11 +173,9 @@ TEST_CASE("every subcommand prints help", "[e2e]") {
 }
 
 TEST_CASE("cvrplib solves an instance and prints the cost JSON", "[e2e][cvrp]") {
-  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/../shared/data/cvrplib/X-n101-k25.vrp";
-  if (!fs::exists(vrp)) {
-    WARN("no CVRPLIB data beside the repository: skipped");
-    return;
-  }
+  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/tests/data/cvrplib/X-n101-k25.vrp";
+  INFO("CVRPLIB data file missing: " << vrp << " (see tests/data/cvrplib/README.md)");
+  REQUIRE(fs::exists(vrp));
   const Result r = run_relayfleet("cvrplib " + vrp + " --iterations 300 --time-limit 0 --seed 3");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

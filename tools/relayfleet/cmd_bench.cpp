@@ -99,7 +99,7 @@ Command add_bench_command(CLI::App& app) {
     std::vector<std::string> methods;
     std::vector<double> seconds;
     std::string data =
-        std::filesystem::path(RELAYFLEET_SOURCE_DIR "/../shared/data/cvrplib").lexically_normal();
+        std::filesystem::path(RELAYFLEET_SOURCE_DIR "/tests/data/cvrplib").lexically_normal();
     bool quick = false;
   };
   auto a = std::make_shared<Args>();

@@ -31,19 +31,22 @@ using relayfleet::io::read_cvrplib_solution;
 
 namespace {
 
-// The CVRPLIB data lives in shared/ beside the repository; without it the data tests skip.
-std::string cvrplib_dir() { return RELAYFLEET_SOURCE_DIR "/../shared/data/cvrplib"; }
+// The CVRPLIB instances in the repository (tests/data/cvrplib/README.md says which test uses
+// which file).
+std::string cvrplib_dir() { return RELAYFLEET_SOURCE_DIR "/tests/data/cvrplib"; }
 
-bool have_cvrplib() {
-  if (std::filesystem::exists(cvrplib_dir() + "/bks.csv")) return true;
-  WARN("skipped: no CVRPLIB data at " << cvrplib_dir());
-  return false;
+// A data file the test needs; a missing one fails the test, so a green run has checked it.
+std::string cvrplib_file(const std::string& name) {
+  const std::string path = cvrplib_dir() + "/" + name;
+  INFO("CVRPLIB data file missing: " << path << " (see tests/data/cvrplib/README.md)");
+  REQUIRE(std::filesystem::exists(path));
+  return path;
 }
 
 // (instance name, best-known cost) from bks.csv.
 std::vector<std::pair<std::string, double>> read_bks() {
   std::vector<std::pair<std::string, double>> rows;
-  std::ifstream in(cvrplib_dir() + "/bks.csv");
+  std::ifstream in(cvrplib_file("bks.csv"));
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
@@ -161,13 +164,12 @@ std::string replace_line(const std::string& text, int line, const std::string& w
 }  // namespace
 
 TEST_CASE("cvrp: the .sol files cost exactly the best-known costs of bks.csv", "[cvrp][io]") {
-  if (!have_cvrplib()) return;
   const auto rows = read_bks();
   REQUIRE(rows.size() == 7);
   for (const auto& [name, bks] : rows) {
     INFO(name);
-    const auto instance = read_cvrplib_instance(cvrplib_dir() + "/" + name + ".vrp");
-    const auto sol = read_cvrplib_solution(cvrplib_dir() + "/" + name + ".sol");
+    const auto instance = read_cvrplib_instance(cvrplib_file(name + ".vrp"));
+    const auto sol = read_cvrplib_solution(cvrplib_file(name + ".sol"));
     CHECK(instance.name == name);
     CvrpSolution solution{sol.routes, sol.cost};
     CHECK(sol.cost == bks);
@@ -178,8 +180,7 @@ TEST_CASE("cvrp: the .sol files cost exactly the best-known costs of bks.csv", "
 
 TEST_CASE("cvrp: golden cost on X-n101-k25 with a pinned seed and iteration budget",
           "[cvrp][golden]") {
-  if (!have_cvrplib()) return;
-  const auto instance = read_cvrplib_instance(cvrplib_dir() + "/X-n101-k25.vrp");
+  const auto instance = read_cvrplib_instance(cvrplib_file("X-n101-k25.vrp"));
   CvrpParams params;
   params.seed = 7;
   params.max_iterations = 4000;
