@@ -18,7 +18,6 @@ add_library(relayfleet_planner STATIC
   vcst/gmm.cpp
   vcst/lloyd.cpp
   vcst/relay_graph.cpp
-  vcst/steiner_reference.cpp
   vcst/steiner_trunk.cpp
   vcst/tour.cpp
   vcst/stage2.cpp

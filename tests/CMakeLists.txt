@@ -26,6 +26,7 @@ add_executable(relayfleet_tests
   tools/test_batch.cpp
   tools/test_cli.cpp
   support/scenarios.cpp
+  support/steiner_reference.cpp
 )
 target_link_libraries(relayfleet_tests PRIVATE relayfleet_cli relayfleet_io relayfleet_sim_io relayfleet_render Catch2::Catch2WithMain)
 target_include_directories(relayfleet_tests PRIVATE ${PROJECT_SOURCE_DIR})

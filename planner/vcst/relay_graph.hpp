@@ -47,15 +47,11 @@ struct Trunk {
 /// Precondition: every edge joins nodes with a common cell; the union connects all terminals.
 Trunk build_trunk(const RelayGraph& g, std::vector<std::array<int, 2>> union_edges);
 
-/// Reference metric-closure/MST heuristic (docs/design.md §3.5) by brute force: Dijkstra from every
-/// terminal on the explicit graph, MST of the closure, union of expanded shortest paths,
-/// MST of the union, pruning of non-terminal leaves. For tests and small inputs only.
-Trunk steiner_trunk_reference(const RelayGraph& g);
-
-/// The same heuristic in near-linear time (Mehlhorn's construction on the implicit graph);
-/// its cost equals the reference's (tested on random instances). Time O((N + R * cell size)
-/// log N + sum over cells of n_c^2) for R relays and n_c terminals in cell c. Preconditions for
-/// both: speed > 0, relay_penalty >= 0, the graph connects all terminals (asserted).
+/// The metric-closure/MST heuristic (docs/design.md §3.5) in near-linear time (Mehlhorn's
+/// construction on the implicit graph); it gives the same trunk as the brute-force oracle in
+/// tests/support/steiner_reference.hpp (tested on random instances). Time O((N + R * cell size)
+/// log N + sum over cells of n_c^2) for R relays and n_c terminals in cell c. Preconditions:
+/// speed > 0, relay_penalty >= 0, the graph connects all terminals (asserted).
 Trunk steiner_trunk(const RelayGraph& g);
 
 }  // namespace relayfleet::vcst

@@ -8,15 +8,16 @@
 #include <vector>
 
 #include "planner/vcst/relay_graph.hpp"
+#include "tests/support/steiner_reference.hpp"
 
 using relayfleet::TrunkEdge;
 using relayfleet::Vec2;
+using relayfleet::testing::steiner_trunk_reference;
 using relayfleet::vcst::build_trunk;
 using relayfleet::vcst::common_cell;
 using relayfleet::vcst::edge_cost;
 using relayfleet::vcst::RelayGraph;
 using relayfleet::vcst::steiner_trunk;
-using relayfleet::vcst::steiner_trunk_reference;
 using relayfleet::vcst::Trunk;
 
 namespace {

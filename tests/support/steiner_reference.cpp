@@ -1,6 +1,6 @@
-// Brute-force metric-closure/MST Steiner heuristic (docs/design.md §3.5): the yardstick the scalable
-// steiner_trunk is tested against. O(V^2) memory and O(T V^2 log V) time; small inputs only.
+#include "tests/support/steiner_reference.hpp"
 
+#include <array>
 #include <cassert>
 #include <functional>
 #include <limits>
@@ -8,9 +8,13 @@
 #include <utility>
 #include <vector>
 
-#include "planner/vcst/relay_graph.hpp"
+namespace relayfleet::testing {
 
-namespace relayfleet::vcst {
+using vcst::build_trunk;
+using vcst::common_cell;
+using vcst::edge_cost;
+using vcst::RelayGraph;
+using vcst::Trunk;
 
 namespace {
 
@@ -109,4 +113,4 @@ Trunk steiner_trunk_reference(const RelayGraph& g) {
   return build_trunk(g, std::move(union_edges));
 }
 
-}  // namespace relayfleet::vcst
+}  // namespace relayfleet::testing
