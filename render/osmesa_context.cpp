@@ -50,9 +50,7 @@ OsmesaContext::OsmesaContext(int width, int height, int msaa_samples)
   }
   // Row 0 of the buffer is the top of the image, as OpenCV and video frames expect.
   OSMesaPixelStore(OSMESA_Y_UP, 0);
-  gl_version_ = gl_string(GL_VERSION);
-  gl_renderer_ = gl_string(GL_RENDERER);
-  if (gl_version_.empty()) {
+  if (gl_string(GL_VERSION).empty()) {
     OSMesaDestroyContext(context_);
     context_ = nullptr;
     throw RenderError(

@@ -11,7 +11,6 @@
 // (TOOLCHAIN.md); the constructor checks for that and throws.
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 struct osmesa_context;  // OSMesaContext is a pointer to this
@@ -49,8 +48,6 @@ class OsmesaContext {
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }  // effective MSAA samples, 0 = none
-  const std::string& gl_version() const { return gl_version_; }
-  const std::string& gl_renderer() const { return gl_renderer_; }
 
  private:
   unsigned create_target(int samples, unsigned* colour);  // a framebuffer object, throws
@@ -65,8 +62,6 @@ class OsmesaContext {
   unsigned msaa_colour_ = 0;
   unsigned background_fbo_ = 0;
   unsigned background_colour_ = 0;
-  std::string gl_version_;
-  std::string gl_renderer_;
 };
 
 }  // namespace relayfleet::render

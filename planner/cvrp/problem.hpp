@@ -10,12 +10,9 @@
 
 namespace relayfleet::cvrp {
 
-/// How many vehicles may be used. Only an unlimited fleet is supported: the number of routes is
-/// free, and trips are assigned to robots later (docs/design.md §4).
-enum class Fleet { kUnlimited };
-
 /// Node 0 is the depot, nodes 1..num_customers the customers. Every route starts and ends at the
-/// depot. Distances must be finite, non-negative and symmetric.
+/// depot; the number of routes is free (trips are assigned to robots later, docs/design.md §4).
+/// Distances must be finite, non-negative and symmetric.
 struct CvrpProblem {
   int num_customers = 0;    // n
   std::vector<int> demand;  // size n + 1, demand[0] = 0; packages (any unit shared with capacity)
@@ -26,7 +23,6 @@ struct CvrpProblem {
   // Optional node positions (size n + 1 or empty). Only used to order routes by polar angle
   // around the depot, which makes crossover and SWAP* faster; never needed for correctness.
   std::vector<Vec2> coordinates;
-  Fleet fleet = Fleet::kUnlimited;
 
   /// Distance (m) from node i to node j, from the matrix if there is one.
   double distance(int i, int j) const {

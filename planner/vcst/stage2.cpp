@@ -196,14 +196,6 @@ void execute(const RelayGraph& g, const Batch& b, schedule::TimelineBuilder* tb,
 
 }  // namespace
 
-std::vector<int> trunk_goal_order(const RelayGraph& graph, const Trunk& trunk) {
-  std::vector<int> goals;
-  for (int v : preorder(ordered_children(graph, trunk))) {
-    if (v >= 1 && v < graph.terminals) goals.push_back(v);
-  }
-  return goals;
-}
-
 std::vector<Timeline> build_timelines(const Scenario& s, const RelayGraph& g, const Trunk& t,
                                       const std::vector<int>& cell_robot, const Stage2Params& p) {
   auto work = assign_batches(s, g, t, cell_robot);

@@ -22,8 +22,4 @@ std::vector<Timeline> build_timelines(const Scenario& scenario, const RelayGraph
                                       const Trunk& trunk, const std::vector<int>& cell_robot,
                                       const Stage2Params& params);
 
-/// Goal nodes of the trunk in DFS preorder from the depot, children visited counter-clockwise
-/// starting from the direction of the edge into the node (from +x at the depot), ties by id.
-std::vector<int> trunk_goal_order(const RelayGraph& graph, const Trunk& trunk);
-
 }  // namespace relayfleet::vcst
