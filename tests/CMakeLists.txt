@@ -1,5 +1,6 @@
 # One test binary for the whole suite (each Catch2 binary costs a link); tests mirror the
-# source tree. Tags: [slow] for long property sweeps, [gl] for OpenGL, [e2e] for the CLI.
+# source tree. Tags: [slow] for every test case that takes seconds to minutes (property sweeps,
+# end-to-end runs, videos, batch kill/resume and shards), [gl] for OpenGL, [e2e] for the CLI.
 add_executable(relayfleet_tests
   planner/io/test_doc.cpp
   planner/io/test_world_yaml.cpp
@@ -34,4 +35,9 @@ target_compile_definitions(relayfleet_tests PRIVATE
   RELAYFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RELAYFLEET_BINARY="$<TARGET_FILE:relayfleet>")
 add_dependencies(relayfleet_tests relayfleet)
-catch_discover_tests(relayfleet_tests)
+# Catch2 v2 does not turn tags into ctest labels, so the binary is discovered twice: the [slow]
+# test cases get the label `slow` (`ctest -LE slow` runs the fast suite, `ctest -L slow` the
+# rest). Each call writes its own test file, named by a hash of its TEST_SPEC.
+catch_discover_tests(relayfleet_tests TEST_SPEC "~[slow]" TEST_LIST relayfleet_fast_tests)
+catch_discover_tests(relayfleet_tests TEST_SPEC "[slow]" TEST_LIST relayfleet_slow_tests
+                     PROPERTIES LABELS slow)

@@ -119,7 +119,7 @@ TEST_CASE("render: OSMesa frame has the expected colours at known pixels", "[ren
   }
 }
 
-TEST_CASE("render: a 60-frame MP4 decodes back as 60 h264 yuv420p frames", "[render][gl]") {
+TEST_CASE("render: a 60-frame MP4 decodes back as 60 h264 yuv420p frames", "[render][gl][slow]") {
   const fs::path dir = temp_dir("mp4");
   const std::string path = (dir / "sixty.mp4").string();
   const Scenario scenario = gl_scenario();
@@ -145,7 +145,7 @@ TEST_CASE("render: a 60-frame MP4 decodes back as 60 h264 yuv420p frames", "[ren
   fs::remove_all(dir);
 }
 
-TEST_CASE("render: replay, still and comparison files", "[render][gl]") {
+TEST_CASE("render: replay, still and comparison files", "[render][gl][slow]") {
   const fs::path dir = temp_dir("replay");
   RenderOptions options;
   options.width = 640;

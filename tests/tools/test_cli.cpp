@@ -89,7 +89,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
   }
 }
 
-TEST_CASE("hand-written scenario files plan and validate", "[e2e]") {
+TEST_CASE("hand-written scenario files plan and validate", "[e2e][slow]") {
   for (const auto& [name, s] : relayfleet::testing::hand_cases()) {
     INFO(name);
     const std::string scen = write_temp("hand.json", relayfleet::io::scenario_to_json(s));
@@ -148,7 +148,7 @@ TEST_CASE("validate exits 3 on a tampered plan", "[e2e]") {
   CHECK_THAT(v.out, Contains("violation"));
 }
 
-TEST_CASE("run writes plans and prints the comparison", "[e2e]") {
+TEST_CASE("run writes plans and prints the comparison", "[e2e][slow]") {
   const std::string dir = relayfleet::testing::temp_path("run");
   const Result r = run_relayfleet("run configs/default.yaml --no-render -o " + dir);  // replays: test_batch.cpp
   INFO(r.err);

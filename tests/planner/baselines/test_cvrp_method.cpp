@@ -51,7 +51,7 @@ TEST_CASE("cvrp method: hand-written cases", "[cvrp]") {
   }
 }
 
-TEST_CASE("cvrp method: open last trips are never longer than closed ones", "[cvrp]") {
+TEST_CASE("cvrp method: open last trips are never longer than closed ones", "[cvrp][slow]") {
   for (const Scenario& s : testing::sampled_scenarios(1, 11)) {
     INFO(s.world << " seed " << s.seed);
     CvrpMethodParams open = quick(), closed = quick();
