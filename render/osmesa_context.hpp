@@ -8,7 +8,7 @@
 // objects are guaranteed.
 //
 // Link only libOSMesa: with libGL also linked, GL_VERSION is null and every frame is black
-// (TOOLCHAIN.md); the constructor checks for that and throws.
+// (docs/design.md §6); the constructor checks for that and throws.
 
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,6 @@
 #pragma once
-// Linear assignment problem (docs/design.md §4: the Hungarian baselines, GMM-Lloyd matching).
+// Linear assignment problem: the Hungarian baselines and the CVRP method's last trips
+// (docs/design.md §4), the GMM-Lloyd robot matching (§3.3).
 
 #include <vector>
 

@@ -1,6 +1,7 @@
 #pragma once
-// Static plan check (issue "plan validator"): custody of every package, capacity, relay
-// order, time order, service durations, leg chaining and predictions. Violations are data.
+// Static plan check (`relayfleet validate`, docs/design.md §8; the rules in docs/formats.md):
+// custody of every package, capacity, relay order, time order, service durations, leg chaining
+// and predictions. Violations are data.
 
 #include <string>
 #include <vector>

@@ -32,8 +32,8 @@ struct Timeline {
   std::vector<Action> actions;
 };
 
-/// A trunk edge between two graph nodes (docs/design.md §3.5). Node ids: 0 is the depot, 1..N are
-/// goals 0..N-1, N+1+r is relay r.
+/// A trunk edge between two graph nodes, with its flow (docs/design.md §3.5–3.6). Node ids: 0 is
+/// the depot, 1..N are goals 0..N-1, N+1+r is relay r.
 struct TrunkEdge {
   int from = -1;
   int to = -1;

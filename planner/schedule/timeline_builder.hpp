@@ -1,6 +1,6 @@
 #pragma once
-// Builds one robot's timeline action by action with predicted times (docs/design.md §3.7–3.8),
-// and the fleet predictions of a finished plan.
+// Builds one robot's timeline action by action with predicted times, and the fleet predictions
+// of a finished plan: for VCST-RCP (docs/design.md §3.7–3.8) and the baselines (§4).
 
 #include <vector>
 

@@ -1,9 +1,9 @@
-// Metric-closure/MST Steiner heuristic in near-linear time (docs/design.md §3.5), after K. Mehlhorn,
-
-// "A faster approximation algorithm for the Steiner problem in graphs", IPL 27 (1988): one
-// multi-source Dijkstra splits the nodes into regions of their nearest terminal; an MST of the
-// region-bridging graph G1' is an MST of the metric closure, so expanding its edges yields the
-// same trunk as the brute-force reference. The within-cell cliques are never materialised.
+// Metric-closure/MST Steiner heuristic in near-linear time (docs/design.md §3.5), after
+// K. Mehlhorn, "A faster approximation algorithm for the Steiner problem in graphs", IPL 27
+// (1988): one multi-source Dijkstra splits the nodes into regions of their nearest terminal; an
+// MST of the region-bridging graph G1' is an MST of the metric closure, so expanding its edges
+// yields the same trunk as the brute-force oracle (tests/support/steiner_reference.cpp). The
+// within-cell cliques are never materialised.
 
 #include <algorithm>
 #include <cassert>
