@@ -89,7 +89,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
   }
 }
 
-TEST_CASE("hand-written scenario files plan and validate", "[e2e]") {
+TEST_CASE("hand-written scenario files plan and validate", "[e2e][slow]") {
   for (const auto& [name, s] : relayfleet::testing::hand_cases()) {
     INFO(name);
     const std::string scen = write_temp("hand.json", relayfleet::io::scenario_to_json(s));
@@ -148,7 +148,7 @@ TEST_CASE("validate exits 3 on a tampered plan", "[e2e]") {
   CHECK_THAT(v.out, Contains("violation"));
 }
 
-TEST_CASE("run writes plans and prints the comparison", "[e2e]") {
+TEST_CASE("run writes plans and prints the comparison", "[e2e][slow]") {
   const std::string dir = relayfleet::testing::temp_path("run");
   const Result r = run_relayfleet("run configs/default.yaml --no-render -o " + dir);  // replays: test_batch.cpp
   INFO(r.err);
@@ -173,11 +173,9 @@ TEST_CASE("every subcommand prints help", "[e2e]") {
 }
 
 TEST_CASE("cvrplib solves an instance and prints the cost JSON", "[e2e][cvrp]") {
-  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/../shared/data/cvrplib/X-n101-k25.vrp";
-  if (!fs::exists(vrp)) {
-    WARN("no CVRPLIB data beside the repository: skipped");
-    return;
-  }
+  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/tests/data/cvrplib/X-n101-k25.vrp";
+  INFO("CVRPLIB data file missing: " << vrp << " (see tests/data/cvrplib/README.md)");
+  REQUIRE(fs::exists(vrp));
   const Result r = run_relayfleet("cvrplib " + vrp + " --iterations 300 --time-limit 0 --seed 3");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
