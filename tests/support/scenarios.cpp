@@ -1,5 +1,8 @@
 #include "tests/support/scenarios.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -73,6 +76,13 @@ std::string temp_path(const std::string& name) {
                     std::to_string(counter++));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace relayfleet::testing

@@ -27,6 +27,9 @@ std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed 
 /// goals and robots, a triangular workspace, more robots than packages, capacity above N.
 std::vector<std::pair<std::string, Scenario>> hand_cases();
 
+/// The bytes of the file at `path`, or "" when it cannot be read (tests compare outputs).
+std::string read_file(const std::string& path);
+
 /// A path in a fresh temporary folder (removed at exit is not promised; names are unique).
 std::string temp_path(const std::string& name);
 

@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using relayfleet::testing::read_file;
 
 int sh(const std::string& cmd) {
   const int status = std::system(("cd '" RELAYFLEET_SOURCE_DIR "' && " + cmd).c_str());
@@ -79,21 +74,21 @@ void run_and_kill(const std::string& out, int ms) {
 TEST_CASE("batch: kill -9 at any moment, resume, and get the uninterrupted table", "[batch][slow]") {
   const std::string whole = relayfleet::testing::temp_path("whole");
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + whole + " --threads 2 2>/dev/null") == 0);
-  const std::string reference = drop_columns(slurp(whole + "/results.csv"), {"planner_seconds"});
+  const std::string reference = drop_columns(read_file(whole + "/results.csv"), {"planner_seconds"});
   CHECK(std::count(reference.begin(), reference.end(), '\n') == 1 + 2 * 4 * 5);
 
   const std::string resumed = relayfleet::testing::temp_path("resumed");
   for (int ms : {150, 400, 700, 1100, 1600}) run_and_kill(resumed, ms);
-  const std::string journal = slurp(resumed + "/results.jsonl");
+  const std::string journal = read_file(resumed + "/results.jsonl");
   INFO("rows journaled before the final resume: " << std::count(journal.begin(), journal.end(), '\n'));
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + resumed + " --threads 2 2>/dev/null") == 0);
-  CHECK(drop_columns(slurp(resumed + "/results.csv"), {"planner_seconds"}) == reference);
-  const std::string rows = slurp(resumed + "/results.jsonl");
+  CHECK(drop_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
+  const std::string rows = read_file(resumed + "/results.jsonl");
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 2 * 4 * 5);  // none lost, none twice
 
   // A second resume has nothing left to do and changes nothing.
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + resumed + " 2>/dev/null") == 0);
-  CHECK(drop_columns(slurp(resumed + "/results.csv"), {"planner_seconds"}) == reference);
+  CHECK(drop_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
 }
 
 TEST_CASE("batch: three shards through GNU parallel merge into the single-run report",
@@ -108,8 +103,8 @@ TEST_CASE("batch: three shards through GNU parallel merge into the single-run re
              "/report-shards >/dev/null 2>&1") == 0);
   for (const char* file : {"results.csv", "summary.csv"}) {
     INFO(file);
-    CHECK(drop_columns(slurp(dir + "/report-shards/" + file), {"planner_seconds"}) ==
-          drop_columns(slurp(dir + "/report-all/" + file), {"planner_seconds"}));
+    CHECK(drop_columns(read_file(dir + "/report-shards/" + file), {"planner_seconds"}) ==
+          drop_columns(read_file(dir + "/report-all/" + file), {"planner_seconds"}));
   }
   CHECK(fs::exists(dir + "/report-shards/report.md"));
   CHECK(fs::exists(dir + "/report-shards/report.html"));
@@ -149,10 +144,10 @@ TEST_CASE("batch: bad batch files fail before any run, naming file, line and key
     const std::string out = relayfleet::testing::temp_path("never");
     const std::string err = relayfleet::testing::temp_path("err");
     const int code = sh(bin() + " batch " + file + " -o " + out + " 2>" + err);
-    INFO(yaml << "\n" << slurp(err));
+    INFO(yaml << "\n" << read_file(err));
     CHECK(code == 2);
-    CHECK_THAT(slurp(err), Contains("bad-batch.yaml:"));
-    CHECK_THAT(slurp(err), Contains(c.expect));
+    CHECK_THAT(read_file(err), Contains("bad-batch.yaml:"));
+    CHECK_THAT(read_file(err), Contains(c.expect));
     CHECK_FALSE(fs::exists(out + "/results.jsonl"));
   }
   CHECK(sh(bin() + " batch configs/quick.yaml -o /tmp/x --shard 4/3 2>/dev/null") == 2);
@@ -171,5 +166,5 @@ TEST_CASE("batch: replays of the first trial when asked, linked from the report"
   CHECK(fs::exists(run + "/still.png"));
   CHECK(fs::exists(run + "/log.jsonl"));
   REQUIRE(sh(bin() + " report " + dir + "/out -o " + dir + "/report >/dev/null 2>&1") == 0);
-  CHECK_THAT(slurp(dir + "/report/report.html"), Contains("replay.mp4"));
+  CHECK_THAT(read_file(dir + "/report/report.html"), Contains("replay.mp4"));
 }

@@ -23,12 +23,7 @@ struct Result {
   std::string err;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using relayfleet::testing::read_file;
 
 // Runs `relayfleet ARGS` from the source tree, capturing both streams.
 Result run_relayfleet(const std::string& args) {
@@ -39,8 +34,8 @@ Result run_relayfleet(const std::string& args) {
   const int status = std::system(cmd.c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = read_file(out);
+  r.err = read_file(err);
   return r;
 }
 
@@ -57,11 +52,11 @@ TEST_CASE("sample is deterministic", "[e2e]") {
   const std::string b = relayfleet::testing::temp_path("b.json");
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 11 -o " + a).exit_code == 0);
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 11 -o " + b).exit_code == 0);
-  CHECK(slurp(a) == slurp(b));
-  CHECK_THAT(slurp(a), Contains("\"format\": \"relayfleet-scenario\""));
+  CHECK(read_file(a) == read_file(b));
+  CHECK_THAT(read_file(a), Contains("\"format\": \"relayfleet-scenario\""));
   const Result c = run_relayfleet("sample worlds/small-dense.yaml --seed 12");
   CHECK(c.exit_code == 0);
-  CHECK(c.out != slurp(a));
+  CHECK(c.out != read_file(a));
 }
 
 TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") {
@@ -81,7 +76,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
         const Result v = run_relayfleet("validate " + scen + " " + plan);
         INFO(v.out);
         REQUIRE(v.exit_code == 0);
-        const std::string text = slurp(plan);
+        const std::string text = read_file(plan);
         const double d = std::stod(text.substr(text.find("\"fleet_distance\":") + 17));
         REQUIRE(d >= lb);
       }
@@ -138,7 +133,7 @@ TEST_CASE("validate exits 3 on a tampered plan", "[e2e]") {
   const std::string plan = relayfleet::testing::temp_path("p.json");
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 2 -o " + scen).exit_code == 0);
   REQUIRE(run_relayfleet("plan " + scen + " -m hungarian -o " + plan).exit_code == 0);
-  std::string text = slurp(plan);
+  std::string text = read_file(plan);
   const auto at = text.find("\"kind\":\"deliver\"");
   REQUIRE(at != std::string::npos);
   text.replace(at, 16, "\"kind\":\"deposit\"");

@@ -19,6 +19,7 @@
 #include "planner/io/text_file.hpp"
 #include "planner/io/yaml_doc.hpp"
 #include "tests/support/errors.hpp"
+#include "tests/support/scenarios.hpp"
 
 namespace fs = std::filesystem;
 using relayfleet::InputError;
@@ -79,10 +80,6 @@ struct TempDir {
   }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 }  // namespace
 
@@ -540,7 +537,7 @@ TEST_CASE("read_text_file and write_file_atomic", "[io][file]") {
   const std::string path = (dir.path / "out.json").string();
 
   write_file_atomic(path, "first");
-  CHECK(slurp(path) == "first");
+  CHECK(relayfleet::testing::read_file(path) == "first");
   CHECK(read_text_file(path) == "first");
   // Replacing swaps in a new file (a reader of the old one still sees all of it) and leaves no
   // temporary behind.
