@@ -168,3 +168,21 @@ TEST_CASE("batch: replays of the first trial when asked, linked from the report"
   REQUIRE(sh(bin() + " report " + dir + "/out -o " + dir + "/report >/dev/null 2>&1") == 0);
   CHECK_THAT(read_file(dir + "/report/report.html"), Contains("replay.mp4"));
 }
+
+TEST_CASE("batch: a world label with a comma and a quote round-trips through the CSV",
+          "[batch][slow]") {
+  const std::string dir = relayfleet::testing::temp_path("csv-label");
+  fs::create_directories(dir);
+  const std::string file = dir + "/label-batch.yaml";
+  std::ofstream(file) << "worlds:\n  - {path: " RELAYFLEET_SOURCE_DIR "/worlds/small-sparse.yaml, "
+                      << "label: 'sparse, \"small\"'}\nmethods: [hungarian, hungarian-batched]\n"
+                      << "trials: 3\n";
+  REQUIRE(sh(bin() + " batch " + file + " -o " + dir + "/out 2>/dev/null") == 0);
+  const std::string results = read_file(dir + "/out/results.csv");
+  CHECK_THAT(results, Contains("\n\"sparse, \"\"small\"\"\",0,"));
+  // The report reads the table back with a CSV reader: one world, both methods, all trials.
+  REQUIRE(sh(bin() + " report " + dir + "/out -o " + dir + "/report >/dev/null 2>&1") == 0);
+  const std::string summary = read_file(dir + "/report/summary.csv");
+  CHECK_THAT(summary, Contains("\"sparse, \"\"small\"\"\""));
+  CHECK_THAT(read_file(dir + "/report/report.md"), Contains("sparse, \"small\""));
+}
