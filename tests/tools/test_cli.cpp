@@ -23,12 +23,7 @@ struct Result {
   std::string err;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using relayfleet::testing::read_file;
 
 // Runs `relayfleet ARGS` from the source tree, capturing both streams.
 Result run_relayfleet(const std::string& args) {
@@ -39,8 +34,8 @@ Result run_relayfleet(const std::string& args) {
   const int status = std::system(cmd.c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = read_file(out);
+  r.err = read_file(err);
   return r;
 }
 
@@ -57,11 +52,11 @@ TEST_CASE("sample is deterministic", "[e2e]") {
   const std::string b = relayfleet::testing::temp_path("b.json");
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 11 -o " + a).exit_code == 0);
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 11 -o " + b).exit_code == 0);
-  CHECK(slurp(a) == slurp(b));
-  CHECK_THAT(slurp(a), Contains("\"format\": \"relayfleet-scenario\""));
+  CHECK(read_file(a) == read_file(b));
+  CHECK_THAT(read_file(a), Contains("\"format\": \"relayfleet-scenario\""));
   const Result c = run_relayfleet("sample worlds/small-dense.yaml --seed 12");
   CHECK(c.exit_code == 0);
-  CHECK(c.out != slurp(a));
+  CHECK(c.out != read_file(a));
 }
 
 TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") {
@@ -81,7 +76,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
         const Result v = run_relayfleet("validate " + scen + " " + plan);
         INFO(v.out);
         REQUIRE(v.exit_code == 0);
-        const std::string text = slurp(plan);
+        const std::string text = read_file(plan);
         const double d = std::stod(text.substr(text.find("\"fleet_distance\":") + 17));
         REQUIRE(d >= lb);
       }
@@ -89,7 +84,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
   }
 }
 
-TEST_CASE("hand-written scenario files plan and validate", "[e2e]") {
+TEST_CASE("hand-written scenario files plan and validate", "[e2e][slow]") {
   for (const auto& [name, s] : relayfleet::testing::hand_cases()) {
     INFO(name);
     const std::string scen = write_temp("hand.json", relayfleet::io::scenario_to_json(s));
@@ -138,7 +133,7 @@ TEST_CASE("validate exits 3 on a tampered plan", "[e2e]") {
   const std::string plan = relayfleet::testing::temp_path("p.json");
   REQUIRE(run_relayfleet("sample worlds/small-dense.yaml --seed 2 -o " + scen).exit_code == 0);
   REQUIRE(run_relayfleet("plan " + scen + " -m hungarian -o " + plan).exit_code == 0);
-  std::string text = slurp(plan);
+  std::string text = read_file(plan);
   const auto at = text.find("\"kind\":\"deliver\"");
   REQUIRE(at != std::string::npos);
   text.replace(at, 16, "\"kind\":\"deposit\"");
@@ -148,7 +143,7 @@ TEST_CASE("validate exits 3 on a tampered plan", "[e2e]") {
   CHECK_THAT(v.out, Contains("violation"));
 }
 
-TEST_CASE("run writes plans and prints the comparison", "[e2e]") {
+TEST_CASE("run writes plans and prints the comparison", "[e2e][slow]") {
   const std::string dir = relayfleet::testing::temp_path("run");
   const Result r = run_relayfleet("run configs/default.yaml --no-render -o " + dir);  // replays: test_batch.cpp
   INFO(r.err);
@@ -173,11 +168,9 @@ TEST_CASE("every subcommand prints help", "[e2e]") {
 }
 
 TEST_CASE("cvrplib solves an instance and prints the cost JSON", "[e2e][cvrp]") {
-  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/../shared/data/cvrplib/X-n101-k25.vrp";
-  if (!fs::exists(vrp)) {
-    WARN("no CVRPLIB data beside the repository: skipped");
-    return;
-  }
+  const std::string vrp = std::string(RELAYFLEET_SOURCE_DIR) + "/tests/data/cvrplib/X-n101-k25.vrp";
+  INFO("CVRPLIB data file missing: " << vrp << " (see tests/data/cvrplib/README.md)");
+  REQUIRE(fs::exists(vrp));
   const Result r = run_relayfleet("cvrplib " + vrp + " --iterations 300 --time-limit 0 --seed 3");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

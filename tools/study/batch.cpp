@@ -61,8 +61,10 @@ void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
     }
     return;
   }
-  io::write_file(batch_copy.string(), text);
+  // The shard file first: batch.yaml marks the folder as claimed, so a kill between the two
+  // writes must leave a folder that a resume still recognises.
   io::write_file(shard_file.string(), shard_text);
+  io::write_file(batch_copy.string(), text);
   // The order and identity of worlds and methods, for `relayfleet report`.
   io::Json meta;
   meta["format"] = "relayfleet-batch";
