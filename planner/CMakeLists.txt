@@ -53,6 +53,7 @@ add_library(relayfleet_io STATIC
   io/json_write.cpp
   io/bounds_json.cpp
   io/world_yaml.cpp
+  io/limits_doc.cpp
   io/scenario_json.cpp
   io/plan_json.cpp
   io/method_params.cpp

@@ -58,6 +58,8 @@ struct Plan {
   std::string method;
   ParamList params;                 // resolved parameters, in declaration order
   PlanStatus status = PlanStatus::kOk;
+  std::string reason;               // why the status is not ok: package, robot and amount
+  std::vector<int> unserved;        // packages the plan does not deliver (infeasible plans), increasing
   std::vector<Timeline> timelines;  // one per robot, timelines[m].robot == m
   std::vector<Vec2> relays;         // relay positions by relay id, m
   std::vector<TrunkEdge> trunk;

@@ -87,6 +87,8 @@ std::string plan_to_json(const Plan& plan) {
   for (const auto& [k, v] : plan.params) params[k] = param_value_json(v);
   j["params"] = params;
   j["status"] = to_string(plan.status);
+  if (!plan.reason.empty()) j["reason"] = plan.reason;
+  if (!plan.unserved.empty()) j["unserved"] = plan.unserved;
   j["planner_seconds"] = plan.planner_seconds;
   j["predicted"] = predictions_json(plan.predicted);
   j["relays"] = points_json(plan.relays);
@@ -110,7 +112,7 @@ std::string plan_to_json(const Plan& plan) {
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
   const Fields f(doc, doc.root, "",
-                 {"format", "version", "method", "params", "status", "planner_seconds", "predicted",
+                 {"format", "version", "method", "params", "status", "reason", "unserved", "planner_seconds", "predicted",
                   "relays", "trunk", "generators", "cell_robot", "timelines"});
   Plan plan;
   plan.method = as_string(doc, f.required("method"), "method");
@@ -123,6 +125,8 @@ Plan plan_from_doc(const Document& doc) {
       fail(doc, *st, "status", "expected ok, infeasible or timeout");
     }
   }
+  f.read("reason", &plan.reason);
+  if (f.optional("unserved") != nullptr) plan.unserved = f.integers("unserved");
   if (const DocNode* t = f.optional("planner_seconds")) {
     plan.planner_seconds = as_double(doc, *t, "planner_seconds");
   }

@@ -1,6 +1,11 @@
 #include "planner/io/scenario_json.hpp"
 
+#include <algorithm>
+
+#include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
+#include "planner/io/limits_doc.hpp"
+#include "planner/limits/zones.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/io/text_file.hpp"
@@ -10,7 +15,7 @@ namespace relayfleet::io {
 std::string scenario_to_json(const Scenario& s) {
   Json j;
   j["format"] = "relayfleet-scenario";
-  j["version"] = kScenarioVersion;
+  j["version"] = s.has_limits() ? 2 : 1;
   j["world"] = s.world;
   j["seed"] = s.seed;
   j["workspace"] = points_json(s.workspace);
@@ -20,6 +25,18 @@ std::string scenario_to_json(const Scenario& s) {
   j["service_time"] = s.service_time;
   j["robots"] = points_json(s.robots);
   j["goals"] = points_json(s.goals);
+  if (s.zone_kind == ZoneKind::kVoronoi) {
+    j["zones"] = "voronoi";
+  } else if (s.has_zones()) {
+    Json zones = Json::array();
+    for (const Zone& z : s.zones) zones.push_back({{"polygon", points_json(z.polygon)}, {"robots", z.robots}});
+    j["zones"] = zones;
+  }
+  if (!s.range.empty()) {
+    const bool same = std::all_of(s.range.begin(), s.range.end(), [&](double r) { return r == s.range[0]; });
+    j["range"] = same ? Json(s.range[0]) : Json(s.range);
+  }
+  if (s.deadline < kUnlimited) j["deadline"] = s.deadline;
   return to_json_text(j);
 }
 
@@ -42,7 +59,12 @@ Scenario scenario_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-scenario", kScenarioVersion);
   const Fields f(doc, doc.root, "",
                  {"format", "version", "world", "seed", "workspace", "depot", "capacity", "speed",
-                  "service_time", "robots", "goals"});
+                  "service_time", "robots", "goals", "zones", "range", "deadline"});
+  if (f.integer("version") < 2) {
+    for (const char* key : {"zones", "range", "deadline"}) {
+      f.forbid(key, std::string("'") + key + "' is a version-2 key; this file says version 1");
+    }
+  }
   Scenario s;
   if (const DocNode* n = f.optional("world")) s.world = as_string(doc, *n, "world");
   if (const DocNode* n = f.optional("seed")) s.seed = as_uint64(doc, *n, "seed");
@@ -56,6 +78,15 @@ Scenario scenario_from_doc(const Document& doc) {
   s.service_time = as_double(doc, f.required("service_time"), "service_time");
   s.robots = as_points(doc, f.required("robots"), "robots");
   s.goals = as_points(doc, f.required("goals"), "goals");
+  const world::ZoneSpec zones = read_zones(f, /*allow_grid=*/false);
+  s.zone_kind = zones.mode == world::ZoneMode::kVoronoi ? ZoneKind::kVoronoi
+                : zones.mode == world::ZoneMode::kNone  ? ZoneKind::kNone
+                                                        : ZoneKind::kPolygons;
+  if (geometry::is_convex(s.workspace)) {
+    s.zones = limits::resolve_zones(zones, s.robots, geometry::counter_clockwise(s.workspace));
+  }
+  s.range = read_scenario_range(f, s.fleet_size());
+  s.deadline = read_deadline(f);
   require_usable(s, &doc, doc.file);
   return s;
 }

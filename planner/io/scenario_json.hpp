@@ -1,5 +1,7 @@
 #pragma once
-// Scenario files (docs/design.md §8): format "relayfleet-scenario", version 1.
+// Scenario files (docs/design.md §8, §9): format "relayfleet-scenario". Version 2 adds the
+// operating limits `zones`, `range` and `deadline`; a scenario without them is written as
+// version 1, byte for byte as before they existed.
 
 #include <string>
 
@@ -8,12 +10,12 @@
 
 namespace relayfleet::io {
 
-inline constexpr int kScenarioVersion = 1;
+inline constexpr int kScenarioVersion = 2;
 
 std::string scenario_to_json(const Scenario& scenario);
 
 /// Reads and checks a scenario document; every problem is an InputError naming the key.
-/// Extra keys are accepted (newer writers may add some); a newer major version is refused.
+/// Unknown keys are refused, and so are version-2 keys in a version-1 file.
 Scenario scenario_from_doc(const Document& doc);
 Scenario load_scenario_file(const std::string& path);
 

@@ -11,6 +11,7 @@
 
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
+#include "planner/io/limits_doc.hpp"
 #include "planner/io/text_file.hpp"
 
 namespace relayfleet::io {
@@ -234,7 +235,7 @@ world::World load_world(const Document& doc) {
   require_mapping(doc, doc.root, "", "a world: name, workspace, depot, robots, goals, ...");
   Fields f(doc, doc.root, "",
            {"name", "description", "workspace", "depot", "robots", "goals", "capacity", "speed",
-            "service_time"});
+            "service_time", "zones", "range", "deadline"});
   world::World w;
   w.source = doc.file;
   const DocNode& name = f.required("name");
@@ -257,6 +258,9 @@ world::World load_world(const Document& doc) {
     fail(doc, service, "service_time",
          "expected a number >= 0 (s), got " + number_text(w.service_time));
   }
+  w.zones = read_zones(f, /*allow_grid=*/true);
+  w.range = read_world_range(f);
+  w.deadline = read_deadline(f);
   return w;
 }
 

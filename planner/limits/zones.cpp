@@ -91,6 +91,29 @@ std::vector<Zone> grid_zones(const std::vector<Vec2>& workspace, int cols, int r
   return zones;
 }
 
+std::vector<Zone> resolve_zones(const world::ZoneSpec& spec, const std::vector<Vec2>& robots,
+                                const std::vector<Vec2>& workspace) {
+  Scenario probe;
+  probe.workspace = workspace;
+  const double tol = zone_tolerance(probe);
+  std::vector<Zone> zones;
+  switch (spec.mode) {
+    case world::ZoneMode::kNone:
+      return zones;
+    case world::ZoneMode::kVoronoi:
+      return voronoi_zones(robots, geometry::counter_clockwise(workspace));
+    case world::ZoneMode::kGrid:
+      zones = grid_zones(workspace, spec.cols, spec.rows);
+      break;
+    case world::ZoneMode::kPolygons:
+      zones = spec.polygons;
+      if (spec.robots_listed) return zones;
+      break;
+  }
+  assign_robots_by_start(&zones, robots, tol);
+  return zones;
+}
+
 bool zone_contains(const Zone& zone, Vec2 p, double tol) {
   return geometry::convex_contains(zone.polygon, p, tol);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/core/scenario.hpp"
+#include "planner/world/world.hpp"
 
 namespace relayfleet::limits {
 
@@ -21,6 +22,11 @@ std::vector<Zone> voronoi_zones(const std::vector<Vec2>& robots, const std::vect
 /// The workspace cut by a cols x rows grid over its bounding box, row by row from the bottom
 /// left; cells that miss the workspace are dropped. Robots are not assigned.
 std::vector<Zone> grid_zones(const std::vector<Vec2>& workspace, int cols, int rows);
+
+/// The zones a spec gives for these robot starts: their Voronoi cells, the grid cells or the
+/// polygons, robots assigned by start where none are listed (docs/worlds.md).
+std::vector<Zone> resolve_zones(const world::ZoneSpec& spec, const std::vector<Vec2>& robots,
+                                const std::vector<Vec2>& workspace);
 
 /// Gives each zone the robots whose start lies in it (on a shared edge: the lowest-numbered
 /// zone). Robots that start in no zone are left out (find_scenario_problems reports them).

@@ -10,6 +10,7 @@
 
 #include "planner/core/error.hpp"
 #include "planner/geometry/polygon.hpp"
+#include "planner/limits/zones.hpp"
 #include "planner/world/world.hpp"
 
 namespace relayfleet::world {
@@ -210,6 +211,21 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
   s.service_time = world.service_time;
   s.seed = seed;
   s.world = world.name;
+
+  // Operating limits: ranges are drawn after every point, so a world without them samples the
+  // same scenario as before they existed.
+  if (world.range.min < kUnlimited) {
+    const double span = world.range.max - world.range.min;
+    for (std::size_t r = 0; r < s.robots.size(); ++r) {
+      const double b = span > 0.0 ? world.range.min + span * uniform01(rng) : world.range.min;
+      s.range.push_back(span > 0.0 ? std::round(b * 1000.0) / 1000.0 : b);
+    }
+  }
+  s.deadline = world.deadline;
+  s.zone_kind = world.zones.mode == ZoneMode::kNone      ? ZoneKind::kNone
+                : world.zones.mode == ZoneMode::kVoronoi ? ZoneKind::kVoronoi
+                                                         : ZoneKind::kPolygons;
+  s.zones = limits::resolve_zones(world.zones, s.robots, s.workspace);
 
   const std::vector<ScenarioProblem> problems = find_scenario_problems(s);
   if (!problems.empty()) fail(world, problems.front().key, problems.front().message);

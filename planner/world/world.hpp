@@ -38,6 +38,29 @@ struct DepotSpec {
   Vec2 position;  // m, kExplicit only
 };
 
+/// How a world confines its robots (docs/worlds.md, "Operating limits").
+enum class ZoneMode {
+  kNone,
+  kVoronoi,   // each robot to the Voronoi cell of its start among all starts
+  kGrid,      // a cols x rows grid over the workspace; robots by where they start
+  kPolygons,  // given convex polygons; robots listed, or by where they start
+};
+
+struct ZoneSpec {
+  ZoneMode mode = ZoneMode::kNone;
+  int cols = 0;                // kGrid
+  int rows = 0;                // kGrid
+  std::vector<Zone> polygons;  // kPolygons; a zone with no robots listed takes them by start
+  bool robots_listed = false;  // kPolygons: the robots were given explicitly
+};
+
+/// Battery range per robot: a fixed value (min == max) or drawn uniformly in [min, max] per
+/// robot; kUnlimited = no range limit.
+struct RangeSpec {
+  double min = kUnlimited;  // m
+  double max = kUnlimited;  // m
+};
+
 struct World {
   std::string name;             // world name, copied into Scenario::world
   std::string description;      // free text, for people
@@ -49,6 +72,10 @@ struct World {
   int capacity = 1;           // packages a robot carries at once
   double speed = 1.5;         // m/s
   double service_time = 0.0;  // s, every pickup, relay deposit/pickup and delivery
+  // Operating limits (docs/design.md §9); absent = unlimited.
+  ZoneSpec zones;
+  RangeSpec range;
+  double deadline = kUnlimited;  // s
 };
 
 /// Draws one concrete scenario from `world`, deterministically and portably: the same world
