@@ -8,6 +8,7 @@ add_library(relayfleet_planner STATIC
   core/suggest.cpp
   limits/zones.cpp
   limits/reach.cpp
+  limits/breaches.cpp
   geometry/polygon.cpp
   world/sampler.cpp
   assign/lap.cpp

@@ -46,6 +46,12 @@ struct SimSummary {
   double sim_seconds = 0.0;  // s of simulated time at the end (not wall time)
   long long steps = 0;       // physics steps taken (time jumps not counted)
   std::string method;        // the plan's method, so a summary file stands alone
+  // Operating limits (docs/design.md §9); written only for a scenario with limits, so the
+  // summaries and logs of unlimited scenarios are byte for byte what they were.
+  bool limits = false;             // the scenario had zones, ranges or a deadline
+  int late = 0;                    // packages delivered after the deadline
+  int undelivered = 0;             // packages not at their goal at the end (on board, at a relay, ...)
+  std::vector<double> range_use;   // per robot, odometry / range (empty without ranges)
 };
 
 struct SimLog {

@@ -75,6 +75,11 @@ void add_summary(const SimSummary& s, Json* j) {
   (*j)["violation_kinds"] = kinds;
   (*j)["sim_seconds"] = s.sim_seconds;
   (*j)["steps"] = s.steps;
+  if (s.limits) {
+    (*j)["late"] = s.late;
+    (*j)["undelivered"] = s.undelivered;
+    if (!s.range_use.empty()) (*j)["range_use"] = s.range_use;
+  }
 }
 
 // ---- reading -----------------------------------------------------------------------------------
@@ -84,7 +89,8 @@ std::vector<std::string> summary_keys(const char* first, const char* second = nu
   std::vector<std::string> keys = {first};
   if (second != nullptr) keys.emplace_back(second);
   for (const char* k : {"method", "fleet_distance", "makespan", "delivered", "packages",
-                        "robot_distance", "violations", "violation_kinds", "sim_seconds", "steps"}) {
+                        "robot_distance", "violations", "violation_kinds", "sim_seconds", "steps",
+                        "late", "undelivered", "range_use"}) {
     keys.emplace_back(k);
   }
   return keys;
@@ -109,6 +115,10 @@ SimSummary summary_from(const Fields& f) {
   }
   s.sim_seconds = f.number("sim_seconds");
   s.steps = f.integer("steps", 0);
+  s.limits = f.optional("undelivered") != nullptr;
+  f.read("late", &s.late, 0, kMaxInt);
+  f.read("undelivered", &s.undelivered, 0, kMaxInt);
+  if (f.optional("range_use") != nullptr) s.range_use = f.numbers("range_use");
   return s;
 }
 

@@ -1,0 +1,31 @@
+#pragma once
+// Where a plan breaks the scenario's operating limits (docs/design.md §9): a leg or service
+// outside the robot's zone, a robot planned past its range, a delivery after the deadline.
+// The validator reports these as violations; methods use them to say honestly that a plan they
+// made is infeasible.
+
+#include <string>
+#include <vector>
+
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::limits {
+
+struct LimitBreach {
+  std::string kind;     // "zone", "range" or "late"
+  int robot = -1;
+  int action = -1;      // index into the robot's timeline, -1 = the whole timeline (range)
+  int package = -1;     // the package delivered late, -1 = none
+  double amount = 0.0;  // m beyond the zone or the range, s after the deadline
+  std::string message;  // one sentence naming robot, action, package and amount
+};
+
+/// Every breach, robot by robot in action order. `tolerance` (m, s) absorbs rounding.
+std::vector<LimitBreach> find_limit_breaches(const Scenario& scenario, const Plan& plan,
+                                             double tolerance = 1e-6);
+
+/// A one-line reason for a plan's `reason` field: the first breach and how many more.
+std::string breach_summary(const std::vector<LimitBreach>& breaches);
+
+}  // namespace relayfleet::limits
