@@ -1,5 +1,8 @@
 #include "tools/study/pipeline.hpp"
 
+#include <algorithm>
+
+#include "planner/limits/zones.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
 
@@ -11,10 +14,26 @@ Trial make_trial(std::string world, int index, Scenario scenario) {
   return t;
 }
 
+Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<std::string>& why) {
+  Plan plan;
+  plan.method = method.method->name;
+  plan.params = method.params.list();
+  plan.status = PlanStatus::kInfeasible;
+  for (const std::string& w : why) plan.reason += (plan.reason.empty() ? "" : "; ") + w;
+  plan.reason = "not planned: the zones make this scenario infeasible for every method: " + plan.reason;
+  for (int m = 0; m < s.fleet_size(); ++m) plan.timelines.push_back({m, {}});
+  for (int k = 0; k < s.packages(); ++k) plan.unserved.push_back(k);
+  plan.predicted.robot_distance.assign(s.robots.size(), 0.0);
+  plan.predicted.robot_finish.assign(s.robots.size(), 0.0);
+  return plan;
+}
+
 PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
                             const PipelineOptions& options) {
   PipelineResult r;
-  r.plan = methods::run_method(*method.method, scenario, method.params);
+  const std::vector<std::string> zones = limits::zone_infeasibility(scenario);
+  r.plan = zones.empty() ? methods::run_method(*method.method, scenario, method.params)
+                         : unplannable(scenario, method, zones);
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;
@@ -22,6 +41,14 @@ PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
     r.check = sim::check_run(r.plan, r.log.summary, options.check);
   }
   return r;
+}
+
+double planned_range_use(const Scenario& s, const Plan& plan) {
+  if (s.range.empty()) return 0.0;
+  double worst = 0.0;
+  const auto& d = plan.predicted.robot_distance;
+  for (std::size_t m = 0; m < d.size() && m < s.range.size(); ++m) worst = std::max(worst, d[m] / s.range[m]);
+  return worst;
 }
 
 ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& r) {
@@ -47,7 +74,12 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.plan_violations = static_cast<int>(r.plan_violations.size());
   row.violations = row.plan_violations;
   row.simulated = r.simulated;
+  row.unserved = static_cast<int>(r.plan.unserved.size());
+  row.delivered = row.packages - row.unserved;
+  row.reason = r.plan.reason;
+  row.range_use = planned_range_use(s, r.plan);
   if (r.simulated) {
+    row.delivered = r.log.summary.delivered;
     row.sim_fleet_distance = r.log.summary.fleet_distance;
     row.sim_makespan = r.log.summary.makespan;
     row.check = r.passed() ? "pass" : "fail";

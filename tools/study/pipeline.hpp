@@ -44,8 +44,14 @@ struct PipelineResult {
   bool passed() const { return plan_violations.empty() && (!simulated || check.passed); }
 };
 
+/// Plans, validates and (with options.simulate) simulates and checks. A scenario whose zones
+/// make it infeasible for every method (limits::zone_infeasibility) is not planned: the result
+/// is an `infeasible` plan with the reason and every package unserved.
 PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
                             const PipelineOptions& options);
+
+/// The largest planned distance / range over the robots (0 without ranges).
+double planned_range_use(const Scenario& scenario, const Plan& plan);
 
 /// The results-table row of a finished run.
 ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& result);

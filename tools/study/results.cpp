@@ -41,6 +41,10 @@ io::Json row_json(const ResultRow& r) {
   j["sim_makespan"] = r.sim_makespan;
   j["check"] = r.check;
   j["violations"] = r.violations;
+  j["delivered"] = r.delivered;
+  j["unserved"] = r.unserved;
+  j["range_use"] = r.range_use;
+  j["reason"] = r.reason;
   return j;
 }
 
@@ -70,6 +74,10 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.sim_makespan = f.number("sim_makespan");
   r.check = f.text("check");
   r.violations = integer("violations");
+  r.delivered = integer("delivered");
+  r.unserved = integer("unserved");
+  r.range_use = f.number("range_use");
+  r.reason = f.text("reason");
   return r;
 }
 
@@ -92,7 +100,7 @@ const std::vector<std::string>& result_columns() {
       "world", "trial", "seed", "method", "method_name", "packages", "robots", "status",
       "fleet_distance", "makespan", "packages_per_km", "handoffs", "lower_bound", "gap",
       "planner_seconds", "plan_violations", "simulated", "sim_fleet_distance", "sim_makespan",
-      "check", "violations"};
+      "check", "violations", "delivered", "unserved", "range_use", "reason"};
   return kColumns;
 }
 

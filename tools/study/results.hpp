@@ -32,6 +32,11 @@ struct ResultRow {
   double sim_makespan = 0.0;        // s
   std::string check;              // "pass", "fail", or "" when not simulated
   int violations = 0;             // plan violations + simulation violations
+  // Operating limits (docs/design.md §9).
+  int delivered = 0;              // packages delivered: simulated when simulated, else planned
+  int unserved = 0;               // packages the plan does not serve (infeasible plans)
+  double range_use = 0.0;         // largest planned distance / range over the robots; 0 = no range
+  std::string reason;             // why the status is not ok ("" when it is)
 
   std::tuple<std::string, int, std::string> key() const { return {world, trial, method}; }
 };

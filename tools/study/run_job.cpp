@@ -16,23 +16,37 @@ namespace {
 
 double pct(double a, double b) { return b != 0.0 ? 100.0 * (a - b) / b : 0.0; }
 
+// The comparison table; with operating limits it also shows deliveries, late packages and the
+// largest range use, so an infeasible plan reads as what it is.
 std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOutcome>& outcomes,
-                                                      const bounds::LowerBounds& lb) {
-  std::vector<std::vector<std::string>> rows = {
-      {"method", "status", "fleet_distance_m", "sim_distance_m", "diff_pct", "makespan_s",
-       "sim_makespan_s", "packages_per_km", "lower_bound_m", "gap_pct", "handoffs", "planner_s",
-       "valid", "check"}};
+                                                      const Trial& trial) {
+  const bounds::LowerBounds& lb = trial.bounds;
+  const bool limits = trial.scenario.has_limits();
+  std::vector<std::string> header = {
+      "method", "status", "fleet_distance_m", "sim_distance_m", "diff_pct", "makespan_s",
+      "sim_makespan_s", "packages_per_km", "lower_bound_m", "gap_pct", "handoffs", "planner_s",
+      "valid", "check"};
+  if (limits) header.insert(header.begin() + 2, {"delivered", "late", "range_use_pct"});
+  std::vector<std::vector<std::string>> rows = {header};
   for (const auto& o : outcomes) {
     const Predictions& p = o.run.plan.predicted;
     const auto& sum = o.run.log.summary;
     const std::size_t bad = o.run.plan_violations.size();
-    rows.push_back({o.label, to_string(o.run.plan.status), fixed(p.fleet_distance, 1),
-                    fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
-                    fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
-                    fixed(lb.lower_bound, 1), fixed(pct(p.fleet_distance, lb.lower_bound), 1),
-                    std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
-                    bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
-                    o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"});
+    std::vector<std::string> row = {
+        o.label, to_string(o.run.plan.status), fixed(p.fleet_distance, 1),
+        fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
+        fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
+        fixed(lb.lower_bound, 1), fixed(pct(p.fleet_distance, lb.lower_bound), 1),
+        std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
+        bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
+        o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"};
+    if (limits) {
+      row.insert(row.begin() + 2,
+                 {std::to_string(sum.delivered) + "/" + std::to_string(sum.packages),
+                  std::to_string(sum.late),
+                  trial.scenario.range.empty() ? "-" : fixed(100.0 * planned_range_use(trial.scenario, o.run.plan), 1)});
+    }
+    rows.push_back(std::move(row));
   }
   return rows;
 }
@@ -72,7 +86,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
     for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
     render::render_comparison(s, panels, path("comparison.png"), options);
   }
-  job.comparison = comparison_rows(job.outcomes, job.trial.bounds);
+  job.comparison = comparison_rows(job.outcomes, job.trial);
   std::string csv;
   for (const auto& row : job.comparison) csv += io::csv_record(row);
   io::write_file(path("comparison.csv"), csv);
