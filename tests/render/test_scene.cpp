@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "planner/core/error.hpp"
 #include "render/replay.hpp"
 #include "render/scene.hpp"
+#include "sim/io/log_jsonl.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
@@ -106,6 +108,66 @@ std::string relay_label(const Scene& s) {
     if (t->ref == 0 && t->space == Space::kWorld && t->halo) return t->text;
   }
   return "";
+}
+
+// Every item of a draw list as text, numbers to 9 significant digits, hashed: two scenes with the
+// same fingerprint draw the same frame.
+std::uint64_t fingerprint(const Scene& s) {
+  std::string text;
+  auto num = [&](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g ", v);
+    text += buf;
+  };
+  auto point = [&](Vec2 p) {
+    num(p.x);
+    num(p.y);
+  };
+  auto colour = [&](Rgba c) {
+    for (const float v : {c.r, c.g, c.b, c.a}) num(v);
+  };
+  auto head = [&](char kind, int layer, int ref, Space space) {
+    text += kind;
+    num(layer);
+    num(ref);
+    num(space == Space::kWorld ? 0 : 1);
+  };
+  for (const Vec2 p : {s.world_view.lo, s.world_view.hi}) point(p);
+  for (const double v : {s.map_area.x0, s.map_area.y0, s.map_area.x1, s.map_area.y1, s.aspect}) {
+    num(v);
+  }
+  colour(s.background);
+  for (const FilledPolygon& p : s.polygons) {
+    head('P', p.layer, p.ref, p.space);
+    for (const Vec2 q : p.points) point(q);
+    colour(p.color);
+  }
+  for (const Polyline& l : s.polylines) {
+    head('L', l.layer, l.ref, l.space);
+    for (const Vec2 q : l.points) point(q);
+    for (const float a : l.alpha) num(a);
+    num(l.width);
+    num(l.closed ? 1 : 0);
+    colour(l.color);
+  }
+  for (const Disc& d : s.discs) {
+    head('D', d.layer, d.ref, d.space);
+    point(d.center);
+    num(d.radius);
+    num(d.outline_width);
+    colour(d.fill);
+    colour(d.outline);
+  }
+  for (const TextItem& t : s.texts) {
+    head('T', t.layer, t.ref, t.space);
+    text += t.text + "|";
+    point(t.pos);
+    num(t.size);
+    num(static_cast<int>(t.h_align) * 10 + static_cast<int>(t.v_align));
+    num((t.halo ? 1 : 0) + (t.bold ? 2 : 0));
+    colour(t.color);
+  }
+  return sim::io::fnv1a64(text);
 }
 
 Scene scene_at(double t, const Plan& plan = hand_plan()) {
@@ -276,4 +338,17 @@ TEST_CASE("render: check_log_matches refuses a log of another run", "[render]") 
   log = hand_log();
   log.events[1].relay = 4;
   CHECK_THROWS_WITH(check_log_matches(scenario, plan, log), Catch::Contains("relay 4"));
+}
+
+TEST_CASE("render: the draw list of a run without limits is pinned", "[render]") {
+  // Golden fingerprints of the hand run's frames and summary: a change to how unlimited runs
+  // look must be deliberate, and say so where these numbers change.
+  SceneOptions options;
+  options.trail_seconds = 10.0;
+  const Scene frame = build_scene(hand_scenario(), hand_plan(), hand_log(), 25.0, options);
+  const Scene end = build_scene(hand_scenario(), hand_plan(), hand_log(), 60.0, options);
+  const Scene summary = build_summary_scene(hand_scenario(), hand_plan(), hand_log(), {});
+  CHECK(fingerprint(frame) == 0x6d99ec7f93027617ULL);
+  CHECK(fingerprint(end) == 0xd35ee2ca3d7e79e9ULL);
+  CHECK(fingerprint(summary) == 0x706f1e0c58ccf47dULL);
 }
