@@ -3,6 +3,8 @@
 add_library(relayfleet_render STATIC
   scene.cpp
   scene_parts.cpp
+  scene_limits.cpp
+  hud_compact.cpp
   osmesa_context.cpp
   draw.cpp
   video.cpp

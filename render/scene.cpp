@@ -93,6 +93,10 @@ FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLo
   for (int& c : s.relay_count) c = std::max(c, 0);
   s.delivered = static_cast<int>(
       std::count_if(s.delivered_by.begin(), s.delivered_by.end(), [](int r) { return r >= 0; }));
+  if (scenario.has_limits()) {
+    const auto [i, f] = log.poses.empty() ? std::pair<int, double>{-1, 0.0} : bracket(log.poses, t);
+    limits_state_at(scenario, log, cache, t, i, f, &s);
+  }
   return s;
 }
 
@@ -153,9 +157,47 @@ std::string world_line(const Scenario& scenario) {
   return line;
 }
 
+// Zones replace the cells: they are what confines the robots, and robots take their colours.
 bool draw_cells(const SceneCache& cache, const SceneOptions& options) {
   if (options.cells == CellMode::kAlways) return true;
-  return options.cells == CellMode::kAuto && cache.relay_method;
+  return options.cells == CellMode::kAuto && cache.relay_method && cache.zone_color.empty();
+}
+
+int count(const std::vector<bool>& flags) {
+  return static_cast<int>(std::count(flags.begin(), flags.end(), true));
+}
+
+// The HUD of a scenario with limits: the compact layout and the marks the run shows.
+void set_limits_hud(const Scenario& scenario, const SceneCache& cache, HudInfo* hud) {
+  hud->compact = true;
+  hud->limits.zones = scenario.has_zones();
+  hud->limits.voronoi_zones = scenario.zone_kind == ZoneKind::kVoronoi;
+  hud->limits.range = !scenario.range.empty();
+  hud->limits.exhausted = std::any_of(cache.exhausted_at.begin(), cache.exhausted_at.end(),
+                                      [](double t) { return t < kUnlimited; });
+  hud->limits.late = cache.any_late;
+  hud->limits.undelivered = cache.any_undelivered;
+}
+
+// "deadline 300.0 s" with the time left, or how long ago it passed in vermillion.
+HudRow deadline_row(double deadline, double t) {
+  HudRow row{"deadline " + format_seconds(deadline), "", palette::kInk, true};
+  if (t <= deadline) {
+    row.value = format_seconds(deadline - t) + " left";
+  } else {
+    row.value = format_seconds(t - deadline) + " over";
+    row.colour = palette::kAlarm;
+  }
+  return row;
+}
+
+// Robots out of range are grey (and crossed, see add_range_rings).
+std::vector<Rgba> robot_fill(const SceneCache& cache, const FrameState& state) {
+  std::vector<Rgba> fill = cache.robot_color;
+  for (std::size_t m = 0; m < state.exhausted.size(); ++m) {
+    if (state.exhausted[m]) fill[m] = palette::kExhausted;
+  }
+  return fill;
 }
 
 // The parts every scene shares: layout, workspace, cells, trunk, markers and the HUD frame.
@@ -164,11 +206,14 @@ Scene compose(const Scenario& scenario, const Plan& plan, const SceneCache& cach
   SceneBuilder b(scenario, plan, options);
   b.add_workspace(cache.workspace);
   if (draw_cells(cache, options)) b.add_cells(cache.cells, cache.cell_color);
+  if (!cache.zone_color.empty()) b.add_zones(cache.zone_color);
   b.add_trunk();
   b.add_goals(state.delivered_by, cache.robot_color);
+  b.add_goal_marks(state.late, state.undelivered);
   b.add_relays(state.relay_count);
   b.add_depot();
-  b.add_robots(state.pos, state.load, cache.robot_color);
+  b.add_robots(state.pos, state.load, robot_fill(cache, state));
+  if (!state.range_left.empty()) b.add_range_rings(state.pos, state.range_left, state.exhausted);
   if (options.hud) b.add_hud(hud, draw_cells(cache, options));
   if (!options.title.empty()) b.add_title(options.title, options.subtitle);
   return b.take();
@@ -206,6 +251,7 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   }
   if (!log.poses.empty()) cache.end_time = log.poses.back().t;
   for (const sim::SimEvent& e : log.events) cache.end_time = std::max(cache.end_time, e.t);
+  if (scenario.has_limits()) prepare_limits(scenario, log, &cache);
   return cache;
 }
 
@@ -224,6 +270,19 @@ Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog&
                                                static_cast<double>(scenario.packages())
                                          : 1.0;
   hud.footer = options.footer;
+  if (scenario.has_limits()) {
+    set_limits_hud(scenario, cache, &hud);
+    // time | fleet distance, the deadline on a line of its own, delivered | late, out of range.
+    hud.rows[2].progress = true;
+    if (scenario.deadline < kUnlimited) {
+      hud.rows.insert(hud.rows.begin() + 2, deadline_row(scenario.deadline, t));
+      hud.rows.push_back({"late", std::to_string(count(state.late))});
+    }
+    if (!scenario.range.empty()) {
+      hud.rows.push_back({"out of range", std::to_string(count(state.exhausted)) + " / " +
+                                              std::to_string(scenario.fleet_size()) + " robots"});
+    }
+  }
   Scene scene = compose(scenario, plan, cache, state, options, hud);
   if (options.trail_seconds > 0.0 && !log.poses.empty()) {
     const double width = trail_width(scene);
@@ -267,6 +326,20 @@ Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim:
                                          : 1.0;
   hud.footer = std::to_string(log.summary.violations) + " violations";
   hud.summary = true;
+  if (scenario.has_limits()) {
+    set_limits_hud(scenario, cache, &hud);
+    // fleet distance | predicted, makespan | deadline, delivered | late; then range use.
+    hud.rows[3].progress = true;
+    if (scenario.deadline < kUnlimited) {
+      const int late = count(state.late);
+      hud.rows.insert(hud.rows.begin() + 3, {"deadline", format_seconds(scenario.deadline),
+                                             late > 0 ? palette::kAlarm : palette::kInk});
+      hud.rows.push_back(
+          {"late", std::to_string(late), late > 0 ? palette::kAlarm : palette::kInk});
+    }
+    hud.range_use = final_range_use(scenario, log, cache);
+    hud.robot_colour = cache.robot_color;
+  }
   Scene scene = compose(scenario, plan, cache, state, options, hud);
   const double width = trail_width(scene) * 0.8;
   for (int m = 0; m < scenario.fleet_size() && !log.poses.empty(); ++m) {

@@ -13,6 +13,9 @@
 //   009E73 for the delivered progress bar;
 // - everything else is neutral grey/black, and no state is shown by colour alone: pending goals
 //   are hollow, delivered ones filled; a busy relay also carries its count.
+// - operating limits (docs/design.md §9, docs/renderer.md) add Okabe–Ito vermillion D55E00 for
+//   what went wrong, always with a shape: a ring round a late goal, a cross on a goal never
+//   delivered and on a robot out of range; the range left is a blue 0072B2 ring round a robot.
 
 #include <array>
 #include <string>
@@ -53,6 +56,12 @@ inline constexpr Rgba kTrunk = rgb_hex(0x3A3F47, 0.45F);
 inline constexpr Rgba kRelayBusy = rgb_hex(0xE69F00);  // Okabe–Ito orange
 inline constexpr Rgba kProgress = rgb_hex(0x009E73);   // Okabe–Ito bluish green
 inline constexpr float kCellTint = 0.16F;              // alpha of a cell's fill
+// Operating limits: zones take the robots' colours (tinted like cells); marks of trouble.
+inline constexpr float kZoneTint = 0.16F;              // alpha of a zone's fill
+inline constexpr Rgba kAlarm = rgb_hex(0xD55E00);      // Okabe–Ito vermillion
+inline constexpr Rgba kRangeLeft = rgb_hex(0x0072B2);  // Okabe–Ito blue: the range ring
+inline constexpr Rgba kTrack = rgb_hex(0xC8CACE);      // empty part of rings and bars
+inline constexpr Rgba kExhausted = rgb_hex(0xB4B4B4);  // fill of a robot out of range
 }  // namespace palette
 
 /// Draw order: lower layers first; within a layer polygons, then polylines, then discs. Text is
@@ -60,19 +69,24 @@ inline constexpr float kCellTint = 0.16F;              // alpha of a cell's fill
 enum Layer : int {
   kLayerWorkspace = 10,
   kLayerCells = 20,
+  kLayerZones = 22,  // zone tints (scenarios with zones)
   kLayerCellEdges = 25,
+  kLayerZoneEdges = 27,
   kLayerTrunk = 30,
   kLayerTrails = 40,
   kLayerGoals = 50,
+  kLayerGoalMarks = 55,  // late rings and never-delivered crosses on goals
   kLayerRelays = 60,
   kLayerDepot = 70,
   kLayerRobots = 80,
-  kLayerLabels = 90,  // text attached to world things (relay counts, robot loads)
-  kLayerHud = 100,    // screen-space HUD, legend and titles
+  kLayerBattery = 85,  // range rings round robots and crosses on robots out of range
+  kLayerLabels = 90,   // text attached to world things (relay counts, robot loads)
+  kLayerHud = 100,     // screen-space HUD, legend and titles
 };
 
-/// Layers below this one are the same in every frame of a replay (workspace, cells, trunk); the
-/// renderer draws them once and reuses the result while their geometry does not change.
+/// Layers below this one are the same in every frame of a replay (workspace, cells, zones,
+/// trunk); the renderer draws them once and reuses the result while their geometry does not
+/// change.
 constexpr int kFirstDynamicLayer = kLayerTrails;
 
 enum class Space { kWorld, kScreen };
@@ -167,6 +181,7 @@ struct SceneOptions {
   double aspect = 16.0 / 9.0;        // frame width / height
   double trail_seconds = 60.0;       // s of sim time of trail behind each robot, 0 = none
   CellMode cells = CellMode::kAuto;  // kAuto: only for relay methods (plan has generators)
+                                     // and scenarios without zones (zones replace the cells)
   bool hud = true;                   // HUD and legend in a panel right of the map
   std::string title;                 // drawn above the map when not empty (comparison panels)
   std::string subtitle;              // a smaller second title line, e.g. the run's figures
@@ -182,6 +197,13 @@ struct SceneCache {
   std::vector<double> fleet_odometry;    // m, fleet distance at each pose sample
   bool relay_method = false;             // the plan has generators (relays, cells)
   double end_time = 0.0;                 // s, last pose or event
+  // Operating limits (docs/design.md §9); empty or false for a scenario without them.
+  std::vector<Rgba> zone_color;                     // per scenario zone; its robots take it
+  std::vector<std::vector<double>> robot_odometry;  // m, per pose sample and robot (ranges only)
+  std::vector<double> odometry_scale;  // per robot: logged / pose odometry (1 without a log)
+  std::vector<double> exhausted_at;    // s, per robot: its battery_exhausted event, or kUnlimited
+  bool any_late = false;               // some package is delivered after the deadline
+  bool any_undelivered = false;        // some package never reaches its goal
 };
 
 /// Precomputes a SceneCache. Precondition: check_log_matches(scenario, plan, log) passed.
@@ -190,7 +212,10 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
 /// The frame at sim time `t` (s): robots interpolated between pose samples, goals delivered by
 /// their deliver events, relay counts from deposits minus pickups, trails of the last
 /// options.trail_seconds, HUD (time, fleet distance so far from the poses, delivered/total,
-/// method) and legend.
+/// method) and legend. With limits (docs/renderer.md): zones, each robot's range left as a ring
+/// (from the distance its pose samples cover up to t), robots out of range from their
+/// battery_exhausted event on, late goals, goals never delivered (from the end of the run on),
+/// and the deadline with the time left.
 Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                   const SceneCache& cache, double t, const SceneOptions& options);
 
@@ -199,7 +224,8 @@ Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog&
                   const SceneOptions& options);
 
 /// The final state with every robot's whole path, relays labelled with the packages they
-/// relayed in total, and a HUD with the summary (fleet distance, makespan, violations).
+/// relayed in total, and a HUD with the summary (fleet distance, makespan, violations); with
+/// ranges, a bar per robot of the share of its range it used.
 Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                           const SceneOptions& options);
 

@@ -5,47 +5,6 @@
 
 namespace relayfleet::render {
 
-namespace {
-
-// Layout, frame units (1 = frame height).
-constexpr double kMargin = 0.025;     // around the map
-constexpr double kPanelWidth = 0.47;  // HUD panel right of the map: ~340 px at 720p
-constexpr double kTitleHeight = 0.1;  // strip above the map for a panel title and subtitle
-
-// Marker sizes, frame units: a robot is ~19 px across at 720p, big enough for its load digit.
-constexpr double kRobotRadius = 0.0135;
-constexpr double kGoalRadius = 0.0055;
-constexpr double kOutline = 0.0017;
-constexpr double kDepotHalf = 0.015;
-constexpr double kRelayHalf = 0.012;
-constexpr double kTrunkMin = 0.0022;  // width of a flow-1 edge (max flow gets kTrunkMax)
-constexpr double kTrunkMax = 0.0095;
-constexpr double kCellEdge = 0.0012;
-constexpr double kWorkspaceEdge = 0.0025;
-
-// Text sizes, frame units of capital height: 0.0165 is ~12 px at 720p, 18 px at 1080p.
-constexpr double kSmallText = 0.0165;
-constexpr double kValueText = 0.027;
-constexpr double kMethodText = 0.036;
-constexpr double kLabelText = 0.0155;
-constexpr double kLoadText = 0.0125;
-
-constexpr Rgba kWhite = rgb_hex(0xFFFFFF);
-
-// Legend rows: a swatch at the left, its meaning beside it.
-constexpr double kLegendStep = 0.041;   // frame units between rows
-constexpr double kSwatchX = 0.016;      // swatch centre, from the HUD's left edge
-constexpr double kLegendTextX = 0.045;  // text start, from the HUD's left edge
-
-bool is_light(Rgba c) { return 0.2126F * c.r + 0.7152F * c.g + 0.0722F * c.b > 0.55F; }
-
-Rgba with_alpha(Rgba c, float a) {
-  c.a = a;
-  return c;
-}
-
-}  // namespace
-
 ViewFit fit_view(const geometry::Box& world, const ScreenBox& area) {
   const double ww = std::max(world.hi.x - world.lo.x, 1e-9);
   const double wh = std::max(world.hi.y - world.lo.y, 1e-9);
@@ -250,7 +209,7 @@ void SceneBuilder::add_title(const std::string& title, const std::string& subtit
   }
 }
 
-void SceneBuilder::add_hud(const HudInfo& hud, bool with_cells) {
+void SceneBuilder::add_hud_heading(const HudInfo& hud) {
   const double x = hud_x_;
   add_text(hud.heading, {x, 0.06}, kSmallText, palette::kMutedInk);
   // Long method names shrink to the panel; a bold Hershey glyph is ~0.95 cap heights wide.
@@ -261,26 +220,40 @@ void SceneBuilder::add_hud(const HudInfo& hud, bool with_cells) {
   add_text(hud.method, {x, 0.115}, method_size, palette::kInk, HAlign::kLeft, VAlign::kBottom,
            true);
   add_text(hud.world, {x, 0.155}, kSmallText, palette::kMutedInk);
-  double y = 0.225;
-  for (const auto& [label, value] : hud.rows) {
-    add_text(label, {x, y}, kSmallText, palette::kMutedInk);
-    add_text(value, {x, y + 0.042}, kValueText, palette::kInk, HAlign::kLeft, VAlign::kBottom,
-             true);
-    y += 0.078;
-  }
-  // Delivered-fraction bar under the last row.
-  const double bar_w = kPanelWidth - 0.06;
+}
+
+void SceneBuilder::add_progress_bar(double x, double y, double bar_w, double progress) {
   const double y0 = y - 0.03;
   const double y1 = y - 0.018;
-  const double fill = bar_w * std::clamp(hud.progress, 0.0, 1.0);
-  const Rgba track = rgb_hex(0xC8CACE);
-  scene_.polygons.push_back(
-      {{{x, y0}, {x + bar_w, y0}, {x + bar_w, y1}, {x, y1}}, track, kLayerHud, -1, Space::kScreen});
+  const double fill = bar_w * std::clamp(progress, 0.0, 1.0);
+  scene_.polygons.push_back({{{x, y0}, {x + bar_w, y0}, {x + bar_w, y1}, {x, y1}},
+                             palette::kTrack,
+                             kLayerHud,
+                             -1,
+                             Space::kScreen});
   scene_.polygons.push_back({{{x, y0}, {x + fill, y0}, {x + fill, y1}, {x, y1}},
                              palette::kProgress,
                              kLayerHud + 1,
                              -1,
                              Space::kScreen});
+}
+
+void SceneBuilder::add_hud(const HudInfo& hud, bool with_cells) {
+  add_hud_heading(hud);
+  if (hud.compact) {
+    add_compact_hud(hud, with_cells);
+    return;
+  }
+  const double x = hud_x_;
+  double y = 0.225;
+  for (const HudRow& row : hud.rows) {
+    add_text(row.label, {x, y}, kSmallText, palette::kMutedInk);
+    add_text(row.value, {x, y + 0.042}, kValueText, row.colour, HAlign::kLeft, VAlign::kBottom,
+             true);
+    y += 0.078;
+  }
+  // Delivered-fraction bar under the last row.
+  add_progress_bar(x, y, kPanelWidth - 0.06, hud.progress);
   if (!hud.footer.empty()) add_text(hud.footer, {x, y + 0.02}, kSmallText, palette::kMutedInk);
   add_legend_lines(add_legend_markers(y + 0.07, hud), hud, with_cells);
 }

@@ -22,6 +22,7 @@ add_executable(relayfleet_tests
   planner/cvrp/test_cvrp.cpp
   render/test_render_gl.cpp
   render/test_scene.cpp
+  render/test_scene_limits.cpp
   render/io/test_options_io.cpp
   sim/test_check.cpp
   sim/test_log_io.cpp

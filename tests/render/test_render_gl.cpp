@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -210,4 +211,63 @@ TEST_CASE("render: odd video sizes are refused and failures leave no file", "[re
   fs::remove(dir / "grey.png");
   CHECK(names_in(dir).empty());
   fs::remove_all(dir);
+}
+
+TEST_CASE("render: a frame with limits shows zones, range rings and a robot out of range",
+          "[render][gl]") {
+  // The GL scenario cut at x = 65 into two zones; robot 0 runs out of its 30 m at 10 s, robot 1
+  // has used 20 of its 100 m, and package 1 is delivered after the 5 s deadline.
+  Scenario scenario = gl_scenario();
+  scenario.zone_kind = ZoneKind::kPolygons;
+  scenario.zones = {{{{0, 0}, {65, 0}, {65, 60}, {0, 60}}, {0}},
+                    {{{65, 0}, {100, 0}, {100, 60}, {65, 60}}, {1}}};
+  scenario.range = {30.0, 100.0};
+  scenario.deadline = 5.0;
+  sim::SimLog log = gl_log();
+  sim::SimEvent out;
+  out.t = out.t_start = 10.0;
+  out.robot = 0;
+  out.kind = "violation";
+  out.violation = "battery_exhausted";
+  out.pos = {60, 45};
+  log.events.push_back(out);
+  const Plan plan = gl_plan();
+  const SceneCache cache = prepare_scene(scenario, plan, log);
+  const Scene scene = build_scene(scenario, plan, log, cache, 10.0, SceneOptions{});
+  SceneRenderer renderer(1280, 720, 0);
+  Image image;
+  renderer.draw(scene, &image);
+  auto px = [&](Vec2 world) { return world_to_pixel(scene, 720, world); };
+  // A zone's tint over the white workspace.
+  const Rgba zone = cache.zone_color[0];
+  const float a = palette::kZoneTint;
+  check_pixel(image, px({10, 30}),
+              {1.0F - a + a * zone.r, 1.0F - a + a * zone.g, 1.0F - a + a * zone.b, 1.0F});
+  // Robot 0: grey, with a vermillion cross (its load label sits on the centre).
+  double robot_radius = 0.0;
+  for (const Disc& d : scene.discs) {
+    if (d.layer == kLayerRobots) robot_radius = d.radius;
+  }
+  REQUIRE(robot_radius > 0.0);
+  check_pixel(image, px({60 + 0.45 * robot_radius, 45 + 0.45 * robot_radius}), palette::kAlarm, 12);
+  check_pixel(image, px({60, 45 + 0.6 * robot_radius}), palette::kExhausted);
+  // Robot 1's ring: blue from twelve o'clock clockwise over 80 % of a turn, then the track.
+  double ring = 0.0;
+  for (const Polyline& l : scene.polylines) {
+    if (l.layer == kLayerBattery && l.ref == 1 && l.closed) ring = distance(l.points[0], {75, 40});
+  }
+  REQUIRE(ring > robot_radius);
+  const double turn = 2.0 * std::numbers::pi;
+  auto on_ring = [&](double clockwise) {
+    return Vec2{75 + ring * std::sin(clockwise * turn), 40 + ring * std::cos(clockwise * turn)};
+  };
+  check_pixel(image, px(on_ring(0.1)), palette::kRangeLeft, 12);
+  check_pixel(image, px(on_ring(0.5)), palette::kRangeLeft, 12);
+  check_pixel(image, px(on_ring(0.9)), palette::kTrack, 12);
+  // The late goal's vermillion ring.
+  double goal_radius = 0.0;
+  for (const Disc& d : scene.discs) {
+    if (d.layer == kLayerGoals) goal_radius = d.radius;
+  }
+  check_pixel(image, px({90 + 1.65 * goal_radius, 50}), palette::kAlarm, 12);
 }
