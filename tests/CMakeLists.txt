@@ -30,6 +30,7 @@ add_executable(relayfleet_tests
   tools/test_batch.cpp
   tools/test_study_config.cpp
   tools/test_cli.cpp
+  support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
 )

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/geometry/polygon.hpp"
+#include "planner/limits/breaches.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::check {
@@ -44,6 +45,7 @@ class Validator {
     if (!check_timeline_set()) return std::move(out_);
     for (const Timeline& tl : p_.timelines) check_robot(tl);
     for (int k = 0; k < s_.packages(); ++k) check_package(k);
+    check_limits();
     check_predictions();
     return std::move(out_);
   }
@@ -249,6 +251,14 @@ class Validator {
       add("never-picked", -1, -1, k, name + " never leaves the depot");
     }
     if (where != Where::kGoal) add("undelivered", -1, -1, k, name + " is not delivered");
+  }
+
+  // Zones, ranges and the deadline (docs/design.md §9): each breach is a violation of the same
+  // kind ("zone", "range", "late"). The time tolerance serves for metres and seconds alike.
+  void check_limits() {
+    for (limits::LimitBreach& b : limits::find_limit_breaches(s_, p_, o_.time_tolerance)) {
+      add(std::move(b.kind), b.robot, b.action, b.package, std::move(b.message));
+    }
   }
 
   void check_predictions() {

@@ -1,7 +1,7 @@
 #pragma once
 // Static plan check (`relayfleet validate`, docs/design.md §8; the rules in docs/formats.md):
-// custody of every package, capacity, relay order, time order, service durations, leg chaining
-// and predictions. Violations are data.
+// custody of every package, capacity, relay order, time order, service durations, leg chaining,
+// predictions and the operating limits (zones, ranges, deadline). Violations are data.
 
 #include <string>
 #include <vector>
@@ -12,7 +12,8 @@
 namespace relayfleet::check {
 
 struct Violation {
-  std::string kind;    // short code, e.g. "over-capacity", "wrong-goal", "prediction"
+  std::string kind;    // short code, e.g. "over-capacity", "wrong-goal", "prediction", "zone",
+                       // "range", "late"
   int robot = -1;      // -1 = not about one robot
   int action = -1;     // index into the robot's actions, -1 = none
   int package = -1;    // -1 = not about one package

@@ -15,13 +15,17 @@ namespace relayfleet::limits {
 struct LimitBreach {
   std::string kind;     // "zone", "range" or "late"
   int robot = -1;
-  int action = -1;      // index into the robot's timeline, -1 = the whole timeline (range)
-  int package = -1;     // the package delivered late, -1 = none
+  int action = -1;      // index into the robot's timeline; for range, the travel during which
+                        // the planned distance passes the range
+  int package = -1;     // late: the package; zone, range: the lowest package moved or on board
+                        // then; -1 = none
   double amount = 0.0;  // m beyond the zone or the range, s after the deadline
   std::string message;  // one sentence naming robot, action, package and amount
 };
 
-/// Every breach, robot by robot in action order. `tolerance` (m, s) absorbs rounding.
+/// Every breach, robot by robot in action order (a robot's range breach after its others).
+/// `tolerance` absorbs rounding: m beyond a zone, s after the deadline, and relative to the
+/// range (times max(1, B_m)) for the distance.
 std::vector<LimitBreach> find_limit_breaches(const Scenario& scenario, const Plan& plan,
                                              double tolerance = 1e-6);
 

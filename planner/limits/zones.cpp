@@ -118,6 +118,20 @@ bool zone_contains(const Zone& zone, Vec2 p, double tol) {
   return geometry::convex_contains(zone.polygon, p, tol);
 }
 
+double zone_excess(const Zone& zone, Vec2 p) {
+  const std::vector<Vec2>& poly = zone.polygon;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i];
+    const Vec2 b = poly[(i + 1) % poly.size()];
+    const double len = distance(a, b);
+    if (len <= 0.0) continue;
+    // Counter-clockwise: the inside is to the left of every edge.
+    worst = std::max(worst, -cross(a, b, p) / len);
+  }
+  return worst;
+}
+
 void assign_robots_by_start(std::vector<Zone>* zones, const std::vector<Vec2>& robots, double tol) {
   for (Zone& z : *zones) z.robots.clear();
   for (std::size_t r = 0; r < robots.size(); ++r) {

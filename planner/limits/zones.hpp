@@ -35,6 +35,10 @@ void assign_robots_by_start(std::vector<Zone>* zones, const std::vector<Vec2>& r
 /// True when p lies in the closed zone (within tol metres).
 bool zone_contains(const Zone& zone, Vec2 p, double tol);
 
+/// How far p lies outside the zone (m): its largest distance beyond an edge's line, 0 inside.
+/// For a convex zone this is at most the distance to the polygon and equals it beside an edge.
+double zone_excess(const Zone& zone, Vec2 p);
+
 /// The zones holding p, increasing.
 std::vector<int> zones_containing(const Scenario& scenario, Vec2 p);
 

@@ -3,6 +3,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/check/validator.hpp"
 #include "planner/schedule/timeline_builder.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -143,4 +144,51 @@ TEST_CASE("a plan that never leaves the depot fails", "[validator]") {
   const auto v = check::validate_plan(s, p);
   CHECK(has(v, "never-picked"));
   CHECK(has(v, "undelivered"));
+}
+
+TEST_CASE("validator limits: a leg outside the zone and a range overrun, with amounts",
+          "[validator][limits]") {
+  SECTION("zone") {
+    const testing::LimitCase c = testing::zone_detour(1);
+    const auto v = check::validate_plan(c.scenario, c.plan);
+    REQUIRE(v.size() == 1);
+    CHECK(v[0].kind == "zone");
+    CHECK(v[0].robot == 0);
+    CHECK(v[0].action == 2);
+    CHECK(v[0].package == 0);
+    CHECK_THAT(v[0].message, Catch::Contains("robot 0, action 2: travels to (60.00, 20.00)"));
+    CHECK_THAT(v[0].message, Catch::Contains("carrying package(s) 0"));
+    CHECK_THAT(v[0].message, Catch::Contains("10.00 m outside its zone 0"));
+  }
+  SECTION("a service outside the zone") {
+    testing::LimitCase c = testing::zone_detour(0);
+    c.scenario.goals[0] = {70, 20};  // now in zone 1: the delivery happens outside zone 0
+    schedule::TimelineBuilder tb(0, c.scenario.robots[0], c.scenario.speed,
+                                 c.scenario.service_time);
+    tb.travel(c.scenario.depot);
+    tb.service(ActionKind::kPickup, {0});
+    tb.travel(c.scenario.goals[0]);
+    tb.service(ActionKind::kDeliver, {0});
+    schedule::TimelineBuilder idle(1, c.scenario.robots[1], c.scenario.speed,
+                                   c.scenario.service_time);
+    c.plan = testing::hand_plan(c.scenario, {tb.take(), idle.take()});
+    const auto v = check::validate_plan(c.scenario, c.plan);
+    REQUIRE(v.size() == 2);  // the travel there and the delivery
+    CHECK(v[1].kind == "zone");
+    CHECK(v[1].action == 3);
+    CHECK_THAT(v[1].message, Catch::Contains("deliver of package(s) 0 at (70.00, 20.00)"));
+  }
+  SECTION("range") {
+    testing::LimitCase c = testing::direct_trip();
+    c.scenario.range = {80.0};
+    const auto v = check::validate_plan(c.scenario, c.plan);
+    REQUIRE(v.size() == 1);
+    CHECK(v[0].kind == "range");
+    CHECK(v[0].robot == 0);
+    CHECK(v[0].action == 2);   // the travel during which it runs out
+    CHECK(v[0].package == 0);  // on board then
+    CHECK_THAT(v[0].message, Catch::Contains("planned to travel 90.00 m, 10.00 m beyond its range "
+                                             "of 80.00 m"));
+    CHECK_THAT(v[0].message, Catch::Contains("action 2"));
+  }
 }

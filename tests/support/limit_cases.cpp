@@ -1,0 +1,51 @@
+#include "tests/support/limit_cases.hpp"
+
+#include "planner/schedule/timeline_builder.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace relayfleet::testing {
+
+Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays) {
+  Plan p;
+  p.method = "hand";
+  p.timelines = std::move(timelines);
+  p.relays = std::move(relays);
+  p.predicted = schedule::predict(s, p.timelines);
+  return p;
+}
+
+LimitCase direct_trip() {
+  LimitCase c;
+  c.scenario = hand_scenario(rectangle(100, 40), {10, 20}, {{90, 20}}, {{0, 20}}, 1);
+  const Scenario& s = c.scenario;
+  schedule::TimelineBuilder tb(0, s.robots[0], s.speed, s.service_time);
+  tb.travel(s.depot);
+  tb.service(ActionKind::kPickup, {0});
+  tb.travel(s.goals[0]);
+  tb.service(ActionKind::kDeliver, {0});
+  c.plan = hand_plan(s, {tb.take()});
+  return c;
+}
+
+LimitCase zone_detour(int detours) {
+  LimitCase c;
+  c.scenario = hand_scenario(rectangle(100, 40), {10, 20}, {{40, 20}}, {{5, 5}, {90, 20}}, 1);
+  Scenario& s = c.scenario;
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {Zone{{{0, 0}, {50, 0}, {50, 40}, {0, 40}}, {0}},
+             Zone{{{50, 0}, {100, 0}, {100, 40}, {50, 40}}, {1}}};
+  schedule::TimelineBuilder tb(0, s.robots[0], s.speed, s.service_time);
+  tb.travel(s.depot);
+  tb.service(ActionKind::kPickup, {0});
+  for (int i = 0; i < detours; ++i) {
+    tb.travel({60, 20});
+    tb.travel({30, 20});
+  }
+  tb.travel(s.goals[0]);
+  tb.service(ActionKind::kDeliver, {0});
+  schedule::TimelineBuilder idle(1, s.robots[1], s.speed, s.service_time);
+  c.plan = hand_plan(s, {tb.take(), idle.take()});
+  return c;
+}
+
+}  // namespace relayfleet::testing

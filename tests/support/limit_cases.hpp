@@ -1,0 +1,32 @@
+#pragma once
+// Hand cases with operating limits (docs/design.md §9), shared by the validator and simulator
+// tests: small scenarios written inline with the plans that break or just meet a limit.
+
+#include <vector>
+
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::testing {
+
+/// A plan named "hand" with the given timelines and relays and its predictions.
+Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays = {});
+
+/// A scenario and a plan for it.
+struct LimitCase {
+  Scenario scenario;
+  Plan plan;
+};
+
+/// One robot at (0, 20) in a 100 x 40 m rectangle fetches package 0 at the depot (10, 20) and
+/// takes it to (90, 20): 10 m, a 2 s pickup, 80 m, a 2 s delivery at 1.5 m/s (makespan 64 s).
+/// No limits set.
+LimitCase direct_trip();
+
+/// The same rectangle cut into the halves x <= 50 (zone 0: robot 0 at (5, 5), the depot
+/// (10, 20) and the goal (40, 20)) and x >= 50 (zone 1: robot 1 at (90, 20), idle). Robot 0
+/// fetches the package and, on its way to the goal, goes to (60, 20) and back `detours` times:
+/// each detour leaves its zone by 10 m.
+LimitCase zone_detour(int detours);
+
+}  // namespace relayfleet::testing
