@@ -6,6 +6,7 @@ add_library(relayfleet_sim STATIC
   recorder.cpp
   motion.cpp
   executor.cpp
+  limit_watch.cpp
   simulate.cpp
   check.cpp
 )

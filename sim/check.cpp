@@ -70,6 +70,10 @@ CheckReport check_run(const Plan& plan, const SimSummary& summary,
   rows.push_back(exact_row("packages", planned_packages, summary.packages));
   rows.push_back(exact_row("delivered", planned_packages, summary.delivered));
   rows.push_back(exact_row("violations", 0.0, summary.violations));
+  if (summary.limits) {
+    rows.push_back(exact_row("late", 0.0, summary.late));
+    rows.push_back(exact_row("undelivered", 0.0, summary.undelivered));
+  }
   const std::size_t n = std::min(p.robot_distance.size(), summary.robot_distance.size());
   for (std::size_t r = 0; r < n; ++r) {
     rows.push_back(relative_row("robot " + std::to_string(r) + " distance [m]", p.robot_distance[r],

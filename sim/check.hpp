@@ -33,7 +33,8 @@ struct CheckReport {
 
 /// Compares `summary` with `plan`'s predictions: fleet distance and per-robot distances within
 /// their relative tolerances, makespan (fails only when a tolerance is set), robot count,
-/// package count and deliveries exactly, and no violation at all.
+/// package count and deliveries exactly, and no violation at all; with limits (summary.limits)
+/// also no late and no undelivered package.
 CheckReport check_run(const Plan& plan, const SimSummary& summary,
                       const CheckTolerances& tolerances = {});
 

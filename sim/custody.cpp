@@ -22,6 +22,14 @@ bool Custody::carried_by(int package, int robot) const {
          state_[package].index == robot;
 }
 
+std::vector<int> Custody::carried(int robot) const {
+  std::vector<int> out;
+  for (int k = 0; k < packages(); ++k) {
+    if (carried_by(k, robot)) out.push_back(k);
+  }
+  return out;
+}
+
 std::optional<double> Custody::ready_time(const std::vector<int>& packages, int place) const {
   double ready = 0.0;
   for (int k : packages) {

@@ -28,6 +28,8 @@ class Custody {
   /// Packages the robot carries.
   int load(int robot) const { return load_[robot]; }
   const std::vector<int>& loads() const { return load_; }
+  /// The packages on the robot, increasing.
+  std::vector<int> carried(int robot) const;
 
   /// True when the package lies at `place` and was available there at time t (s) or earlier.
   bool available_at(int package, int place, double t) const;

@@ -43,6 +43,12 @@ const Action& Executor::action_of(int robot) const {
   return timelines_[robot]->actions[runs_[robot].action];
 }
 
+const Action* Executor::current_action(int robot) const {
+  const Timeline* tl = timelines_[robot];
+  const int i = runs_[robot].action;
+  return tl != nullptr && i < static_cast<int>(tl->actions.size()) ? &tl->actions[i] : nullptr;
+}
+
 void Executor::schedule(int robot, double t) {
   RobotRun& run = runs_[robot];
   ++run.version;
@@ -139,6 +145,19 @@ void Executor::finish(int robot, double t) {
   ++run.version;
   physics_.set_resting(robot, true);
   log(robot, t, t, "finish", {}, -1);
+  ++done_;
+  last_finish_ = std::max(last_finish_, t);
+}
+
+void Executor::abandon(int robot, double t) {
+  set_traveling(robot, false);
+  RobotRun& run = runs_[robot];
+  run.phase = Phase::kDone;
+  run.since = t;
+  run.velocity = {};
+  ++run.version;
+  physics_.set_resting(robot, true);
+  std::erase(waiting_, robot);
   ++done_;
   last_finish_ = std::max(last_finish_, t);
 }
@@ -285,7 +304,20 @@ void Executor::do_deliver(int robot, const Action& a, std::vector<int>* moved) {
     moved->push_back(k);
     ++delivered_;
     makespan_ = std::max(makespan_, run.until);
+    check_deadline(robot, k, run.until);
   }
+}
+
+void Executor::check_deadline(int robot, int package, double t) {
+  // One step is the simulator's time resolution: rounding of Box2D positions shifts landing
+  // times by microseconds, which must not make a plan that meets the deadline exactly late.
+  if (t <= scenario_.deadline + config_.dt) return;
+  ++late_;
+  violation(robot, t, "late",
+            "robot " + std::to_string(robot) + " delivers package " + std::to_string(package) +
+                " at t = " + format_number(t) + " s, " + format_number(t - scenario_.deadline) +
+                " s after the deadline of " + format_number(scenario_.deadline) + " s",
+            {package});
 }
 
 void Executor::start_wait(int robot, double t) {

@@ -24,7 +24,7 @@ enum class Phase {
   kTravel,   // moving towards the action's `to` since `since`
   kService,  // holding still from `since` until `until`
   kWait,     // holding still since `since` until the awaited packages are available
-  kDone,     // timeline finished (or abandoned at the end of the run)
+  kDone,     // timeline finished, or abandoned (battery exhausted, end of the run)
 };
 
 struct RobotRun {
@@ -57,8 +57,13 @@ class Executor {
   const std::vector<int>& travelers() const { return travelers_; }
   RobotRun& run(int robot) { return runs_[robot]; }
   const Action& action_of(int robot) const;
+  /// The robot's current action, nullptr when it has none (no timeline, past its last action).
+  const Action* current_action(int robot) const;
   /// The robot reached its travel target at time t (s); its next action starts then.
   void arrive(int robot, double t);
+  /// The robot stops for good at time t (s), where it is: it stops travelling, its remaining
+  /// actions are abandoned and what it carries stays on board. Logs no "finish".
+  void abandon(int robot, double t);
 
   bool all_done() const { return done_ == static_cast<int>(runs_.size()); }
   /// When the last robot finished (s), valid once all_done().
@@ -68,9 +73,15 @@ class Executor {
   void report_deadlock(double t);
   void report_time_limit(double t, double limit);
   void report_undelivered(double t);
+  /// Logs a violation event `name` (counted in violations() and violation_kinds()) at time t
+  /// (s); with a robot, the event has its position and current action.
+  void violation(int robot, double t, const std::string& name, const std::string& message,
+                 std::vector<int> packages = {}, int relay = -1);
 
   const Custody& custody() const { return custody_; }
   int delivered() const { return delivered_; }
+  /// Packages delivered after the scenario's deadline by more than one step (docs/simulator.md).
+  int late() const { return late_; }
   double makespan() const { return makespan_; }
   int violations() const { return violations_; }
   const std::map<std::string, int>& violation_kinds() const { return violation_kinds_; }
@@ -105,8 +116,7 @@ class Executor {
   double service_tolerance() const;
   void log(int robot, double t, double t_start, const std::string& kind, std::vector<int> packages,
            int relay);
-  void violation(int robot, double t, const std::string& name, const std::string& message,
-                 std::vector<int> packages = {}, int relay = -1);
+  void check_deadline(int robot, int package, double t);
   void set_traveling(int robot, bool traveling);
 
   const Scenario& scenario_;
@@ -123,6 +133,7 @@ class Executor {
   int done_ = 0;
   double last_finish_ = 0.0;
   int delivered_ = 0;
+  int late_ = 0;
   double makespan_ = 0.0;
   int violations_ = 0;
   std::map<std::string, int> violation_kinds_;

@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "sim/executor.hpp"
+#include "sim/limit_watch.hpp"
 #include "sim/motion.hpp"
 #include "sim/physics.hpp"
 #include "sim/recorder.hpp"
@@ -42,10 +43,12 @@ class Run {
         physics_(scenario.workspace, scenario.robots, physics_options(config)),
         recorder_(scenario.fleet_size(), config.trajectory_rate),
         executor_(scenario, plan, config, physics_, recorder_),
+        watch_(scenario, config.arrival_tolerance),
         limits_{scenario.speed, config.max_acceleration},
         exact_control_(config.max_acceleration <= 0.0 && !config.collisions),
         odometry_(static_cast<std::size_t>(scenario.fleet_size()), 0.0),
-        commanded_(static_cast<std::size_t>(scenario.fleet_size())) {
+        commanded_(static_cast<std::size_t>(scenario.fleet_size())),
+        drains_(static_cast<std::size_t>(scenario.fleet_size()), 0) {
     for (int r = 0; r < scenario.fleet_size(); ++r) pos_after_.push_back(physics_.position(r));
     pos_before_ = pos_after_;
   }
@@ -56,6 +59,8 @@ class Run {
   void step(double t0, double t1);
   void command(int robot, double t0, TravelStep* plan);
   void check_arrival(int robot, const TravelStep& plan, double t1);
+  void check_zones(double t1);
+  void exhaust(int robot, double t);
   void jump(double t_next);
   void freeze_moved();
   SimLog finish(double t_end);
@@ -66,6 +71,7 @@ class Run {
   Physics physics_;
   Recorder recorder_;
   Executor executor_;
+  LimitWatch watch_;
   TravelLimits limits_;
   bool exact_control_;             // track the ideal leg (no acceleration limit, no contacts)
   std::vector<Vec2> pos_before_;   // m, every robot at the start of the last interval
@@ -73,6 +79,7 @@ class Run {
   std::vector<int> moved_;         // robots whose position may have changed in the last step
   std::vector<double> odometry_;   // m per robot
   std::vector<Vec2> commanded_;    // m/s, last command per robot (zero unless travelling)
+  std::vector<char> drains_;       // per robot: the current step uses up its range
   std::vector<int> travelers_;     // scratch: the travellers of the current step
   std::vector<TravelStep> plans_;  // scratch, one per traveller of the current step
   double now_ = 0.0;
@@ -129,7 +136,20 @@ void Run::step(double t0, double t1) {
     pos_after_[r] = physics_.position(r);
     odometry_[r] += fast_distance(pos_after_[r], pos_before_[r]);
   }
-  for (std::size_t i = 0; i < travelers.size(); ++i) check_arrival(travelers[i], plans_[i], t1);
+  if (watch_.has_zones()) check_zones(t1);
+  for (std::size_t i = 0; i < travelers.size(); ++i) {
+    const int r = travelers[i];
+    if (drains_[r] != 0) {
+      drains_[r] = 0;
+      // Out of range short of the waypoint: the robot stops where it is.
+      const double remaining = fast_distance(pos_after_[r], executor_.action_of(r).to);
+      if (remaining > config_.arrival_tolerance) {
+        exhaust(r, t1);
+        continue;
+      }
+    }
+    check_arrival(r, plans_[i], t1);
+  }
   if (recorder_.sample_due(t1)) {
     recorder_.emit({t0, &pos_before_, t1, &pos_after_, &executor_.custody().loads()}, true);
   }
@@ -150,6 +170,10 @@ void Run::command(int robot, double t0, TravelStep* plan) {
     v = avoid_robots(robot, p, v, fast_distance(p, a.to), pos_after_, commanded_,
                      config_.robot_radius);
     if (!(v == plan->velocity)) plan->lands = false;
+  }
+  if (watch_.has_ranges()) {
+    // The battery: the step that would go beyond the range is cut short where it runs out.
+    drains_[robot] = clamp_to_range(watch_.range_left(robot, odometry_[robot]), config_.dt, &v);
   }
   physics_.set_velocity(robot, v);
   run.velocity = v;
@@ -179,6 +203,30 @@ void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   commanded_[robot] = {};
   run.velocity = {};
   executor_.arrive(robot, t);
+}
+
+// One "zone" violation per excursion: when a robot is first seen outside its zone.
+void Run::check_zones(double t1) {
+  for (int r : moved_) {
+    double excess = 0.0;
+    if (!watch_.leaves_zone(r, pos_after_[r], &excess)) continue;
+    const std::vector<int> load = executor_.custody().carried(r);
+    executor_.violation(r, t1, "zone",
+                        watch_.zone_message(r, pos_after_[r], t1, excess, executor_.run(r).action,
+                                            executor_.current_action(r), load),
+                        load);
+  }
+}
+
+void Run::exhaust(int robot, double t) {
+  const std::vector<int> load = executor_.custody().carried(robot);
+  executor_.violation(
+      robot, t, "battery_exhausted",
+      watch_.exhausted_message(robot, pos_after_[robot], t, executor_.run(robot).action,
+                               executor_.current_action(robot), load),
+      load);
+  commanded_[robot] = {};
+  executor_.abandon(robot, t);
 }
 
 void Run::jump(double t_next) {
@@ -211,6 +259,16 @@ SimLog Run::finish(double t_end) {
   s.violation_kinds = executor_.violation_kinds();
   s.sim_seconds = t_end;
   s.steps = steps_;
+  if (scenario_.has_limits()) {
+    s.limits = true;
+    s.late = executor_.late();
+    s.undelivered = s.packages - s.delivered;
+    if (watch_.has_ranges()) {
+      for (int r = 0; r < scenario_.fleet_size(); ++r) {
+        s.range_use.push_back(odometry_[r] / scenario_.range_of(r));
+      }
+    }
+  }
   return log;
 }
 

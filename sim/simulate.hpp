@@ -10,7 +10,9 @@ namespace relayfleet::sim {
 
 /// Executes every robot's timeline of `plan` on `scenario` with fixed steps of config.dt
 /// seconds, jumping straight to the next event while no robot travels (docs/design.md §5). Capacity,
-/// presence of packages, custody, goals and service places are enforced: each breach is a
+/// presence of packages, custody, goals and service places are enforced, and so are the
+/// operating limits (§9: a robot whose odometer reaches its range stops and abandons the rest of
+/// its timeline; leaving its zone and delivering late are reported): each breach is a
 /// "violation" event and the run continues where it can; a deadlock or the time limit
 /// (time_limit_factor x the plan's last planned time + 600 s) ends it. Deterministic: the same
 /// inputs give the same log, bit for bit. The log's hashes are left 0 for the caller to fill.

@@ -24,6 +24,7 @@ add_executable(relayfleet_tests
   render/test_scene.cpp
   render/io/test_options_io.cpp
   sim/test_check.cpp
+  sim/test_limit_watch.cpp
   sim/test_log_io.cpp
   sim/test_simulate.cpp
   sim/io/test_config_io.cpp
