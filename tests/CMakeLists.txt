@@ -25,12 +25,14 @@ add_executable(relayfleet_tests
   render/test_scene_limits.cpp
   render/io/test_options_io.cpp
   sim/test_check.cpp
+  sim/test_limit_watch.cpp
   sim/test_log_io.cpp
   sim/test_simulate.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_study_config.cpp
   tools/test_cli.cpp
+  support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
 )
