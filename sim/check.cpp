@@ -66,13 +66,15 @@ CheckReport check_run(const Plan& plan, const SimSummary& summary,
   const std::size_t planned_robots = std::max(p.robot_distance.size(), plan.timelines.size());
   rows.push_back(exact_row("robots", static_cast<double>(planned_robots),
                            static_cast<double>(summary.robot_distance.size())));
+  // An infeasible plan delivers what it serves; the packages it lists as unserved stay.
   const int planned_packages = planned_deliveries(plan);
-  rows.push_back(exact_row("packages", planned_packages, summary.packages));
+  const double unserved = static_cast<double>(plan.unserved.size());
+  rows.push_back(exact_row("packages", planned_packages + unserved, summary.packages));
   rows.push_back(exact_row("delivered", planned_packages, summary.delivered));
   rows.push_back(exact_row("violations", 0.0, summary.violations));
-  if (summary.limits) {
+  if (summary.limits || !plan.unserved.empty()) {
     rows.push_back(exact_row("late", 0.0, summary.late));
-    rows.push_back(exact_row("undelivered", 0.0, summary.undelivered));
+    rows.push_back(exact_row("undelivered", unserved, summary.undelivered));
   }
   const std::size_t n = std::min(p.robot_distance.size(), summary.robot_distance.size());
   for (std::size_t r = 0; r < n; ++r) {

@@ -45,6 +45,7 @@ class Validator {
     if (!check_timeline_set()) return std::move(out_);
     for (const Timeline& tl : p_.timelines) check_robot(tl);
     for (int k = 0; k < s_.packages(); ++k) check_package(k);
+    check_unserved();
     check_limits();
     check_predictions();
     return std::move(out_);
@@ -186,8 +187,26 @@ class Validator {
     custody_[k].push_back({kind, a.t_start, a.t_end, r, i, a.relay});
   }
 
+  // An infeasible plan lists the packages it does not serve: they stay at the depot untouched.
+  void check_unserved() {
+    std::set<int> seen;
+    for (int k : p_.unserved) {
+      if (k < 0 || k >= s_.packages() || !seen.insert(k).second) {
+        add("unserved", -1, -1, k, "the plan lists package " + std::to_string(k) +
+                                       " as unserved, but it is not a package of the scenario or is listed twice");
+      } else if (!custody_[k].empty()) {
+        add("unserved", -1, -1, k, "package " + std::to_string(k) + " is listed as unserved but the plan moves it");
+      }
+    }
+  }
+
+  bool is_unserved(int k) const {
+    return std::find(p_.unserved.begin(), p_.unserved.end(), k) != p_.unserved.end();
+  }
+
   // The package's custody chain, in time order: depot -> robot -> (relay -> robot)* -> goal.
   void check_package(int k) {
+    if (is_unserved(k) && custody_[k].empty()) return;  // not served, by the plan's own account
     auto events = custody_[k];
     std::stable_sort(events.begin(), events.end(), [](const Custody& x, const Custody& y) {
       if (x.t_start != y.t_start) return x.t_start < y.t_start;
