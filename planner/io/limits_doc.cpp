@@ -1,14 +1,38 @@
 #include "planner/io/limits_doc.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <limits>
 
-
 #include "planner/geometry/polygon.hpp"
+#include "planner/limits/zones.hpp"
 
 namespace relayfleet::io {
 namespace {
 
 constexpr double kMaxMetres = 1e9;  // m; ranges and coordinates beyond this are refused as typos
+
+// Zones may share edges, never area: the later of two overlapping polygons is refused.
+void require_disjoint(const Document& doc, const DocNode& list, const std::string& path,
+                      const std::vector<Zone>& zones) {
+  for (std::size_t b = 1; b < zones.size(); ++b) {
+    for (std::size_t a = 0; a < b; ++a) {
+      const std::vector<Vec2> common = limits::clip_convex(zones[a].polygon, zones[b].polygon);
+      const double area = common.size() >= 3 ? 0.5 * geometry::signed_area2(common) : 0.0;
+      const double smaller = 0.5 * std::min(geometry::signed_area2(zones[a].polygon),
+                                            geometry::signed_area2(zones[b].polygon));
+      if (area > 1e-9 * smaller) {
+        char amount[48];
+        std::snprintf(amount, sizeof amount, "%.6g", area);
+        const DocNode& zone = list.items[b];
+        const DocNode* polygon = zone.find("polygon");
+        fail(doc, polygon != nullptr ? *polygon : zone, index_key(path, b) + ".polygon",
+             "overlaps " + index_key(path, a) + " (" + amount +
+                 " m^2 in common); zones may share edges, not area");
+      }
+    }
+  }
+}
 
 world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const std::string& path) {
   world::ZoneSpec spec;
@@ -38,6 +62,7 @@ world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const st
     }
     spec.polygons.push_back(std::move(zone));
   }
+  require_disjoint(doc, list, path, spec.polygons);
   if (with_robots != 0 && with_robots != list.items.size()) {
     fail(doc, list, path,
          "expected 'robots' in every zone or in none (then each robot belongs to the zone it "

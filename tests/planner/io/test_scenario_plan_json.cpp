@@ -5,6 +5,7 @@
 #include "planner/io/json_doc.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
+#include "tests/support/errors.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -86,6 +87,40 @@ TEST_CASE("bad scenario JSON names file, line, column and key", "[io][json]") {
              "unknown key 'comment'");
   fails_with(replace(kGood, R"("relayfleet-scenario")", R"("relayfleet-plan")"), "'format'");
   fails_with(replace(kGood, R"("depot": [5, 5],)", R"("depot": [5, 5])"), ":5:3:");  // syntax: the next key
+}
+
+TEST_CASE("scenario JSON limits: version 2 keys, refused in version 1 and checked", "[io][json][limits]") {
+  const std::string v2 = replace(kGood, R"("version": 1)", R"("version": 2)");
+  const Scenario s = read_scenario(replace(v2, R"("goals": [[1, 1], [9, 1]])",
+                                           R"("goals": [[1, 1], [9, 1]], "range": [30, 40.5], "deadline": 600)"));
+  CHECK(s.range == std::vector<double>{30, 40.5});
+  CHECK(s.deadline == 600);
+  CHECK(read_scenario(replace(v2, R"("service_time": 2,)", R"("service_time": 2, "range": 25,)")).range ==
+        std::vector<double>{25, 25});
+
+  auto fails_with = [](const std::string& text, const std::string& key, const std::string& part) {
+    const std::string what = testing::input_error_of([&] { read_scenario(text); }).what();
+    INFO(what);
+    CHECK_THAT(what, Contains("s.json:"));
+    CHECK_THAT(what, Contains("'" + key + "'"));
+    CHECK_THAT(what, Contains(part));
+  };
+  // Version 1 knows no limits: its zones, range or deadline are refused, never ignored.
+  fails_with(replace(kGood, R"("service_time": 2,)", R"("service_time": 2, "zones": "voronoi",)"),
+             "zones", "version-2 key");
+  fails_with(replace(kGood, R"("service_time": 2,)", R"("service_time": 2, "range": 50,)"), "range",
+             "version-2 key");
+  fails_with(replace(kGood, R"("service_time": 2,)", R"("service_time": 2, "deadline": 50,)"),
+             "deadline", "version-2 key");
+  // One range per robot or one for the fleet; two robots here.
+  fails_with(replace(v2, R"("service_time": 2,)", R"("service_time": 2, "range": [30, 40, 50],)"),
+             "range", "got a list of 3");
+  fails_with(replace(v2, R"("service_time": 2,)", R"("service_time": 2, "range": [30, -1],)"),
+             "range[1]", "> 0");
+  fails_with(replace(v2, R"("service_time": 2,)", R"("service_time": 2, "deadline": 0,)"), "deadline",
+             "> 0");
+  fails_with(replace(v2, R"("service_time": 2,)", R"("service_time": 2, "zones": {"grid": [2, 1]},)"),
+             "zones", "expected voronoi or a list");
 }
 
 TEST_CASE("plan JSON round-trips exactly", "[io][json]") {

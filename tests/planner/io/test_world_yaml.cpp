@@ -292,6 +292,71 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
   }
 }
 
+TEST_CASE("world yaml: operating limits load in every form", "[io][world][limits]") {
+  const world::World plain = load_text(kValid);
+  CHECK(plain.zones.mode == world::ZoneMode::kNone);
+  CHECK(plain.range.min == kUnlimited);
+  CHECK(plain.deadline == kUnlimited);
+
+  CHECK(load_text(kValid + "zones: voronoi\n").zones.mode == world::ZoneMode::kVoronoi);
+  const world::World grid = load_text(kValid + "zones: {grid: [3, 2]}\n");
+  CHECK(grid.zones.mode == world::ZoneMode::kGrid);
+  CHECK(grid.zones.cols == 3);
+  CHECK(grid.zones.rows == 2);
+  const world::World polygons = load_text(
+      kValid + "zones:\n  - {polygon: [[0, 0], [50, 0], [50, 80], [0, 80]]}\n"
+               "  - {polygon: [[100, 0], [100, 80], [50, 80], [50, 0]]}\n");  // clockwise
+  REQUIRE(polygons.zones.polygons.size() == 2);
+  CHECK_FALSE(polygons.zones.robots_listed);
+  CHECK(geometry::signed_area2(polygons.zones.polygons[1].polygon) > 0.0);  // stored ccw
+
+  const world::World fixed = load_text(kValid + "range: 250\ndeadline: 3600\n");
+  CHECK(fixed.range.min == 250);
+  CHECK(fixed.range.max == 250);
+  CHECK(fixed.deadline == 3600);
+  const world::World drawn = load_text(kValid + "range: {min: 200, max: 300}\n");
+  CHECK(drawn.range.min == 200);
+  CHECK(drawn.range.max == 300);
+  const Scenario s = world::sample_scenario(drawn, 5);
+  REQUIRE(s.range.size() == 4);
+  for (double b : s.range) {
+    CHECK(b >= 200);
+    CHECK(b <= 300);
+  }
+  // Ranges are drawn after every point: the points are those of the world without them.
+  const Scenario unlimited = world::sample_scenario(plain, 5);
+  CHECK(s.goals == unlimited.goals);
+  CHECK(s.robots == unlimited.robots);
+}
+
+TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[io][world][limits]") {
+  // kValid has 8 lines; each limit is appended as line 9.
+  SECTION("a negative range") { require_error(kValid + "range: -5\n", 9, 8, "range", "> 0"); }
+  SECTION("a non-numeric range") { require_error(kValid + "range: far\n", 9, 8, "range", "a number"); }
+  SECTION("max below min") {
+    require_error(kValid + "range: {min: 500, max: 100}\n", 9, 24, "range.max", "max >= min");
+  }
+  SECTION("a deadline of 0") { require_error(kValid + "deadline: 0\n", 9, 11, "deadline", "> 0"); }
+  SECTION("overlapping zone polygons") {
+    require_error(kValid + "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]]}, "
+                           "{polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]}]\n",
+                  9, 68, "zones[1].polygon", "overlaps zones[0]");
+  }
+  SECTION("a non-convex zone polygon") {
+    require_error(kValid + "zones: [{polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}]\n",
+                  9, 19, "zones[0].polygon", "convex");
+  }
+  SECTION("a grid of 0 columns") {
+    require_error(kValid + "zones: {grid: [0, 2]}\n", 9, 15, "zones.grid", "two integers >= 1");
+  }
+  SECTION("an unknown zones word") {
+    require_error(kValid + "zones: vornoi\n", 9, 8, "zones", "expected voronoi");
+  }
+  SECTION("a misspelt limit key") {
+    require_error(kValid + "rnage: 100\n", 9, 1, "rnage", "did you mean 'range'");
+  }
+}
+
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
       "capacity-constrained", "large-distribution", "large-warehouse", "medium-balanced",
