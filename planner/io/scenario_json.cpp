@@ -112,6 +112,23 @@ void require_usable(const Scenario& scenario, const Document* doc, const std::st
   throw InputError({source, 0, 0, p.key}, detail);
 }
 
+void require_servable(const Scenario& scenario, const Document* doc, const std::string& source) {
+  const std::vector<limits::StrandedZone> stranded = limits::stranded_zones(scenario);
+  if (stranded.empty()) return;
+  const limits::StrandedZone& first = stranded.front();
+  const std::string key = index_key("zones", static_cast<std::size_t>(first.zone));
+  std::string detail = limits::stranded_reason(first) + "; no method can deliver them";
+  if (stranded.size() > 1) detail += " (and " + std::to_string(stranded.size() - 1) + " more zones)";
+  const DocNode* zones = doc != nullptr ? doc->root.find("zones") : nullptr;
+  if (zones != nullptr) {
+    // A listed polygon is located at its entry; voronoi and grid zones at the key.
+    const bool listed = zones->kind == DocKind::kArray &&
+                        static_cast<std::size_t>(first.zone) < zones->items.size();
+    fail(*doc, listed ? zones->items[first.zone] : *zones, key, detail);
+  }
+  throw InputError({source, 0, 0, key}, detail);
+}
+
 Scenario load_scenario_file(const std::string& path) {
   return scenario_from_doc(load_json_file(path));
 }

@@ -23,6 +23,12 @@ Scenario load_scenario_file(const std::string& path);
 /// key is found there (pass nullptr for a sampled scenario: then `source` names it).
 void require_usable(const Scenario& scenario, const Document* doc, const std::string& source);
 
+/// Throws an InputError when the zones leave goals that no method can serve
+/// (limits::stranded_zones, docs/design.md §9), keyed by the first such zone ("zones[2]":
+/// "holds goals 3, 5 but no robot") and located at it in `doc` (a scenario JSON or a world
+/// YAML) when found there; pass nullptr when there is no document.
+void require_servable(const Scenario& scenario, const Document* doc, const std::string& source);
+
 /// Checks "format" and "version" of a relayfleet JSON document.
 void check_format(const Document& doc, const std::string& format, int max_version);
 

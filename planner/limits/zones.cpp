@@ -228,9 +228,9 @@ std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
   return problems;
 }
 
-std::vector<std::string> zone_infeasibility(const Scenario& s) {
-  std::vector<std::string> reasons;
-  if (!s.has_zones()) return reasons;
+std::vector<StrandedZone> stranded_zones(const Scenario& s) {
+  std::vector<StrandedZone> out;
+  if (!s.has_zones()) return out;
   const std::size_t n = s.zones.size();
   // Packages move only through zones that have robots, across edges of positive length.
   std::vector<std::vector<int>> next(n);
@@ -265,14 +265,22 @@ std::vector<std::string> zone_infeasibility(const Scenario& s) {
     if (!in.empty()) stranded[in.front()].push_back(static_cast<int>(g));
   }
   for (std::size_t z = 0; z < n; ++z) {
-    if (stranded[z].empty()) continue;
-    const std::string what = zone_key(z) + " holds goals " + ids_text(stranded[z]);
-    if (s.zones[z].robots.empty()) {
-      reasons.push_back(what + " but no robot");
-    } else {
-      reasons.push_back(what + " but is not connected to the depot's zone through zones with robots "
-                               "sharing edges of positive length");
-    }
+    if (!stranded[z].empty()) out.push_back({static_cast<int>(z), stranded[z], !s.zones[z].robots.empty()});
+  }
+  return out;
+}
+
+std::string stranded_reason(const StrandedZone& z) {
+  const std::string what = "holds goals " + ids_text(z.goals);
+  if (!z.has_robots) return what + " but no robot";
+  return what + " but is not connected to the depot's zone through zones with robots sharing edges "
+                "of positive length";
+}
+
+std::vector<std::string> zone_infeasibility(const Scenario& s) {
+  std::vector<std::string> reasons;
+  for (const StrandedZone& z : stranded_zones(s)) {
+    reasons.push_back(zone_key(static_cast<std::size_t>(z.zone)) + " " + stranded_reason(z));
   }
   return reasons;
 }

@@ -60,9 +60,24 @@ std::vector<Vec2> clip_convex(const std::vector<Vec2>& subject, const std::vecto
 /// in no zone or in two, a robot whose start lies outside its zone.
 std::vector<ScenarioProblem> find_zone_problems(const Scenario& scenario);
 
-/// Why no method can deliver every package (empty when the zones allow it): a goal only in
-/// zones that hold no robot, or in zones not connected to the depot's zone through zones with
-/// robots sharing edges of positive length. Each reason names the zone and the packages.
+/// A zone whose goals no robot can bring there from the depot.
+struct StrandedZone {
+  int zone = -1;            // the first zone holding these goals
+  std::vector<int> goals;   // packages whose goals lie only in unreachable zones, increasing
+  bool has_robots = false;  // false: the zone holds no robot; true: it is cut off from the depot
+};
+
+/// The zones, in order, whose goals no method can deliver: goals only in zones that hold no
+/// robot, or in zones not connected to the depot's zone through zones with robots sharing edges
+/// of positive length (docs/design.md §9). Empty when the zones allow every delivery.
+std::vector<StrandedZone> stranded_zones(const Scenario& scenario);
+
+/// Why one stranded zone makes the scenario infeasible, without the zone's name:
+/// "holds goals 3, 5 but no robot".
+std::string stranded_reason(const StrandedZone& stranded);
+
+/// stranded_zones as text, each reason led by the zone's key ("zones[2] holds goals 3, 5 but
+/// no robot"); empty when the zones allow it.
 std::vector<std::string> zone_infeasibility(const Scenario& scenario);
 
 }  // namespace relayfleet::limits

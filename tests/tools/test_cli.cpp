@@ -185,3 +185,82 @@ TEST_CASE("cvrplib solves an instance and prints the cost JSON", "[e2e][cvrp]") 
   CHECK(b.exit_code == 2);
   CHECK_THAT(b.err, Contains("bad.vrp:4"));
 }
+
+namespace {
+
+// Two zones side by side; only the western one, with the depot, has robots.
+const char* kStrandedWorld =
+    "name: stranded\n"
+    "workspace: {rectangle: {width: 100, height: 80}}\n"
+    "depot: {position: [10, 40]}\n"
+    "robots: {placement: explicit, positions: [[20, 40], [30, 40]]}\n"
+    "goals: {placement: explicit, positions: [[20, 20], [70, 20], [80, 60]]}\n"
+    "zones:\n"
+    "  - polygon: [[0, 0], [50, 0], [50, 80], [0, 80]]\n"
+    "  - polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]\n"
+    "capacity: 2\n"
+    "speed: 1.5\n"
+    "service_time: 2\n";
+
+}  // namespace
+
+TEST_CASE("plan and sample refuse zones that no method can serve", "[e2e][limits]") {
+  const std::string world = write_temp("stranded.yaml", kStrandedWorld);
+  const std::string out = relayfleet::testing::temp_path("never.json");
+  const Result sample = run_relayfleet("sample " + world + " --seed 1 -o " + out);
+  CHECK(sample.exit_code == 2);
+  CHECK_THAT(sample.err, Contains("stranded.yaml:8:5: 'zones[1]': holds goals 1, 2 but no robot"));
+  const Result plan = run_relayfleet("plan " + world + " --seed 1 -m hungarian -o " + out);
+  CHECK(plan.exit_code == 2);
+  CHECK_THAT(plan.err, Contains("stranded.yaml:8:5: 'zones[1]': holds goals 1, 2 but no robot"));
+  CHECK_FALSE(fs::exists(out));
+
+  // The same scenario as a JSON file: refused by plan with the zone's place in that file, while
+  // bound reports it as the certificate it is.
+  relayfleet::Scenario s = relayfleet::testing::hand_scenario(
+      relayfleet::testing::rectangle(100, 80), {10, 40}, {{20, 20}, {70, 20}, {80, 60}},
+      {{20, 40}, {30, 40}}, 2);
+  s.zone_kind = relayfleet::ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {50, 0}, {50, 80}, {0, 80}}, {0, 1}}, {{{50, 0}, {100, 0}, {100, 80}, {50, 80}}, {}}};
+  const std::string scen = write_temp("stranded.json", relayfleet::io::scenario_to_json(s));
+  const Result from_json = run_relayfleet("plan " + scen + " -m cvrp -o " + out);
+  CHECK(from_json.exit_code == 2);
+  CHECK_THAT(from_json.err, Contains("stranded.json:"));
+  CHECK_THAT(from_json.err, Contains("'zones[1]': holds goals 1, 2 but no robot"));
+  CHECK_FALSE(fs::exists(out));
+  const Result bound = run_relayfleet("bound " + scen);
+  CHECK(bound.exit_code == 0);
+  CHECK_THAT(bound.out, Contains("\"zone_infeasibility\": [\"zones[1] holds goals 1, 2 but no robot\"]"));
+  CHECK_THAT(bound.out, Contains("\"needing_handoff\": 2"));
+}
+
+TEST_CASE("bound adds the direct-reach test only for scenarios with limits", "[e2e][limits]") {
+  const Result plain = run_relayfleet("bound worlds/small-sparse.yaml --seed 3");
+  REQUIRE(plain.exit_code == 0);
+  // The keys and their order of a scenario without limits, as before limits existed.
+  std::vector<std::string> keys;
+  for (std::size_t at = plain.out.find('"'); at != std::string::npos; at = plain.out.find('"', at + 1)) {
+    const std::size_t end = plain.out.find('"', at + 1);
+    keys.push_back(plain.out.substr(at + 1, end - at - 1));
+    at = end;
+  }
+  CHECK(keys == std::vector<std::string>{"steiner", "capacity", "radial", "lower_bound", "emst"});
+
+  // A 300 m range: robot 0 at the depot reaches the goals 100 m and 250 m away, not the one 350 m
+  // away (robot 1, 200 m out, reaches even less).
+  relayfleet::Scenario s = relayfleet::testing::hand_scenario(
+      relayfleet::testing::rectangle(400, 100), {0, 50}, {{100, 50}, {350, 50}, {250, 50}},
+      {{0, 50}, {200, 50}}, 2);
+  s.range = {300, 300};
+  const Result haul = run_relayfleet("bound " + write_temp("haul.json", relayfleet::io::scenario_to_json(s)));
+  REQUIRE(haul.exit_code == 0);
+  INFO(haul.out);
+  CHECK(haul.out.find("\"emst\"") < haul.out.find("\"direct_reach\""));
+  CHECK_THAT(haul.out, Contains("\"needing_handoff\": 1"));
+  CHECK_THAT(haul.out, Contains("\"ids\": [1]"));
+  CHECK_THAT(haul.out, Contains("goal 1 is 350 m from the depot; robot 0, the best placed, would need "
+                                "at least 350 m of its 300 m range"));
+  CHECK_THAT(haul.out, Contains("\"zone_infeasibility\": []"));
+  // needed 700 m; carriable 2 * ((300 + 350 - 0) + (300 + 350 - 200)) / 2 = 1100 m.
+  CHECK_THAT(haul.out, Contains("\"range_budget\": {\"needed\":700.0,\"carriable\":1100.0,"));
+}

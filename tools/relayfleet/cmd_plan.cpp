@@ -7,6 +7,7 @@
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "tools/relayfleet/commands.hpp"
+#include "tools/study/scenario_source.hpp"
 #include "tools/study/text.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 
@@ -25,6 +26,7 @@ int plan_command(const PlanArgs& a) {
   methods::ParamValues params;
   const auto& method = method_from_args(a.method, a.sets, &params);
   const Scenario s = load_scenario_arg(a.scenario);
+  study::require_servable_source(s, a.scenario.path);
   const Plan plan = methods::run_method(method, s, params);
   io::write_file(a.out, io::plan_to_json(plan));
   std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "

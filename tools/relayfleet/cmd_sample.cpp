@@ -21,9 +21,10 @@ struct SampleArgs {
 };
 
 int sample_command(const SampleArgs& a) {
-  const world::World w = io::load_world_file(a.world);
-  const Scenario s = world::sample_scenario(w, a.seed);
+  const io::Document doc = io::load_yaml_file(a.world);
+  const Scenario s = world::sample_scenario(io::load_world(doc), a.seed);
   io::require_usable(s, nullptr, a.world);
+  io::require_servable(s, &doc, a.world);
   const std::string json = io::scenario_to_json(s);
   if (a.out.empty()) {
     std::cout << json;

@@ -4,6 +4,8 @@
 
 #include "planner/core/error.hpp"
 #include "planner/io/scenario_json.hpp"
+#include "planner/io/text_file.hpp"
+#include "planner/limits/zones.hpp"
 #include "planner/io/world_yaml.hpp"
 #include "planner/world/world.hpp"
 
@@ -27,6 +29,13 @@ Scenario load_scenario_source(const std::string& path, std::optional<std::uint64
                      "a seed applies to world YAML files; a scenario JSON is already sampled");
   }
   return io::load_scenario_file(path);
+}
+
+void require_servable_source(const Scenario& scenario, const std::string& path) {
+  if (limits::stranded_zones(scenario).empty()) return;
+  // Only on failure: read the file again to locate the zone in it.
+  const io::Document doc = is_world_file(path) ? io::load_yaml_file(path) : io::load_json_file(path);
+  io::require_servable(scenario, &doc, path);
 }
 
 }  // namespace relayfleet::study

@@ -18,4 +18,8 @@ bool is_world_file(const std::string& path);
 Scenario load_scenario_source(const std::string& path, std::optional<std::uint64_t> seed,
                               const std::string& seed_key = "--seed");
 
+/// Throws an InputError when the zones make `scenario`, loaded or sampled from `path`, infeasible
+/// for every method (io::require_servable), located in that file when it names the zone.
+void require_servable_source(const Scenario& scenario, const std::string& path);
+
 }  // namespace relayfleet::study

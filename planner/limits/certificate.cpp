@@ -1,0 +1,53 @@
+#include "planner/limits/certificate.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+#include "planner/limits/reach.hpp"
+#include "planner/limits/zones.hpp"
+
+namespace relayfleet::limits {
+
+double LimitCertificate::handoff_share() const {
+  return packages == 0 ? 0.0 : static_cast<double>(needing_handoff.size()) / packages;
+}
+
+double RangeBudget::share() const { return needed > 0.0 ? carriable / needed : 1.0; }
+
+RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
+  const auto from_depot = [&](Vec2 p) { return std::hypot(p.x - s.depot.x, p.y - s.depot.y); };
+  RangeBudget b;
+  double reach = 0.0;  // R, m
+  for (const Vec2& g : s.goals) {
+    b.needed += from_depot(g);
+    reach = std::max(reach, from_depot(g));
+  }
+  for (int m : robots) {
+    assert(s.range_of(m) < kUnlimited);
+    b.carriable += 0.5 * s.capacity * (s.range_of(m) + reach - std::min(from_depot(s.robots[m]), reach));
+  }
+  return b;
+}
+
+LimitCertificate certify_limits(const Scenario& scenario, int listed_reasons) {
+  LimitCertificate c;
+  c.packages = scenario.packages();
+  const std::vector<PackageReach> reach = direct_reach(scenario);
+  c.needing_handoff = packages_needing_handoff(reach);
+  for (int k : c.needing_handoff) {
+    if (static_cast<int>(c.reasons.size()) >= listed_reasons) break;
+    c.reasons.push_back(reach[k].reason);
+  }
+  c.zone_problems = zone_infeasibility(scenario);
+  c.has_range = !scenario.range.empty();
+  if (c.has_range) {
+    std::vector<int> fleet(scenario.robots.size());
+    std::iota(fleet.begin(), fleet.end(), 0);
+    c.range_budget = range_budget(scenario, fleet);
+  }
+  return c;
+}
+
+}  // namespace relayfleet::limits
