@@ -8,6 +8,7 @@ add_executable(relayfleet_tests
   planner/io/test_method_params.cpp
   planner/io/test_csv_jsonl.cpp
   planner/world/test_sampler.cpp
+  planner/limits/test_limit_worlds.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
   planner/baselines/test_hungarian.cpp

@@ -29,14 +29,29 @@ Scenario hand_scenario(std::vector<Vec2> workspace, Vec2 depot, std::vector<Vec2
   return s;
 }
 
-std::vector<std::string> world_files() {
+namespace {
+
+bool has_limits(const world::World& w) {
+  return w.zones.mode != world::ZoneMode::kNone || w.range.min < kUnlimited ||
+         w.deadline < kUnlimited;
+}
+
+// The shipped worlds with (or without) operating limits, sorted by name.
+std::vector<std::string> shipped_worlds(bool limited) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(RELAYFLEET_SOURCE_DIR "/worlds")) {
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+    if (e.path().extension() != ".yaml") continue;
+    if (has_limits(io::load_world_file(e.path().string())) == limited) files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
 }
+
+}  // namespace
+
+std::vector<std::string> world_files() { return shipped_worlds(false); }
+
+std::vector<std::string> limit_world_files() { return shipped_worlds(true); }
 
 std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed) {
   std::vector<Scenario> out;

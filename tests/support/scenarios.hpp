@@ -17,10 +17,13 @@ Scenario hand_scenario(std::vector<Vec2> workspace, Vec2 depot, std::vector<Vec2
                        std::vector<Vec2> robots, int capacity, double speed = 1.5,
                        double service_time = 2.0);
 
-/// The shipped world files, sorted by name.
+/// The shipped world files without operating limits (the paper's seven), sorted by name.
 std::vector<std::string> world_files();
 
-/// `per_world` scenarios of every shipped world, seeds first_seed, first_seed + 1, ...
+/// The shipped world files with operating limits (zones, range or deadline), sorted by name.
+std::vector<std::string> limit_world_files();
+
+/// `per_world` scenarios of every world of world_files(), seeds first_seed, first_seed + 1, ...
 std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed = 1);
 
 /// The hand-written cases of the acceptance list: one robot, robots on one spot, collinear

@@ -359,8 +359,9 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[
 
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
-      "capacity-constrained", "large-distribution", "large-warehouse", "medium-balanced",
-      "medium-high-capacity", "small-dense",        "small-sparse"};
+      "capacity-constrained", "deadline-rush", "large-distribution", "large-warehouse",
+      "long-haul",            "medium-balanced", "medium-high-capacity", "small-dense",
+      "small-sparse",         "tight-battery",   "zoned-floors"};
   const auto files = shipped_world_files();
   std::vector<std::string> names;
   for (const std::string& file : files) {
