@@ -4,6 +4,7 @@
 #include "tests/support/errors.hpp"
 #include "tools/study/config.hpp"
 #include "planner/io/yaml_doc.hpp"
+#include "planner/world/world.hpp"
 #include "sim/check.hpp"
 
 using namespace relayfleet;
@@ -112,4 +113,73 @@ TEST_CASE("bad batch sections name the key, as in a run file", "[study][config]"
   fails_with("world: w.yaml\nmethods: [hungarian]\nsim: {dt: 0}\n", "'sim.dt'");
   fails_with("world: w.yaml\nmethods: [hungarian]\nrender: {fsp: 3}\n", "did you mean 'fps'");
   fails_with("world: w.yaml\nmethods:\n  - {method: cvrp, label: a b}\n", "without spaces");
+}
+
+TEST_CASE("a batch world entry overrides the world's limits before sampling", "[study][config][limits]") {
+  const auto batch = read_batch(
+      "worlds:\n"
+      "  - ../worlds/small-dense.yaml\n"
+      "  - {path: ../worlds/small-dense.yaml, label: small-dense-zoned, zones: voronoi}\n"
+      "  - {path: ../worlds/small-dense.yaml, label: small-dense-grid, zones: {grid: [2, 2]},\n"
+      "     range: {min: 300, max: 400}, deadline: 1800}\n"
+      "  - {path: ../worlds/long-haul.yaml, label: long-haul-far, range: 2500}\n"
+      "methods: [hungarian]\ntrials: 1\n");
+  REQUIRE(batch.worlds.size() == 4);
+  const world::World& plain = batch.worlds[0].world;
+  CHECK(plain.zones.mode == world::ZoneMode::kNone);
+  CHECK(batch.worlds[1].label == "small-dense-zoned");
+  CHECK(batch.worlds[1].world.zones.mode == world::ZoneMode::kVoronoi);
+  CHECK(batch.worlds[1].world.range.min == kUnlimited);
+  const world::World& grid = batch.worlds[2].world;
+  CHECK(grid.zones.mode == world::ZoneMode::kGrid);
+  CHECK(grid.zones.cols == 2);
+  CHECK(grid.range.min == 300);
+  CHECK(grid.range.max == 400);
+  CHECK(grid.deadline == 1800);
+  // A key not given keeps the world's own; a given one replaces it.
+  CHECK(batch.worlds[3].world.range.min == 2500);
+  CHECK(batch.worlds[3].world.zones.mode == world::ZoneMode::kNone);
+
+  // Limits change no point: the zoned variant's trial is the plain world's scenario, zoned.
+  const Scenario a = world::sample_scenario(plain, 7);
+  const Scenario b = world::sample_scenario(batch.worlds[1].world, 7);
+  CHECK(a.goals == b.goals);
+  CHECK(a.robots == b.robots);
+  CHECK_FALSE(a.has_zones());
+  CHECK(b.zones.size() == b.robots.size());
+  CHECK(world::sample_scenario(grid, 7).range.size() == a.robots.size());
+}
+
+TEST_CASE("a run config sets limits at its root, next to world", "[study][config][limits]") {
+  const auto c = read("world: ../worlds/small-dense.yaml\nzones: voronoi\nrange: 500\ndeadline: 900\n"
+                      "methods: [hungarian]\n");
+  REQUIRE(c.limits.zones.has_value());
+  CHECK(c.limits.zones->mode == world::ZoneMode::kVoronoi);
+  REQUIRE(c.limits.range.has_value());
+  CHECK(c.limits.range->min == 500);
+  REQUIRE(c.limits.deadline.has_value());
+  CHECK(*c.limits.deadline == 900);
+  CHECK(read("world: ../worlds/small-dense.yaml\nmethods: [hungarian]\n").limits.empty());
+  world::World w;
+  w.range = {100, 200};
+  const world::World changed = study::with_limits(w, c.limits);
+  CHECK(changed.zones.mode == world::ZoneMode::kVoronoi);
+  CHECK(changed.range.max == 500);
+  CHECK(changed.deadline == 900);
+}
+
+TEST_CASE("bad limit overrides name line, column and key", "[study][config][limits]") {
+  fails_with("world: w.yaml\nrange: -1\nmethods: [hungarian]\n", ":2:8: 'range': expected a number > 0");
+  fails_with("world: w.yaml\nrnage: 10\nmethods: [hungarian]\n", "did you mean 'range'");
+  fails_with("scenario: s.json\ndeadline: 10\nmethods: [hungarian]\n",
+             "'deadline': 'deadline' applies to 'world' only");
+  const std::string tail = "methods: [hungarian]\ntrials: 1\n";
+  CHECK_THAT(batch_error("worlds: [{path: ../worlds/small-dense.yaml, zones: {grid: [0, 1]}}]\n" + tail),
+             Contains("b.yaml:1:59: 'worlds[0].zones.grid'"));
+  CHECK_THAT(batch_error("worlds: [{path: ../worlds/small-dense.yaml, range: {min: 5, max: 1}}]\n" + tail),
+             Contains("'worlds[0].range.max': expected max >= min"));
+  CHECK_THAT(batch_error("worlds: [{path: ../worlds/small-dense.yaml, deadline: 0}]\n" + tail),
+             Contains("'worlds[0].deadline'"));
+  CHECK_THAT(batch_error("worlds: [{path: ../worlds/small-dense.yaml, zone: voronoi}]\n" + tail),
+             Contains("did you mean 'zones'"));
 }

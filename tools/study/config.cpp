@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "planner/io/fields.hpp"
+#include "planner/io/limits_doc.hpp"
 #include "planner/io/method_params.hpp"
 #include "planner/io/text_file.hpp"
 #include "planner/io/world_yaml.hpp"
@@ -92,28 +93,47 @@ Sections read_sections(const io::Fields& f) {
   return s;
 }
 
+// The limit keys of a run config's root or a batch world entry.
+LimitOverrides read_overrides(const io::Fields& f) {
+  LimitOverrides o;
+  if (f.optional("zones") != nullptr) o.zones = io::read_zones(f, /*allow_grid=*/true);
+  if (f.optional("range") != nullptr) o.range = io::read_world_range(f);
+  if (f.optional("deadline") != nullptr) o.deadline = io::read_deadline(f);
+  return o;
+}
+
 StudyWorld world_entry(const io::Document& doc, const io::DocNode& n, const std::string& path) {
   StudyWorld w;
   const io::DocNode* file_node = &n;
   std::string key = path;
+  LimitOverrides limits;
   if (n.kind == io::DocKind::kObject) {
-    const io::Fields f(doc, n, path, {"path", "label"});
+    const io::Fields f(doc, n, path, {"path", "label", "zones", "range", "deadline"});
     file_node = &f.required("path");
     key = f.path_of("path");
     f.read("label", &w.label);
+    limits = read_overrides(f);
   }
   w.path = resolve_path(doc, io::as_string(doc, *file_node, key));
   if (!std::filesystem::exists(w.path)) io::fail(doc, *file_node, key, "no world file at " + w.path);
-  w.world = io::load_world_file(w.path);
+  w.world = with_limits(io::load_world_file(w.path), limits);
   if (w.label.empty()) w.label = w.world.name;
   return w;
 }
 
 }  // namespace
 
+world::World with_limits(world::World world, const LimitOverrides& limits) {
+  if (limits.zones) world.zones = *limits.zones;
+  if (limits.range) world.range = *limits.range;
+  if (limits.deadline) world.deadline = *limits.deadline;
+  return world;
+}
+
 RunConfig run_config_from_doc(const io::Document& doc) {
   const io::Fields f(doc, doc.root, "",
-                     {"world", "scenario", "seed", "output", "methods", "sim", "check", "render"});
+                     {"world", "scenario", "seed", "output", "methods", "sim", "check", "render",
+                      "zones", "range", "deadline"});
   RunConfig c;
   c.file = doc.file;
   const io::DocNode* world = f.optional("world");
@@ -126,7 +146,12 @@ RunConfig run_config_from_doc(const io::Document& doc) {
   if (scenario) {
     c.scenario_path = resolve_path(doc, f.text("scenario"));
     f.forbid("seed", "'seed' applies to 'world' only: a scenario file is already sampled");
+    for (const char* k : {"zones", "range", "deadline"}) {
+      f.forbid(k, std::string("'") + k +
+                      "' applies to 'world' only: a scenario file carries its own limits");
+    }
   }
+  c.limits = read_overrides(f);
   f.read("seed", &c.seed);
   c.output = "out/" + std::filesystem::path(doc.file).stem().string();
   f.read("output", &c.output);

@@ -4,6 +4,7 @@
 // methods, sections and paths.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +31,25 @@ struct Sections {
   render::io::RenderSettings render;
 };
 
+/// Operating limits a run config or a batch world entry sets on its world before sampling
+/// (docs/batch.md "Limits"); each key given replaces the world's own, the others keep it.
+struct LimitOverrides {
+  std::optional<world::ZoneSpec> zones;
+  std::optional<world::RangeSpec> range;
+  std::optional<double> deadline;  // s
+  bool empty() const { return !zones && !range && !deadline; }
+};
+
+/// `world` with the overrides applied.
+world::World with_limits(world::World world, const LimitOverrides& limits);
+
 /// `relayfleet run CONFIG.yaml`: one scenario, every method.
 struct RunConfig {
   std::string file;           // the config's own path
   std::string world_path;     // resolved against the config's folder; "" when scenario_path is set
   std::string scenario_path;  // resolved against the config's folder; "" when world_path is set
   std::uint64_t seed = 1;     // sampling seed for the world
+  LimitOverrides limits;      // applied to the world before sampling (world only)
   std::string output;         // output folder as written (relative to the working directory)
   std::vector<MethodRun> methods;
   Sections sections;
@@ -44,7 +58,7 @@ struct RunConfig {
 struct StudyWorld {
   std::string label;  // the world's name unless given: the `world` column of the results
   std::string path;   // resolved against the batch file's folder
-  world::World world;
+  world::World world; // as loaded, with the entry's limit overrides applied
 };
 
 enum class ReplayPolicy { kNone, kFirstTrial };

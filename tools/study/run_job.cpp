@@ -1,11 +1,15 @@
 #include "tools/study/run_job.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "planner/io/bounds_json.hpp"
 #include "planner/io/csv.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
+#include "planner/io/world_yaml.hpp"
+#include "planner/limits/certificate.hpp"
+#include "planner/world/world.hpp"
 #include "render/replay.hpp"
 #include "tools/study/run_files.hpp"
 #include "tools/study/scenario_source.hpp"
@@ -37,20 +41,31 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
   return rows;
 }
 
+// The config's world with its limit overrides, sampled with the config's seed.
+Scenario sample_run_world(const RunConfig& config) {
+  const world::World w = with_limits(io::load_world_file(config.world_path), config.limits);
+  Scenario s = world::sample_scenario(w, config.seed);
+  io::require_usable(s, nullptr, config.world_path);
+  return s;
+}
+
 }  // namespace
 
 RunJobResult run_job(const RunConfig& config, const std::string& out, bool render,
                      const RunJobHooks& hooks) {
-  const bool from_world = !config.world_path.empty();
-  const std::string source = from_world ? config.world_path : config.scenario_path;
-  Scenario scenario = load_scenario_source(
-      source, from_world ? std::optional<std::uint64_t>(config.seed) : std::nullopt, "seed");
+  Scenario scenario = config.world_path.empty()
+                          ? load_scenario_source(config.scenario_path, std::nullopt, "seed")
+                          : sample_run_world(config);
   RunJobResult job;
   job.trial = make_trial(scenario.world, 0, std::move(scenario));
   const Scenario& s = job.trial.scenario;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
   io::write_file(path("scenario.json"), io::scenario_to_json(s));
-  io::write_file(path("bound.json"), io::bounds_to_json(job.trial.bounds));
+  // As `relayfleet bound` prints it: the limits' certificate only when there are limits.
+  const std::optional<limits::LimitCertificate> certificate =
+      s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;
+  io::write_file(path("bound.json"),
+                 io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
   if (hooks.started) hooks.started(job.trial);
 
   render = render && config.sections.render.enabled;
