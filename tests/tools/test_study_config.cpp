@@ -183,3 +183,16 @@ TEST_CASE("bad limit overrides name line, column and key", "[study][config][limi
   CHECK_THAT(batch_error("worlds: [{path: ../worlds/small-dense.yaml, zone: voronoi}]\n" + tail),
              Contains("did you mean 'zones'"));
 }
+
+TEST_CASE("configs/limits.yaml loads: the limit worlds and the paper worlds under voronoi zones",
+          "[study][config][limits]") {
+  const auto c = study::load_batch_config(std::string(RELAYFLEET_SOURCE_DIR) + "/configs/limits.yaml");
+  REQUIRE(c.worlds.size() == 11);
+  CHECK(c.methods.size() == 3);
+  CHECK_FALSE(c.simulate);
+  for (std::size_t i = 4; i < c.worlds.size(); ++i) {
+    INFO(c.worlds[i].label);
+    CHECK(c.worlds[i].world.zones.mode == world::ZoneMode::kVoronoi);
+    CHECK(c.worlds[i].label == c.worlds[i].world.name + "-voronoi");
+  }
+}
