@@ -4,7 +4,7 @@
 # little for the three robots at the depot's bay to carry the load: within their ranges they
 # can move the packages only 27-38 % of the way they must go (their range budget,
 # docs/bounds.md), by any plan. So a direct plan must call in the robots parked at posts
-# 240-560 m away, whose drive to the depot eats a quarter to over half of their range; they
+# 240-545 m away, whose drive to the depot eats a quarter to over half of their range; they
 # alone could not deliver 0-18 % of the packages directly (figures in docs/worlds.md). Relays
 # let them work from where they are.
 name: tight-battery
