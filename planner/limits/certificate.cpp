@@ -26,7 +26,8 @@ RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
   }
   for (int m : robots) {
     assert(s.range_of(m) < kUnlimited);
-    b.carriable += 0.5 * s.capacity * (s.range_of(m) + reach - std::min(from_depot(s.robots[m]), reach));
+    b.carriable +=
+        0.5 * s.capacity * (s.range_of(m) + reach - std::min(from_depot(s.robots[m]), reach));
   }
   return b;
 }

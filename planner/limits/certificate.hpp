@@ -23,11 +23,11 @@ struct RangeBudget {
 
 struct LimitCertificate {
   int packages = 0;
-  std::vector<int> needing_handoff;         // packages failing the direct-reach test, increasing
-  std::vector<std::string> reasons;         // direct-reach reasons of the first of them
-  std::vector<std::string> zone_problems;   // zone_infeasibility: no method can serve these
-  bool has_range = false;                   // the scenario limits range; then range_budget is set
-  RangeBudget range_budget;                 // of the whole fleet
+  std::vector<int> needing_handoff;        // packages failing the direct-reach test, increasing
+  std::vector<std::string> reasons;        // direct-reach reasons of the first of them
+  std::vector<std::string> zone_problems;  // zone_infeasibility: no method can serve these
+  bool has_range = false;                  // the scenario limits range; then range_budget is set
+  RangeBudget range_budget;                // of the whole fleet
   /// Share of the packages needing a handoff, in [0, 1]; 0 without packages.
   double handoff_share() const;
 };

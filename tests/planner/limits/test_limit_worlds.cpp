@@ -26,7 +26,8 @@ namespace {
 
 constexpr std::uint64_t kFirstSeed = 1;
 constexpr std::uint64_t kLastSeed = 20;
-constexpr double kBayRadius = 60.0;  // m: tight-battery's robots this close to the depot are its bay
+// m: tight-battery's robots this close to the depot are its bay.
+constexpr double kBayRadius = 60.0;
 
 std::string stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
@@ -73,7 +74,8 @@ std::string percent(double share) {
 
 TEST_CASE("limit worlds: four ship, each with its limit", "[limits][world]") {
   std::map<std::string, world::World> worlds;
-  for (const std::string& file : testing::limit_world_files()) worlds[stem(file)] = io::load_world_file(file);
+  for (const std::string& file : testing::limit_world_files())
+    worlds[stem(file)] = io::load_world_file(file);
   REQUIRE(worlds.size() == 4);
   CHECK(worlds.at("zoned-floors").zones.mode == world::ZoneMode::kPolygons);
   CHECK(worlds.at("zoned-floors").zones.polygons.size() == 5);
@@ -140,7 +142,8 @@ TEST_CASE("limit worlds: direct-reach figures over seeds 1-20", "[limits][world]
     std::cout << "  " << name << ": " << percent(f.mean) << ", " << percent(f.lo) << ", "
               << percent(f.hi) << "\n";
   }
-  std::cout << "range budget share of the fleet (carriable / needed; below 100 % no plan exists):\n";
+  std::cout
+      << "range budget share of the fleet (carriable / needed; below 100 % no plan exists):\n";
   for (const auto& [name, f] : budget) {
     std::cout << "  " << name << ": " << percent(f.mean) << ", " << percent(f.lo) << ", "
               << percent(f.hi) << "\n";
