@@ -32,6 +32,7 @@ add_executable(relayfleet_tests
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_study_config.cpp
+  tools/test_limits_worlds.cpp
   tools/test_cli.cpp
   support/limit_cases.cpp
   support/scenarios.cpp

@@ -1,0 +1,77 @@
+// The worlds where the operating limits bind (docs/worlds.md): every method either plans within
+// the limits or says why it cannot, and no plan that validates breaks a limit when simulated.
+
+#include <catch2/catch.hpp>
+
+#include "planner/check/validator.hpp"
+#include "planner/io/world_yaml.hpp"
+#include "planner/limits/breaches.hpp"
+#include "planner/methods/registry.hpp"
+#include "planner/world/world.hpp"
+#include "sim/check.hpp"
+#include "sim/simulate.hpp"
+#include "tests/support/scenarios.hpp"
+
+using namespace relayfleet;
+
+namespace {
+
+methods::ParamValues quick_params(const methods::MethodInfo& m) {
+  // The route solver's default budget is for quality; a small one keeps the sweep quick.
+  ParamList given;
+  if (m.name == "cvrp") given = {{"iterations", 200LL}};
+  std::vector<methods::ParamProblem> problems;
+  auto params = methods::resolve_params(m, given, &problems);
+  REQUIRE(problems.empty());
+  return params;
+}
+
+std::string kinds_of(const sim::SimSummary& s) {
+  std::string out;
+  for (const auto& [k, n] : s.violation_kinds) out += k + "=" + std::to_string(n) + " ";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("limit worlds: every plan is within its limits or says why it is not",
+          "[limits][slow]") {
+  sim::SimConfig config;
+  config.dt = 0.25;
+  const auto files = testing::limit_world_files();
+  REQUIRE(files.size() == 4);
+  for (const std::string& file : files) {
+    const world::World w = io::load_world_file(file);
+    const std::string& name = w.name;
+    std::map<std::string, std::map<std::string, int>> status;  // method -> status -> count
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const Scenario s = world::sample_scenario(w, seed);
+      REQUIRE(s.has_limits());
+      for (const methods::MethodInfo& m : methods::all_methods()) {
+        INFO(name << " seed " << seed << " " << m.name);
+        const Plan plan = methods::run_method(m, s, quick_params(m));
+        ++status[m.name][to_string(plan.status)];
+        const auto breaches = limits::find_limit_breaches(s, plan);
+        if (plan.status != PlanStatus::kOk) {
+          CHECK_FALSE(plan.reason.empty());
+          continue;
+        }
+        // An ok plan breaks no limit, validates, and simulates without any violation.
+        INFO(limits::breach_summary(breaches));
+        REQUIRE(breaches.empty());
+        REQUIRE(check::validate_plan(s, plan).empty());
+        const sim::SimLog log = sim::simulate(s, plan, config);
+        INFO(kinds_of(log.summary));
+        CHECK(log.summary.violations == 0);
+        CHECK(log.summary.delivered == s.packages());
+        CHECK(log.summary.late == 0);
+        CHECK(sim::check_run(plan, log.summary).passed);
+      }
+    }
+    for (const auto& [method, counts] : status) {
+      std::string line;
+      for (const auto& [st, n] : counts) line += st + " " + std::to_string(n) + "  ";
+      WARN(name << " " << method << ": " << line);
+    }
+  }
+}
