@@ -264,3 +264,61 @@ TEST_CASE("bound adds the direct-reach test only for scenarios with limits", "[e
   // needed 700 m; carriable 2 * ((300 + 350 - 0) + (300 + 350 - 200)) / 2 = 1100 m.
   CHECK_THAT(haul.out, Contains("\"range_budget\": {\"needed\":700.0,\"carriable\":1100.0,"));
 }
+
+TEST_CASE("bad limit inputs exit 2 with file, line, column and key, and write nothing", "[e2e][limits]") {
+  const std::string head =
+      "name: w\nworkspace: {rectangle: {width: 100, height: 40}}\ndepot: {position: [5, 20]}\n"
+      "robots: {placement: explicit, positions: [[10, 10], [60, 20]]}\n"
+      "goals: {placement: uniform, count: 5}\ncapacity: 2\nspeed: 1.5\nservice_time: 1\n";
+  struct Case {
+    std::string yaml;
+    std::string key;
+  };
+  const std::vector<Case> worlds = {
+      {"range: -5\n", "'range'"},
+      {"range: far\n", "'range'"},
+      {"range: {min: 50, max: 10}\n", "'range.max'"},
+      {"deadline: 0\n", "'deadline'"},
+      {"zones: [{polygon: [[0, 0], [60, 0], [60, 40], [0, 40]]}, {polygon: [[50, 0], [100, 0], [100, 40], [50, 40]]}]\n",
+       "'zones[1]"},
+      {"zones: [{polygon: [[0, 0], [100, 0], [50, 10], [100, 40], [0, 40]]}]\n", "'zones[0].polygon'"},
+      {"rnage: 100\n", "did you mean 'range'"},
+  };
+  const std::string out = relayfleet::testing::temp_path("never.json");
+  for (const Case& c : worlds) {
+    INFO(c.yaml);
+    const std::string file = write_temp("bad-limits.yaml", head + c.yaml);
+    const Result r = run_relayfleet("sample " + file + " --seed 1 -o " + out);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("bad-limits.yaml:"));
+    CHECK_THAT(r.err, Contains(c.key));
+    CHECK_FALSE(fs::exists(out));
+  }
+  // A scenario JSON: a per-robot range list of the wrong length, a misspelt key.
+  const std::string good = write_temp("limits.yaml", head + "range: 500\n");
+  REQUIRE(run_relayfleet("sample " + good + " --seed 1 -o " + out).exit_code == 0);
+  std::string text = read_file(out);
+  fs::remove(out);
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& expect) {
+    std::string t = text;
+    const auto at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    t.replace(at, from.size(), to);
+    const std::string plan = relayfleet::testing::temp_path("never-plan.json");
+    const Result r = run_relayfleet("plan " + write_temp("bad-limits.json", t) + " -m hungarian -o " + plan);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("bad-limits.json:"));
+    CHECK_THAT(r.err, Contains(expect));
+    CHECK_FALSE(fs::exists(plan));
+  };
+  refused("\"range\": 500.0", "\"range\": [500, 600, 700]", "'range'");
+  refused("\"range\": 500.0", "\"rnage\": 500.0", "did you mean 'range'");
+  refused("\"range\": 500.0", "\"range\": 500.0, \"deadline\": -1", "'deadline'");
+  // A misspelt key in a run config.
+  const std::string config = write_temp("bad-run.yaml", "world: " + good + "\nmethods: [hungarian]\ndeadlin: 5\n");
+  const Result run = run_relayfleet("run " + config + " --no-render -o " + relayfleet::testing::temp_path("never-run"));
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Contains("did you mean 'deadline'"));
+}
