@@ -2,21 +2,33 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdio>
 #include <numeric>
 
 #include "planner/assign/lap.hpp"
+#include "planner/baselines/cvrp_trips.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::baselines {
-namespace {
 
-struct Trip {
-  std::vector<int> packages;  // visiting order
-  double closed = 0.0;        // m, depot -> goals -> depot
-  double saving = 0.0;        // m, the return leg an open (last) trip skips
-  double duration = 0.0;      // s, as a closed trip: travel plus pickup and deliveries
-};
+Trip make_trip(const Scenario& s, std::vector<int> packages) {
+  Trip t;
+  t.packages = std::move(packages);
+  Vec2 at = s.depot;
+  for (int k : t.packages) {
+    t.closed += distance(at, s.goals[k]);
+    at = s.goals[k];
+  }
+  t.closed += distance(at, s.depot);
+  // Ending at the far end skips the longer of the two depot legs.
+  const double first = distance(s.depot, s.goals[t.packages.front()]);
+  const double last = distance(s.goals[t.packages.back()], s.depot);
+  if (first > last) std::reverse(t.packages.begin(), t.packages.end());
+  t.saving = std::max(first, last);
+  t.duration = t.closed / s.speed + static_cast<double>(t.packages.size() + 1) * s.service_time;
+  return t;
+}
 
 std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
   cvrp::CvrpProblem prob;
@@ -37,24 +49,14 @@ std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
   assert(r.status != cvrp::CvrpStatus::kInfeasible);
   std::vector<Trip> trips;
   for (const auto& route : r.solution.routes) {
-    Trip t;
-    for (int c : route) t.packages.push_back(c - 1);
-    Vec2 at = s.depot;
-    for (int k : t.packages) {
-      t.closed += distance(at, s.goals[k]);
-      at = s.goals[k];
-    }
-    t.closed += distance(at, s.depot);
-    // Ending at the far end skips the longer of the two depot legs.
-    const double first = distance(s.depot, s.goals[t.packages.front()]);
-    const double last = distance(s.goals[t.packages.back()], s.depot);
-    if (first > last) std::reverse(t.packages.begin(), t.packages.end());
-    t.saving = std::max(first, last);
-    t.duration = t.closed / s.speed + static_cast<double>(t.packages.size() + 1) * s.service_time;
-    trips.push_back(std::move(t));
+    std::vector<int> packages;
+    for (int c : route) packages.push_back(c - 1);
+    trips.push_back(make_trip(s, std::move(packages)));
   }
   return trips;
 }
+
+namespace {
 
 // Robot m -> its last trip, -1 for an unused robot; exactly `used` robots when used > 0,
 // otherwise as many as minimise distance (at least one).
@@ -91,11 +93,6 @@ std::vector<int> choose_last_trips(const Scenario& s, const std::vector<Trip>& t
   return last;
 }
 
-struct Schedule {
-  std::vector<std::vector<int>> trips_of;  // per robot, trip ids in execution order
-  double makespan = 0.0;                   // s, estimated (end of the last delivery)
-};
-
 // Distance-neutral: the middle trips go, longest first, to the robot that finishes earliest.
 Schedule balance(const Scenario& s, const std::vector<Trip>& trips, const std::vector<int>& last) {
   const int m = s.fleet_size();
@@ -129,7 +126,33 @@ Schedule balance(const Scenario& s, const std::vector<Trip>& trips, const std::v
   return sch;
 }
 
-Plan build_plan(const Scenario& s, const std::vector<Trip>& trips, const Schedule& sch, bool ret) {
+}  // namespace
+
+Schedule assign_trips(const Scenario& s, const std::vector<Trip>& trips, const CvrpMethodParams& p,
+                      double max_makespan, bool* met) {
+  const int k = static_cast<int>(trips.size()), m = s.fleet_size();
+  const int all = std::min(m, k);
+  auto last = choose_last_trips(s, trips, p.return_to_depot, p.fleet == CvrpFleet::kAll ? all : 0);
+  Schedule sch = balance(s, trips, last);
+  *met = true;
+  if (max_makespan > 0.0 && sch.makespan > max_makespan) {
+    // More robots shorten the makespan at a distance cost: take the fewest that meet it.
+    int used = static_cast<int>(std::count_if(last.begin(), last.end(), [](int t) { return t >= 0; }));
+    *met = false;
+    for (++used; used <= all; ++used) {
+      last = choose_last_trips(s, trips, p.return_to_depot, used);
+      sch = balance(s, trips, last);
+      if (sch.makespan <= max_makespan) {
+        *met = true;
+        break;
+      }
+    }
+  }
+  return sch;
+}
+
+Plan build_trip_plan(const Scenario& s, const std::vector<Trip>& trips, const Schedule& sch,
+                     bool ret) {
   Plan plan;
   for (int r = 0; r < s.fleet_size(); ++r) {
     schedule::TimelineBuilder b(r, s.robots[r], s.speed, s.service_time);
@@ -149,8 +172,6 @@ Plan build_plan(const Scenario& s, const std::vector<Trip>& trips, const Schedul
   return plan;
 }
 
-}  // namespace
-
 Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
   if (s.goals.empty()) {
     Plan plan;
@@ -159,27 +180,22 @@ Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
     return plan;
   }
   const auto trips = solve_trips(s, p);
-  const int k = static_cast<int>(trips.size()), m = s.fleet_size();
-  const int all = std::min(m, k);
-  auto last = choose_last_trips(s, trips, p.return_to_depot, p.fleet == CvrpFleet::kAll ? all : 0);
-  Schedule sch = balance(s, trips, last);
-  PlanStatus status = PlanStatus::kOk;
-  if (p.max_makespan > 0.0 && sch.makespan > p.max_makespan) {
-    // More robots shorten the makespan at a distance cost: take the fewest that meet it.
-    int used = static_cast<int>(std::count_if(last.begin(), last.end(), [](int t) { return t >= 0; }));
-    status = PlanStatus::kInfeasible;
-    for (++used; used <= all; ++used) {
-      last = choose_last_trips(s, trips, p.return_to_depot, used);
-      sch = balance(s, trips, last);
-      if (sch.makespan <= p.max_makespan) {
-        status = PlanStatus::kOk;
-        break;
-      }
-    }
+  bool met = true;
+  const Schedule sch = assign_trips(s, trips, p, p.max_makespan, &met);
+  Plan plan = build_trip_plan(s, trips, sch, p.return_to_depot);
+  if (!met) {
+    plan.status = PlanStatus::kInfeasible;
+    plan.reason = makespan_reason(plan.predicted.makespan, p.max_makespan);
   }
-  Plan plan = build_plan(s, trips, sch, p.return_to_depot);
-  plan.status = status;
   return plan;
+}
+
+std::string makespan_reason(double makespan, double max_makespan) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "even with every robot the makespan is %.1f s, more than max_makespan %.1f s",
+                makespan, max_makespan);
+  return buf;
 }
 
 }  // namespace relayfleet::baselines

@@ -24,7 +24,8 @@ struct CvrpMethodParams {
 };
 
 /// Multi-trip capacitated routing from the depot. Status is kInfeasible when max_makespan cannot
-/// be met even with every robot (the plan is still the shortest-makespan one found).
+/// be met even with every robot (the plan is still the one with the most robots tried); the
+/// reason says what makespan was reached.
 Plan plan_cvrp(const Scenario& scenario, const CvrpMethodParams& params);
 
 }  // namespace relayfleet::baselines

@@ -1,0 +1,47 @@
+#pragma once
+// Internal to the cvrp method (docs/cvrp.md): the trips the route solver gives, their
+// assignment to robots and the timelines built from them.
+
+#include <string>
+#include <vector>
+
+#include "planner/baselines/cvrp_method.hpp"
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::baselines {
+
+struct Trip {
+  std::vector<int> packages;  // visiting order; the longer depot leg is the last one
+  double closed = 0.0;        // m, depot -> goals -> depot
+  double saving = 0.0;        // m, the return leg an open (last) trip skips
+  double duration = 0.0;      // s, as a closed trip: travel plus pickup and deliveries
+};
+
+struct Schedule {
+  std::vector<std::vector<int>> trips_of;  // per robot, trip ids in execution order
+  double makespan = 0.0;                   // s, estimated (end of the last delivery)
+};
+
+/// The trip through `packages` in that order or reversed, whichever ends on the longer depot leg.
+Trip make_trip(const Scenario& scenario, std::vector<int> packages);
+
+/// Closed CVRP on the depot and every goal of the scenario, by the route solver.
+/// Precondition: at least one goal.
+std::vector<Trip> solve_trips(const Scenario& scenario, const CvrpMethodParams& params);
+
+/// Trips to robots: the distance-optimal last trips (every robot with fleet=all), the other trips
+/// balanced over the robots used; while the makespan exceeds `max_makespan` (s, 0 = none) one
+/// robot more. *met is false when even every robot cannot meet it (the last schedule tried is
+/// returned).
+Schedule assign_trips(const Scenario& scenario, const std::vector<Trip>& trips,
+                      const CvrpMethodParams& params, double max_makespan, bool* met);
+
+/// Every robot's timeline: to the depot, then its trips in order, the last one open unless `ret`.
+Plan build_trip_plan(const Scenario& scenario, const std::vector<Trip>& trips,
+                     const Schedule& schedule, bool ret);
+
+/// The reason of a plan whose makespan (s) stays above max_makespan (s) with every robot.
+std::string makespan_reason(double makespan, double max_makespan);
+
+}  // namespace relayfleet::baselines
