@@ -86,4 +86,13 @@ std::string breach_summary(const std::vector<LimitBreach>& breaches) {
   return text;
 }
 
+bool report_breaches(const Scenario& s, Plan* plan) {
+  if (!s.has_limits()) return false;
+  const auto breaches = find_limit_breaches(s, *plan);
+  if (breaches.empty()) return false;
+  if (plan->status == PlanStatus::kOk) plan->status = PlanStatus::kInfeasible;
+  if (plan->reason.empty()) plan->reason = breach_summary(breaches);
+  return true;
+}
+
 }  // namespace relayfleet::limits

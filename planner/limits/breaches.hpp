@@ -28,4 +28,9 @@ std::vector<LimitBreach> find_limit_breaches(const Scenario& scenario, const Pla
 /// A one-line reason for a plan's `reason` field: the first breach and how many more.
 std::string breach_summary(const std::vector<LimitBreach>& breaches);
 
+/// Says honestly that a plan breaks a limit, leaving its actions as they are: an ok plan with a
+/// breach becomes kInfeasible, and a plan with a breach and no reason gets breach_summary as its
+/// reason. Returns whether it breaks a limit. Nothing is checked without limits.
+bool report_breaches(const Scenario& scenario, Plan* plan);
+
 }  // namespace relayfleet::limits

@@ -7,6 +7,7 @@
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/suggest.hpp"
+#include "planner/limits/breaches.hpp"
 #include "planner/vcst/vcst.hpp"
 
 namespace relayfleet::methods {
@@ -204,6 +205,8 @@ Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamV
   plan.method = method.name;
   plan.params = params.list();
   plan.planner_seconds = std::chrono::duration<double>(t1 - t0).count();
+  // The last word on the limits: no method's plan is ok while it breaks one.
+  limits::report_breaches(scenario, &plan);
   return plan;
 }
 

@@ -6,6 +6,7 @@
 #include "planner/assign/lap.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
+#include "planner/limits/breaches.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 #include "planner/vcst/gmm.hpp"
 #include "planner/vcst/relay_graph.hpp"
@@ -101,6 +102,8 @@ Plan plan_from_structure(const Scenario& s, Structure st, const VcstParams& p) {
   plan.cell_robot = std::move(st.cell_robot);
   plan.predicted = schedule::predict(s, plan.timelines);
   plan.status = PlanStatus::kOk;
+  // VCST plans as if there were no limits, then says whether the plan breaks one.
+  limits::report_breaches(s, &plan);
   return plan;
 }
 
