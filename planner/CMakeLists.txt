@@ -13,6 +13,7 @@ add_library(relayfleet_planner STATIC
   world/sampler.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp
+  baselines/direct_limits.cpp
   baselines/hungarian.cpp
   bounds/lower_bound.cpp
   check/validator.cpp

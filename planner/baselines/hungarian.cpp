@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "planner/assign/lap.hpp"
+#include "planner/baselines/direct_limits.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::baselines {
@@ -99,8 +100,128 @@ void execute_round(const Scenario& s, const std::vector<std::vector<int>>& batch
   }
 }
 
+// Where a robot is and what it has used of its range (m) and the deadline (s) while a round is
+// built: after its last delivery so far.
+struct Budget {
+  Vec2 at;
+  double distance = 0.0;  // m
+  double time = 0.0;      // s
+};
+
+// The limits a round is built under: the zones as robot x package permissions, and whether each
+// robot must keep the range to drive back to the depot.
+struct RoundLimits {
+  const Scenario& s;
+  bool ret = false;
+  std::vector<char> allowed;  // allowed[m * N + k]: may_serve(s, m, k)
+
+  RoundLimits(const Scenario& scenario, bool return_to_depot) : s(scenario), ret(return_to_depot) {
+    for (int m = 0; m < s.fleet_size(); ++m) {
+      for (int k = 0; k < s.packages(); ++k) allowed.push_back(may_serve(s, m, k) ? 1 : 0);
+    }
+  }
+
+  // The leg (m) robot m, at `b`, drives to deliver package k next: through the depot when
+  // `via_depot`, else straight on.
+  double leg(const Budget& b, int k, bool via_depot) const {
+    const Vec2 g = s.goals[k];
+    return via_depot ? distance(b.at, s.depot) + distance(s.depot, g) : distance(b.at, g);
+  }
+
+  // The budget after that delivery (a pickup first when `via_depot`).
+  Budget after(const Budget& b, int k, bool via_depot) const {
+    const double d = leg(b, k, via_depot);
+    const int services = via_depot ? 2 : 1;
+    return {s.goals[k], b.distance + d, b.time + d / s.speed + services * s.service_time};
+  }
+
+  // True when robot m may deliver k next and stay within its zone, its range (keeping the drive
+  // back when `ret`) and the deadline.
+  bool fits(int m, const Budget& b, int k, bool via_depot) const {
+    if (!allowed[static_cast<std::size_t>(m) * s.packages() + k]) return false;
+    const Budget next = after(b, k, via_depot);
+    const double back = ret ? distance(next.at, s.depot) : 0.0;
+    return within_limit(next.distance + back, s.range_of(m)) && within_limit(next.time, s.deadline);
+  }
+};
+
+// assign_step under the limits: a pair the robot cannot take (RoundLimits::fits) costs more than
+// any whole matching and is dropped afterwards, so the assignment serves as many robots as it
+// can and, among those matchings, the cheapest. Returns row -> package id (-1: none).
+std::vector<int> assign_step_within_limits(const RoundLimits& lim, const std::vector<int>& robots,
+                                           const std::vector<Budget>& budgets, bool via_depot,
+                                           const std::vector<int>& remaining) {
+  assign::CostMatrix cm{static_cast<int>(robots.size()), static_cast<int>(remaining.size()), {}};
+  std::vector<char> barred;
+  double worst = 0.0;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    for (int k : remaining) {
+      cm.cost.push_back(lim.leg(budgets[r], k, via_depot));
+      barred.push_back(lim.fits(robots[r], budgets[r], k, via_depot) ? 0 : 1);
+      worst = std::max(worst, cm.cost.back());
+    }
+  }
+  const double bar = (worst + 1.0) * (std::min(cm.rows, cm.cols) + 1.0);
+  for (std::size_t i = 0; i < barred.size(); ++i) {
+    if (barred[i]) cm.cost[i] = bar;
+  }
+  const auto row_to_col = assign::solve_assignment(cm);
+  std::vector<int> pick(robots.size(), -1);
+  for (std::size_t r = 0; r < row_to_col.size(); ++r) {
+    const int c = row_to_col[r];
+    if (c >= 0 && !barred[r * remaining.size() + c]) pick[r] = remaining[c];
+  }
+  return pick;
+}
+
+// The rounds of plan_rounds within the scenario's limits: a robot is offered only packages it
+// can still deliver within its zone, range and the deadline; the packages no robot can take any
+// more are unserved (docs/baselines.md, "Operating limits").
+Plan plan_rounds_within_limits(const Scenario& s, const HungarianParams& p, int per_robot) {
+  const RoundLimits lim(s, p.return_to_depot);
+  auto builders = start_builders(s);
+  std::vector<int> remaining(s.goals.size());
+  for (std::size_t k = 0; k < remaining.size(); ++k) remaining[k] = static_cast<int>(k);
+  std::vector<char> taken(s.goals.size(), 0);
+  while (!remaining.empty()) {
+    std::vector<std::vector<int>> batches(builders.size());
+    std::vector<int> active(builders.size());
+    std::vector<Budget> budgets(builders.size());
+    for (std::size_t r = 0; r < builders.size(); ++r) {
+      active[r] = static_cast<int>(r);
+      budgets[r] = {builders[r].position(), builders[r].distance(), builders[r].time()};
+    }
+    bool any = false;
+    for (int step = 0; step < per_robot && !remaining.empty() && !active.empty(); ++step) {
+      const auto pick = assign_step_within_limits(lim, active, budgets, step == 0, remaining);
+      std::vector<int> next_active;
+      std::vector<Budget> next_budgets;
+      for (std::size_t i = 0; i < active.size(); ++i) {
+        if (pick[i] < 0) continue;
+        batches[active[i]].push_back(pick[i]);
+        taken[pick[i]] = 1;
+        next_active.push_back(active[i]);
+        next_budgets.push_back(lim.after(budgets[i], pick[i], step == 0));
+        any = true;
+      }
+      remove_taken(&remaining, taken);
+      active = std::move(next_active);
+      budgets = std::move(next_budgets);
+    }
+    if (!any) break;  // no robot can take another package
+    execute_round(s, batches, builders);
+  }
+  Plan plan = finish(s, builders, p);
+  if (!remaining.empty()) {
+    const bool ret = p.return_to_depot;
+    report_unserved(s, remaining, lone_trip_problems(s, ret), ret, &plan);
+  }
+  return plan;
+}
+
 Plan plan_rounds(const Scenario& s, const HungarianParams& p, int per_robot) {
   assert(find_scenario_problems(s).empty());
+  if (s.has_limits()) return plan_rounds_within_limits(s, p, per_robot);
   auto builders = start_builders(s);
   std::vector<int> remaining(s.goals.size());
   for (std::size_t k = 0; k < remaining.size(); ++k) remaining[k] = static_cast<int>(k);

@@ -10,6 +10,10 @@ struct HungarianParams {
   bool return_to_depot = false;  // after its last delivery a robot drives back to the depot
 };
 
+// Under zones, range or deadline both plan within them (docs/baselines.md, "Operating limits"):
+// packages no robot can take within its limits are left out, and the plan is then kInfeasible
+// with a reason and the packages in Plan::unserved.
+
 /// Rounds of optimal assignment of every robot to a remaining package on cost
 /// |position - S| + |S - g|; each trip carries one package straight from S to its goal and
 /// the robot starts its next trip where it stopped.
