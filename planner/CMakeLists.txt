@@ -38,6 +38,8 @@ add_library(relayfleet_planner STATIC
   cvrp/solver.cpp
   cvrp/swap_star.cpp
   baselines/cvrp_method.cpp
+  baselines/cvrp_limits.cpp
+  baselines/trip_repair.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relayfleet_planner PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS})

@@ -173,6 +173,7 @@ Plan build_trip_plan(const Scenario& s, const std::vector<Trip>& trips, const Sc
 }
 
 Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
+  if (s.has_limits()) return plan_cvrp_within_limits(s, p);
   if (s.goals.empty()) {
     Plan plan;
     for (int r = 0; r < s.fleet_size(); ++r) plan.timelines.push_back({r, {}});

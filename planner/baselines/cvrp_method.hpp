@@ -24,8 +24,9 @@ struct CvrpMethodParams {
 };
 
 /// Multi-trip capacitated routing from the depot. Status is kInfeasible when max_makespan cannot
-/// be met even with every robot (the plan is still the one with the most robots tried); the
-/// reason says what makespan was reached.
+/// be met even with every robot (the plan is still the one with the most robots tried), or when
+/// some packages cannot be served within zones, range and deadline (docs/cvrp.md, "Operating
+/// limits"): they are in Plan::unserved, the reason names the first.
 Plan plan_cvrp(const Scenario& scenario, const CvrpMethodParams& params);
 
 }  // namespace relayfleet::baselines

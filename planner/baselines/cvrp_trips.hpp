@@ -1,6 +1,6 @@
 #pragma once
 // Internal to the cvrp method (docs/cvrp.md): the trips the route solver gives, their
-// assignment to robots and the timelines built from them.
+// assignment to robots, the repair under the operating limits and the timelines built from them.
 
 #include <string>
 #include <vector>
@@ -41,7 +41,18 @@ Schedule assign_trips(const Scenario& scenario, const std::vector<Trip>& trips,
 Plan build_trip_plan(const Scenario& scenario, const std::vector<Trip>& trips,
                      const Schedule& schedule, bool ret);
 
+/// The repair step (docs/cvrp.md, "Operating limits"): takes trips off robots whose range or the
+/// deadline they break, then gives each to the robot that can take it within its range and the
+/// deadline at the least extra distance, splitting a trip in two when no robot can take it whole.
+/// Every robot of `scenario` may serve every trip (zones are dealt with before). Trips may be
+/// appended to `trips`. Returns the packages no robot can take even alone, increasing.
+std::vector<int> repair_schedule(const Scenario& scenario, bool ret, std::vector<Trip>* trips,
+                                 Schedule* schedule);
+
 /// The reason of a plan whose makespan (s) stays above max_makespan (s) with every robot.
 std::string makespan_reason(double makespan, double max_makespan);
+
+/// plan_cvrp for a scenario with operating limits (docs/cvrp.md, "Operating limits").
+Plan plan_cvrp_within_limits(const Scenario& scenario, const CvrpMethodParams& params);
 
 }  // namespace relayfleet::baselines

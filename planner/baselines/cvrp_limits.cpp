@@ -1,0 +1,110 @@
+// The cvrp method under the operating limits (docs/cvrp.md, "Operating limits"): packages no
+// robot can deliver alone are unserved; the others are routed per zone that holds the depot,
+// trips assigned to that zone's robots with the deadline as the makespan limit, then repaired
+// for range and deadline.
+
+#include <algorithm>
+
+#include "planner/baselines/cvrp_trips.hpp"
+#include "planner/baselines/direct_limits.hpp"
+#include "planner/limits/zones.hpp"
+
+namespace relayfleet::baselines {
+namespace {
+
+// Robots that pick up at the depot together and the packages they serve (ids of the scenario).
+struct Group {
+  std::vector<int> robots;
+  std::vector<int> packages;
+};
+
+// One group without zones; with zones one per zone holding the depot and a robot. A package goes
+// to the first group with a robot that can deliver it alone; `why[k]` not empty: to none.
+std::vector<Group> group_by_zone(const Scenario& s, const std::vector<std::string>& why, bool ret) {
+  std::vector<Group> groups;
+  if (!s.has_zones()) {
+    groups.emplace_back();
+    for (int m = 0; m < s.fleet_size(); ++m) groups.back().robots.push_back(m);
+  } else {
+    for (int z : limits::zones_containing(s, s.depot)) {
+      if (!s.zones[z].robots.empty()) groups.push_back({s.zones[z].robots, {}});
+    }
+  }
+  for (int k = 0; k < s.packages(); ++k) {
+    if (!why[k].empty()) continue;
+    for (Group& g : groups) {
+      const bool can = std::any_of(g.robots.begin(), g.robots.end(),
+                                   [&](int m) { return can_deliver_alone(s, m, k, ret); });
+      if (can) {
+        g.packages.push_back(k);
+        break;
+      }
+    }
+  }
+  return groups;
+}
+
+// The group's own scenario: its robots and goals, renumbered from 0, no zones.
+Scenario group_scenario(const Scenario& s, const Group& g) {
+  Scenario sub;
+  sub.workspace = s.workspace;
+  sub.depot = s.depot;
+  sub.capacity = s.capacity;
+  sub.speed = s.speed;
+  sub.service_time = s.service_time;
+  sub.seed = s.seed;
+  sub.world = s.world;
+  sub.deadline = s.deadline;
+  for (int m : g.robots) {
+    sub.robots.push_back(s.robots[m]);
+    if (!s.range.empty()) sub.range.push_back(s.range[m]);
+  }
+  for (int k : g.packages) sub.goals.push_back(s.goals[k]);
+  return sub;
+}
+
+}  // namespace
+
+Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
+  const bool ret = p.return_to_depot;
+  const auto why = lone_trip_problems(s, ret);
+  std::vector<int> unserved;
+  for (int k = 0; k < s.packages(); ++k) {
+    if (!why[k].empty()) unserved.push_back(k);
+  }
+  // The deadline is a makespan limit the assignment tries to meet with more robots.
+  double target = s.deadline < kUnlimited ? s.deadline : 0.0;
+  if (p.max_makespan > 0.0)
+    target = target > 0.0 ? std::min(target, p.max_makespan) : p.max_makespan;
+
+  std::vector<Trip> trips;
+  Schedule all;
+  all.trips_of.assign(s.fleet_size(), {});
+  for (const Group& g : group_by_zone(s, why, ret)) {
+    if (g.packages.empty()) continue;
+    const Scenario sub = group_scenario(s, g);
+    std::vector<Trip> own = solve_trips(sub, p);
+    bool met = true;
+    Schedule sch = assign_trips(sub, own, p, target, &met);
+    for (int k : repair_schedule(sub, ret, &own, &sch)) unserved.push_back(g.packages[k]);
+    // Back to the scenario's package and robot ids.
+    const int offset = static_cast<int>(trips.size());
+    for (Trip& t : own) {
+      for (int& k : t.packages) k = g.packages[k];
+      trips.push_back(std::move(t));
+    }
+    for (std::size_t r = 0; r < g.robots.size(); ++r) {
+      for (int t : sch.trips_of[r]) all.trips_of[g.robots[r]].push_back(offset + t);
+    }
+  }
+  Plan plan = build_trip_plan(s, trips, all, ret);
+  report_unserved(s, unserved, why, ret, &plan);
+  if (plan.status == PlanStatus::kOk && p.max_makespan > 0.0 &&
+      !within_limit(plan.predicted.makespan, p.max_makespan)) {
+    plan.status = PlanStatus::kInfeasible;
+    plan.reason = makespan_reason(plan.predicted.makespan, p.max_makespan);
+  }
+  return plan;
+}
+
+}  // namespace relayfleet::baselines
