@@ -12,7 +12,9 @@ add_executable(relayfleet_tests
   planner/bounds/test_lower_bound.cpp
   planner/baselines/test_hungarian.cpp
   planner/baselines/test_cvrp_method.cpp
+  planner/baselines/test_direct_limits.cpp
   planner/check/test_validator.cpp
+  planner/methods/test_limits.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp
