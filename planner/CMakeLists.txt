@@ -14,6 +14,7 @@ add_library(relayfleet_planner STATIC
   world/sampler.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp
+  baselines/direct_limits.cpp
   baselines/hungarian.cpp
   bounds/lower_bound.cpp
   check/validator.cpp
@@ -38,6 +39,8 @@ add_library(relayfleet_planner STATIC
   cvrp/solver.cpp
   cvrp/swap_star.cpp
   baselines/cvrp_method.cpp
+  baselines/cvrp_limits.cpp
+  baselines/trip_repair.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relayfleet_planner PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
