@@ -16,6 +16,7 @@ add_library(relayfleet_planner STATIC
   methods/registry.cpp
   geometry/voronoi.cpp
   vcst/gmm.cpp
+  vcst/gmm_em.cpp
   vcst/lloyd.cpp
   vcst/relay_graph.cpp
   vcst/steiner_reference.cpp
@@ -36,7 +37,7 @@ add_library(relayfleet_planner STATIC
   baselines/cvrp_method.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(relayfleet_planner PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
+target_link_libraries(relayfleet_planner PRIVATE Eigen3::Eigen)
 
 # relayfleet_io: the edge where files become plain structs and back. Only here are
 # yaml-cpp and nlohmann-json seen.

@@ -34,8 +34,8 @@ std::vector<ParamSpec> vcst_param_specs(vcst::Variant variant) {
     p.push_back({"gmm_k", ParamType::kInt, "0",
                  "GMM components fitted to the goals; 0 = chosen by BIC over 1..gmm_k_max", {}, 0, 64});
     p.push_back({"gmm_k_max", ParamType::kInt, "8", "upper end of the BIC search", {}, 1, 64});
-    p.push_back({"gmm_points", ParamType::kInt, "500",
-                 "fit the GMM to at most this many goals (a seeded random subset)", {}, 10, 1e7});
+    p.push_back({"gmm_points", ParamType::kInt, "0",
+                 "0 = fit the GMM to every goal; else to at most this many (a seeded random subset)", {}, 0, 1e7});
     p.push_back({"seed", ParamType::kInt, "1",
                  "seed of the EM initialisation and of Lloyd's Monte Carlo samples", {}, 0, 9007199254740992.0});
   }

@@ -23,19 +23,18 @@ struct Gmm {
 };
 
 struct GmmParams {
-  int k = 0;               // components; 0 = choose by BIC over 1..k_max
-  int k_max = 8;           // upper end of the BIC search
-  int max_iterations = 100;
-  double tolerance = 1e-3; // EM stops when the log-likelihood gains less than this, relatively
-  int max_points = 500;    // fit on at most this many points (a seeded random subset)
-  std::uint64_t seed = 1;  // fixes the EM initialisation: same points and seed, same fit
+  int k = 0;                  // components; 0 = choose by BIC over 1..k_max
+  int k_max = 8;              // upper end of the BIC search
+  int max_iterations = 1000;  // EM steps per K at most
+  double tolerance = 1e-6;    // EM stops when the log-likelihood gains at most this per point (nats)
+  int max_points = 0;         // 0 = fit every point; else at most this many (a seeded random subset)
+  std::uint64_t seed = 1;     // fixes the EM initialisation: same points and seed, same fit
 };
 
-/// Fits a GMM to the points by EM (OpenCV's cv::ml::EM, full covariances). With fewer
-/// distinct points than components, K is reduced. More than max_points points are first thinned to a
-/// seeded random subset of max_points: OpenCV's EM costs about 0.1-0.2 ms per point for a BIC
-/// search over 8 K, and a demand summary needs no more. Precondition: points
-/// is not empty.
+/// Fits a GMM with full covariances to the points by the project's own EM (docs/method.md
+/// §2.1): greedy k-means++ start seeded from (seed, K), covariance eigenvalues floored, K chosen
+/// by BIC unless fixed. With fewer distinct points than components, K is reduced. Every point
+/// is used unless max_points > 0 caps them. Precondition: points is not empty.
 Gmm fit_gmm(const std::vector<Vec2>& points, const GmmParams& params);
 
 /// Mixture density at p (1/m^2).

@@ -21,7 +21,7 @@ struct VcstParams {
   double lambda_svc = 1.0;    // weight of relay service time in the trunk cost (docs/design.md §3.4)
   int gmm_k = 0;              // GMM components; 0 = chosen by BIC over 1..gmm_k_max
   int gmm_k_max = 8;          // upper end of the BIC search
-  int gmm_points = 500;       // the GMM is fitted to at most this many goals (a seeded random subset)
+  int gmm_points = 0;         // 0 = fit the GMM to every goal, else to at most this many (seeded subset)
   std::uint64_t seed = 1;     // EM initialisation and Lloyd's Monte Carlo samples
   int lloyd_iters = 20;       // Lloyd iterations (gmm-lloyd)
   int lloyd_samples = 10000;  // Monte Carlo points of the GMM for the centroids (gmm-lloyd)
