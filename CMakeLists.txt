@@ -25,8 +25,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# The planner uses OpenCV's EM for the goals' Gaussian mixture (docs/design.md §3.2).
-find_package(OpenCV REQUIRED COMPONENTS core ml imgproc imgcodecs videoio)
+# The renderer uses OpenCV for text on frames and PNG files (docs/renderer.md); the planner uses none.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(box2d REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
