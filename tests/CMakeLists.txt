@@ -14,6 +14,7 @@ add_executable(relayfleet_tests
   planner/core/test_scenario.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp
+  planner/vcst/test_gmm_em.cpp
   planner/vcst/test_steiner.cpp
   planner/vcst/test_tour.cpp
   planner/vcst/test_vcst.cpp

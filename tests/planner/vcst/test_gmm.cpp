@@ -1,8 +1,8 @@
+// Density, relay objective, relay point, sampling and Lloyd on a GMM; the fit is in test_gmm_em.cpp.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -17,64 +17,6 @@ namespace {
 std::vector<Vec2> square(double side) { return {{0, 0}, {side, 0}, {side, side}, {0, side}}; }
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-// Box-Muller; test data only need to be reproducible on this platform.
-double normal(std::mt19937_64& rng) {
-  const double u = 1.0 - uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * uniform01(rng));
-}
-
-struct Blob {
-  Vec2 mean;
-  double sx, sy, rho;  // standard deviations (m) and correlation
-};
-
-std::vector<Vec2> draw_blobs(const std::vector<Blob>& blobs, int per_blob, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<Vec2> pts;
-  for (int i = 0; i < per_blob; ++i) {
-    for (const Blob& b : blobs) {
-      const double z1 = normal(rng), z2 = normal(rng);
-      pts.push_back({b.mean.x + b.sx * z1,
-                     b.mean.y + b.sy * (b.rho * z1 + std::sqrt(1 - b.rho * b.rho) * z2)});
-    }
-  }
-  return pts;
-}
-
-const std::vector<Blob> kThreeBlobs = {
-    {{10, 10}, 2.0, 1.0, 0.3}, {{40, 12}, 1.5, 2.5, -0.4}, {{25, 40}, 2.0, 2.0, 0.0}};
-
-bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-bool same_fit(const Gmm& a, const Gmm& b) {
-  if (a.components.size() != b.components.size() || !bitwise_equal(a.bic, b.bic)) return false;
-  for (std::size_t k = 0; k < a.components.size(); ++k) {
-    const Gaussian2& p = a.components[k];
-    const Gaussian2& q = b.components[k];
-    if (!bitwise_equal(p.weight, q.weight) || !bitwise_equal(p.mean.x, q.mean.x) ||
-        !bitwise_equal(p.mean.y, q.mean.y) || !bitwise_equal(p.cxx, q.cxx) ||
-        !bitwise_equal(p.cxy, q.cxy) || !bitwise_equal(p.cyy, q.cyy)) {
-      return false;
-    }
-  }
-  return true;
-}
-
-void require_valid(const Gmm& gmm) {
-  REQUIRE_FALSE(gmm.components.empty());
-  double total = 0.0;
-  for (const Gaussian2& g : gmm.components) {
-    CHECK(g.weight > 0.0);
-    CHECK(g.cxx > 0.0);
-    CHECK(g.cxx * g.cyy - g.cxy * g.cxy > 0.0);
-    CHECK(std::isfinite(g.mean.x));
-    CHECK(std::isfinite(g.mean.y));
-    total += g.weight;
-  }
-  CHECK(total == Approx(1.0).margin(1e-12));
-  CHECK(std::isfinite(gmm.bic));
-}
 
 Gmm random_mixture(std::mt19937_64& rng, int k) {
   Gmm gmm;
@@ -92,114 +34,10 @@ Gmm random_mixture(std::mt19937_64& rng, int k) {
 
 }  // namespace
 
-TEST_CASE("gmm: BIC recovers three well-separated Gaussians") {
-  const std::vector<Vec2> pts = draw_blobs(kThreeBlobs, 200, 7);
-  const Gmm gmm = fit_gmm(pts, GmmParams{});
-  require_valid(gmm);
-  REQUIRE(gmm.components.size() == 3);
-  // Components are ordered by mean x: blob 0 (x=10), blob 2 (x=25), blob 1 (x=40).
-  const int order[3] = {0, 2, 1};
-  for (int k = 0; k < 3; ++k) {
-    const Gaussian2& g = gmm.components[static_cast<std::size_t>(k)];
-    const Blob& b = kThreeBlobs[static_cast<std::size_t>(order[k])];
-    CHECK(distance(g.mean, b.mean) < 0.5);
-    CHECK(g.weight == Approx(1.0 / 3.0).margin(0.02));
-    CHECK(std::sqrt(g.cxx) == Approx(b.sx).epsilon(0.15));
-    CHECK(std::sqrt(g.cyy) == Approx(b.sy).epsilon(0.15));
-    CHECK(g.cxy / std::sqrt(g.cxx * g.cyy) == Approx(b.rho).margin(0.12));
-  }
-}
-
-TEST_CASE("gmm: bic is -2 logL + (6K - 1) ln n") {
-  const std::vector<Vec2> pts = draw_blobs(kThreeBlobs, 50, 3);
-  const Gmm gmm = fit_gmm(pts, GmmParams{});
-  const double k = static_cast<double>(gmm.components.size());
-  const double n = static_cast<double>(pts.size());
-  CHECK(gmm.bic == Approx(-2.0 * gmm_log_likelihood(gmm, pts) + (6.0 * k - 1.0) * std::log(n)));
-}
-
-TEST_CASE("gmm: a fixed k is honoured") {
-  const std::vector<Vec2> pts = draw_blobs(kThreeBlobs, 100, 11);
-  for (int k : {1, 2, 3, 5, 8}) {
-    GmmParams params;
-    params.k = k;
-    const Gmm gmm = fit_gmm(pts, params);
-    require_valid(gmm);
-    CHECK(static_cast<int>(gmm.components.size()) == k);
-  }
-  // More components than distinct points: K is clamped.
-  GmmParams params;
-  params.k = 6;
-  CHECK(fit_gmm({{0, 0}, {1, 0}, {0, 1}, {1, 0}}, params).components.size() <= 3);
-}
-
-TEST_CASE("gmm: the same points and seed give a bitwise identical fit") {
-  const std::vector<Vec2> pts = draw_blobs(kThreeBlobs, 50, 5);
-  const std::vector<Vec2> other = draw_blobs({{{0, 0}, 5, 5, 0}, {{9, 3}, 1, 1, 0}}, 40, 6);
-  GmmParams params;
-  params.seed = 42;
-  const Gmm first = fit_gmm(pts, params);
-  const Gmm second = fit_gmm(pts, params);
-  CHECK(same_fit(first, second));
-  (void)fit_gmm(other, params);
-  (void)fit_gmm(other, GmmParams{});
-  CHECK(same_fit(first, fit_gmm(pts, params)));
-
-  // The K = 3 candidate of the BIC search is seeded like a fixed-k fit with k = 3.
-  REQUIRE(first.components.size() == 3);
-  GmmParams fixed = params;
-  fixed.k = 3;
-  CHECK(same_fit(first, fit_gmm(pts, fixed)));
-}
-
-TEST_CASE("gmm: tiny and degenerate inputs") {
-  SECTION("one point: one tiny isotropic component on it") {
-    const Gmm gmm = fit_gmm({{3, 4}}, GmmParams{});
-    require_valid(gmm);
-    REQUIRE(gmm.components.size() == 1);
-    const Gaussian2& g = gmm.components[0];
-    CHECK(g.mean == Vec2{3, 4});
-    CHECK(g.cxx == g.cyy);
-    CHECK(g.cxy == 0.0);
-    CHECK(g.cxx < 1e-3);
-  }
-  SECTION("identical points") {
-    const Gmm gmm = fit_gmm(std::vector<Vec2>(7, Vec2{-2, 5}), GmmParams{});
-    require_valid(gmm);
-    REQUIRE(gmm.components.size() == 1);
-    CHECK(gmm.components[0].mean == Vec2{-2, 5});
-    CHECK(gmm.components[0].cxx < 1e-3);
-  }
-  SECTION("two and three points, by BIC and with a fixed k") {
-    const std::vector<std::vector<Vec2>> inputs = {
-        {{0, 0}, {10, 0}}, {{0, 0}, {10, 0}, {5, 8}}, {{0, 0}, {1, 1}, {2, 2}}};
-    for (const auto& pts : inputs) {
-      for (int k : {0, 1, 2, 3, 8}) {
-        GmmParams params;
-        params.k = k;
-        const Gmm gmm = fit_gmm(pts, params);
-        require_valid(gmm);
-        CHECK(gmm.components.size() <= pts.size());
-        CHECK(gmm_density(gmm, pts[0]) > 0.0);
-      }
-    }
-  }
-  SECTION("collinear points keep positive definite covariances") {
-    std::vector<Vec2> pts;
-    for (int i = 0; i < 60; ++i) pts.push_back({0.5 * i, 2.0 + 0.25 * i});
-    require_valid(fit_gmm(pts, GmmParams{}));
-  }
-  SECTION("far from the origin") {
-    std::vector<Vec2> pts = draw_blobs(kThreeBlobs, 60, 9);
-    for (Vec2& p : pts) p = p + Vec2{5e5, -3e5};
-    const Gmm gmm = fit_gmm(pts, GmmParams{});
-    require_valid(gmm);
-    CHECK(gmm.components.size() == 3);
-  }
-}
-
 TEST_CASE("gmm: the density integrates to one") {
-  const Gmm gmm = fit_gmm(draw_blobs(kThreeBlobs, 60, 2), GmmParams{});
+  Gmm gmm;
+  gmm.components = {{0.3, {10, 10}, 4.0, 0.6, 1.0}, {0.45, {40, 12}, 2.25, -1.5, 6.25},
+                    {0.25, {25, 40}, 4.0, 0.0, 4.0}};
   double sum = 0.0;
   const double h = 0.25;
   for (double x = -20; x < 70; x += h) {
