@@ -4,7 +4,6 @@
 #include "planner/vcst/gmm.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
