@@ -34,8 +34,9 @@ std::vector<ParamSpec> vcst_param_specs(vcst::Variant variant) {
     p.push_back(int_param("gmm_k", 0, 0, 64,
                           "GMM components fitted to the goals; 0 = chosen by BIC over 1..gmm_k_max"));
     p.push_back(int_param("gmm_k_max", 8, 1, 64, "upper end of the BIC search"));
-    p.push_back(int_param("gmm_points", 500, 10, 1e7,
-                          "fit the GMM to at most this many goals (a seeded random subset)"));
+    p.push_back(int_param("gmm_points", 0, 0, 1e7,
+                          "0 = fit the GMM to every goal; else to at most this many (a seeded "
+                          "random subset)"));
     p.push_back(int_param("seed", 1, 0, 9007199254740992.0,
                           "seed of the EM initialisation and of Lloyd's Monte Carlo samples"));
   }
