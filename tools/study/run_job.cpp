@@ -40,7 +40,9 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
         o.label, to_string(o.run.plan.status), fixed(p.fleet_distance, 1),
         fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
         fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
-        fixed(lb.lower_bound, 1), fixed(pct(p.fleet_distance, lb.lower_bound), 1),
+        fixed(lb.lower_bound, 1),
+        // The bound is for plans that deliver everything: a partial plan has no gap to it.
+        o.run.plan.unserved.empty() ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
         std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
         bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
         o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"};
