@@ -75,3 +75,30 @@ TEST_CASE("limit worlds: every plan is within its limits or says why it is not",
     }
   }
 }
+
+TEST_CASE("paper worlds in Voronoi zones: vcst-rcp keeps to its cells, cvrp says why it cannot",
+          "[limits][slow]") {
+  sim::SimConfig config;
+  config.dt = 0.25;
+  const methods::MethodInfo& rcp = *methods::find_method("vcst-rcp");
+  const methods::MethodInfo& cvrp = *methods::find_method("cvrp");
+  for (const std::string& file : testing::world_files()) {
+    world::World w = io::load_world_file(file);
+    w.zones.mode = world::ZoneMode::kVoronoi;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Scenario s = world::sample_scenario(w, seed);
+      INFO(w.name << " seed " << seed);
+      const Plan plan = methods::run_method(rcp, s, quick_params(rcp));
+      CHECK(plan.status == PlanStatus::kOk);
+      CHECK(check::validate_plan(s, plan).empty());
+      const sim::SimLog log = sim::simulate(s, plan, config);
+      INFO(kinds_of(log.summary));
+      CHECK(log.summary.violations == 0);
+      CHECK(log.summary.delivered == s.packages());
+      const Plan direct = methods::run_method(cvrp, s, quick_params(cvrp));
+      CHECK(direct.status == PlanStatus::kInfeasible);
+      CHECK_FALSE(direct.reason.empty());
+      CHECK_FALSE(direct.unserved.empty());
+    }
+  }
+}
