@@ -22,22 +22,11 @@ using namespace relayfleet;
 using relayfleet::schedule::TimelineBuilder;
 using relayfleet::testing::hand_plan;
 using relayfleet::testing::hand_scenario;
+using relayfleet::testing::kind_count;
 using relayfleet::testing::rectangle;
+using relayfleet::testing::violations_text;
 
 namespace {
-
-int kind_count(const sim::SimLog& log, const std::string& violation) {
-  const auto it = log.summary.violation_kinds.find(violation);
-  return it == log.summary.violation_kinds.end() ? 0 : it->second;
-}
-
-std::string violations_text(const sim::SimLog& log) {
-  std::string out;
-  for (const auto& e : log.events) {
-    if (e.kind == "violation") out += e.violation + ": " + e.message + "\n";
-  }
-  return out;
-}
 
 std::vector<const sim::SimEvent*> violations_of(const sim::SimLog& log, const std::string& kind) {
   std::vector<const sim::SimEvent*> out;

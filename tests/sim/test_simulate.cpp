@@ -12,36 +12,18 @@
 #include "sim/io/log_jsonl.hpp"
 #include "sim/physics.hpp"
 #include "sim/simulate.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
 using relayfleet::schedule::TimelineBuilder;
 using relayfleet::testing::hand_scenario;
+using relayfleet::testing::hand_plan;
+using relayfleet::testing::kind_count;
 using relayfleet::testing::rectangle;
+using relayfleet::testing::violations_text;
 
 namespace {
-
-Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays = {}) {
-  Plan p;
-  p.method = "hand";
-  p.timelines = std::move(timelines);
-  p.relays = std::move(relays);
-  p.predicted = schedule::predict(s, p.timelines);
-  return p;
-}
-
-int kind_count(const sim::SimLog& log, const std::string& violation) {
-  const auto it = log.summary.violation_kinds.find(violation);
-  return it == log.summary.violation_kinds.end() ? 0 : it->second;
-}
-
-std::string violations_text(const sim::SimLog& log) {
-  std::string out;
-  for (const auto& e : log.events) {
-    if (e.kind == "violation") out += e.violation + ": " + e.message + "\n";
-  }
-  return out;
-}
 
 const sim::SimEvent* find_event(const sim::SimLog& log, int robot, const std::string& kind) {
   for (const auto& e : log.events) {

@@ -5,6 +5,19 @@
 
 namespace relayfleet::testing {
 
+int kind_count(const sim::SimLog& log, const std::string& violation) {
+  const auto it = log.summary.violation_kinds.find(violation);
+  return it == log.summary.violation_kinds.end() ? 0 : it->second;
+}
+
+std::string violations_text(const sim::SimLog& log) {
+  std::string out;
+  for (const auto& e : log.events) {
+    if (e.kind == "violation") out += e.violation + ": " + e.message + "\n";
+  }
+  return out;
+}
+
 Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays) {
   Plan p;
   p.method = "hand";

@@ -2,15 +2,23 @@
 // Hand cases with operating limits (docs/design.md §9), shared by the validator and simulator
 // tests: small scenarios written inline with the plans that break or just meet a limit.
 
+#include <string>
 #include <vector>
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "sim/log.hpp"
 
 namespace relayfleet::testing {
 
 /// A plan named "hand" with the given timelines and relays and its predictions.
 Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays = {});
+
+/// How many violations of that kind the simulation counted.
+int kind_count(const sim::SimLog& log, const std::string& violation);
+
+/// Every violation event of the log, one "kind: message" line each (for INFO).
+std::string violations_text(const sim::SimLog& log);
 
 /// A scenario and a plan for it.
 struct LimitCase {
