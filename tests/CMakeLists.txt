@@ -50,8 +50,10 @@ add_dependencies(relayfleet_tests relayfleet)
 # Catch2 v2 does not turn tags into ctest labels, so the binary is discovered twice: the [slow]
 # test cases get the label `slow` (`ctest -LE slow` runs the fast suite, `ctest -L slow` the
 # rest). Each call writes its own test file, named by a hash of its TEST_SPEC.
-catch_discover_tests(relayfleet_tests TEST_SPEC "~[slow]" TEST_LIST relayfleet_fast_tests)
+catch_discover_tests(relayfleet_tests TEST_SPEC "~[slow]" TEST_LIST relayfleet_fast_tests
+                     EXTRA_ARGS --warn NoTests)
 catch_discover_tests(relayfleet_tests TEST_SPEC "[slow]" TEST_LIST relayfleet_slow_tests
+                     EXTRA_ARGS --warn NoTests
                      PROPERTIES LABELS slow)
 
 # The installed copy on its own (docs/design.md §8): install, then run, batch and report.

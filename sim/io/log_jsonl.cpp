@@ -28,9 +28,12 @@ constexpr const char* kSummaryFormat = "relayfleet-summary";
 // ---- writing -----------------------------------------------------------------------------------
 
 Json config_json(const SimConfig& c) {
+  // The order logs have always had: collisions after max_acceleration.
   Json j;
-  for (const SimNumberKey& k : sim_number_keys()) j[k.key] = c.*k.member;
-  j["collisions"] = c.collisions;
+  for (const SimNumberKey& k : sim_number_keys()) {
+    j[k.key] = c.*k.member;
+    if (std::string(k.key) == "max_acceleration") j["collisions"] = c.collisions;
+  }
   return j;
 }
 

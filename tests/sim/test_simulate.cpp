@@ -328,7 +328,7 @@ TEST_CASE("sim: robots pass through each other unless collisions are on", "[sim]
   }
 }
 
-TEST_CASE("sim: same inputs give the same bytes; the golden log hash", "[sim]") {
+TEST_CASE("sim: same inputs give the same bytes, and the golden log hash", "[sim]") {
   const RelayCase c = relay_case();
   const std::string a = sim::io::log_to_jsonl(sim::simulate(c.scenario, c.plan, {}));
   const std::string b = sim::io::log_to_jsonl(sim::simulate(c.scenario, c.plan, {}));

@@ -101,11 +101,12 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         const Plan p = methods::run_method(*c.method, s, c.params);
         INFO("status " << to_string(p.status) << ": " << p.reason);
         CHECK(p.unserved == undelivered(s, p));
-        const std::set<int> unserved(p.unserved.begin(), p.unserved.end());
+        // The validator expects unserved packages untouched; the only violations it may find
+        // are the limit breaches of a relay method's plan marked infeasible for them.
         for (const auto& v : check::validate_plan(s, p)) {
           INFO(v.kind << ": " << v.message);
-          CHECK(((v.kind == "undelivered" || v.kind == "never-picked") &&
-                 unserved.count(v.package) == 1));
+          const bool limit_kind = v.kind == "zone" || v.kind == "range" || v.kind == "late";
+          CHECK((!c.direct && p.status == PlanStatus::kInfeasible && limit_kind));
         }
         const auto breaches = limits::find_limit_breaches(s, p);
         if (p.status == PlanStatus::kOk) {
