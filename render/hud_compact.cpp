@@ -67,7 +67,7 @@ double SceneBuilder::add_range_chart(double y, const HudInfo& hud) {
   const double top = *std::max_element(hud.range_use.begin(), hud.range_use.end());
   const int worst = static_cast<int>(std::max_element(hud.range_use.begin(), hud.range_use.end()) -
                                      hud.range_use.begin());
-  add_text("range used per robot (most: robot " + std::to_string(worst) + ", " + percent(top) + ")",
+  add_text("range used (most: robot " + std::to_string(worst) + ", " + percent(top) + ")",
            {x, y}, kSmallText, palette::kMutedInk);
   // Bars to a common scale whose top is 100 % or the largest share; a track marks 100 %.
   const double scale = std::max(1.0, top);
