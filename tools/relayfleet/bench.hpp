@@ -25,11 +25,19 @@ void bench_sim(bool quick);
 /// simulated vcst-rcp run of medium-balanced seed 1; `quick`: 60 frames instead of 300.
 void bench_render(bool quick);
 
-/// CVRP solver cost and gap to the best-known solution for every instance in `data_dir` (its
-/// .vrp files, best-known costs in bks.csv) at each time limit in `seconds` (s; empty = 10 and
-/// 60, or 2 with `quick`); `quick` also keeps only instances of up to 200 customers. Then the
-/// mean gap of those small instances per time limit and the gaps of X-n502-k39 and X-n1001-k43
-/// at the largest limit, beside their targets. Throws InputError for a missing or bad file.
-void bench_cvrp(const std::vector<double>& seconds, const std::string& data_dir, bool quick);
+/// One run's stopping rule for `bench cvrp`: a time limit (s) or, when `iterations` > 0, the
+/// `cvrp` method's budget of that many iterations without improvement (no time limit).
+struct CvrpBudget {
+  double seconds = 0.0;      // s, wall-clock limit; 0 = none
+  long long iterations = 0;  // iterations without improvement; 0 = none
+};
+
+/// CVRP solver cost, gap to the best-known solution and wall time for every instance in
+/// `data_dir` (its .vrp files, best-known costs in bks.csv) under each budget (empty = 10 s and
+/// 60 s, or 2 s with `quick`); `quick` also keeps only instances of up to 200 customers. Then the
+/// mean gap of those small instances per budget and the gaps of X-n502-k39 and X-n1001-k43 at the
+/// largest budget, beside their targets (docs/cvrp.md). Throws InputError for a missing or bad
+/// file.
+void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick);
 
 }  // namespace relayfleet::cli

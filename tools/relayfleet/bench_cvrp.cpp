@@ -1,6 +1,8 @@
-// relayfleet bench cvrp: the CVRP route solver against CVRPLIB best-known solutions.
+// relayfleet bench cvrp: the CVRP route solver against CVRPLIB best-known solutions, under time
+// or iteration budgets.
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -106,22 +108,34 @@ std::vector<Instance> read_instances(const std::string& dir, int max_customers) 
   return instances;
 }
 
-// Gap (%) of one solver run, stopped by the time limit only.
-double solve_and_report(const Instance& in, double seconds,
+// "10.0 s" or "100 it".
+std::string budget_label(const CvrpBudget& budget) {
+  return budget.iterations > 0 ? std::to_string(budget.iterations) + " it"
+                               : fixed(budget.seconds, 1) + " s";
+}
+
+// Gap (%) of one solver run under `budget`; a row with cost, gap and wall time goes to `rows`.
+double solve_and_report(const Instance& in, const CvrpBudget& budget,
                         std::vector<std::vector<std::string>>* rows) {
   cvrp::CvrpParams params;
   params.seed = kSeed;
-  params.time_limit_seconds = seconds;
-  params.max_iterations_without_improvement = 0;
+  params.time_limit_seconds = budget.seconds;
+  // An iteration budget is the `cvrp` method's: stop and restart after that many iterations
+  // without improvement (planner/baselines/cvrp_method.cpp).
+  params.max_iterations_without_improvement = budget.iterations;
+  if (budget.iterations > 0) params.restart_after = budget.iterations;
+  const auto t0 = std::chrono::steady_clock::now();
   const cvrp::CvrpResult result = cvrp::solve_cvrp(in.data.problem, params);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool valid = result.status != cvrp::CvrpStatus::kInfeasible &&
                      cvrp::validate_solution(in.data.problem, result.solution).empty();
   const double gap = 100.0 * (result.solution.cost - in.bks) / in.bks;
-  rows->push_back({in.name, std::to_string(in.data.problem.num_customers), fixed(seconds, 1),
+  rows->push_back({in.name, std::to_string(in.data.problem.num_customers), budget_label(budget),
                    fixed(result.solution.cost, 0), fixed(in.bks, 0), fixed(gap, 3),
-                   std::to_string(result.iterations), valid ? "ok" : "INVALID"});
-  std::cerr << "  " << in.name << " at " << fixed(seconds, 1) << " s: cost "
-            << fixed(result.solution.cost, 0) << ", gap " << fixed(gap, 3) << " %\n";
+                   std::to_string(result.iterations), fixed(wall, 2), valid ? "ok" : "INVALID"});
+  std::cerr << "  " << in.name << " at " << budget_label(budget) << ": cost "
+            << fixed(result.solution.cost, 0) << ", gap " << fixed(gap, 3) << " %, "
+            << fixed(wall, 2) << " s\n";
   return gap;
 }
 
@@ -131,45 +145,53 @@ std::string verdict(double gap, double target) {
 
 }  // namespace
 
-void bench_cvrp(const std::vector<double>& seconds, const std::string& data_dir, bool quick) {
-  std::vector<double> limits = seconds;
-  if (limits.empty())
-    limits = quick ? std::vector<double>{kQuickSeconds} : std::vector<double>{10.0, 60.0};
+void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick) {
+  std::vector<CvrpBudget> runs = budgets;
+  if (runs.empty()) {
+    runs = quick ? std::vector<CvrpBudget>{{kQuickSeconds, 0}}
+                 : std::vector<CvrpBudget>{{10.0, 0}, {60.0, 0}};
+  }
   const std::vector<Instance> instances =
       read_instances(data_dir, quick ? kSmallCustomers : 1 << 30);
-  std::vector<std::vector<std::string>> rows = {
-      {"instance", "customers", "seconds", "cost", "bks", "gap_pct", "iterations", "check"}};
-  std::vector<std::vector<std::string>> summary = {{"figure", "seconds", "gap_pct", "target"}};
-  std::map<std::string, double> last_gaps;  // at the largest time limit
-  const double largest = *std::max_element(limits.begin(), limits.end());
-  for (const double limit : limits) {
+  std::vector<std::vector<std::string>> rows = {{"instance", "customers", "budget", "cost", "bks",
+                                                 "gap_pct", "iterations", "wall_s", "check"}};
+  std::vector<std::vector<std::string>> summary = {{"figure", "budget", "gap_pct", "target"}};
+  std::map<std::string, double> last_gaps;  // at the largest budget
+  const auto largest =
+      std::max_element(runs.begin(), runs.end(), [](const CvrpBudget& a, const CvrpBudget& b) {
+        return a.iterations != b.iterations ? a.iterations < b.iterations : a.seconds < b.seconds;
+      });
+  for (auto run = runs.begin(); run != runs.end(); ++run) {
     double small_sum = 0.0;
     int small = 0;
     for (const Instance& in : instances) {
-      const double gap = solve_and_report(in, limit, &rows);
+      const double gap = solve_and_report(in, *run, &rows);
       if (in.data.problem.num_customers <= kSmallCustomers) {
         small_sum += gap;
         ++small;
       }
-      if (limit == largest) last_gaps[in.name] = gap;
+      if (run == largest) last_gaps[in.name] = gap;
     }
     if (small > 0) {
       const double mean = small_sum / small;
       summary.push_back({"mean of " + std::to_string(small) +
                              " with <= " + std::to_string(kSmallCustomers) + " customers",
-                         fixed(limit, 1), fixed(mean, 3), verdict(mean, kTargetSmallGap)});
+                         budget_label(*run), fixed(mean, 3), verdict(mean, kTargetSmallGap)});
     }
   }
   for (const std::string& name : kLargeInstances) {
     const auto it = last_gaps.find(name);
-    summary.push_back({name, fixed(largest, 1),
+    summary.push_back({name, budget_label(*largest),
                        it == last_gaps.end() ? "not run" : fixed(it->second, 3),
                        it == last_gaps.end() ? "<= " + fixed(kTargetLargeGap, 1) + " %"
                                              : verdict(it->second, kTargetLargeGap)});
   }
   std::cout << format_table(rows) << "\n" << format_table(summary);
-  std::cout << "seed " << kSeed << ", stopped by the time limit only, one thread; data " << data_dir
-            << "\n";
+  std::cout << "seed " << kSeed
+            << (runs.front().iterations > 0
+                    ? ", stopped (and restarted) after the budget's iterations without improvement"
+                    : ", stopped by the time limit only")
+            << ", one thread; wall_s is each run's wall time; data " << data_dir << "\n";
 }
 
 }  // namespace relayfleet::cli

@@ -83,7 +83,7 @@ void bench_planner(const std::vector<std::string>& only, bool quick) {
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::string>> owner = {
-      {"--method", "planner"}, {"--seconds", "cvrp"}, {"--data", "cvrp"}};
+      {"--method", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"}};
   for (const auto& [option, only_for] : owner) {
     if (what != only_for && sub.count(option) > 0) {
       throw InputError({"command line", 0, 0, option}, "applies to 'bench " + only_for + "' only");
@@ -95,9 +95,22 @@ struct BenchArgs {
   std::string what = "planner";
   std::vector<std::string> methods;
   std::vector<double> seconds;
+  std::vector<long long> iterations;
   std::string data;  // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
   bool quick = false;
 };
+
+// The cvrp budgets asked for: time limits or iteration budgets, not both in one run.
+std::vector<CvrpBudget> cvrp_budgets(const BenchArgs& a, const CLI::App& sub) {
+  if (sub.count("--seconds") > 0 && sub.count("--iterations") > 0) {
+    throw InputError({"command line", 0, 0, "--iterations"},
+                     "give --seconds or --iterations, not both");
+  }
+  std::vector<CvrpBudget> budgets;
+  for (const double s : a.seconds) budgets.push_back({s, 0});
+  for (const long long k : a.iterations) budgets.push_back({0.0, k});
+  return budgets;
+}
 
 int bench_command(const BenchArgs& a, const CLI::App& sub) {
   check_options_apply(a.what, sub);
@@ -114,7 +127,7 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
   } else if (a.what == "render") {
     bench_render(a.quick);
   } else if (a.what == "cvrp") {
-    bench_cvrp(a.seconds, a.data.empty() ? share_path("cvrplib") : a.data, a.quick);
+    bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick);
   } else {
     bench_planner(a.methods, a.quick);
   }
@@ -132,12 +145,16 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--iterations", a->iterations,
+                  "cvrp: instead of a time limit, stop after K iterations without improvement, "
+                  "as the cvrp method's `iterations` (repeatable)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--data", a->data,
                   "cvrp: directory of CVRPLIB .vrp files and bks.csv (default: the bundled X "
                   "instances)");
   sub->add_flag("--quick", a->quick,
                 "smaller runs: planner the two smallest sizes, sim 20 and 100 robots, render 60 "
-                "frames, cvrp instances up to 200 customers at 2 s");
+                "frames, cvrp instances up to 200 customers (at 2 s unless a budget is given)");
   return {sub, [a, sub] { return bench_command(*a, *sub); }};
 }
 
