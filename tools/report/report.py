@@ -234,56 +234,99 @@ def paired_ratio(rows, world, method, base, col):
     return np.array([a[t] for t in trials]), np.array([b[t] for t in trials])
 
 
+# The paper's claims against its "Hungarian assignment" (docs/results-intro.md). The paper does
+# not say whether a trip carries one package or up to C, so each is measured against both.
+DIRECT = ["hungarian", "hungarian-batched"]
+
+
+def claim_verdict(value, lo, hi=math.inf):
+    """Verdict of a measured figure against the paper's range [lo, hi] (larger is better)."""
+    if math.isnan(value) or value < lo:
+        return "**not reproduced**"
+    return "exceeded" if value > hi else "reproduced"
+
+
 def claims(rows, worlds, methods):
     """The paper's headline claims next to what this study measured (markdown lines)."""
-    need = {"hungarian", "vcst-rcp", "vcst-geo", "gmm-lloyd"}
-    if not need <= set(methods):
+    need = {"vcst-rcp", "vcst-geo", "gmm-lloyd"}
+    bases = [b for b in DIRECT if b in methods]
+    if not need <= set(methods) or not bases:
         return []
 
     def reduction(method, base, w):
         x, y = paired(rows, w, method, base)
         return float(np.mean(1.0 - x / y)) if len(x) else float("nan")
 
-    red = [reduction("vcst-rcp", "hungarian", w) for w in worlds]
-    ppk = []
-    for w in worlds:
-        x, y = paired_ratio(rows, w, "vcst-rcp", "hungarian", "packages_per_km")
-        ppk.append(float(np.mean(x / y - 1.0)) if len(x) else float("nan"))
-    relay = [reduction("vcst-rcp", "vcst-geo", w) for w in worlds]
-    part = [reduction("gmm-lloyd", "vcst-geo", w) for w in worlds]
-    pmax = max(max(tests(*paired(rows, w, "vcst-rcp", "hungarian"))) for w in worlds)
+    def ppk_gain(base, w):
+        x, y = paired_ratio(rows, w, "vcst-rcp", base, "packages_per_km")
+        return float(np.mean(x / y - 1.0)) if len(x) else float("nan")
+
     out = ["## Against the paper's claims", "",
-           "A claim counts as reproduced when the measured figure is at least the paper's (within 5 "
-           "percentage points) in the direction claimed, and significant where significance is claimed. "
-           "Reductions are means over worlds of the per-world mean paired reduction 1 - D_method / D_base.", "",
-           "| claim (paper) | measured here | verdict |", "|---|---|---|"]
+           "The paper compares with \"Hungarian assignment\" without saying whether a trip carries one "
+           "package or up to C, so each of those claims is measured against `hungarian` (one package "
+           "per trip) and against `hungarian-batched` (up to C per trip). A claim counts as reproduced "
+           "when the measured figure lies within the paper's stated range, as exceeded when it is "
+           "better than that range and as not reproduced when it is worse. Where the paper gives only "
+           "a value (the ablation), the range is that value ± 5 percentage points. Reductions are means "
+           "over worlds of the per-world mean paired reduction 1 - D_method / D_base; the smallest and "
+           "largest world follow in parentheses.", "",
+           "| claim (paper) | paper's range | " +
+           " | ".join(f"measured vs `{b}` | verdict" for b in bases) + " |",
+           "|" + "---|" * (2 + 2 * len(bases))]
 
-    def verdict(ok):
-        return "reproduced" if ok else "**not reproduced**"
+    def direct_row(claim, rng, cells):
+        out.append(f"| {claim} | {rng} | " + " | ".join(f"{m} | {v}" for m, v in cells) + " |")
 
-    m, lo, hi = 100 * np.mean(red), 100 * min(red), 100 * max(red)
-    out.append(f"| vcst-rcp reduces fleet distance vs Hungarian by 31 % on average (18-50 %) | "
-               f"{m:.1f} % on average ({lo:.1f} to {hi:.1f} %) | {verdict(m >= 26)} |")
-    mp = 100 * np.mean(ppk)
-    out.append(f"| over 50 % more packages per km than Hungarian | {mp:+.1f} % | {verdict(mp > 50)} |")
-    mr, mpart = 100 * np.mean(relay), 100 * np.mean(part)
-    out.append(f"| ablation: relay design +19.5 %, partition adaptation +12.6 % over vcst-geo | "
-               f"relay design (vcst-rcp) {mr:+.1f} %, partition adaptation (gmm-lloyd) {mpart:+.1f} % | "
-               f"{verdict(mr >= 14.5 and mr > mpart)} |")
-    out.append(f"| improvements over Hungarian significant, p < 1e-3 | largest p over worlds "
-               f"(t-test, Wilcoxon): {fmt_p(pmax)} | {verdict(pmax < 1e-3 and m > 0)} |")
-    for base in ("hungarian-batched", "cvrp", "cvrp-all"):
+    cells = []
+    for b in bases:
+        red = [100 * reduction("vcst-rcp", b, w) for w in worlds]
+        m = float(np.mean(red))
+        cells.append((f"{m:.1f} % ({min(red):.1f} to {max(red):.1f} %)", claim_verdict(m, 18, 50)))
+    direct_row("vcst-rcp reduces fleet distance by 31 % on average, 18 % to nearly 50 % by scenario",
+               "18 to 50 %", cells)
+    cells = []
+    for b in bases:
+        g = [100 * ppk_gain(b, w) for w in worlds]
+        m = float(np.mean(g))
+        cells.append((f"{m:+.1f} % ({min(g):+.1f} to {max(g):+.1f} %)", claim_verdict(m, 50)))
+    direct_row("over 50 % more packages per km", "over +50 %", cells)
+    cells = []
+    for b in bases:
+        res = [(reduction("vcst-rcp", b, w), max(tests(*paired(rows, w, "vcst-rcp", b))))
+               for w in worlds]
+        good = sum(1 for r, p in res if r > 0 and p < 1e-3)
+        pmax = max(p for _, p in res)
+        cells.append((f"shorter at p < 1e-3 in {good} of {len(worlds)} worlds; largest p "
+                      f"(t-test, Wilcoxon) {fmt_p(pmax)}",
+                      "reproduced" if good == len(worlds) else "**not reproduced**"))
+    direct_row("improvements statistically significant, p < 1e-3", "p < 1e-3 in every world", cells)
+    out.append("")
+
+    # Claims whose reference is not a direct baseline: the ablation and the CVRP comparison.
+    out += ["| claim (paper) | paper's range | measured | verdict |", "|---|---|---|---|"]
+    relay = [100 * reduction("vcst-rcp", "vcst-geo", w) for w in worlds]
+    part = [100 * reduction("gmm-lloyd", "vcst-geo", w) for w in worlds]
+    mr, mpart = float(np.mean(relay)), float(np.mean(part))
+    out.append(f"| ablation: relay design (vcst-rcp) improves fleet distance over vcst-geo by +19.5 % | "
+               f"+14.5 to +24.5 % | {mr:+.1f} % ({min(relay):+.1f} to {max(relay):+.1f} %) | "
+               f"{claim_verdict(mr, 14.5, 24.5)} |")
+    out.append(f"| ablation: partition adaptation (gmm-lloyd) improves it by +12.6 % | "
+               f"+7.6 to +17.6 % | {mpart:+.1f} % ({min(part):+.1f} to {max(part):+.1f} %) | "
+               f"{claim_verdict(mpart, 7.6, 17.6)} |")
+    out.append(f"| ablation: both improve on vcst-geo, relay design more | relay > partition > 0 | "
+               f"relay {mr:+.1f} %, partition {mpart:+.1f} % | "
+               f"{'reproduced' if mr > mpart > 0 else '**not reproduced**'} |")
+    for base in ("cvrp", "cvrp-all"):
         if base not in methods:
             continue
         r = [reduction("vcst-rcp", base, w) for w in worlds]
         ps = [max(tests(*paired(rows, w, "vcst-rcp", base))) for w in worlds]
         better = sum(1 for x, p in zip(r, ps) if x > 0 and p < 0.05)
-        claim = ("significantly outperforms OR-Tools CVRP (here: our HGS-based `" + base + "`)"
-                 if base.startswith("cvrp") else "(not claimed) against `hungarian-batched`")
         ok = better == len(worlds)
-        out.append(f"| {claim} | vcst-rcp {100 * np.mean(r):+.1f} % on average; significantly "
-                   f"shorter in {better} of {len(worlds)} worlds | "
-                   f"{verdict(ok) if base.startswith('cvrp') else ('better' if ok else 'worse in some worlds')} |")
+        out.append(f"| significantly outperforms OR-Tools CVRP (here: our HGS-based `{base}`) | "
+                   f"shorter, p < 0.05, in every world | vcst-rcp {100 * np.mean(r):+.1f} % on average; "
+                   f"significantly shorter in {better} of {len(worlds)} worlds | "
+                   f"{'reproduced' if ok else '**not reproduced**'} |")
     return out + [""]
 
 
