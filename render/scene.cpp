@@ -20,28 +20,15 @@ constexpr float kTrailDarken = 0.25F;
 // Whole paths in the summary image: opaque enough to follow, light enough to see overlaps.
 constexpr float kPathAlpha = 0.55F;
 
-// Greedy colouring of the cell adjacency graph so that neighbouring cells differ where the
-// palette allows; among free colours the least used is taken so colours stay balanced.
+// The cells' colours: neighbouring cells differ where the palette allows (greedy_colouring).
 std::vector<int> colour_cells(const geometry::VoronoiDiagram& diagram, int colours) {
-  const int n = static_cast<int>(diagram.cells.size());
-  std::vector<int> colour(n, -1);
-  std::vector<int> used(colours, 0);
-  for (int c = 0; c < n; ++c) {
-    std::vector<bool> taken(colours, false);
+  std::vector<std::vector<int>> neighbours(diagram.cells.size());
+  for (std::size_t c = 0; c < diagram.cells.size(); ++c) {
     for (int nb : diagram.cells[c].edge_neighbor) {
-      if (nb >= 0 && colour[nb] >= 0) taken[colour[nb]] = true;
+      if (nb >= 0) neighbours[c].push_back(nb);
     }
-    int best = -1;
-    for (int pass = 0; pass < 2 && best < 0; ++pass) {
-      for (int k = 0; k < colours; ++k) {
-        if (pass == 0 && taken[k]) continue;
-        if (best < 0 || used[k] < used[best]) best = k;
-      }
-    }
-    colour[c] = best;
-    ++used[best];
   }
-  return colour;
+  return greedy_colouring(neighbours, colours);
 }
 
 // Pose samples bracketing t: index of the last sample at or before t (clamped) and the

@@ -37,14 +37,26 @@ std::vector<Rgba> colour_zones(const Scenario& scenario) {
     next[e.a].push_back(e.b);
     next[e.b].push_back(e.a);
   }
-  // Greedy as for the cells: a colour no neighbour has, the least used among those.
-  std::vector<int> colour(n, -1);
-  std::vector<int> used(colours, 0);
+  // As for the cells; a zone without robots stays muted.
+  std::vector<bool> skip(n);
+  for (int z = 0; z < n; ++z) skip[z] = scenario.zones[z].robots.empty();
+  const std::vector<int> colour = greedy_colouring(next, colours, skip);
   std::vector<Rgba> out(n, palette::kMutedInk);
   for (int z = 0; z < n; ++z) {
-    if (scenario.zones[z].robots.empty()) continue;
+    if (colour[z] >= 0) out[z] = palette::kRobots[colour[z]];
+  }
+  return out;
+}
+
+std::vector<int> greedy_colouring(const std::vector<std::vector<int>>& neighbours, int colours,
+                                  const std::vector<bool>& skip) {
+  const int n = static_cast<int>(neighbours.size());
+  std::vector<int> colour(n, -1);
+  std::vector<int> used(colours, 0);
+  for (int v = 0; v < n; ++v) {
+    if (!skip.empty() && skip[v]) continue;
     std::vector<bool> taken(colours, false);
-    for (int w : next[z]) {
+    for (int w : neighbours[v]) {
       if (colour[w] >= 0) taken[colour[w]] = true;
     }
     int best = -1;
@@ -54,11 +66,10 @@ std::vector<Rgba> colour_zones(const Scenario& scenario) {
         if (best < 0 || used[k] < used[best]) best = k;
       }
     }
-    colour[z] = best;
+    colour[v] = best;
     ++used[best];
-    out[z] = palette::kRobots[best];
   }
-  return out;
+  return colour;
 }
 
 void prepare_limits(const Scenario& scenario, const sim::SimLog& log, SceneCache* cache) {

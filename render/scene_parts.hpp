@@ -170,6 +170,12 @@ double trail_width(const Scene& scene);
 
 // ---- Operating limits at one instant (scene_limits.cpp) ----------------------------------------
 
+/// A greedy colouring of a graph (vertices in order; `skip`ped ones get -1): each vertex takes a
+/// colour no coloured neighbour has, the least used among those, or the least used of all when
+/// every colour is taken, so neighbours differ where `colours` allows and colours stay balanced.
+std::vector<int> greedy_colouring(const std::vector<std::vector<int>>& neighbours, int colours,
+                                  const std::vector<bool>& skip = {});
+
 /// Per-zone colours: a greedy colouring of the zones' shared edges in the robot palette; a zone
 /// without robots is grey.
 std::vector<Rgba> colour_zones(const Scenario& scenario);
