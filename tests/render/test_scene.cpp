@@ -11,9 +11,12 @@
 #include "render/replay.hpp"
 #include "render/scene.hpp"
 #include "sim/io/log_jsonl.hpp"
+#include "tests/support/limit_cases.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+
+using relayfleet::testing::log_event;
 
 namespace {
 
@@ -44,18 +47,6 @@ Plan hand_plan() {
   return p;
 }
 
-sim::SimEvent event(double t, double t_start, int robot, const char* kind, std::vector<int> pk,
-                    int relay = -1) {
-  sim::SimEvent e;
-  e.t = t;
-  e.t_start = t_start;
-  e.robot = robot;
-  e.kind = kind;
-  e.packages = std::move(pk);
-  e.relay = relay;
-  return e;
-}
-
 sim::SimLog hand_log() {
   sim::SimLog log;
   log.method = "vcst-rcp";
@@ -66,11 +57,15 @@ sim::SimLog hand_log() {
   log.poses = {{0, {{25, 30}, {75, 30}}, {0, 0}},  {10, {{20, 30}, {75, 30}}, {4, 0}},
                {20, {{50, 30}, {60, 30}}, {2, 0}}, {30, {{30, 50}, {50, 30}}, {1, 2}},
                {40, {{10, 10}, {80, 10}}, {0, 1}}, {50, {{10, 10}, {90, 50}}, {0, 0}}};
-  log.events = {event(10, 8, 0, "pickup", {0, 1, 2, 3}), event(20, 18, 0, "deposit", {2, 3}, 0),
-                event(30, 28, 1, "pickup", {2, 3}, 0),   event(30, 28, 0, "deliver", {1}),
-                event(40, 38, 0, "deliver", {0}),        event(40, 38, 1, "deliver", {2}),
-                event(40, 40, 0, "finish", {}),          event(50, 48, 1, "deliver", {3}),
-                event(50, 50, 1, "finish", {})};
+  log.events = {log_event(10, 8, 0, "pickup", {0, 1, 2, 3}),
+                log_event(20, 18, 0, "deposit", {2, 3}, 0),
+                log_event(30, 28, 1, "pickup", {2, 3}, 0),
+                log_event(30, 28, 0, "deliver", {1}),
+                log_event(40, 38, 0, "deliver", {0}),
+                log_event(40, 38, 1, "deliver", {2}),
+                log_event(40, 40, 0, "finish", {}),
+                log_event(50, 48, 1, "deliver", {3}),
+                log_event(50, 50, 1, "finish", {})};
   log.summary.fleet_distance = 191.0;
   log.summary.makespan = 50.0;
   log.summary.delivered = 4;

@@ -11,9 +11,12 @@
 
 #include "planner/limits/zones.hpp"
 #include "render/scene.hpp"
+#include "tests/support/limit_cases.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+
+using relayfleet::testing::log_event;
 
 namespace {
 
@@ -48,20 +51,8 @@ Plan limited_plan() {
   return p;
 }
 
-sim::SimEvent event(double t, double t_start, int robot, const char* kind, std::vector<int> pk,
-                    int relay = -1) {
-  sim::SimEvent e;
-  e.t = t;
-  e.t_start = t_start;
-  e.robot = robot;
-  e.kind = kind;
-  e.packages = std::move(pk);
-  e.relay = relay;
-  return e;
-}
-
 sim::SimEvent violation(double t, int robot, const char* name, std::vector<int> pk) {
-  sim::SimEvent e = event(t, t, robot, "violation", std::move(pk));
+  sim::SimEvent e = log_event(t, t, robot, "violation", std::move(pk));
   e.violation = name;
   e.message = name;
   return e;
@@ -88,15 +79,15 @@ sim::SimLog limited_log() {
                {20, {{50, 30}, {60, 30}}, {2, 0}}, {30, {{30, 50}, {50, 30}}, {1, 2}},
                {35, {kStop, {65, 20}}, {1, 2}},    {40, {kStop, {80, 10}}, {1, 1}},
                {50, {kStop, {90, 50}}, {1, 0}}};
-  log.events = {event(10, 8, 0, "pickup", {0, 1, 2, 3}),
-                event(20, 18, 0, "deposit", {2, 3}, 0),
-                event(30, 28, 1, "pickup", {2, 3}, 0),
-                event(30, 28, 0, "deliver", {1}),
+  log.events = {log_event(10, 8, 0, "pickup", {0, 1, 2, 3}),
+                log_event(20, 18, 0, "deposit", {2, 3}, 0),
+                log_event(30, 28, 1, "pickup", {2, 3}, 0),
+                log_event(30, 28, 0, "deliver", {1}),
                 violation(35, 0, "battery_exhausted", {0}),
-                event(40, 38, 1, "deliver", {2}),
+                log_event(40, 38, 1, "deliver", {2}),
                 violation(40, 1, "late", {2}),
-                event(50, 48, 1, "deliver", {3}),
-                event(50, 50, 1, "finish", {})};
+                log_event(50, 48, 1, "deliver", {3}),
+                log_event(50, 50, 1, "finish", {})};
   log.summary.makespan = 50.0;
   log.summary.delivered = 3;
   log.summary.packages = 4;

@@ -5,6 +5,18 @@
 
 namespace relayfleet::testing {
 
+sim::SimEvent log_event(double t, double t_start, int robot, const char* kind,
+                        std::vector<int> packages, int relay) {
+  sim::SimEvent e;
+  e.t = t;
+  e.t_start = t_start;
+  e.robot = robot;
+  e.kind = kind;
+  e.packages = std::move(packages);
+  e.relay = relay;
+  return e;
+}
+
 int kind_count(const sim::SimLog& log, const std::string& violation) {
   const auto it = log.summary.violation_kinds.find(violation);
   return it == log.summary.violation_kinds.end() ? 0 : it->second;

@@ -14,6 +14,11 @@ namespace relayfleet::testing {
 /// A plan named "hand" with the given timelines and relays and its predictions.
 Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays = {});
 
+/// A log event written by hand: `kind` at time t (s) after starting at t_start, by `robot`,
+/// moving `packages`, at `relay` (-1 = none).
+sim::SimEvent log_event(double t, double t_start, int robot, const char* kind,
+                        std::vector<int> packages, int relay = -1);
+
 /// How many violations of that kind the simulation counted.
 int kind_count(const sim::SimLog& log, const std::string& violation);
 
