@@ -44,6 +44,7 @@ class Validator {
   std::vector<Violation> run() {
     if (!check_timeline_set()) return std::move(out_);
     for (const Timeline& tl : p_.timelines) check_robot(tl);
+    mark_unserved();
     for (int k = 0; k < s_.packages(); ++k) check_package(k);
     check_unserved();
     check_limits();
@@ -187,6 +188,13 @@ class Validator {
     custody_[k].push_back({kind, a.t_start, a.t_end, r, i, a.relay});
   }
 
+  void mark_unserved() {
+    unserved_.assign(s_.goals.size(), false);
+    for (int k : p_.unserved) {
+      if (k >= 0 && k < s_.packages()) unserved_[k] = true;
+    }
+  }
+
   // An infeasible plan lists the packages it does not serve: they stay at the depot untouched.
   void check_unserved() {
     std::set<int> seen;
@@ -200,13 +208,9 @@ class Validator {
     }
   }
 
-  bool is_unserved(int k) const {
-    return std::find(p_.unserved.begin(), p_.unserved.end(), k) != p_.unserved.end();
-  }
-
   // The package's custody chain, in time order: depot -> robot -> (relay -> robot)* -> goal.
   void check_package(int k) {
-    if (is_unserved(k) && custody_[k].empty()) return;  // not served, by the plan's own account
+    if (unserved_[k] && custody_[k].empty()) return;  // not served, by the plan's own account
     auto events = custody_[k];
     std::stable_sort(events.begin(), events.end(), [](const Custody& x, const Custody& y) {
       if (x.t_start != y.t_start) return x.t_start < y.t_start;
@@ -318,6 +322,7 @@ class Validator {
   std::vector<Vec2> workspace_;
   double scale_ = 1.0;
   std::vector<std::vector<Custody>> custody_;  // per package
+  std::vector<bool> unserved_;                 // per package: listed in plan.unserved
   std::vector<Violation> out_;
 };
 
