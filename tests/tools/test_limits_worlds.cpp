@@ -11,6 +11,7 @@
 #include "sim/check.hpp"
 #include "sim/simulate.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tools/study/pipeline.hpp"
 
 using namespace relayfleet;
 
@@ -101,4 +102,29 @@ TEST_CASE("paper worlds in Voronoi zones: vcst-rcp keeps to its cells, cvrp says
       CHECK_FALSE(direct.unserved.empty());
     }
   }
+}
+
+TEST_CASE("a scenario no method can serve is recorded as infeasible, not planned",
+          "[limits][study]") {
+  // Two halves; the east one holds a goal but no robot.
+  Scenario s = testing::hand_scenario(testing::rectangle(100, 40), {10, 20}, {{20, 20}, {80, 20}},
+                                      {{5, 5}}, 2);
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {50, 0}, {50, 40}, {0, 40}}, {0}},
+             {{{50, 0}, {100, 0}, {100, 40}, {50, 40}}, {}}};
+  REQUIRE(find_scenario_problems(s).empty());
+  const study::Trial trial = study::make_trial("hand", 0, s);
+  REQUIRE(trial.zone_problems.size() == 1);
+  CHECK_THAT(trial.zone_problems[0], Catch::Matchers::Contains("zones[1]"));
+  study::MethodRun run{"cvrp", methods::find_method("cvrp"), {}};
+  run.params = methods::default_params(*run.method);
+  study::PipelineOptions options;
+  options.simulate = true;
+  const study::PipelineResult r = study::run_pipeline(trial, run, options);
+  CHECK(r.plan.status == PlanStatus::kInfeasible);
+  CHECK_THAT(r.plan.reason, Catch::Matchers::Contains("zones[1] holds goals 1 but no robot"));
+  CHECK(r.plan.unserved == std::vector<int>{0, 1});
+  CHECK(r.plan_violations.empty());
+  CHECK(r.log.summary.undelivered == 2);
+  CHECK(r.passed());
 }

@@ -147,7 +147,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
         if (error) return;
       }
       const MethodRun& m = c.methods[id.method];
-      const PipelineResult r = run_pipeline(trial.scenario, m, options);
+      const PipelineResult r = run_pipeline(trial, m, options);
       if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0) {
         hooks.replay(trial, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
       }

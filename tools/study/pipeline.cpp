@@ -8,11 +8,7 @@
 
 namespace relayfleet::study {
 
-Trial make_trial(std::string world, int index, Scenario scenario) {
-  Trial t{std::move(world), index, std::move(scenario), {}};
-  t.bounds = bounds::compute_lower_bounds(t.scenario);
-  return t;
-}
+namespace {
 
 Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<std::string>& why) {
   Plan plan;
@@ -20,7 +16,8 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   plan.params = method.params.list();
   plan.status = PlanStatus::kInfeasible;
   for (const std::string& w : why) plan.reason += (plan.reason.empty() ? "" : "; ") + w;
-  plan.reason = "not planned: the zones make this scenario infeasible for every method: " + plan.reason;
+  plan.reason =
+      "not planned: the zones make this scenario infeasible for every method: " + plan.reason;
   for (int m = 0; m < s.fleet_size(); ++m) plan.timelines.push_back({m, {}});
   for (int k = 0; k < s.packages(); ++k) plan.unserved.push_back(k);
   plan.predicted.robot_distance.assign(s.robots.size(), 0.0);
@@ -28,12 +25,22 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   return plan;
 }
 
-PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
+}  // namespace
+
+Trial make_trial(std::string world, int index, Scenario scenario) {
+  Trial t{std::move(world), index, std::move(scenario), {}, {}};
+  t.bounds = bounds::compute_lower_bounds(t.scenario);
+  t.zone_problems = limits::zone_infeasibility(t.scenario);
+  return t;
+}
+
+PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
                             const PipelineOptions& options) {
+  const Scenario& scenario = trial.scenario;
   PipelineResult r;
-  const std::vector<std::string> zones = limits::zone_infeasibility(scenario);
-  r.plan = zones.empty() ? methods::run_method(*method.method, scenario, method.params)
-                         : unplannable(scenario, method, zones);
+  r.plan = trial.zone_problems.empty()
+               ? methods::run_method(*method.method, scenario, method.params)
+               : unplannable(scenario, method, trial.zone_problems);
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;
@@ -47,7 +54,9 @@ double planned_range_use(const Scenario& s, const Plan& plan) {
   if (s.range.empty()) return 0.0;
   double worst = 0.0;
   const auto& d = plan.predicted.robot_distance;
-  for (std::size_t m = 0; m < d.size() && m < s.range.size(); ++m) worst = std::max(worst, d[m] / s.range[m]);
+  for (std::size_t m = 0; m < d.size() && m < s.range.size(); ++m) {
+    worst = std::max(worst, d[m] / s.range[m]);
+  }
   return worst;
 }
 

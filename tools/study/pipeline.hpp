@@ -28,9 +28,10 @@ struct Trial {
   int index = 0;      // 0-based trial
   Scenario scenario;
   bounds::LowerBounds bounds;
+  std::vector<std::string> zone_problems;  // limits::zone_infeasibility: no method can serve it
 };
 
-/// The scenario with its lower bounds.
+/// The scenario with its lower bounds and zone problems.
 Trial make_trial(std::string world, int index, Scenario scenario);
 
 struct PipelineResult {
@@ -44,10 +45,10 @@ struct PipelineResult {
   bool passed() const { return plan_violations.empty() && (!simulated || check.passed); }
 };
 
-/// Plans, validates and (with options.simulate) simulates and checks. A scenario whose zones
-/// make it infeasible for every method (limits::zone_infeasibility) is not planned: the result
-/// is an `infeasible` plan with the reason and every package unserved.
-PipelineResult run_pipeline(const Scenario& scenario, const MethodRun& method,
+/// Plans the trial's scenario, validates and (with options.simulate) simulates and checks. A
+/// scenario whose zones make it infeasible for every method (Trial::zone_problems) is not
+/// planned: the result is an `infeasible` plan with the reason and every package unserved.
+PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
                             const PipelineOptions& options);
 
 /// The largest planned distance / range over the robots (0 without ranges).

@@ -89,7 +89,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   const PipelineOptions pipeline{true, config.sections.sim, config.sections.check};
   for (const MethodRun& m : config.methods) {
     if (hooks.planning) hooks.planning(m.label);
-    MethodOutcome o{m.label, run_pipeline(s, m, pipeline)};
+    MethodOutcome o{m.label, run_pipeline(job.trial, m, pipeline)};
     const render::ProgressFn progress = [&](int frame, int total) {
       if (hooks.rendering) hooks.rendering(m.label, frame, total);
     };
