@@ -406,13 +406,15 @@ void Executor::report_time_limit(double t, double limit) {
 }
 
 void Executor::report_undelivered(double t) {
+  // A package the plan itself leaves unserved is expected at the depot (summary: undelivered).
+  std::vector<bool> unserved(static_cast<std::size_t>(custody_.packages()), false);
+  for (int k : plan_.unserved) {
+    if (k >= 0 && k < custody_.packages()) unserved[k] = true;
+  }
   for (int k = 0; k < custody_.packages(); ++k) {
     const PackageState& s = custody_.state(k);
     if (s.holder == Holder::kDelivered) continue;
-    // A package the plan itself leaves unserved is expected at the depot (summary: undelivered).
-    const bool unserved =
-        std::find(plan_.unserved.begin(), plan_.unserved.end(), k) != plan_.unserved.end();
-    if (unserved && s.holder == Holder::kDepot) continue;
+    if (unserved[k] && s.holder == Holder::kDepot) continue;
     const int robot = s.holder == Holder::kRobot ? s.index : -1;
     const int relay = s.holder == Holder::kRelay ? s.index : -1;
     violation(robot, t, "undelivered",
