@@ -14,6 +14,7 @@ add_library(relayfleet_planner STATIC
   world/sampler.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp
+  schedule/retime.cpp
   baselines/direct_limits.cpp
   baselines/hungarian.cpp
   bounds/lower_bound.cpp
