@@ -43,6 +43,8 @@ add_library(relayfleet_planner STATIC
   baselines/cvrp_method.cpp
   baselines/cvrp_limits.cpp
   baselines/trip_repair.cpp
+  relay/zone_tree.cpp
+  relay/relay.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relayfleet_planner PRIVATE Eigen3::Eigen)

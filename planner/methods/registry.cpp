@@ -8,6 +8,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/suggest.hpp"
 #include "planner/limits/breaches.hpp"
+#include "planner/relay/relay.hpp"
 #include "planner/vcst/vcst.hpp"
 
 namespace relayfleet::methods {
@@ -101,6 +102,33 @@ MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant vari
           }};
 }
 
+MethodInfo relay_method() {
+  std::vector<ParamSpec> p = {
+      int_param("seed", 1, 0, 9007199254740992.0,
+                "seed of the route solver and of the GMM, as cvrp's and vcst-rcp's seed"),
+      int_param("iterations", 100, 1, 1e9,
+                "route solver: stop after this many iterations without improvement, in every "
+                "routing solve (cvrp's iterations; deterministic)"),
+      double_param("time_limit", 0.0, 0.0, 1e6,
+                   "s; when > 0, the route solver's wall time per solve and the search's total "
+                   "(results then depend on machine speed)"),
+      int_param("balance_rounds", 8, 1, 1000,
+                "without zones but with ranges: rounds that reweight the robots' virtual zones "
+                "until every robot is within its range"),
+  };
+  return {"relay",
+          "handoffs wherever they help under zones, range and deadline; never worse than cvrp "
+          "or vcst-rcp",
+          std::move(p), [](const Scenario& s, const ParamValues& v) {
+            relay::RelayParams r;
+            r.seed = static_cast<std::uint64_t>(v.get_int("seed"));
+            r.iterations = v.get_int("iterations");
+            r.time_limit = v.get_double("time_limit");
+            r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
+            return relay::plan_relay(s, r);
+          }};
+}
+
 std::vector<MethodInfo> make_methods() {
   std::vector<MethodInfo> m;
   m.push_back({"hungarian",
@@ -122,6 +150,7 @@ std::vector<MethodInfo> make_methods() {
                           vcst::Variant::kRcp));
   m.push_back(vcst_method("gmm-lloyd", "GMM-weighted Lloyd partition, geometric relays, Steiner trunk",
                           vcst::Variant::kGmmLloyd));
+  m.push_back(relay_method());
   return m;
 }
 

@@ -1,0 +1,24 @@
+#pragma once
+// The relay method (docs/design.md §10, docs/relay.md): fleet distance subject to capacity,
+// service times, zones, range and deadline, with handoffs wherever they help; makespan breaks
+// ties. It starts from the plans of cvrp and vcst-rcp and keeps the best feasible plan of those
+// and of its own zone-tree plans, so it is never longer than the shorter feasible one of them.
+
+#include <cstdint>
+
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::relay {
+
+struct RelayParams {
+  std::uint64_t seed = 1;      // route solver and GMM seed, as cvrp's and vcst-rcp's `seed`
+  long long iterations = 100;  // route solver iterations without improvement, as cvrp's
+  double time_limit = 0.0;     // s of wall time for the whole search, 0 = none (deterministic)
+  int balance_rounds = 8;      // range balancing rounds of the virtual zones (docs/relay.md)
+};
+
+/// Plans the scenario. Precondition: find_scenario_problems(scenario) is empty.
+Plan plan_relay(const Scenario& scenario, const RelayParams& params);
+
+}  // namespace relayfleet::relay

@@ -1,0 +1,41 @@
+#pragma once
+// The relay method's structured plans (docs/relay.md, "Zone trees"): packages flow from the
+// depot's zone through a tree of zones; each zone's robots route multi-trip from their entry
+// (the depot, or handoff points on the edge shared with the parent zone) to their own goals and
+// to the handoff points of the child zones' trips, by the CVRP engine.
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
+
+namespace relayfleet::relay {
+
+struct TreeOptions {
+  std::uint64_t seed = 1;      // route solver seed
+  long long iterations = 100;  // route solver iterations without improvement, per zone
+  double time_limit = 0.0;     // s of route-solver wall time per zone, 0 = none
+  bool fleet_all = false;      // each zone gives every one of its robots a trip (shorter makespan)
+  // < 0: one handoff point per tree edge, where the parent's path meets the shared edge.
+  // >= 0: each child trip picks its own point on the shared edge, minimising its closed tour
+  // plus this weight times the parent's round trip share (2 |h - a| n / C) to reach it.
+  double handoff_weight = -1.0;
+  // True: trips a robot cannot take within its range go to another of the zone's robots, or are
+  // left unserved. False: ranges are ignored (to measure how much each robot would need).
+  bool respect_range = true;
+};
+
+/// The zone tree's plan for `zones` (convex, covering the depot and the goals, robots listed per
+/// zone; real zones of the scenario or virtual ones). Packages no zone tree can serve (goals in
+/// zones cut off from the depot, or beyond every robot's range inside its zone) are left out and
+/// listed in Plan::unserved with status kInfeasible; the limits are not otherwise checked here.
+Plan plan_zone_tree(const Scenario& scenario, const std::vector<Zone>& zones,
+                    const TreeOptions& options);
+
+/// Power-diagram cells of the robots' starts with weights `weights` (m^2, one per robot) clipped
+/// to the workspace: the cell of robot i is where |x - p_i|^2 - w_i is least. Robots sharing a
+/// start share its cell; empty cells are dropped. With zero weights these are the Voronoi cells.
+std::vector<Zone> power_zones(const Scenario& scenario, const std::vector<double>& weights);
+
+}  // namespace relayfleet::relay
