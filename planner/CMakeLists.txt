@@ -9,6 +9,7 @@ add_library(relayfleet_planner STATIC
   limits/zones.cpp
   limits/reach.cpp
   limits/breaches.cpp
+  limits/trim.cpp
   limits/certificate.cpp
   geometry/polygon.cpp
   world/sampler.cpp

@@ -34,7 +34,8 @@ std::string breach_summary(const std::vector<LimitBreach>& breaches);
 
 /// Says honestly that a plan breaks a limit, leaving its actions as they are: an ok plan with a
 /// breach becomes kInfeasible, and a plan with a breach and no reason gets breach_summary as its
-/// reason. Returns whether it breaks a limit. Nothing is checked without limits.
+/// reason. Returns whether it breaks a limit. Nothing is checked without limits. (run_method
+/// then cuts such a plan to the limits: limits/trim.hpp.)
 bool report_breaches(const Scenario& scenario, Plan* plan);
 
 }  // namespace relayfleet::limits

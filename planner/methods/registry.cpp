@@ -7,7 +7,7 @@
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/suggest.hpp"
-#include "planner/limits/breaches.hpp"
+#include "planner/limits/trim.hpp"
 #include "planner/vcst/vcst.hpp"
 
 namespace relayfleet::methods {
@@ -202,12 +202,13 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key) {
 Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params) {
   const auto t0 = std::chrono::steady_clock::now();
   Plan plan = method.solve(scenario, params);
+  // The last word on the limits: a plan that breaks one is cut down to what it serves within
+  // them and is infeasible, so the simulator executes every plan as predicted.
+  limits::trim_to_limits(scenario, &plan);
   const auto t1 = std::chrono::steady_clock::now();
   plan.method = method.name;
   plan.params = params.list();
   plan.planner_seconds = std::chrono::duration<double>(t1 - t0).count();
-  // The last word on the limits: no method's plan is ok while it breaks one.
-  limits::report_breaches(scenario, &plan);
   return plan;
 }
 

@@ -43,8 +43,9 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key);
 /// "method cvrp has no parameter 'x' (did you mean 'y'?); it takes: ..." for an error message.
 std::string unknown_param_message(const MethodInfo& method, const std::string& key);
 
-/// Solves the scenario, stamping method name, resolved parameters and planner_seconds.
-/// Precondition: find_scenario_problems(scenario) is empty.
+/// Solves the scenario, stamping method name, resolved parameters and planner_seconds. A plan
+/// that breaks an operating limit is cut to what it serves within them (limits::trim_to_limits)
+/// and is never ok. Precondition: find_scenario_problems(scenario) is empty.
 Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params);
 
 }  // namespace relayfleet::methods

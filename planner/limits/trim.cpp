@@ -1,0 +1,112 @@
+#include "planner/limits/trim.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "planner/limits/breaches.hpp"
+#include "planner/schedule/retime.hpp"
+#include "planner/schedule/timeline_builder.hpp"
+
+namespace relayfleet::limits {
+namespace {
+
+// Per timeline, the index of its first breaching action (its size when it has none).
+std::vector<std::size_t> first_breaches(const Plan& plan,
+                                        const std::vector<LimitBreach>& breaches) {
+  std::vector<std::size_t> cut;
+  for (const Timeline& t : plan.timelines) cut.push_back(t.actions.size());
+  for (const LimitBreach& b : breaches) {
+    if (b.robot < 0 || b.robot >= static_cast<int>(cut.size()) || b.action < 0) continue;
+    cut[b.robot] = std::min(cut[b.robot], static_cast<std::size_t>(b.action));
+  }
+  return cut;
+}
+
+// Marks the packages a cut at action `cut` takes from timeline `t`: those on board when it
+// stops and those any later action moves (their deposits and deliveries would never happen).
+void mark_cut_packages(const Timeline& t, std::size_t cut, std::vector<bool>* lost) {
+  std::set<int> carried;
+  for (std::size_t i = 0; i < t.actions.size(); ++i) {
+    const Action& a = t.actions[i];
+    if (i >= cut) {
+      if (a.kind != ActionKind::kTravel) {
+        for (int k : a.packages) (*lost)[k] = true;
+      }
+      continue;
+    }
+    if (a.kind == ActionKind::kPickup) carried.insert(a.packages.begin(), a.packages.end());
+    if (a.kind == ActionKind::kDeposit || a.kind == ActionKind::kDeliver) {
+      for (int k : a.packages) carried.erase(k);
+    }
+  }
+  if (cut < t.actions.size()) {
+    for (int k : carried) (*lost)[k] = true;
+  }
+}
+
+// Takes the lost packages out of every action; a service or wait left with none is dropped.
+// Travel stays, so every robot still goes where it went and no distance grows.
+void strip_lost(const std::vector<bool>& lost, Timeline* t) {
+  std::vector<Action> kept;
+  for (Action& a : t->actions) {
+    if (a.kind != ActionKind::kTravel && !a.packages.empty()) {
+      std::erase_if(a.packages, [&](int k) { return lost[k]; });
+      if (a.packages.empty()) continue;
+    }
+    kept.push_back(std::move(a));
+  }
+  t->actions = std::move(kept);
+}
+
+// One round: cut every breaching robot, strip the lost packages everywhere, re-time.
+void cut_round(const Scenario& s, const std::vector<LimitBreach>& breaches, Plan* plan,
+               std::vector<bool>* lost) {
+  const std::vector<std::size_t> cut = first_breaches(*plan, breaches);
+  for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
+    mark_cut_packages(plan->timelines[r], cut[r], lost);
+  }
+  for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
+    Timeline& t = plan->timelines[r];
+    t.actions.resize(std::min(t.actions.size(), cut[r]));
+    strip_lost(*lost, &t);
+  }
+  plan->timelines = schedule::retime(s, plan->timelines);
+}
+
+// The reason of a trimmed plan: the first original breach, how many more, what is left out.
+std::string trimmed_reason(const std::string& before, const std::string& breaches, int unserved,
+                           int packages) {
+  std::string text = breaches + "; cut before each breach, the plan leaves " +
+                     std::to_string(unserved) + " of " + std::to_string(packages) +
+                     " packages unserved";
+  if (!before.empty() && before != breaches) text = before + "; " + text;
+  return text;
+}
+
+}  // namespace
+
+bool trim_to_limits(const Scenario& s, Plan* plan) {
+  if (!s.has_limits()) return false;
+  const std::vector<LimitBreach> original = find_limit_breaches(s, *plan);
+  if (original.empty()) return false;
+  std::vector<bool> lost(s.goals.size(), false);
+  // Re-timing only makes actions earlier and keeps every travel, so one round is expected to
+  // leave no breach; the loop stays for safety and ends, as every round removes an action.
+  for (auto breaches = original; !breaches.empty(); breaches = find_limit_breaches(s, *plan)) {
+    cut_round(s, breaches, plan, &lost);
+  }
+  std::set<int> unserved(plan->unserved.begin(), plan->unserved.end());
+  for (int k = 0; k < s.packages(); ++k) {
+    if (lost[k]) unserved.insert(k);
+  }
+  plan->unserved.assign(unserved.begin(), unserved.end());
+  plan->predicted = schedule::predict(s, plan->timelines);
+  if (plan->status == PlanStatus::kOk) plan->status = PlanStatus::kInfeasible;
+  plan->reason = trimmed_reason(plan->reason, breach_summary(original),
+                                static_cast<int>(plan->unserved.size()), s.packages());
+  return true;
+}
+
+}  // namespace relayfleet::limits
