@@ -269,7 +269,7 @@ std::string sim_kind(const std::string& validator_kind) {
 
 }  // namespace
 
-TEST_CASE("sim limits: plans that meet the limits run clean, breaches show in both checks",
+TEST_CASE("sim limits: plans within the limits and plans cut to them run clean, breaches show",
           "[sim][limits]") {
   const world::World w = io::load_world(io::parse_yaml(kLimitedWorld, "limited-yard.yaml"));
   int clean = 0;
@@ -282,7 +282,8 @@ TEST_CASE("sim limits: plans that meet the limits run clean, breaches show in bo
       INFO(name << " seed " << seed);
       const Scenario s = world::sample_scenario(w, seed);
       REQUIRE(s.has_limits());
-      const Plan plan = methods::run_method(*m, s, methods::default_params(*m));
+      // The method's own plan, before run_method cuts it to the limits: its breaches must show.
+      const Plan plan = m->solve(s, methods::default_params(*m));
       const auto limit_v = limit_violations(s, plan);
       std::set<std::string> expected;
       for (const auto& v : limit_v) {
@@ -313,6 +314,13 @@ TEST_CASE("sim limits: plans that meet the limits run clean, breaches show in bo
         ++plans_with[kind];
       }
       CHECK_FALSE(sim::check_run(plan, log.summary).passed);
+      // Cut to the limits, the same plan runs as predicted.
+      const Plan cut = methods::run_method(*m, s, methods::default_params(*m));
+      CHECK(check::validate_plan(s, cut).empty());
+      const sim::SimLog cut_log = sim::simulate(s, cut, {});
+      INFO(violations_text(cut_log));
+      CHECK(cut_log.summary.violations == 0);
+      CHECK(sim::check_run(cut, cut_log.summary).passed);
     }
   }
   WARN(clean << " plans met every limit, " << breached << " broke one; simulated: "

@@ -1,5 +1,6 @@
 // The worlds where the operating limits bind (docs/worlds.md): every method either plans within
-// the limits or says why it cannot, and no plan that validates breaks a limit when simulated.
+// the limits or says why it cannot and serves what it can within them, and every plan runs in
+// the simulator as predicted.
 
 #include <catch2/catch.hpp>
 
@@ -53,18 +54,17 @@ TEST_CASE("limit worlds: every plan is within its limits or says why it is not",
         const Plan plan = methods::run_method(m, s, quick_params(m));
         ++status[m.name][to_string(plan.status)];
         const auto breaches = limits::find_limit_breaches(s, plan);
-        if (plan.status != PlanStatus::kOk) {
-          CHECK_FALSE(plan.reason.empty());
-          continue;
-        }
-        // An ok plan breaks no limit, validates, and simulates without any violation.
+        if (plan.status != PlanStatus::kOk) CHECK_FALSE(plan.reason.empty());
+        INFO(plan.reason);
+        // Every plan, ok or infeasible, breaks no limit, validates, and simulates without any
+        // violation, delivering all but what it lists as unserved.
         INFO(limits::breach_summary(breaches));
         REQUIRE(breaches.empty());
         REQUIRE(check::validate_plan(s, plan).empty());
         const sim::SimLog log = sim::simulate(s, plan, config);
         INFO(kinds_of(log.summary));
         CHECK(log.summary.violations == 0);
-        CHECK(log.summary.delivered == s.packages());
+        CHECK(log.summary.delivered == s.packages() - static_cast<int>(plan.unserved.size()));
         CHECK(log.summary.late == 0);
         CHECK(sim::check_run(plan, log.summary).passed);
       }

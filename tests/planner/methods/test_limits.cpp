@@ -1,5 +1,6 @@
 // Every method under zones, range and deadline: a plan is ok only within the limits; otherwise it
-// is infeasible with a reason, and what it serves it serves within the limits (docs/design.md §9).
+// is infeasible with a reason, and what it serves it serves within the limits (docs/design.md §9):
+// the baselines plan so, and run_method cuts the relay methods' plans to the limits.
 
 #include <catch2/catch.hpp>
 #include <set>
@@ -101,17 +102,12 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         const Plan p = methods::run_method(*c.method, s, c.params);
         INFO("status " << to_string(p.status) << ": " << p.reason);
         CHECK(p.unserved == undelivered(s, p));
-        // The validator expects unserved packages untouched; the only violations it may find
-        // are the limit breaches of a relay method's plan marked infeasible for them.
-        for (const auto& v : check::validate_plan(s, p)) {
-          INFO(v.kind << ": " << v.message);
-          const bool limit_kind = v.kind == "zone" || v.kind == "range" || v.kind == "late";
-          CHECK((!c.direct && p.status == PlanStatus::kInfeasible && limit_kind));
-        }
-        const auto breaches = limits::find_limit_breaches(s, p);
+        // Every plan, ok or infeasible, validates: what it serves it serves within the limits,
+        // and the packages it lists as unserved are untouched.
+        for (const auto& v : check::validate_plan(s, p)) FAIL_CHECK(v.kind << ": " << v.message);
+        for (const auto& b : limits::find_limit_breaches(s, p)) FAIL_CHECK(b.message);
         if (p.status == PlanStatus::kOk) {
           ++ok;
-          CHECK(breaches.empty());
           CHECK(p.unserved.empty());
           CHECK(p.reason.empty());
           continue;
@@ -119,11 +115,12 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         ++infeasible;
         CHECK(p.status == PlanStatus::kInfeasible);
         CHECK_FALSE(p.reason.empty());
-        if (c.direct) {
-          // What a baseline serves, it serves within the limits.
-          for (const auto& b : breaches) FAIL_CHECK(b.message);
-        } else {
-          CHECK(p.reason == limits::breach_summary(breaches));
+        if (!c.direct) {
+          // A relay method's plan was cut before its breaches, which the reason names first.
+          const auto breaches = limits::find_limit_breaches(s, c.method->solve(s, c.params));
+          REQUIRE_FALSE(breaches.empty());
+          CHECK_THAT(p.reason, Catch::StartsWith(limits::breach_summary(breaches)) &&
+                                   Contains("packages unserved"));
         }
       }
     }
@@ -133,7 +130,7 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
   CHECK(infeasible > 0);
 }
 
-TEST_CASE("limits: run_method turns an ok plan that breaks a limit into infeasible",
+TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it infeasible",
           "[limits][methods]") {
   // A method that ignores the range: one robot drives 90 m on a 50 m range.
   Scenario s = hand_scenario(rectangle(100, 20), {0, 10}, {{90, 10}}, {{0, 10}}, 1);
@@ -155,11 +152,19 @@ TEST_CASE("limits: run_method turns an ok plan that breaks a limit into infeasib
   CHECK(free.status == PlanStatus::kOk);
   CHECK(free.reason.empty());
   s.range = {50};
+  const Plan raw = careless.solve(s, methods::default_params(careless));
   const Plan p = methods::run_method(careless, s, methods::default_params(careless));
   CHECK(p.status == PlanStatus::kInfeasible);
-  CHECK(p.reason == limits::breach_summary(limits::find_limit_breaches(s, p)));
-  CHECK_THAT(p.reason, Contains("robot 0") && Contains("range of 50.00 m"));
-  CHECK(p.unserved.empty());  // it delivers everything, just not within the limits
+  const std::string summary = limits::breach_summary(limits::find_limit_breaches(s, raw));
+  CHECK_THAT(p.reason, Catch::StartsWith(summary));
+  CHECK_THAT(p.reason, Contains("robot 0") && Contains("range of 50.00 m") &&
+                           Contains("leaves 1 of 1 packages unserved"));
+  // The robot would run out on its way with the package on board: the plan is cut before that
+  // travel, and the package stays at the depot.
+  CHECK(p.unserved == std::vector<int>{0});
+  CHECK(p.timelines[0].actions.empty());
+  CHECK(limits::find_limit_breaches(s, p).empty());
+  CHECK(check::validate_plan(s, p).empty());
 }
 
 TEST_CASE("limits: vcst plans as without limits and reports its breaches", "[limits][vcst]") {
