@@ -60,19 +60,30 @@ void strip_lost(const std::vector<bool>& lost, Timeline* t) {
   t->actions = std::move(kept);
 }
 
-// One round: cut every breaching robot, strip the lost packages everywhere, re-time.
+// One round: cut every breaching robot, strip the lost packages everywhere, re-time. Marks
+// the robots that lost an action in `changed`.
 void cut_round(const Scenario& s, const std::vector<LimitBreach>& breaches, Plan* plan,
-               std::vector<bool>* lost) {
+               std::vector<bool>* lost, std::vector<bool>* changed) {
   const std::vector<std::size_t> cut = first_breaches(*plan, breaches);
   for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
     mark_cut_packages(plan->timelines[r], cut[r], lost);
   }
   for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
     Timeline& t = plan->timelines[r];
+    const std::size_t before = t.actions.size();
     t.actions.resize(std::min(t.actions.size(), cut[r]));
     strip_lost(*lost, &t);
+    if (t.actions.size() != before) (*changed)[r] = true;
   }
   plan->timelines = schedule::retime(s, plan->timelines);
+}
+
+// Travel after a robot's last service serves nothing once its later services are gone; the
+// robot stops where its last service ends. Nothing else moves: no other action depends on it.
+void drop_trailing_travel(Timeline* t) {
+  while (!t->actions.empty() && t->actions.back().kind == ActionKind::kTravel) {
+    t->actions.pop_back();
+  }
 }
 
 // The reason of a trimmed plan: the first original breach, how many more, what is left out.
@@ -92,10 +103,15 @@ bool trim_to_limits(const Scenario& s, Plan* plan) {
   const std::vector<LimitBreach> original = find_limit_breaches(s, *plan);
   if (original.empty()) return false;
   std::vector<bool> lost(s.goals.size(), false);
+  std::vector<bool> changed(plan->timelines.size(), false);
   // Re-timing only makes actions earlier and keeps every travel, so one round is expected to
   // leave no breach; the loop stays for safety and ends, as every round removes an action.
   for (auto breaches = original; !breaches.empty(); breaches = find_limit_breaches(s, *plan)) {
-    cut_round(s, breaches, plan, &lost);
+    cut_round(s, breaches, plan, &lost, &changed);
+  }
+  // Only the robots the cut changed: an untouched robot's final drive (a return) is its plan.
+  for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
+    if (changed[r]) drop_trailing_travel(&plan->timelines[r]);
   }
   std::set<int> unserved(plan->unserved.begin(), plan->unserved.end());
   for (int k = 0; k < s.packages(); ++k) {

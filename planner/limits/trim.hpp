@@ -15,7 +15,8 @@ namespace relayfleet::limits {
 /// on board at a cut or moved by a cut action is no longer delivered, and is removed from every
 /// robot's actions (pickups, deposits, deliveries and waits left with no package are dropped;
 /// travel is kept, so every distance only shrinks). The timelines are re-timed by
-/// schedule::retime (times only get earlier), repeated until no breach is left; predictions are
+/// schedule::retime (times only get earlier), repeated until no breach is left; a robot that
+/// lost actions drops the travel after its last remaining service. Predictions are
 /// recomputed, the dropped packages merged into `unserved` (sorted), an ok status becomes
 /// kInfeasible and the reason names the first original breach, how many more there were and
 /// how many packages are left unserved. Returns whether the plan was cut; a plan without

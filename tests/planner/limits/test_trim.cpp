@@ -3,6 +3,7 @@
 // worlds, and a trimmed plan simulated and checked.
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <set>
 
 #include "planner/check/validator.hpp"
@@ -99,7 +100,6 @@ TEST_CASE("trim: a robot out of range before its deposit takes its packages out 
   // Before: the plan breaks only robot 0's range.
   for (const auto& v : check::validate_plan(s, p)) CHECK(v.kind == "range");
   REQUIRE(limits::find_limit_breaches(s, p).size() == 1);
-  const double robot1_distance = p.predicted.robot_distance[1];
 
   REQUIRE(limits::trim_to_limits(s, &p));
   INFO(p.reason);
@@ -120,7 +120,7 @@ TEST_CASE("trim: a robot out of range before its deposit takes its packages out 
   CHECK(a0[0].packages == std::vector<int>{2});
   CHECK(a0[2].kind == ActionKind::kDeliver);
   CHECK(p.predicted.robot_distance[0] == Approx(20.0));
-  // Robot 1 picks up only package 3, delivers only it, and drives its whole way as before.
+  // Robot 1 picks up only package 3, delivers only it and stops there.
   int pickups = 0, deliveries = 0;
   for (const Action& a : p.timelines[1].actions) {
     if (a.kind == ActionKind::kPickup) {
@@ -134,7 +134,7 @@ TEST_CASE("trim: a robot out of range before its deposit takes its packages out 
   }
   CHECK(pickups == 1);
   CHECK(deliveries == 1);
-  CHECK(p.predicted.robot_distance[1] == Approx(robot1_distance));
+  CHECK(p.predicted.robot_distance[1] == Approx(10.0 + std::hypot(20.0, 5.0)));
   CHECK(p.predicted.handoffs == 1);  // robot 2's deposit of package 3
 }
 
@@ -162,7 +162,7 @@ TEST_CASE("trim: a late delivery and everything after it are cut", "[limits][tri
   INFO(violations_text(v));
   CHECK(v.empty());
   const auto& a = p.timelines[0].actions;
-  REQUIRE(a.size() == 4);  // pickup of 0, travel, delivery of 0, the travel on to goal 1
+  REQUIRE(a.size() == 3);  // pickup of 0, travel, delivery of 0; no drive on to goal 1
   CHECK(a[0].packages == std::vector<int>{0});
   CHECK(a[2].packages == std::vector<int>{0});
   CHECK(a[2].t_end == Approx(24.0));
@@ -180,10 +180,9 @@ TEST_CASE("trim: a robot leaving its zone stops before it, and what it carries i
   const auto v = check::validate_plan(s, p);
   INFO(violations_text(v));
   CHECK(v.empty());
-  // Robot 0 only drives to the depot; its pickup went with the package.
-  REQUIRE(p.timelines[0].actions.size() == 1);
-  CHECK(p.timelines[0].actions[0].kind == ActionKind::kTravel);
-  CHECK(p.predicted.fleet_distance == Approx(distance(s.robots[0], s.depot)));
+  // Robot 0's pickup went with the package, and with it the drive to the depot.
+  CHECK(p.timelines[0].actions.empty());
+  CHECK(p.predicted.fleet_distance == 0.0);
 }
 
 TEST_CASE("trim: plans within their limits, or without any, are left as they are",
