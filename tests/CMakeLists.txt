@@ -37,6 +37,7 @@ add_executable(relayfleet_tests
   tools/test_study_config.cpp
   tools/test_limits_worlds.cpp
   tools/test_cli.cpp
+  tools/test_report.cpp
   support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp

@@ -72,7 +72,23 @@ StudyOrder study_order(const std::vector<std::string>& dirs) {
 struct ReportArgs {
   std::vector<std::string> dirs;
   std::string out;
+  bool require_checks = false;  // exit 3 unless every run was simulated and passed its check
 };
+
+// What --require-checks asks of the rows, as one line; empty when every run was simulated and
+// passed its check.
+std::string check_shortfall(const std::vector<ResultRow>& rows) {
+  std::size_t failed = 0, unsimulated = 0;
+  for (const auto& r : rows) {
+    failed += r.check == "fail" ? 1 : 0;
+    unsimulated += r.simulated ? 0 : 1;
+  }
+  if (failed == 0 && unsimulated == 0 && !rows.empty()) return "";
+  std::string text = std::to_string(failed) + " of " + std::to_string(rows.size()) +
+                     " runs failed their check (column 'check')";
+  if (unsimulated > 0) text += ", " + std::to_string(unsimulated) + " were not simulated";
+  return text;
+}
 
 int report_command(const ReportArgs& a) {
   std::vector<std::vector<ResultRow>> parts;
@@ -109,6 +125,15 @@ int report_command(const ReportArgs& a) {
   fs::rename(partial, final_dir);
   std::cerr << "report: " << rows.size() << " rows from " << a.dirs.size()
             << " folder(s) -> " << a.out << "/report.md, report.html\n";
+  if (a.require_checks) {
+    const std::string shortfall = check_shortfall(rows);
+    if (!shortfall.empty()) {
+      std::cerr << "report: --require-checks: " << shortfall << "; see " << a.out
+                << "/report.md, section Checks\n";
+      return kExitCheckFailed;
+    }
+    std::cerr << "report: every one of the " << rows.size() << " runs passed its check\n";
+  }
   return kExitOk;
 }
 
@@ -120,6 +145,9 @@ Command add_report_command(CLI::App& app) {
       "report", "merge batch outputs (shards) and write statistics, figures and report.md/html");
   sub->add_option("OUT", a->dirs, "batch output folders (several shards merge)")->required();
   sub->add_option("-o,--output", a->out, "report folder")->required();
+  sub->add_flag("--require-checks", a->require_checks,
+                "exit 3 (after writing the report) unless every run was simulated and passed its "
+                "check");
   return {sub, [a] { return report_command(*a); }};
 }
 

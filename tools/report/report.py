@@ -11,6 +11,7 @@ import html
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -56,12 +57,21 @@ def load_rows(path):
     return rows
 
 
-def paired(rows, world, method, base):
-    """Per-trial fleet distances of method and base on the same scenarios."""
-    a = {r["trial"]: r["fleet_distance"] for r in rows if r["world"] == world and r["method"] == method}
-    b = {r["trial"]: r["fleet_distance"] for r in rows if r["world"] == world and r["method"] == base}
+def paired_ratio(rows, world, method, base, col, ok_only=False):
+    """Per-trial values of col for method and base on the same scenarios (with ok_only, only
+    the trials where both plans have status ok)."""
+    def values(m):
+        return {r["trial"]: r[col] for r in rows if r["world"] == world and r["method"] == m
+                and (not ok_only or r.get("status", "ok") == "ok")}
+    a, b = values(method), values(base)
     trials = sorted(set(a) & set(b))
     return np.array([a[t] for t in trials]), np.array([b[t] for t in trials])
+
+
+def paired(rows, world, method, base, ok_only=False):
+    """Per-trial fleet distances of method and base on the same scenarios (with ok_only, only
+    the trials where both plans have status ok)."""
+    return paired_ratio(rows, world, method, base, "fleet_distance", ok_only)
 
 
 def tests(x, y):
@@ -77,6 +87,21 @@ def tests(x, y):
     except ValueError:
         w = float("nan")
     return float(t), float(w)
+
+
+def compare(x, y):
+    """Paired comparison of fleet distances x (a method) and y (its reference), one pair per
+    trial: the mean reduction mean(1 - x / y), its 95 % t confidence interval (nan below two
+    pairs) and the p-values of tests(x, y)."""
+    red = 1.0 - x / y
+    mean = float(np.mean(red))
+    if len(red) > 1:
+        half = float(stats.t.ppf(0.975, len(red) - 1) * np.std(red, ddof=1) / math.sqrt(len(red)))
+    else:
+        half = float("nan")
+    p_t, p_w = tests(x, y)
+    return {"n": len(red), "reduction": mean, "ci_low": mean - half, "ci_high": mean + half,
+            "p_t": p_t, "p_w": p_w}
 
 
 def summarise(rows, worlds, methods):
@@ -96,13 +121,203 @@ def summarise(rows, worlds, methods):
             for base in BASELINES:
                 if base == m or base not in methods:
                     continue
-                x, y = paired(rows, w, m, base)
+                x, y = paired(rows, w, m, base, ok_only=True)
                 if len(x) == 0:
                     continue
-                rec[f"reduction_vs_{base}"] = float(np.mean(1.0 - x / y))
-                rec[f"p_t_vs_{base}"], rec[f"p_w_vs_{base}"] = tests(x, y)
+                c = compare(x, y)
+                rec[f"reduction_vs_{base}"] = c["reduction"]
+                rec[f"p_t_vs_{base}"], rec[f"p_w_vs_{base}"] = c["p_t"], c["p_w"]
             out.append(rec)
     return out
+
+
+# Operating limits and the relay planner (docs/design.md §9, §10). These sections appear only
+# when the rows carry limit information (a plan that is not ok, a range in use, a package not
+# delivered) or a `relay` method entry, so a study without either reports exactly as before.
+RELAY = "relay"
+
+
+def has_limits(rows):
+    """True when some row shows an operating limit at work."""
+    return any(r.get("status", "ok") != "ok" or float(r.get("range_use") or 0) > 0
+               or int(r.get("delivered") or r.get("packages") or 0) < int(r.get("packages") or 0)
+               for r in rows)
+
+
+def relay_labels(rows, methods):
+    """The method entries (labels) that run the relay planner."""
+    return [m for m in methods if any(r["method"] == m and r.get("method_name", m) == RELAY
+                                      for r in rows)]
+
+
+def mean_std(values):
+    v = np.array(values, dtype=float)
+    if len(v) == 0:
+        return float("nan"), float("nan")
+    return float(v.mean()), float(v.std(ddof=1)) if len(v) > 1 else 0.0
+
+
+def limits_summary(rows, worlds, methods):
+    """Per world and method: plans ok and not ok, the delivered share (delivered / packages,
+    mean over trials), range use (the largest robot's planned distance over its range: mean and
+    largest over all plans, mean over ok plans; nan without ranges) and fleet distance and
+    makespan over ok plans."""
+    out = []
+    for w in worlds:
+        for m in methods:
+            sel = [r for r in rows if r["world"] == w and r["method"] == m]
+            if not sel:
+                continue
+            ok = [r for r in sel if r["status"] == "ok"]
+            share = [int(r["delivered"]) / int(r["packages"]) if int(r["packages"]) else 1.0
+                     for r in sel]
+            use = [float(r["range_use"]) for r in sel if float(r["range_use"]) > 0]
+            use_ok = [float(r["range_use"]) for r in ok if float(r["range_use"]) > 0]
+            dist = mean_std([r["fleet_distance"] / 1000 for r in ok])
+            span = mean_std([r["makespan"] / 3600 for r in ok])
+            out.append({"world": w, "method": m, "n": len(sel), "ok": len(ok),
+                        "infeasible": len(sel) - len(ok),
+                        "delivered_share_mean": float(np.mean(share)),
+                        "range_use_mean": float(np.mean(use)) if use else float("nan"),
+                        "range_use_max": float(max(use)) if use else float("nan"),
+                        "ok_range_use_mean": float(np.mean(use_ok)) if use_ok else float("nan"),
+                        "ok_fleet_distance_mean": dist[0], "ok_fleet_distance_std": dist[1],
+                        "ok_makespan_mean": span[0], "ok_makespan_std": span[1]})
+    return out
+
+
+def relay_comparisons(rows, worlds, methods, relays):
+    """Per world, each relay entry against every other method entry: trials where both plans
+    are ok (the paired comparison of compare() on them), only the relay's, only the other's."""
+    out = []
+    for w in worlds:
+        status = {(r["method"], r["trial"]): r["status"] == "ok" for r in rows if r["world"] == w}
+        trials = sorted({t for _, t in status})
+        for rl in relays:
+            for m in methods:
+                if m in relays:
+                    continue
+                both = [t for t in trials if status.get((rl, t)) and status.get((m, t))]
+                rec = {"world": w, "relay": rl, "method": m, "both_ok": len(both),
+                       "only_relay_ok": sum(1 for t in trials if status.get((rl, t))
+                                            and status.get((m, t)) is False),
+                       "only_method_ok": sum(1 for t in trials if status.get((m, t))
+                                             and status.get((rl, t)) is False)}
+                x, y = paired(rows, w, rl, m, ok_only=True)
+                if len(x):
+                    rec.update({k: v for k, v in compare(x, y).items() if k != "n"})
+                out.append(rec)
+    return out
+
+
+def check_counts(rows, methods):
+    """Per method entry: simulated runs, failed checks, and of those the ones on ok plans and
+    the ones whose plan has static violations (the `check` column is `fail` for either)."""
+    out = []
+    for m in methods:
+        sel = [r for r in rows if r["method"] == m]
+        sim = [r for r in sel if r.get("simulated", "true") == "true"]
+        failed = [r for r in sel if r["check"] == "fail"]
+        out.append({"method": m, "runs": len(sel), "simulated": len(sim), "failed": len(failed),
+                    "failed_ok": sum(1 for r in failed if r["status"] == "ok"),
+                    "failed_plan_violations": sum(1 for r in failed if int(r["plan_violations"]) > 0)})
+    return out
+
+
+def slug(text):
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", text).strip("_") or "world"
+
+
+def world_scatter(rows, world, methods, path):
+    """Fleet distance against makespan in one world: one point per trial, one colour per
+    method; ok plans filled, others hollow; the mean over ok plans as a large cross."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for i, m in enumerate(methods):
+        colour = PALETTE[i % len(PALETTE)]
+        sel = [r for r in rows if r["world"] == world and r["method"] == m]
+        ok = [r for r in sel if r["status"] == "ok"]
+        bad = [r for r in sel if r["status"] != "ok"]
+        if ok:
+            ax.scatter([r["makespan"] / 3600 for r in ok], [r["fleet_distance"] / 1000 for r in ok],
+                       s=14, alpha=0.7, color=colour, label=m)
+        if bad:
+            ax.scatter([r["makespan"] / 3600 for r in bad], [r["fleet_distance"] / 1000 for r in bad],
+                       s=14, alpha=0.7, facecolors="none", edgecolors=colour,
+                       label=None if ok else m)
+        if ok:
+            ax.scatter([np.mean([r["makespan"] / 3600 for r in ok])],
+                       [np.mean([r["fleet_distance"] / 1000 for r in ok])],
+                       s=160, marker="X", color=colour, edgecolors="black", linewidths=1.0, zorder=5)
+    ax.set_title(f"{world}: every trial (hollow: not ok; X: mean of ok plans)", fontsize=9)
+    ax.set_xlabel("makespan (h)")
+    ax.set_ylabel("fleet distance (km)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, path)
+
+
+def fmt_num(v, d):
+    return "–" if v is None or math.isnan(v) else f"{v:.{d}f}"
+
+
+def limits_lines(lim, comps, w):
+    """Markdown of one world's limits table and relay comparisons."""
+    lines = ["Operating limits: plans ok and not ok (infeasible or timeout) out of the trials, the "
+             "delivered share (delivered packages / packages, mean over trials; simulated when "
+             "simulated), range use (the largest of the robots' planned distance over range: mean "
+             "and largest over all plans, mean over ok plans) and fleet distance and makespan over "
+             "ok plans only.", "",
+             "| method | n | ok | not ok | delivered share | range use: mean / max | range use, "
+             "ok plans | fleet distance, ok plans (km) | makespan, ok plans (h) |", "|" + "---|" * 9]
+    for s in (s for s in lim if s["world"] == w):
+        use = ("– | –" if math.isnan(s["range_use_mean"]) else
+               f"{s['range_use_mean']:.3f} / {s['range_use_max']:.3f} | "
+               f"{fmt_num(s['ok_range_use_mean'], 3)}")
+        dist = ("–" if not s["ok"] else
+                f"{s['ok_fleet_distance_mean']:.2f} ± {s['ok_fleet_distance_std']:.2f}")
+        span = "–" if not s["ok"] else f"{s['ok_makespan_mean']:.2f} ± {s['ok_makespan_std']:.2f}"
+        lines.append(f"| {s['method']} | {s['n']} | {s['ok']} | {s['infeasible']} | "
+                     f"{s['delivered_share_mean']:.3f} | {use} | {dist} | {span} |")
+    lines.append("")
+    sel = [c for c in comps if c["world"] == w]
+    if sel:
+        lines += ["Relay planner against each method, over the trials where both plans are ok: the "
+                  "mean reduction 1 - D_relay / D_method with its 95 % confidence interval, and the "
+                  "paired tests on fleet distance (t-test / Wilcoxon).", "",
+                  "| relay vs | both ok | only relay ok | only method ok | reduction (95 % CI) | "
+                  "p (t / W) |", "|" + "---|" * 6]
+        for c in sel:
+            if "reduction" in c:
+                red = (f"{100 * c['reduction']:+.1f}% ({fmt_num(100 * c['ci_low'], 1)} to "
+                       f"{fmt_num(100 * c['ci_high'], 1)} %)")
+                p = f"{stars(max(c['p_t'], c['p_w']))} ({fmt_p(c['p_t'])} / {fmt_p(c['p_w'])})"
+            else:
+                red, p = "–", "–"
+            label = c["method"] if c["relay"] == RELAY else f"{c['relay']} vs {c['method']}"
+            lines.append(f"| {label} | {c['both_ok']} | {c['only_relay_ok']} | "
+                         f"{c['only_method_ok']} | {red} | {p} |")
+        lines.append("")
+    return lines
+
+
+def checks_lines(counts):
+    """Markdown of the check outcomes: one sentence, and per method when a check failed."""
+    sim = sum(c["simulated"] for c in counts)
+    failed = sum(c["failed"] for c in counts)
+    runs = sum(c["runs"] for c in counts)
+    lines = ["## Checks", ""]
+    if failed == 0:
+        lines += [f"Every run passed its check: {runs} runs, {sim} of them simulated.", ""]
+        return lines
+    lines += [f"**{failed} of {runs} runs failed their check** ({sim} simulated). The `check` "
+              "column is `fail` when the plan-vs-sim check fails or the plan has static violations "
+              "(an infeasible plan that breaks a limit has them).", "",
+              "| method | runs | simulated | failed checks | of them ok plans | of them with plan violations |",
+              "|" + "---|" * 6]
+    for c in counts:
+        lines.append(f"| {c['method']} | {c['runs']} | {c['simulated']} | {c['failed']} | "
+                     f"{c['failed_ok']} | {c['failed_plan_violations']} |")
+    return lines + [""]
 
 
 def bar_chart(summary, worlds, methods, col, label, path):
@@ -190,13 +405,23 @@ def write_summary_csv(summary, path):
             wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in s.items()})
 
 
-def markdown(summary, worlds, methods, figures, meta, claims_lines=()):
+def markdown(summary, worlds, methods, figures, meta, claims_lines=(), checks=(), extra=None):
+    """report.md. checks: check_counts(), shown in limits and relay studies and whenever a check
+    failed; extra (limits and relay studies): the limits summary, relay comparisons and the
+    per-world scatter figure names."""
     lines = [f"# Report: {meta.get('name', 'batch')}", ""]
     n = max((s["n"] for s in summary), default=0)
     lines += [f"{len(worlds)} worlds, {len(methods)} method entries, up to {n} paired trials each "
               f"(trial t of a world is one scenario solved by every method). Mean ± std over trials; "
               f"p-values from paired tests on fleet distance: t-test / Wilcoxon signed-rank, "
               f"stars * p < 0.05, ** p < 0.01, *** p < 0.001.", ""]
+    if extra:
+        lines += ["Under operating limits a plan may be infeasible (status not ok); it is still "
+                  "simulated and its row counts in the first table of each world, with the distance "
+                  "of what it serves. Reductions against the baselines pair only trials where both "
+                  "plans are ok.", ""]
+    if extra or any(c["failed"] for c in checks):
+        lines += checks_lines(checks)
     for w in worlds:
         lines += [f"## {w}", "", "| method | n | " + " | ".join(m[1] for m in METRICS) +
                   " | failed checks |", "|" + "---|" * (len(METRICS) + 3)]
@@ -219,19 +444,15 @@ def markdown(summary, worlds, methods, figures, meta, claims_lines=()):
                                  f"({fmt_p(pt)} / {fmt_p(pw)})")
                 lines.append(f"| {s['method']} | " + " | ".join(cells) + " |")
             lines.append("")
+        if extra:
+            lines += limits_lines(extra["limits"], extra["relay"], w)
+            title = f"Fleet distance versus makespan: {w}"
+            lines += [f"![{title}](figures/{extra['scatter'][w]}.png)", ""]
     lines += claims_lines
     lines += ["## Figures", ""]
     for title, name in figures:
         lines += [f"**{title}**", "", f"![{title}](figures/{name}.png)", ""]
     return "\n".join(lines) + "\n"
-
-
-def paired_ratio(rows, world, method, base, col):
-    """Per-trial values of col for method and base on the same scenarios."""
-    a = {r["trial"]: r[col] for r in rows if r["world"] == world and r["method"] == method}
-    b = {r["trial"]: r[col] for r in rows if r["world"] == world and r["method"] == base}
-    trials = sorted(set(a) & set(b))
-    return np.array([a[t] for t in trials]), np.array([b[t] for t in trials])
 
 
 # The paper's claims against its "Hungarian assignment" (docs/results-intro.md). The paper does
@@ -396,12 +617,30 @@ def main():
         figures.append(("Ablation: relay design (vcst-rcp) vs partition adaptation (gmm-lloyd)", "ablation"))
     scatter_chart(rows, worlds, methods, os.path.join(fig_dir, "distance_vs_makespan"))
     figures.append(("Fleet distance versus makespan, every trial", "distance_vs_makespan"))
-    md = markdown(summary, worlds, methods, figures, meta, claims(rows, worlds, methods))
+    counts = check_counts(rows, methods)
+    extra, page_figures = None, list(figures)
+    relays = relay_labels(rows, methods)
+    if has_limits(rows) or relays:
+        extra = {"limits": limits_summary(rows, worlds, methods),
+                 "relay": relay_comparisons(rows, worlds, methods, relays), "scatter": {}}
+        for w in worlds:
+            name = "distance_vs_makespan_" + slug(w)
+            while name in extra["scatter"].values():
+                name += "_"
+            extra["scatter"][w] = name
+            world_scatter(rows, w, methods, os.path.join(fig_dir, name))
+            page_figures.append((f"Fleet distance versus makespan: {w}", name))
+        write_summary_csv(extra["limits"], os.path.join(a.out, "limits.csv"))
+        if extra["relay"]:
+            write_summary_csv(extra["relay"], os.path.join(a.out, "relay.csv"))
+    md = markdown(summary, worlds, methods, figures, meta, claims(rows, worlds, methods), counts, extra)
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write(md)
     with open(os.path.join(a.out, "report.html"), "w") as f:
-        f.write(html_page(md, figures, find_replays(a.sources, a.out), meta))
-    print(f"report: {len(rows)} rows, {len(worlds)} worlds, {len(methods)} methods -> {a.out}/report.md")
+        f.write(html_page(md, page_figures, find_replays(a.sources, a.out), meta))
+    failed = sum(c["failed"] for c in counts)
+    print(f"report: {len(rows)} rows, {len(worlds)} worlds, {len(methods)} methods -> {a.out}/report.md; "
+          f"{failed} of {len(rows)} runs failed their check")
     return 0
 
 
