@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Run the relay study (configs/relays.yaml), build its report, and write docs/relays.md (the
+# introduction docs/relays-intro.md followed by the report) with its figures in
+# docs/figures/relays/. Resumable: rerun after an interruption.
+# Extra arguments go to `relayfleet batch` (for example --threads 8).
+# The study is accepted only when every run was simulated and passed its check: otherwise the
+# report is still written to out/relays-report, docs/ is left as it was, and the script exits 3.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+tools/build.sh
+# The batch exits 3 when its table is complete but some run failed its check; the report below
+# counts those runs, so carry on to it.
+batch=0
+build/relayfleet batch configs/relays.yaml -o out/relays "$@" || batch=$?
+if ((batch != 0 && batch != 3)); then
+  echo "relays: the batch failed (exit $batch); rerun to resume" >&2
+  exit "$batch"
+fi
+report=0
+build/relayfleet report out/relays -o out/relays-report --require-checks || report=$?
+if ((report == 3)); then
+  echo "relays: FAILED: not every run passed its check (counts above and in the section Checks" \
+       "of out/relays-report/report.md); docs/relays.md not updated" >&2
+  exit 3
+elif ((report != 0)); then
+  echo "relays: the report failed (exit $report)" >&2
+  exit "$report"
+fi
+{
+  cat docs/relays-intro.md
+  sed 's|](figures/|](figures/relays/|; s|^# Report: relays|## The report|' out/relays-report/report.md
+} > docs/relays.md.tmp
+mv docs/relays.md.tmp docs/relays.md
+rm -rf docs/figures/relays
+mkdir -p docs/figures/relays
+cp out/relays-report/figures/*.png out/relays-report/figures/*.svg docs/figures/relays/
+echo "relays: every run passed its check; docs/relays.md and docs/figures/relays/ updated"
