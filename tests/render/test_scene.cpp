@@ -347,3 +347,32 @@ TEST_CASE("render: the draw list of a run without limits is pinned", "[render]")
   CHECK(fingerprint(end) == 0xd35ee2ca3d7e79e9ULL);
   CHECK(fingerprint(summary) == 0x706f1e0c58ccf47dULL);
 }
+
+TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]") {
+  // A plan with relays whose log never hands a package over (robot 0 delivers all four), and
+  // the same run planned without relays: both must draw as they did before handoffs were drawn.
+  sim::SimLog log = hand_log();
+  log.events = {log_event(10, 8, 0, "pickup", {0, 1, 2, 3}), log_event(20, 18, 0, "deliver", {1}),
+                log_event(30, 28, 0, "deliver", {0}),        log_event(40, 38, 0, "deliver", {2}),
+                log_event(50, 48, 0, "deliver", {3}),        log_event(50, 50, 0, "finish", {})};
+  Plan baseline = hand_plan();
+  baseline.method = "hungarian";
+  baseline.generators.clear();
+  baseline.cell_robot.clear();
+  baseline.relays.clear();
+  baseline.trunk.clear();
+  sim::SimLog baseline_log = log;
+  baseline_log.method = "hungarian";
+  SceneOptions options;
+  options.trail_seconds = 10.0;
+  const Scenario s = hand_scenario();
+  CHECK(fingerprint(build_scene(s, hand_plan(), log, 25.0, options)) == 0xaa8abc6b7009b2e9ULL);
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, {})) == 0x1fae5225e46c6ee1ULL);
+  CHECK(fingerprint(build_scene(s, baseline, baseline_log, 25.0, options)) ==
+        0xafe3a6be81d5b5feULL);
+  CHECK(fingerprint(build_summary_scene(s, baseline, baseline_log, {})) == 0x98c731d611cd7888ULL);
+  SceneOptions panel;
+  panel.hud = false;
+  panel.title = "vcst-rcp";
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, panel)) == 0x5def787b34572bb6ULL);
+}
