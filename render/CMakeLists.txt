@@ -4,6 +4,7 @@ add_library(relayfleet_render STATIC
   scene.cpp
   scene_parts.cpp
   scene_limits.cpp
+  scene_handoffs.cpp
   handoffs.cpp
   hud_compact.cpp
   osmesa_context.cpp

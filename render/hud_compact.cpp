@@ -105,7 +105,8 @@ void SceneBuilder::add_compact_label(double* y, const std::string& text) {
 }
 
 void SceneBuilder::add_compact_legend(double y, const HudInfo& hud, bool with_cells) {
-  add_compact_lines(add_compact_markers(y, hud), hud, with_cells);
+  y = add_compact_lines(add_compact_markers(y, hud), hud, with_cells);
+  if (!hud.chain_caption.empty()) add_chain_caption(y + 0.5 * kCompactStep, hud);
 }
 
 double SceneBuilder::add_compact_markers(double y, const HudInfo& hud) {
@@ -117,9 +118,19 @@ double SceneBuilder::add_compact_markers(double y, const HudInfo& hud) {
   add_compact_goals(&y, hud.limits);
   if (!plan_.relays.empty()) {
     add_diamond({a, y}, kRelayHalf * s, kWhite, kLayerHud, -1, Space::kScreen);
-    add_diamond({b, y}, kRelayHalf * s, palette::kRelayBusy, kLayerHud, -1, Space::kScreen);
-    add_compact_label(
-        &y, hud.summary ? "relay: unused, packages relayed" : "relay: empty, packages waiting");
+    const bool live = hud.handoffs && !hud.summary;  // a replay frame of a run with handoffs
+    if (live) {
+      add_stack_swatch({b, y + 0.004}, kRelayHalf * 0.55);
+    } else {
+      add_diamond({b, y}, kRelayHalf * s, palette::kRelayBusy, kLayerHud, -1, Space::kScreen);
+    }
+    add_compact_label(&y, !hud.summary  ? "relay: empty, packages waiting"
+                          : hud.handoffs ? "relay: unused, sized by relayed"
+                                         : "relay: unused, packages relayed");
+    if (live) {
+      add_pulse_swatch({a, y}, kRelayHalf * 0.55);
+      add_compact_label(&y, "handoff: deposit or pickup");
+    }
   }
   add_compact_robots(&y, hud.limits);
   return y;
@@ -186,7 +197,7 @@ void SceneBuilder::add_compact_robots(double* y, const LimitLegend& lim) {
   add_compact_label(y, lim.exhausted ? "robot: range left, out of range" : "robot: range left");
 }
 
-void SceneBuilder::add_compact_lines(double y, const HudInfo& hud, bool with_cells) {
+double SceneBuilder::add_compact_lines(double y, const HudInfo& hud, bool with_cells) {
   const double a = hud_x_ + kSwatchA;
   const double b = hud_x_ + kSwatchB;
   const LimitLegend& lim = hud.limits;
@@ -225,6 +236,7 @@ void SceneBuilder::add_compact_lines(double y, const HudInfo& hud, bool with_cel
                           : lim.voronoi_zones ? "zone: Voronoi cell of its robot"
                                               : "zone, in its robots' colour");
   }
+  return y;
 }
 
 }  // namespace relayfleet::render

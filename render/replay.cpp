@@ -170,6 +170,7 @@ void render_replay(const Scenario& scenario, const Plan& plan, const sim::SimLog
   SceneOptions scene_options;
   scene_options.aspect = static_cast<double>(options.width) / options.height;
   scene_options.trail_seconds = options.trail_seconds > 0.0 ? options.trail_seconds : 3.0 * speed;
+  scene_options.handoff_seconds = kHandoffVideoSeconds * speed;
   scene_options.footer = speed_label(speed);
   if (!options.frames_dir.empty()) std::filesystem::create_directories(options.frames_dir);
   SceneRenderer renderer(options.width, options.height, options.msaa);

@@ -18,6 +18,8 @@ namespace relayfleet::render {
 
 /// Seconds of video an automatic playback speed aims for (motion only, before the hold).
 constexpr double kAutoReplaySeconds = 40.0;
+/// Seconds of video a handoff's ring pulse and link line take to fade (docs/renderer.md).
+constexpr double kHandoffVideoSeconds = 1.2;
 
 struct RenderOptions {
   int width = 1280;             // px, even for MP4

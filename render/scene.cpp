@@ -19,6 +19,9 @@ constexpr float kTrailTail = 0.1F;
 constexpr float kTrailDarken = 0.25F;
 // Whole paths in the summary image: opaque enough to follow, light enough to see overlaps.
 constexpr float kPathAlpha = 0.55F;
+// Characters a line of the chain's caption holds in the HUD panel (Hershey simplex at the
+// legend's size is ~0.8 cap heights a character).
+constexpr std::size_t kCaptionChars = 26;
 
 // The cells' colours: neighbouring cells differ where the palette allows (greedy_colouring).
 std::vector<int> colour_cells(const geometry::VoronoiDiagram& diagram, int colours) {
@@ -50,6 +53,36 @@ Vec2 robot_position(const sim::SimLog& log, int robot, double t) {
   return lerp(log.poses[i].pos[robot], log.poses[i + 1].pos[robot], f);
 }
 
+// Per relay: the packages waiting there at t and the robots that left them, in deposit order.
+std::vector<std::vector<WaitingPackage>> waiting_at(const Plan& plan, const SceneCache& cache,
+                                                    double t) {
+  std::vector<std::vector<WaitingPackage>> waiting(plan.relays.size());
+  for (const HandoffEvent& h : cache.handoffs) {
+    if (h.at() > t) break;  // ordered by at()
+    std::vector<WaitingPackage>& here = waiting[h.relay];
+    for (const int k : h.packages) {
+      if (h.kind == HandoffKind::kDeposit) {
+        here.push_back({k, h.robot});
+      } else {
+        std::erase_if(here, [k](const WaitingPackage& w) { return w.package == k; });
+      }
+    }
+  }
+  return waiting;
+}
+
+// The handoffs highlighted at t: from the moment the packages change hands for `seconds`.
+std::vector<HandoffPulse> pulses_at(const SceneCache& cache, double t, double seconds) {
+  std::vector<HandoffPulse> pulses;
+  if (!(seconds > 0.0)) return pulses;
+  for (std::size_t i = 0; i < cache.handoffs.size(); ++i) {
+    const double age = t - cache.handoffs[i].at();
+    if (age < 0.0) break;  // ordered by at()
+    if (age <= seconds) pulses.push_back({static_cast<int>(i), 1.0 - age / seconds});
+  }
+  return pulses;
+}
+
 // Everything about the run that changes with time, at one instant.
 FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                     const SceneCache& cache, double t) {
@@ -78,6 +111,7 @@ FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLo
     }
   }
   for (int& c : s.relay_count) c = std::max(c, 0);
+  if (!cache.handoffs.empty()) s.relay_waiting = waiting_at(plan, cache, t);
   s.delivered = static_cast<int>(
       std::count_if(s.delivered_by.begin(), s.delivered_by.end(), [](int r) { return r >= 0; }));
   if (scenario.has_limits()) {
@@ -187,9 +221,23 @@ std::vector<Rgba> robot_fill(const SceneCache& cache, const FrameState& state) {
   return fill;
 }
 
-// The parts every scene shares: layout, workspace, cells, trunk, markers and the HUD frame.
+// The ring and link line of every handoff highlighted in this frame.
+void add_pulses(const Plan& plan, const SceneCache& cache, const FrameState& state,
+                SceneBuilder* b) {
+  const auto& through = cache.relay_throughput;
+  const int busiest = through.empty() ? 0 : *std::max_element(through.begin(), through.end());
+  for (const HandoffPulse& p : state.pulses) {
+    const HandoffEvent& h = cache.handoffs[p.handoff];
+    b->add_handoff_pulse(plan.relays[h.relay], relay_half(through[h.relay], busiest),
+                         state.pos[h.robot], cache.robot_color[h.robot], p.strength, h.event);
+  }
+}
+
+// The parts every scene shares: layout, workspace, cells, trunk, markers and the HUD frame;
+// `chain`, when given, is highlighted (the summary's).
 Scene compose(const Scenario& scenario, const Plan& plan, const SceneCache& cache,
-              const FrameState& state, const SceneOptions& options, const HudInfo& hud) {
+              const FrameState& state, const SceneOptions& options, const HudInfo& hud,
+              const PackageChain* chain = nullptr) {
   SceneBuilder b(scenario, plan, options);
   b.add_workspace(cache.workspace);
   if (draw_cells(cache, options)) b.add_cells(cache.cells, cache.cell_color);
@@ -197,7 +245,9 @@ Scene compose(const Scenario& scenario, const Plan& plan, const SceneCache& cach
   b.add_trunk();
   b.add_goals(state.delivered_by, cache.robot_color);
   b.add_goal_marks(state.late, state.undelivered);
-  b.add_relays(state.relay_count);
+  if (chain != nullptr) b.add_chain(*chain, cache.robot_color);
+  b.add_relays(state.relay_count, cache.relay_throughput, state.relay_waiting, cache.robot_color);
+  add_pulses(plan, cache, state, &b);
   b.add_depot();
   b.add_robots(state.pos, state.load, robot_fill(cache, state));
   if (!state.range_left.empty()) b.add_range_rings(state.pos, state.range_left, state.exhausted);
@@ -239,12 +289,15 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   if (!log.poses.empty()) cache.end_time = log.poses.back().t;
   for (const sim::SimEvent& e : log.events) cache.end_time = std::max(cache.end_time, e.t);
   if (scenario.has_limits()) prepare_limits(scenario, log, &cache);
+  cache.handoffs = extract_handoffs(plan, log);
+  if (!cache.handoffs.empty()) cache.relay_throughput = relay_throughput(plan, cache.handoffs);
   return cache;
 }
 
 Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                   const SceneCache& cache, double t, const SceneOptions& options) {
-  const FrameState state = state_at(scenario, plan, log, cache, t);
+  FrameState state = state_at(scenario, plan, log, cache, t);
+  state.pulses = pulses_at(cache, t, options.handoff_seconds);
   HudInfo hud;
   hud.heading = "relayfleet replay";
   hud.method = plan.method;
@@ -257,6 +310,7 @@ Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog&
                                                static_cast<double>(scenario.packages())
                                          : 1.0;
   hud.footer = options.footer;
+  hud.handoffs = !cache.handoffs.empty();
   if (scenario.has_limits()) {
     set_limits_hud(scenario, cache, &hud);
     // time | fleet distance, the deadline on a line of its own, delivered | late, out of range.
@@ -313,6 +367,7 @@ Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim:
                                          : 1.0;
   hud.footer = std::to_string(log.summary.violations) + " violations";
   hud.summary = true;
+  hud.handoffs = !cache.handoffs.empty();
   if (scenario.has_limits()) {
     set_limits_hud(scenario, cache, &hud);
     // fleet distance | predicted, makespan | deadline, delivered | late; then range use.
@@ -327,7 +382,22 @@ Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim:
     hud.range_use = final_range_use(scenario, log, cache);
     hud.robot_colour = cache.robot_color;
   }
-  Scene scene = compose(scenario, plan, cache, state, options, hud);
+  const std::vector<PackageChain> chains =
+      hud.handoffs ? extract_chains(scenario, plan, log) : std::vector<PackageChain>{};
+  const int chosen = pick_chain(chains);
+  if (chosen >= 0) {
+    // The chain's caption needs the compact HUD's room (a run with limits has it already).
+    if (!hud.compact) {
+      set_limits_hud(scenario, cache, &hud);
+      hud.rows[3].progress = true;
+    }
+    hud.chain_caption = chain_caption(chains[chosen], kCaptionChars);
+    for (const ChainLeg& leg : chains[chosen].legs) {
+      hud.chain_colours.push_back(cache.robot_color[leg.robot]);
+    }
+  }
+  Scene scene =
+      compose(scenario, plan, cache, state, options, hud, chosen >= 0 ? &chains[chosen] : nullptr);
   const double width = trail_width(scene) * 0.8;
   for (int m = 0; m < scenario.fleet_size() && !log.poses.empty(); ++m) {
     Polyline path = make_path(log, m, cache.robot_color[m], width);

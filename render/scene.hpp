@@ -16,6 +16,9 @@
 // - operating limits (docs/design.md §9, docs/renderer.md) add Okabe–Ito vermillion D55E00 for
 //   what went wrong, always with a shape: a ring round a late goal, a cross on a goal never
 //   delivered and on a robot out of range; the range left is a blue 0072B2 ring round a robot.
+// - handoffs (docs/renderer.md) use the robots' colours: a package waiting at a relay is a square
+//   in the colour of the robot that left it there, a deposit or pickup rings the relay in the
+//   robot's colour, and the still's highlighted chain draws each leg in its carrier's colour.
 
 #include <array>
 #include <string>
@@ -24,6 +27,7 @@
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
 #include "planner/geometry/polygon.hpp"
+#include "render/handoffs.hpp"
 #include "sim/log.hpp"
 
 namespace relayfleet::render {
@@ -74,9 +78,12 @@ enum Layer : int {
   kLayerZoneEdges = 27,
   kLayerTrunk = 30,
   kLayerTrails = 40,
+  kLayerChain = 45,  // the still's highlighted package chain and the ring at its end
   kLayerGoals = 50,
   kLayerGoalMarks = 55,  // late rings and never-delivered crosses on goals
+  kLayerHandoffLinks = 58,  // a handoff's link line from the robot to the point
   kLayerRelays = 60,
+  kLayerHandoffs = 65,  // handoff ring pulses; the stacks of packages waiting go one above
   kLayerDepot = 70,
   kLayerRobots = 80,
   kLayerBattery = 85,  // range rings round robots and crosses on robots out of range
@@ -180,6 +187,7 @@ enum class CellMode { kAuto, kAlways, kNever };
 struct SceneOptions {
   double aspect = 16.0 / 9.0;        // frame width / height
   double trail_seconds = 60.0;       // s of sim time of trail behind each robot, 0 = none
+  double handoff_seconds = 20.0;     // s of sim time a handoff's ring and link line last, 0 = none
   CellMode cells = CellMode::kAuto;  // kAuto: only for relay methods (plan has generators)
                                      // and scenarios without zones (zones replace the cells)
   bool hud = true;                   // HUD and legend in a panel right of the map
@@ -204,6 +212,9 @@ struct SceneCache {
   std::vector<double> exhausted_at;    // s, per robot: its battery_exhausted event, or kUnlimited
   bool any_late = false;               // some package is delivered after the deadline
   bool any_undelivered = false;        // some package never reaches its goal
+  // Handoffs (docs/renderer.md); empty for a run that hands nothing over.
+  std::vector<HandoffEvent> handoffs;  // deposits and pickups at relays, by time on the map
+  std::vector<int> relay_throughput;   // per relay: packages deposited at its point in the run
 };
 
 /// Precomputes a SceneCache. Precondition: check_log_matches(scenario, plan, log) passed.
@@ -215,7 +226,9 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
 /// method) and legend. With limits (docs/renderer.md): zones, each robot's range left as a ring
 /// (from the distance its pose samples cover up to t), robots out of range from their
 /// battery_exhausted event on, late goals, goals never delivered (from the end of the run on),
-/// and the deadline with the time left.
+/// and the deadline with the time left. With handoffs: packages waiting at a point as a stack in
+/// the colours of the robots that left them, and for options.handoff_seconds after each deposit
+/// or pickup a fading ring at the point and a link line between it and the robot.
 Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                   const SceneCache& cache, double t, const SceneOptions& options);
 
@@ -225,7 +238,9 @@ Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog&
 
 /// The final state with every robot's whole path, relays labelled with the packages they
 /// relayed in total, and a HUD with the summary (fleet distance, makespan, violations); with
-/// ranges, a bar per robot of the share of its range it used.
+/// ranges, a bar per robot of the share of its range it used. With handoffs, the chain of the
+/// package with the most legs (pick_chain) as a polyline depot -> points -> goal, each leg in
+/// its carrier's colour, with its chain_caption in the HUD.
 Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
                           const SceneOptions& options);
 

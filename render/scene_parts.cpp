@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/handoffs.hpp"
+
 namespace relayfleet::render {
 
 ViewFit fit_view(const geometry::Box& world, const ScreenBox& area) {
@@ -117,24 +119,32 @@ void SceneBuilder::add_diamond(Vec2 c, double h, Rgba fill, int layer, int ref, 
                               .space = space});
 }
 
-void SceneBuilder::add_relays(const std::vector<int>& count) {
-  const double h = metres(kRelayHalf);
+void SceneBuilder::add_relays(const std::vector<int>& count, const std::vector<int>& throughput,
+                              const std::vector<std::vector<WaitingPackage>>& waiting,
+                              const std::vector<Rgba>& robot_colour) {
   const std::size_t n = plan_.relays.size();
+  const int busiest =
+      throughput.empty() ? 0 : *std::max_element(throughput.begin(), throughput.end());
   // Relays at one point (a Voronoi vertex) are distinct nodes but one marker: their counts add
   // up, and the lowest id names the marker.
-  std::vector<bool> drawn(n, false);
+  const std::vector<int> point = relay_points(plan_.relays);
   for (std::size_t r = 0; r < n; ++r) {
-    if (drawn[r]) continue;
+    if (point[r] != static_cast<int>(r)) continue;
     const Vec2 c = plan_.relays[r];
     int total = 0;
+    std::vector<Rgba> stack;
     for (std::size_t q = r; q < n; ++q) {
-      if (!drawn[q] && distance(plan_.relays[q], c) <= 1e-9 * (1.0 + norm(c))) {
-        drawn[q] = true;
-        total += count[q];
-      }
+      if (point[q] != static_cast<int>(r)) continue;
+      total += count[q];
+      if (waiting.empty()) continue;
+      for (const WaitingPackage& w : waiting[q]) stack.push_back(robot_colour[w.robot]);
     }
     const int ref = static_cast<int>(r);
+    const double h = metres(relay_half(throughput.empty() ? 0 : throughput[r], busiest));
     add_diamond(c, h, total > 0 ? palette::kRelayBusy : kWhite, kLayerRelays, ref, Space::kWorld);
+    // The stack goes above the rings of the point's handoffs, which would otherwise cross it.
+    if (!stack.empty())
+      add_stack({c.x, c.y + h}, stack, 1.0, kLayerHandoffs + 1, ref, Space::kWorld);
     if (total <= 0) continue;
     scene_.texts.push_back({.text = std::to_string(total),
                             .pos = {c.x + 1.1 * h, c.y + 0.5 * h},
@@ -284,8 +294,19 @@ double SceneBuilder::add_legend_markers(double y, const HudInfo& hud) {
   if (!plan_.relays.empty()) {
     add_diamond({sx, y}, kRelayHalf * 0.9, kWhite, kLayerHud, -1, Space::kScreen);
     add_legend_label(&y, "relay");
-    add_diamond({sx, y}, kRelayHalf * 0.9, palette::kRelayBusy, kLayerHud, -1, Space::kScreen);
-    add_legend_label(&y, hud.summary ? "relay: packages relayed" : "relay: packages waiting");
+    const bool live = hud.handoffs && !hud.summary;  // a replay frame of a run with handoffs
+    if (live) {
+      add_stack_swatch({sx, y + 0.004}, kRelayHalf * 0.75);
+    } else {
+      add_diamond({sx, y}, kRelayHalf * 0.9, palette::kRelayBusy, kLayerHud, -1, Space::kScreen);
+    }
+    add_legend_label(&y, !hud.summary   ? "relay: packages waiting"
+                         : hud.handoffs ? "relay, sized by packages relayed"
+                                        : "relay: packages relayed");
+    if (live) {
+      add_pulse_swatch({sx, y}, kRelayHalf * 0.75);
+      add_legend_label(&y, "handoff: deposit or pickup");
+    }
   }
   scene_.discs.push_back({.center = {sx, y},
                           .radius = kRobotRadius,

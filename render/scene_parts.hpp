@@ -49,12 +49,46 @@ constexpr double kZoneEdge = 0.0022;
 constexpr double kRingGap = 0.001;  // between a robot's disc and its ring
 constexpr double kRingWidth = 0.004;
 
+// Handoffs (docs/renderer.md): a point's diamond grows with the packages through it; packages
+// waiting there are small squares stacked two wide above it; a handoff rings the point.
+constexpr double kRelayGrowth = 0.8;    // the busiest point's diamond is (1 + this) x kRelayHalf
+constexpr double kStackHalf = 0.0045;   // half side of a waiting package's square
+constexpr double kStackPitch = 0.0104;  // between squares of a stack
+constexpr int kStackMax = 8;            // squares drawn at most; the count label gives the number
+constexpr double kPulseWidth = 0.0032;  // the ring of a handoff
+constexpr double kLinkWidth = 0.004;    // the link line between a robot and the point
+constexpr double kChainWidth = 0.008;   // a leg of the still's highlighted chain
+constexpr double kChainCasing = 0.002;  // white edge on each side of a leg
+constexpr double kChainEdge = 0.0012;   // and a dark one outside it
+
 inline bool is_light(Rgba c) { return 0.2126F * c.r + 0.7152F * c.g + 0.0722F * c.b > 0.55F; }
 
 inline Rgba with_alpha(Rgba c, float a) {
   c.a = a;
   return c;
 }
+
+/// The colour with its red, green and blue scaled by 1 - by (lines in light robot colours).
+inline Rgba darker(Rgba c, float by) {
+  for (float* v : {&c.r, &c.g, &c.b}) *v *= 1.0F - by;
+  return c;
+}
+
+/// Half diagonal of a relay's diamond, frame units: kRelayHalf where nothing passed, growing
+/// with the square root of the point's share of the busiest point's packages.
+double relay_half(int throughput, int busiest);
+
+/// A package waiting at a relay and the robot that left it there.
+struct WaitingPackage {
+  int package = -1;
+  int robot = -1;
+};
+
+/// A handoff whose highlight shows in this frame.
+struct HandoffPulse {
+  int handoff = -1;       // index into SceneCache::handoffs
+  double strength = 0.0;  // 1 when the packages change hands, fading to 0
+};
 
 /// Everything about a run that changes with time, at one instant.
 struct FrameState {
@@ -69,6 +103,9 @@ struct FrameState {
   std::vector<bool> exhausted;     // per robot: out of range at or before now (ranges only)
   std::vector<bool> late;          // per goal: delivered after the deadline (deadline only)
   std::vector<bool> undelivered;   // per goal: never delivered, marked once the run is over
+  // Handoffs (docs/renderer.md); empty without them.
+  std::vector<std::vector<WaitingPackage>> relay_waiting;  // per relay, in deposit order
+  std::vector<HandoffPulse> pulses;
 };
 
 /// One HUD value under its label; `wide` rows take a whole line in the compact layout.
@@ -98,7 +135,10 @@ struct HudInfo {
   std::vector<HudRow> rows;
   double progress = 0.0;  // delivered fraction shown as a bar under the last row
   std::string footer;
-  bool summary = false;  // legend says "path" and "relayed" instead of "trail" and "waiting"
+  bool summary = false;   // legend says "path" and "relayed" instead of "trail" and "waiting"
+  bool handoffs = false;  // the run hands packages over: the legend explains the handoff marks
+  std::vector<std::string> chain_caption;  // summary: the highlighted chain's lines, or none
+  std::vector<Rgba> chain_colours;         // its legs' colours, for the caption's swatch
   // Scenarios with limits: rows two to a line, a bar chart of range use, a denser legend.
   bool compact = false;
   LimitLegend limits;
@@ -114,8 +154,12 @@ class SceneBuilder {
   void add_cells(const std::vector<std::vector<Vec2>>& cells, const std::vector<Rgba>& colour);
   void add_trunk();
   void add_goals(const std::vector<int>& delivered_by, const std::vector<Rgba>& robot_colour);
-  /// Relays with count > 0 are highlighted and labelled with the count.
-  void add_relays(const std::vector<int>& count);
+  /// Relays with count > 0 are highlighted and labelled with the count. Optional, per relay:
+  /// the packages through its point (the marker grows with them) and the packages waiting
+  /// there (a stack of squares in the colours of the robots that left them).
+  void add_relays(const std::vector<int>& count, const std::vector<int>& throughput = {},
+                  const std::vector<std::vector<WaitingPackage>>& waiting = {},
+                  const std::vector<Rgba>& robot_colour = {});
   void add_depot();
   void add_robots(const std::vector<Vec2>& pos, const std::vector<int>& load,
                   const std::vector<Rgba>& robot_colour);
@@ -126,6 +170,13 @@ class SceneBuilder {
   /// A ring per robot whose blue arc is the share of range left; a cross on robots out of it.
   void add_range_rings(const std::vector<Vec2>& pos, const std::vector<double>& left,
                        const std::vector<bool>& exhausted);
+  // Handoffs (scene_handoffs.cpp).
+  /// A ring round the point (half: its diamond's, frame units) that widens and fades as
+  /// strength falls from 1 to 0, and a link line from the point to the robot, in its colour.
+  void add_handoff_pulse(Vec2 point, double half, Vec2 robot, Rgba colour, double strength,
+                         int ref);
+  /// The chain's legs in their carriers' colours over a white casing and a ring round its end.
+  void add_chain(const PackageChain& chain, const std::vector<Rgba>& robot_colour);
   void add_hud(const HudInfo& hud, bool with_cells);
   void add_title(const std::string& title, const std::string& subtitle);
   Scene take() { return std::move(scene_); }
@@ -135,6 +186,12 @@ class SceneBuilder {
   double metres(double frame_units) const { return frame_units / fit_.scale; }
   Vec2 node_position(int node) const;
   void add_diamond(Vec2 centre, double half, Rgba fill, int layer, int ref, Space space);
+  /// Up to kStackMax squares, two wide, upwards from `base` (frame units in `space`).
+  void add_stack(Vec2 base, const std::vector<Rgba>& colours, double scale, int layer, int ref,
+                 Space space);
+  /// Legend swatches: a busy relay with a stack of two, and a handoff's ring and link line.
+  void add_stack_swatch(Vec2 centre, double half);
+  void add_pulse_swatch(Vec2 centre, double half);
   void add_square(Vec2 centre, double half, Rgba fill, Rgba edge, int layer, Space space);
   void add_text(std::string text, Vec2 pos, double size, Rgba colour, HAlign h = HAlign::kLeft,
                 VAlign v = VAlign::kBottom, bool bold = false);
@@ -153,8 +210,10 @@ class SceneBuilder {
   double add_compact_markers(double y, const HudInfo& hud);
   void add_compact_goals(double* y, const LimitLegend& limits);
   void add_compact_robots(double* y, const LimitLegend& limits);
-  void add_compact_lines(double y, const HudInfo& hud, bool with_cells);
+  double add_compact_lines(double y, const HudInfo& hud, bool with_cells);
   void add_compact_label(double* y, const std::string& text);
+  /// The highlighted chain's swatch and caption lines from y; returns where the next row goes.
+  double add_chain_caption(double y, const HudInfo& hud);
   void add_range_ring(Vec2 centre, double radius, double width, double left, Space space, int ref);
   void add_cross(Vec2 centre, double half, double width, int layer, Space space, int ref);
 

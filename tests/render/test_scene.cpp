@@ -337,15 +337,17 @@ TEST_CASE("render: check_log_matches refuses a log of another run", "[render]") 
 
 TEST_CASE("render: the draw list of a run without limits is pinned", "[render]") {
   // Golden fingerprints of the hand run's frames and summary: a change to how unlimited runs
-  // look must be deliberate, and say so where these numbers change.
+  // look must be deliberate, and say so where these numbers change. Changed when handoffs were
+  // drawn: the hand run hands packages 2 and 3 over at relay 0 (stack, ring, link line, the
+  // relay's size, the still's chain and caption); runs without handoffs are pinned below.
   SceneOptions options;
   options.trail_seconds = 10.0;
   const Scene frame = build_scene(hand_scenario(), hand_plan(), hand_log(), 25.0, options);
   const Scene end = build_scene(hand_scenario(), hand_plan(), hand_log(), 60.0, options);
   const Scene summary = build_summary_scene(hand_scenario(), hand_plan(), hand_log(), {});
-  CHECK(fingerprint(frame) == 0x6d99ec7f93027617ULL);
-  CHECK(fingerprint(end) == 0xd35ee2ca3d7e79e9ULL);
-  CHECK(fingerprint(summary) == 0x706f1e0c58ccf47dULL);
+  CHECK(fingerprint(frame) == 0xc8146bb21321dd02ULL);
+  CHECK(fingerprint(end) == 0x3be761e6f6c52b31ULL);
+  CHECK(fingerprint(summary) == 0xe3266bfb4ad818afULL);
 }
 
 TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]") {
