@@ -25,6 +25,7 @@ add_executable(relayfleet_tests
   planner/vcst/test_tour.cpp
   planner/vcst/test_vcst.cpp
   planner/schedule/test_retime.cpp
+  planner/relay/test_relay.cpp
   planner/cvrp/test_cvrp.cpp
   render/test_render_gl.cpp
   render/test_scene.cpp

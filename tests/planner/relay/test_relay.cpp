@@ -1,0 +1,179 @@
+// The relay method (planner/relay/relay.hpp, docs/relay.md): its guarantees against cvrp and
+// vcst-rcp, its plans under zones, determinism, and the power cells of its virtual zones.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/bounds/lower_bound.hpp"
+#include "planner/check/validator.hpp"
+#include "planner/geometry/polygon.hpp"
+#include "planner/io/world_yaml.hpp"
+#include "planner/limits/breaches.hpp"
+#include "planner/limits/zones.hpp"
+#include "planner/methods/registry.hpp"
+#include "planner/relay/zone_tree.hpp"
+#include "planner/world/world.hpp"
+#include "sim/check.hpp"
+#include "sim/simulate.hpp"
+#include "tests/support/limit_cases.hpp"
+#include "tests/support/scenarios.hpp"
+
+using namespace relayfleet;
+
+namespace {
+
+std::string text(const std::vector<check::Violation>& v) {
+  std::string out;
+  for (const auto& x : v) out += x.kind + ": " + x.message + "\n";
+  return out;
+}
+
+bool feasible(const Scenario& s, const Plan& p) {
+  return p.status == PlanStatus::kOk && p.unserved.empty() &&
+         limits::find_limit_breaches(s, p).empty();
+}
+
+Plan run(const char* method, const Scenario& s, long long iterations) {
+  const methods::MethodInfo& m = *methods::find_method(method);
+  ParamList given;
+  if (methods::find_param(m, "iterations")) given.emplace_back("iterations", ParamValue(iterations));
+  std::vector<methods::ParamProblem> problems;
+  const auto params = methods::resolve_params(m, given, &problems);
+  REQUIRE(problems.empty());
+  return methods::run_method(m, s, params);
+}
+
+// Relay against cvrp and vcst-rcp at the same seed and budget: feasible whenever either is,
+// never longer than the shorter feasible one, sound, and never below the lower bound.
+void check_guarantees(const Scenario& s, long long iterations) {
+  const Plan cvrp = run("cvrp", s, iterations);
+  const Plan rcp = run("vcst-rcp", s, iterations);
+  const Plan relay = run("relay", s, iterations);
+  INFO(s.world << " seed " << s.seed << ": relay " << to_string(relay.status) << " "
+               << relay.reason);
+  const auto v = check::validate_plan(s, relay);
+  INFO(text(v));
+  CHECK(v.empty());
+  CHECK(limits::find_limit_breaches(s, relay).empty());
+  const double lb = bounds::compute_lower_bounds(s).lower_bound;
+  double best = kUnlimited;
+  for (const Plan* p : {&cvrp, &rcp}) {
+    if (feasible(s, *p)) best = std::min(best, p->predicted.fleet_distance);
+  }
+  if (best < kUnlimited) {
+    REQUIRE(feasible(s, relay));
+    CHECK(relay.predicted.fleet_distance <= best * (1.0 + 1e-12));
+  }
+  if (feasible(s, relay)) CHECK(relay.predicted.fleet_distance >= lb * (1.0 - 1e-9));
+}
+
+Scenario sample(const std::string& file, std::uint64_t seed, bool voronoi) {
+  world::World w = io::load_world_file(file);
+  if (voronoi) w.zones.mode = world::ZoneMode::kVoronoi;
+  return world::sample_scenario(w, seed);
+}
+
+double area(const std::vector<Vec2>& polygon) {
+  return std::abs(geometry::signed_area2(polygon)) / 2.0;
+}
+
+}  // namespace
+
+TEST_CASE("relay: never worse than cvrp or vcst-rcp, sound, above the bound (limit worlds)",
+          "[relay]") {
+  for (const std::string& file : testing::limit_world_files()) {
+    check_guarantees(sample(file, 1, false), 20);
+  }
+}
+
+TEST_CASE("relay: never worse than cvrp or vcst-rcp on the paper worlds, with and without zones",
+          "[relay]") {
+  for (const std::string& file : testing::world_files()) {
+    const std::string name = file.substr(file.find_last_of('/') + 1);
+    if (name.rfind("small", 0) != 0 && name.rfind("medium-balanced", 0) != 0) continue;
+    check_guarantees(sample(file, 2, false), 20);
+    check_guarantees(sample(file, 2, true), 20);
+  }
+}
+
+TEST_CASE("relay: the guarantees on more seeds of every world", "[relay][slow]") {
+  for (std::uint64_t seed = 3; seed <= 5; ++seed) {
+    for (const std::string& file : testing::limit_world_files()) check_guarantees(sample(file, seed, false), 50);
+    for (const std::string& file : testing::world_files()) {
+      check_guarantees(sample(file, seed, false), 50);
+      check_guarantees(sample(file, seed, true), 50);
+    }
+  }
+}
+
+TEST_CASE("relay: zones force handoffs on the shared edge, and relay plans them", "[relay]") {
+  // Two zones side by side; the depot and robot 0 in the west one, robot 1 and the goals east.
+  Scenario s = testing::hand_scenario(testing::rectangle(100, 40), {5, 20},
+                                      {{70, 10}, {80, 30}, {95, 20}, {60, 35}},
+                                      {{20, 20}, {75, 20}}, 2);
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {50, 0}, {50, 40}, {0, 40}}, {0}},
+             {{{50, 0}, {100, 0}, {100, 40}, {50, 40}}, {1}}};
+  REQUIRE(find_scenario_problems(s).empty());
+  const Plan cvrp = run("cvrp", s, 50);
+  CHECK(cvrp.status == PlanStatus::kInfeasible);
+  CHECK(cvrp.unserved.size() == 4);
+  const Plan relay = run("relay", s, 50);
+  INFO(relay.reason);
+  REQUIRE(feasible(s, relay));
+  INFO(text(check::validate_plan(s, relay)));
+  CHECK(check::validate_plan(s, relay).empty());
+  REQUIRE_FALSE(relay.relays.empty());
+  for (const Vec2& h : relay.relays) CHECK(h.x == Approx(50.0));  // on the shared wall
+  CHECK(relay.predicted.handoffs >= 2);                            // 4 packages, capacity 2
+  // Robot 0 never leaves the west zone, robot 1 never the east one.
+  for (const Action& a : relay.timelines[0].actions) CHECK(a.to.x <= 50.0 + 1e-9);
+  for (const Action& a : relay.timelines[1].actions) CHECK(a.to.x >= 50.0 - 1e-9);
+  // Simulated, it delivers everything as planned.
+  sim::SimConfig config;
+  config.dt = 0.1;
+  const sim::SimLog log = sim::simulate(s, relay, config);
+  INFO(testing::violations_text(log));
+  CHECK(log.summary.violations == 0);
+  CHECK(log.summary.undelivered == 0);
+  CHECK(sim::check_run(relay, log.summary).passed);
+}
+
+TEST_CASE("relay: same seed and budget, the same plan", "[relay]") {
+  const Scenario s = sample(testing::world_files().front(), 4, true);
+  const Plan a = run("relay", s, 20);
+  const Plan b = run("relay", s, 20);
+  REQUIRE(a.timelines.size() == b.timelines.size());
+  CHECK(a.predicted.fleet_distance == b.predicted.fleet_distance);
+  CHECK(a.relays == b.relays);
+  for (std::size_t r = 0; r < a.timelines.size(); ++r) {
+    REQUIRE(a.timelines[r].actions.size() == b.timelines[r].actions.size());
+    for (std::size_t i = 0; i < a.timelines[r].actions.size(); ++i) {
+      CHECK(a.timelines[r].actions[i].to == b.timelines[r].actions[i].to);
+      CHECK(a.timelines[r].actions[i].t_end == b.timelines[r].actions[i].t_end);
+    }
+  }
+}
+
+TEST_CASE("relay: power cells are the Voronoi cells at zero weight and move with the weights",
+          "[relay]") {
+  Scenario s = testing::hand_scenario(testing::rectangle(100, 50), {5, 25}, {{90, 25}},
+                                      {{25, 25}, {75, 25}, {50, 10}}, 2);
+  const auto power = relay::power_zones(s, {0.0, 0.0, 0.0});
+  const auto voronoi = limits::voronoi_zones(s.robots, s.workspace);
+  REQUIRE(power.size() == voronoi.size());
+  for (std::size_t z = 0; z < power.size(); ++z) {
+    CHECK(power[z].robots == voronoi[z].robots);
+    CHECK(area(power[z].polygon) == Approx(area(voronoi[z].polygon)));
+  }
+  // A larger weight for robot 0 moves its edge with robot 1 (at x = 50) towards robot 1:
+  // |x - p0|^2 - w0 = |x - p1|^2 on the line x = 50 + w0 / (2 * 50) when w0 = 1000: x = 60.
+  Scenario two = testing::hand_scenario(testing::rectangle(100, 50), {5, 25}, {{90, 25}},
+                                        {{25, 25}, {75, 25}}, 2);
+  const auto moved = relay::power_zones(two, {1000.0, 0.0});
+  REQUIRE(moved.size() == 2);
+  CHECK(area(moved[0].polygon) == Approx(60.0 * 50.0));
+  CHECK(area(moved[1].polygon) == Approx(40.0 * 50.0));
+}
