@@ -11,3 +11,4 @@ methods:
   - gmm-lloyd
   - cvrp                                # minimum-distance trips (few robots, long makespan)
   - {method: cvrp, label: cvrp-all, params: {fleet: all}}   # every robot gets trips
+  - {method: relay, params: {iterations: 5000}}   # same route-solver budget as cvrp above

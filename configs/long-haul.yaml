@@ -1,4 +1,4 @@
-# One long-haul scenario (worlds/long-haul.yaml: robots with 1100 m of range in a 2 km corridor,
+# One long-haul scenario (worlds/long-haul.yaml: 32 robots with 1100 m of range in a 2 km corridor,
 # half of the packages beyond any robot's direct reach) planned with every method, simulated,
 # checked and replayed. The direct methods serve what their batteries allow and say which
 # packages they cannot; the replays show each robot's range ring emptying.
@@ -12,4 +12,6 @@ methods:
   - vcst-rcp
   - cvrp
   - {method: cvrp, label: cvrp-all, params: {fleet: all}}
+  # relay at its default budget (100 route-solver iterations without improvement per solve)
+  - relay
 render: {width: 1280, height: 720}

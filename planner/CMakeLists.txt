@@ -45,6 +45,8 @@ add_library(relayfleet_planner STATIC
   baselines/cvrp_limits.cpp
   baselines/trip_repair.cpp
   relay/zone_tree.cpp
+  relay/virtual_zones.cpp
+  relay/rescue.cpp
   relay/relay.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})

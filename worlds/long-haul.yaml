@@ -1,12 +1,13 @@
 # long-haul: a 2 km corridor (a pipeline road, a tunnel) with the depot near its west end.
 # Regime: range. Every robot may travel at most 1100 m in the whole mission, and robots are
 # spread along the corridor. A direct trip costs |p_m - S| + |S - g|, so packages for the far
-# part of the corridor are out of every robot's reach: 50 % of the packages fail the
-# direct-reach test over seeds 1-20 (34-80 % per seed, docs/worlds.md). A plan must relay them
-# east through robots stationed further along; the fleet's ranges are enough for that (range
-# budget 135-211 % of what the packages need).
+# part of the corridor are out of every robot's reach: 48 % of the packages fail the
+# direct-reach test over seeds 1-20 (32-66 % per seed, docs/worlds.md). A plan must relay them
+# east through robots stationed further along. Relaying costs a round trip per leg: the relay
+# planner's chains need 19-23 km of travel, so the fleet has 32 robots (35.2 km of range; with
+# 16 robots, 17.6 km, no relay plan was found in any trial, docs/relays.md).
 name: long-haul
-description: "2000 m x 100 m corridor, depot near the west end, 16 uniform robots with 1100 m range, 50 uniform goals"
+description: "2000 m x 100 m corridor, depot near the west end, 32 uniform robots with 1100 m range, 50 uniform goals"
 
 workspace:
   rectangle: {width: 2000, height: 100}  # m
@@ -16,7 +17,7 @@ depot:
 
 robots:
   placement: uniform
-  count: 16
+  count: 32
 
 goals:
   placement: uniform

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <tuple>
+#include <utility>
 
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/limits/breaches.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/relay/rescue.hpp"
+#include "planner/relay/virtual_zones.hpp"
 #include "planner/relay/zone_tree.hpp"
 #include "planner/vcst/vcst.hpp"
 
@@ -35,6 +38,10 @@ Rank rank_of(const Scenario& s, const Plan& p) {
   return r;
 }
 
+// The zone-tree plans tried under zones: handoff weight and side entries (docs/relay.md).
+constexpr std::pair<double, bool> kZoneTreeVariants[] = {{1.5, false}, {2.5, false}, {1.5, true}};
+constexpr double kBalanceHandoffWeight = 1.5;
+
 class Search {
  public:
   Search(const Scenario& s, const RelayParams& p) : s_(s), p_(p), t0_(std::chrono::steady_clock::now()) {}
@@ -49,12 +56,14 @@ class Search {
     vp.seed = p_.seed;
     offer(vcst::plan_vcst(s_, vcst::Variant::kRcp, vp));
     if (s_.has_zones()) {
-      for (double w : {1.5, 2.5}) {
+      for (const auto [weight, side] : kZoneTreeVariants) {
         if (out_of_time()) break;
-        offer(plan_zone_tree(s_, s_.zones, options(w)));
+        TreeOptions o = options(weight);
+        o.side_entries = side;
+        offer(plan_zone_tree(s_, s_.zones, o));
       }
-    } else if (!s_.range.empty()) {
-      balance_virtual_zones();
+    } else if (!s_.range.empty() || s_.deadline < kUnlimited) {
+      plan_virtual_zones();
     }
     return std::move(best_);
   }
@@ -70,50 +79,97 @@ class Search {
     return o;
   }
 
-  // Virtual zones: the robots' power cells, reweighted so that robots that would need more than
-  // their range get smaller cells and robots with range to spare larger ones (docs/relay.md).
-  void balance_virtual_zones() {
+  // Virtual zones (docs/relay.md, "Virtual zones"): robots grouped around sites, 1 to 4 robots
+  // a group, each group working the power cell of its site.
+  void plan_virtual_zones() {
     const int m = s_.fleet_size();
-    std::vector<double> w(m, 0.0), spacing(m, 0.0), best_w = w;
-    for (int i = 0; i < m; ++i) {
-      double near = 0.0;
-      for (int j = 0; j < m; ++j) {
-        const double d = distance(s_.robots[i], s_.robots[j]);
-        if (j != i && d > 0.0 && (near == 0.0 || d < near)) near = d;
-      }
-      spacing[i] = near;
+    std::vector<int> sizes;
+    for (int per : {1, 2, 3, 4}) {
+      const int k = (m + per - 1) / per;
+      if (k >= 2 && std::find(sizes.begin(), sizes.end(), k) == sizes.end()) sizes.push_back(k);
     }
-    const int rounds = std::max(1, p_.balance_rounds);
-    double best_excess = kUnlimited, step = 0.5;
-    for (int round = 0; round < rounds && !out_of_time(); ++round) {
-      TreeOptions o = options(0.5);
-      o.respect_range = false;
-      Plan plan = plan_zone_tree(s_, power_zones(s_, w), o);
-      double excess = 0.0;
-      std::vector<double> shift(m, 0.0);
-      for (int i = 0; i < m; ++i) {
-        const double used = plan.predicted.robot_distance[i], b = s_.range_of(i);
-        int trips = 0;
-        for (const Action& a : plan.timelines[i].actions) trips += a.kind == ActionKind::kPickup;
-        // Moving a cell edge by d metres changes the robot's round trips by about 2 d each.
-        const double d = (b - used) / (2.0 * std::max(1, trips));
-        excess += std::max(0.0, used - b);
-        shift[i] = used > b ? d : 0.5 * d;
+    for (int k : sizes) {
+      if (out_of_time()) return;
+      balance(k == m ? each_robot(s_) : group_robots(s_, k));
+    }
+  }
+
+  // Weights of the groups' power cells such that groups that would need more than their robots'
+  // ranges get smaller cells and groups with range to spare larger ones. Weights are searched
+  // with a cheaper routing budget; the best are then planned at the full budget, trips no robot
+  // can take within its range left out.
+  void balance(const RobotGroups& groups) {
+    const int n = static_cast<int>(groups.sites.size());
+    std::vector<double> spacing(n, 0.0), radius(n, 0.0), range(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const double d = distance(groups.sites[i], groups.sites[j]);
+        if (j != i && d > 0.0 && (spacing[i] == 0.0 || d < spacing[i])) spacing[i] = d;
       }
-      if (excess < best_excess) {
-        best_excess = excess, best_w = w;
-      } else {
-        step *= 0.5;  // the last step overshot: go back to the best weights, half as far
-        w = best_w;
+      radius[i] = distance(groups.sites[i], s_.depot);
+      for (int r : groups.robots[i]) range[i] += s_.range_of(r);
+    }
+    struct Trial {
+      std::vector<double> w;
+      std::vector<double> shift;  // m, how far each cell's edges should move (+ = grow)
+      double excess = kUnlimited; // m beyond the ranges, summed over the groups
+      std::size_t unserved = 0;   // packages left out when ranges are respected
+      bool better_than(const Trial& o) const { return std::tie(unserved, excess) < std::tie(o.unserved, o.excess); }
+      bool done() const { return unserved == 0 && excess == 0.0; }
+    };
+    TreeOptions cheap = options(kBalanceHandoffWeight);
+    cheap.respect_range = false;
+    cheap.iterations = std::max<long long>(10, p_.iterations / 5);
+    TreeOptions within = cheap;
+    within.respect_range = true;
+    auto evaluate = [&](std::vector<double> w) {
+      Trial t{std::move(w), std::vector<double>(n, 0.0), 0.0, 0};
+      const auto zones = power_zones(s_, groups, t.w);
+      Plan plan = plan_zone_tree(s_, zones, cheap);
+      for (int i = 0; i < n; ++i) {
+        double used = 0.0;
+        int trips = 0;
+        for (int r : groups.robots[i]) {
+          used += plan.predicted.robot_distance[r];
+          for (const Action& a : plan.timelines[r].actions) trips += a.kind == ActionKind::kPickup;
+        }
+        // Moving a cell edge by d metres changes each of the group's round trips by about 2 d.
+        const double d = (range[i] - used) / (2.0 * std::max(1, trips));
+        t.excess += std::max(0.0, used - range[i]);
+        t.shift[i] = used > range[i] ? d : 0.5 * d;
       }
       offer(std::move(plan));
-      if (excess == 0.0) return;
-      // Moving the i-j edge by d towards j takes a weight difference of 2 d |p_i - p_j|; the
-      // cells move together, so each moves a share `step` of what it alone would need.
-      for (int i = 0; i < m; ++i) w[i] += step * 2.0 * shift[i] * spacing[i];
+      // What the weights give when no robot may pass its range: the packages left out.
+      Plan kept = plan_zone_tree(s_, zones, within);
+      t.unserved = kept.unserved.size();
+      offer(std::move(kept));
+      return t;
+    };
+    // First a one-parameter family: w_i = alpha |s_i - S| spacing_i moves every edge about
+    // alpha spacing / 2 towards the depot, where the flow and so the work per metre is largest.
+    Trial best;
+    for (double alpha : {0.0, 0.25, 0.5, 1.0}) {
+      if (out_of_time()) return;
+      std::vector<double> w(n);
+      for (int i = 0; i < n; ++i) w[i] = alpha * radius[i] * spacing[i];
+      Trial t = evaluate(std::move(w));
+      if (best.w.empty() || t.better_than(best)) best = std::move(t);
+      if (best.unserved == 0) break;
     }
-    // No weights put every robot within its range: the best ones, trips that do not fit left out.
-    if (!out_of_time()) offer(plan_zone_tree(s_, power_zones(s_, best_w), options(0.5)));
+    // Then each cell on its own: moving the i-j edge by d towards j takes a weight difference
+    // of 2 d |s_i - s_j|; cells move together, so each moves a share `step` of its own need.
+    double step = 0.5;
+    for (int round = 0; round < p_.balance_rounds && best.unserved > 0 && !out_of_time(); ++round) {
+      std::vector<double> w = best.w;
+      for (int i = 0; i < n; ++i) w[i] += step * 2.0 * best.shift[i] * spacing[i];
+      Trial t = evaluate(std::move(w));
+      if (t.better_than(best)) {
+        best = std::move(t);
+      } else {
+        step *= 0.5;
+      }
+    }
+    if (!out_of_time()) offer(plan_zone_tree(s_, power_zones(s_, groups, best.w), options(kBalanceHandoffWeight)));
   }
 
   bool out_of_time() const {
@@ -123,7 +179,13 @@ class Search {
     return elapsed >= p_.time_limit;
   }
 
+  // Keeps the better of the plan and, when it leaves packages out, the plan with rescue chains.
   void offer(Plan plan) {
+    if (!plan.unserved.empty() && !s_.has_zones()) keep(rescue_unserved(s_, plan));
+    keep(std::move(plan));
+  }
+
+  void keep(Plan plan) {
     const Rank r = rank_of(s_, plan);
     if (!have_ || r.key() < best_rank_.key()) {
       best_ = std::move(plan);

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <queue>
 #include <set>
 #include <tuple>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/geometry/polygon.hpp"
+#include "planner/cvrp/solver.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
@@ -26,6 +27,8 @@ struct Tree {
   std::vector<Vec2> anchor;
   std::vector<double> dist;              // m, along the anchors from the depot
   std::vector<int> order;                // reached zones, parents before children
+  std::vector<int> depth;                // tree edges from a zone holding the depot
+  std::vector<limits::SharedEdge> edges; // every shared edge between zones with robots
 };
 
 Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
@@ -49,7 +52,9 @@ Tree build_tree(const Scenario& s, const std::vector<Zone>& zones) {
     if (zones[e.a].robots.empty() || zones[e.b].robots.empty()) continue;
     next[e.a].push_back(e);
     next[e.b].push_back(e);
+    t.edges.push_back(e);
   }
+  t.depth.assign(n, 0);
   using Item = std::tuple<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> todo;
   const double tol = limits::zone_tolerance(s);
@@ -66,6 +71,7 @@ Tree build_tree(const Scenario& s, const std::vector<Zone>& zones) {
     if (done[z]) continue;
     done[z] = true;
     t.order.push_back(z);
+    if (t.parent[z] != kNone) t.depth[z] = t.depth[t.parent[z]] + 1;
     for (const auto& e : next[z]) {
       const int w = e.a == z ? e.b : e.a;
       if (done[w]) continue;
@@ -87,8 +93,8 @@ Tree build_tree(const Scenario& s, const std::vector<Zone>& zones) {
 // handoff point of a child zone's trip.
 struct Stop {
   Vec2 at;
-  int package = kNone;
-  int relay = kNone;  // kNone: deliver at the goal
+  std::vector<int> packages;  // one for a goal; a child trip's packages for a handoff
+  int relay = kNone;          // kNone: deliver at the goal
 };
 
 // A zone's trips as the routing gave them: where each begins and the stops in visiting order.
@@ -120,34 +126,73 @@ Vec2 minimise_on_segment(Vec2 a, Vec2 b, F f) {
   return a + (0.5 * (lo + hi)) * (b - a);
 }
 
+// Where one zone's robots pick packages up: the depot, or the edge shared with a feeder zone
+// whose robots deposit them there. Each reached zone has its primary component, entered from
+// its parent in the tree; a secondary component enters a zone from another neighbour and only
+// brings goals of that zone which are nearer the depot that way (docs/relay.md).
+struct Component {
+  int zone = kNone;
+  int feeder = kNone;       // kNone: the depot
+  Vec2 anchor;              // m, where packages enter
+  limits::SharedEdge edge;  // shared with the feeder (unused at the depot)
+  double dist = 0.0;        // m, along the anchors from the depot
+  int depth = 0;            // components between it and the depot
+};
+
 class ZoneTreePlanner {
  public:
   ZoneTreePlanner(const Scenario& s, const std::vector<Zone>& zones, const TreeOptions& o)
       : s_(s), zones_(zones), o_(o), tree_(build_tree(s, zones)) {}
 
   Plan run() {
-    const int n = static_cast<int>(zones_.size());
-    own_.assign(n, {});
-    trips_.assign(n, {});
+    build_components();
+    own_.assign(comps_.size(), {});
+    trips_.assign(comps_.size(), {});
     assign_goals();
     skeleton_.assign(s_.fleet_size(), {});
+    pending_.assign(s_.fleet_size(), {});
     for (int r = 0; r < s_.fleet_size(); ++r) skeleton_[r].robot = r;
-    // Children before parents: a zone's stops include its children's handoff points.
-    for (auto it = tree_.order.rbegin(); it != tree_.order.rend(); ++it) route_zone(*it);
+    // Deeper components first: a primary component's stops include the handoff points of the
+    // components its zone feeds.
+    std::vector<int> order(comps_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return comps_[a].depth > comps_[b].depth; });
+    for (int c : order) route_component(c);
+    for (int r = 0; r < s_.fleet_size(); ++r) emit_robot(r);
     return finish();
   }
 
  private:
-  // Each goal to the reached zone holding it that is nearest the depot along the tree.
+  void build_components() {
+    primary_.assign(zones_.size(), kNone);
+    for (int z : tree_.order) {
+      const int p = tree_.parent[z];
+      primary_[z] = static_cast<int>(comps_.size());
+      comps_.push_back({z, p, tree_.anchor[z], tree_.edge[z], tree_.dist[z], tree_.depth[z]});
+    }
+    if (!o_.side_entries) return;
+    for (const auto& e : tree_.edges) {
+      for (const auto [z, y] : {std::pair(e.a, e.b), std::pair(e.b, e.a)}) {
+        if (primary_[z] == kNone || primary_[y] == kNone) continue;
+        if (tree_.parent[z] == y || tree_.parent[y] == z) continue;  // the tree's own edge
+        const Vec2 at = closest_on_segment(tree_.anchor[y], e.p, e.q);
+        comps_.push_back({z, y, at, e, tree_.dist[y] + distance(tree_.anchor[y], at),
+                          tree_.depth[y] + 1});
+      }
+    }
+  }
+
+  // Each goal to the component that brings it nearest the depot along the anchors.
   void assign_goals() {
     const double tol = limits::zone_tolerance(s_);
     for (int k = 0; k < s_.packages(); ++k) {
       int best = kNone;
       double best_d = 0.0;
-      for (int z : tree_.order) {
-        if (!limits::zone_contains(zones_[z], s_.goals[k], tol)) continue;
-        const double d = tree_.dist[z] + distance(tree_.anchor[z], s_.goals[k]);
-        if (best == kNone || d < best_d) best = z, best_d = d;
+      for (int c = 0; c < static_cast<int>(comps_.size()); ++c) {
+        if (!limits::zone_contains(zones_[comps_[c].zone], s_.goals[k], tol)) continue;
+        const double d = comps_[c].dist + distance(comps_[c].anchor, s_.goals[k]);
+        if (best == kNone || d < best_d) best = c, best_d = d;
       }
       if (best == kNone) {
         unserved_.insert(k);
@@ -157,32 +202,27 @@ class ZoneTreePlanner {
     }
   }
 
-  std::vector<int> children(int z) const {
-    std::vector<int> c;
-    for (int w : tree_.order) {
-      if (tree_.parent[w] == z) c.push_back(w);
-    }
-    return c;
-  }
-
-  void route_zone(int z) {
+  void route_component(int c) {
+    const Component& comp = comps_[c];
+    const int z = comp.zone;
     std::vector<Stop> stops;
-    for (int k : own_[z]) stops.push_back({s_.goals[k], k, kNone});
-    for (int c : children(z)) {
-      for (const ZoneTrip& t : trips_[c]) {
-        for (int k : t.packages) stops.push_back({t.start, k, t.relay});
+    for (int k : own_[c]) stops.push_back({s_.goals[k], {k}, kNone});
+    if (primary_[z] == c) {
+      for (int d = 0; d < static_cast<int>(comps_.size()); ++d) {
+        if (comps_[d].feeder != z) continue;
+        for (const ZoneTrip& t : trips_[d]) stops.push_back({t.start, t.packages, t.relay});
       }
     }
     if (stops.empty()) return;
-    // The zone's own problem: its robots, its entry as the depot, one goal per stop.
+    // The component's own problem: its zone's robots, its entry as the depot, one goal a stop.
     Scenario sub;
     sub.workspace = s_.workspace;
-    sub.depot = tree_.anchor[z];
+    sub.depot = comp.anchor;
     sub.capacity = s_.capacity;
     sub.speed = s_.speed;
     sub.service_time = s_.service_time;
     sub.seed = s_.seed;
-    const bool root = tree_.parent[z] == kNone;
+    const bool root = comp.feeder == kNone;
     if (root) sub.deadline = s_.deadline;
     for (int m : zones_[z].robots) {
       sub.robots.push_back(s_.robots[m]);
@@ -194,42 +234,87 @@ class ZoneTreePlanner {
     cp.iterations = o_.iterations;
     cp.time_limit = o_.time_limit;
     cp.fleet = o_.fleet_all ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
-    std::vector<baselines::Trip> trips = baselines::solve_trips(sub, cp);
+    std::vector<baselines::Trip> trips;
+    for (auto& route : solve_routes(sub.depot, stops)) trips.push_back(baselines::make_trip(sub, std::move(route)));
     bool met = true;
     const double target = sub.deadline < kUnlimited ? sub.deadline : 0.0;
     baselines::Schedule sch = baselines::assign_trips(sub, trips, cp, target, &met);
-    for (int i : baselines::repair_schedule(sub, false, &trips, &sch)) unserved_.insert(stops[i].package);
+    const auto lost = baselines::repair_schedule(sub, false, &trips, &sch);
+    for (int i : lost) unserved_.insert(stops[i].packages.begin(), stops[i].packages.end());
 
-    // Trips of this zone, each with its own start (its handoff point) when so configured.
-    const Vec2 parent_anchor = root ? s_.depot : tree_.anchor[tree_.parent[z]];
+    // The component's trips, each with its own start (its handoff point) when so configured.
+    const Vec2 feeder_anchor = root ? s_.depot : tree_.anchor[comp.feeder];
     std::vector<int> trip_index(trips.size(), kNone);
     for (std::size_t r = 0; r < zones_[z].robots.size(); ++r) {
       for (int t : sch.trips_of[r]) {
         ZoneTrip zt;
         for (int i : trips[t].packages) {
           zt.stops.push_back(stops[i]);
-          zt.packages.push_back(stops[i].package);
+          zt.packages.insert(zt.packages.end(), stops[i].packages.begin(), stops[i].packages.end());
         }
         std::sort(zt.packages.begin(), zt.packages.end());
-        zt.start = tree_.anchor[z];
+        zt.start = comp.anchor;
         if (!root && o_.handoff_weight >= 0.0) {
           const Vec2 first = zt.stops.front().at, last = zt.stops.back().at;
           const double share = o_.handoff_weight * 2.0 * static_cast<double>(zt.packages.size()) /
                                static_cast<double>(s_.capacity);
-          zt.start = minimise_on_segment(tree_.edge[z].p, tree_.edge[z].q, [&](Vec2 h) {
-            return distance(h, first) + distance(h, last) + share * distance(h, parent_anchor);
+          zt.start = minimise_on_segment(comp.edge.p, comp.edge.q, [&](Vec2 h) {
+            return distance(h, first) + distance(h, last) + share * distance(h, feeder_anchor);
           });
         }
         if (!root) zt.relay = relay_at(zt.start);
-        trip_index[t] = static_cast<int>(trips_[z].size());
-        trips_[z].push_back(std::move(zt));
+        trip_index[t] = static_cast<int>(trips_[c].size());
+        trips_[c].push_back(std::move(zt));
       }
     }
     for (std::size_t r = 0; r < zones_[z].robots.size(); ++r) {
       std::vector<int> list;
       for (int t : sch.trips_of[r]) list.push_back(trip_index[t]);
-      emit_robot(zones_[z].robots[r], z, list);
+      if (!list.empty()) pending_[zones_[z].robots[r]].push_back({c, std::move(list)});
     }
+  }
+
+  // The zone's routes from `entry` through its stops (stop indices), by the CVRP engine: each stop
+  // demands its packages. Should the solver end without a feasible solution (a small iteration
+  // budget can), the stops are swept by angle around the entry into routes of up to C packages.
+  std::vector<std::vector<int>> solve_routes(Vec2 entry, const std::vector<Stop>& stops) const {
+    cvrp::CvrpProblem prob;
+    prob.num_customers = static_cast<int>(stops.size());
+    prob.capacity = s_.capacity;
+    prob.demand.push_back(0);
+    prob.coordinates.push_back(entry);
+    for (const Stop& st : stops) {
+      prob.demand.push_back(static_cast<int>(st.packages.size()));
+      prob.coordinates.push_back(st.at);
+    }
+    const auto& pts = prob.coordinates;
+    prob.distance_fn = [&pts](int i, int j) { return distance(pts[i], pts[j]); };
+    cvrp::CvrpParams cp;
+    cp.seed = o_.seed;
+    cp.max_iterations_without_improvement = o_.iterations;
+    cp.restart_after = o_.iterations;
+    cp.time_limit_seconds = o_.time_limit;
+    const cvrp::CvrpResult r = cvrp::solve_cvrp(prob, cp);
+    std::vector<std::vector<int>> routes;
+    if (r.status != cvrp::CvrpStatus::kInfeasible && cvrp::validate_solution(prob, r.solution).empty()) {
+      for (const auto& route : r.solution.routes) {
+        routes.emplace_back();
+        for (int c : route) routes.back().push_back(c - 1);
+      }
+      return routes;
+    }
+    std::vector<int> order(stops.size());
+    std::iota(order.begin(), order.end(), 0);
+    auto angle = [&](int i) { return std::atan2(stops[i].at.y - entry.y, stops[i].at.x - entry.x); };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle(a) < angle(b); });
+    int load = s_.capacity;
+    for (int i : order) {
+      const int d = static_cast<int>(stops[i].packages.size());
+      if (load + d > s_.capacity) routes.emplace_back(), load = 0;
+      routes.back().push_back(i);
+      load += d;
+    }
+    return routes;
   }
 
   // The relay id of a handoff point, made on first use.
@@ -241,21 +326,30 @@ class ZoneTreePlanner {
     return static_cast<int>(relays_.size()) - 1;
   }
 
-  // Robot m's actions for its trips in zone z: trips that feed other zones first (their robots
-  // can start sooner), each oriented to shorten the drive to the next trip's start.
-  void emit_robot(int m, int z, std::vector<int> list) {
-    if (list.empty()) return;
-    auto feeds = [&](int t) {
-      const auto& st = trips_[z][t].stops;
-      return std::any_of(st.begin(), st.end(), [](const Stop& x) { return x.relay != kNone; });
-    };
-    // The open last trip stays last: it was chosen for the return leg it saves.
-    std::stable_partition(list.begin(), list.end() - 1, feeds);
+  // Robot m's actions: its components in order of their distance from the depot (so that every
+  // wait is for a component earlier in every robot's order, which rules out deadlock), within
+  // each the trips that feed other zones first (their robots can start sooner) and the one
+  // chosen for the open end last, each trip oriented to shorten the drive to the next start.
+  void emit_robot(int m) {
+    auto& work = pending_[m];
+    std::stable_sort(work.begin(), work.end(), [&](const auto& a, const auto& b) {
+      return std::tie(comps_[a.first].dist, comps_[a.first].depth) <
+             std::tie(comps_[b.first].dist, comps_[b.first].depth);
+    });
+    std::vector<ZoneTrip*> seq;
+    for (auto& [c, list] : work) {
+      auto feeds = [&](int t) {
+        const auto& st = trips_[c][t].stops;
+        return std::any_of(st.begin(), st.end(), [](const Stop& x) { return x.relay != kNone; });
+      };
+      std::stable_partition(list.begin(), list.end() - 1, feeds);
+      for (int t : list) seq.push_back(&trips_[c][t]);
+    }
     auto& acts = skeleton_[m].actions;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      ZoneTrip& t = trips_[z][list[i]];
-      const bool last = i + 1 == list.size();
-      const Vec2 next_start = last ? t.start : trips_[z][list[i + 1]].start;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      ZoneTrip& t = *seq[i];
+      const bool last = i + 1 == seq.size();
+      const Vec2 next_start = last ? t.start : seq[i + 1]->start;
       // Forward costs start->first + last->next; reversed start->last + first->next. The last
       // trip is open: it ends at whichever end is farther from its start.
       const Vec2 a = t.stops.front().at, b = t.stops.back().at;
@@ -267,16 +361,7 @@ class ZoneTreePlanner {
       for (const Stop& st : t.stops) {
         acts.push_back(make(ActionKind::kTravel, st.at, {}, kNone));
         const ActionKind kind = st.relay == kNone ? ActionKind::kDeliver : ActionKind::kDeposit;
-        // Consecutive deposits at one point are one service.
-        if (kind == ActionKind::kDeposit && acts.size() >= 2) {
-          Action& before = acts[acts.size() - 2];
-          if (before.kind == ActionKind::kDeposit && before.relay == st.relay) {
-            acts.pop_back();
-            acts.back().packages.push_back(st.package);
-            continue;
-          }
-        }
-        acts.push_back(make(kind, st.at, {st.package}, st.relay));
+        acts.push_back(make(kind, st.at, st.packages, st.relay));
       }
     }
   }
@@ -322,8 +407,11 @@ class ZoneTreePlanner {
   const std::vector<Zone>& zones_;
   TreeOptions o_;
   Tree tree_;
-  std::vector<std::vector<int>> own_;         // per zone, its goals
-  std::vector<std::vector<ZoneTrip>> trips_;  // per zone, its trips
+  std::vector<Component> comps_;
+  std::vector<int> primary_;                  // per zone, its primary component (kNone: unreached)
+  std::vector<std::vector<int>> own_;         // per component, its goals
+  std::vector<std::vector<ZoneTrip>> trips_;  // per component, its trips
+  std::vector<std::vector<std::pair<int, std::vector<int>>>> pending_;  // per robot: (component, trips)
   std::vector<Vec2> relays_;
   std::vector<Timeline> skeleton_;
   std::set<int> unserved_;
@@ -333,47 +421,6 @@ class ZoneTreePlanner {
 
 Plan plan_zone_tree(const Scenario& s, const std::vector<Zone>& zones, const TreeOptions& o) {
   return ZoneTreePlanner(s, zones, o).run();
-}
-
-std::vector<Zone> power_zones(const Scenario& s, const std::vector<double>& w) {
-  const auto ws = geometry::counter_clockwise(s.workspace);
-  std::vector<Zone> zones;
-  std::vector<int> zone_of(s.robots.size(), kNone);
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    const Vec2 pi = s.robots[i];
-    bool shared = false;
-    for (std::size_t o = 0; o < i; ++o) {
-      if (s.robots[o] == pi) {
-        if (zone_of[o] != kNone) {
-          zones[zone_of[o]].robots.push_back(static_cast<int>(i));
-          zone_of[i] = zone_of[o];
-        }
-        shared = true;
-        break;
-      }
-    }
-    if (shared) continue;
-    std::vector<Vec2> cell = ws;
-    for (std::size_t j = 0; j < s.robots.size() && !cell.empty(); ++j) {
-      const Vec2 pj = s.robots[j];
-      if (pj == pi) continue;
-      // Keep x with 2 (pj - pi) . x <= |pj|^2 - |pi|^2 - wj + wi.
-      const Vec2 nrm = 2.0 * (pj - pi);
-      const double c = dot(pj, pj) - dot(pi, pi) - w[j] + w[i];
-      std::vector<Vec2> out;
-      for (std::size_t k = 0; k < cell.size(); ++k) {
-        const Vec2 a = cell[k], b = cell[(k + 1) % cell.size()];
-        const double fa = dot(nrm, a) - c, fb = dot(nrm, b) - c;
-        if (fa <= 0.0) out.push_back(a);
-        if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
-      }
-      cell = std::move(out);
-    }
-    if (cell.size() < 3 || std::abs(geometry::signed_area2(cell)) <= 1e-12) continue;
-    zone_of[i] = static_cast<int>(zones.size());
-    zones.push_back({cell, {static_cast<int>(i)}});
-  }
-  return zones;
 }
 
 }  // namespace relayfleet::relay

@@ -24,6 +24,9 @@ struct TreeOptions {
   // True: trips a robot cannot take within its range go to another of the zone's robots, or are
   // left unserved. False: ranges are ignored (to measure how much each robot would need).
   bool respect_range = true;
+  // True: a zone may also be entered from neighbours other than its tree parent, for its own
+  // goals that are nearer the depot that way (side entries, docs/relay.md).
+  bool side_entries = false;
 };
 
 /// The zone tree's plan for `zones` (convex, covering the depot and the goals, robots listed per
@@ -32,10 +35,5 @@ struct TreeOptions {
 /// listed in Plan::unserved with status kInfeasible; the limits are not otherwise checked here.
 Plan plan_zone_tree(const Scenario& scenario, const std::vector<Zone>& zones,
                     const TreeOptions& options);
-
-/// Power-diagram cells of the robots' starts with weights `weights` (m^2, one per robot) clipped
-/// to the workspace: the cell of robot i is where |x - p_i|^2 - w_i is least. Robots sharing a
-/// start share its cell; empty cells are dropped. With zero weights these are the Voronoi cells.
-std::vector<Zone> power_zones(const Scenario& scenario, const std::vector<double>& weights);
 
 }  // namespace relayfleet::relay

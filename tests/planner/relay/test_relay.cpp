@@ -13,7 +13,7 @@
 #include "planner/limits/breaches.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/methods/registry.hpp"
-#include "planner/relay/zone_tree.hpp"
+#include "planner/relay/virtual_zones.hpp"
 #include "planner/world/world.hpp"
 #include "sim/check.hpp"
 #include "sim/simulate.hpp"
@@ -161,7 +161,7 @@ TEST_CASE("relay: power cells are the Voronoi cells at zero weight and move with
           "[relay]") {
   Scenario s = testing::hand_scenario(testing::rectangle(100, 50), {5, 25}, {{90, 25}},
                                       {{25, 25}, {75, 25}, {50, 10}}, 2);
-  const auto power = relay::power_zones(s, {0.0, 0.0, 0.0});
+  const auto power = relay::power_zones(s, relay::each_robot(s), {0.0, 0.0, 0.0});
   const auto voronoi = limits::voronoi_zones(s.robots, s.workspace);
   REQUIRE(power.size() == voronoi.size());
   for (std::size_t z = 0; z < power.size(); ++z) {
@@ -172,7 +172,7 @@ TEST_CASE("relay: power cells are the Voronoi cells at zero weight and move with
   // |x - p0|^2 - w0 = |x - p1|^2 on the line x = 50 + w0 / (2 * 50) when w0 = 1000: x = 60.
   Scenario two = testing::hand_scenario(testing::rectangle(100, 50), {5, 25}, {{90, 25}},
                                         {{25, 25}, {75, 25}}, 2);
-  const auto moved = relay::power_zones(two, {1000.0, 0.0});
+  const auto moved = relay::power_zones(two, relay::each_robot(two), {1000.0, 0.0});
   REQUIRE(moved.size() == 2);
   CHECK(area(moved[0].polygon) == Approx(60.0 * 50.0));
   CHECK(area(moved[1].polygon) == Approx(40.0 * 50.0));
