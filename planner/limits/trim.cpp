@@ -86,6 +86,22 @@ void drop_trailing_travel(Timeline* t) {
   }
 }
 
+// Travels left back to back once the services between them are gone go straight to the last
+// target instead: shorter by the triangle inequality, inside a convex zone when both ends are,
+// and a plan the simulator follows step for step (it starts each travel on the step after the
+// previous one lands, so runs of travels fall behind their planned times at coarse steps).
+void straighten_travel(Timeline* t) {
+  std::vector<Action> kept;
+  for (Action& a : t->actions) {
+    if (a.kind == ActionKind::kTravel && !kept.empty() && kept.back().kind == ActionKind::kTravel) {
+      kept.back() = std::move(a);
+    } else {
+      kept.push_back(std::move(a));
+    }
+  }
+  t->actions = std::move(kept);
+}
+
 // The reason of a trimmed plan: the first original breach, how many more, what is left out.
 std::string trimmed_reason(const std::string& before, const std::string& breaches, int unserved,
                            int packages) {
@@ -111,8 +127,11 @@ bool trim_to_limits(const Scenario& s, Plan* plan) {
   }
   // Only the robots the cut changed: an untouched robot's final drive (a return) is its plan.
   for (std::size_t r = 0; r < plan->timelines.size(); ++r) {
-    if (changed[r]) drop_trailing_travel(&plan->timelines[r]);
+    if (!changed[r]) continue;
+    drop_trailing_travel(&plan->timelines[r]);
+    straighten_travel(&plan->timelines[r]);
   }
+  plan->timelines = schedule::retime(s, plan->timelines);
   std::set<int> unserved(plan->unserved.begin(), plan->unserved.end());
   for (int k = 0; k < s.packages(); ++k) {
     if (lost[k]) unserved.insert(k);

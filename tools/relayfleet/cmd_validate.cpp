@@ -27,8 +27,11 @@ int validate_command(const ValidateArgs& a) {
     std::size_t actions = 0;
     for (const auto& t : plan.timelines) actions += t.actions.size();
     std::cout << a.plan << ": valid (" << plan.method << ", " << plan.timelines.size()
-              << " robots, " << actions << " actions, " << s.packages()
-              << " packages delivered)\n";
+              << " robots, " << actions << " actions, "
+              << s.packages() - static_cast<int>(plan.unserved.size()) << " of " << s.packages()
+              << " packages delivered";
+    if (!plan.unserved.empty()) std::cout << ", " << plan.unserved.size() << " listed unserved";
+    std::cout << ")\n";
     return kExitOk;
   }
   std::cout << format_violations(violations, static_cast<std::size_t>(a.max_listed));
