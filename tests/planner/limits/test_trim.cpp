@@ -213,6 +213,14 @@ TEST_CASE("trim: vcst-rcp on the limit worlds plans within the limits", "[limits
       CHECK(v.empty());
       CHECK(limits::find_limit_breaches(s, p).empty());
       CHECK(p.unserved == undelivered(s, p));
+      // No back-to-back travel is left where services were cut out (the simulator starts each
+      // travel a step after the previous one lands).
+      for (const Timeline& t : p.timelines) {
+        for (std::size_t i = 1; i < t.actions.size(); ++i) {
+          CHECK_FALSE((t.actions[i].kind == ActionKind::kTravel &&
+                       t.actions[i - 1].kind == ActionKind::kTravel));
+        }
+      }
       if (!p.unserved.empty()) {
         ++trimmed;
         CHECK(p.status == PlanStatus::kInfeasible);
