@@ -3,9 +3,9 @@
 # spread along the corridor. A direct trip costs |p_m - S| + |S - g|, so packages for the far
 # part of the corridor are out of every robot's reach: 48 % of the packages fail the
 # direct-reach test over seeds 1-20 (32-66 % per seed, docs/worlds.md). A plan must relay them
-# east through robots stationed further along. Relaying costs a round trip per leg: the relay
-# planner's chains need 19-23 km of travel, so the fleet has 32 robots (35.2 km of range; with
-# 16 robots, 17.6 km, no relay plan was found in any trial, docs/relays.md).
+# east through robots stationed further along. Relaying costs a round trip per leg, so the fleet
+# has 32 robots (35.2 km of range; with 16 robots, 17.6 km, no method delivered everything,
+# docs/worlds.md).
 name: long-haul
 description: "2000 m x 100 m corridor, depot near the west end, 32 uniform robots with 1100 m range, 50 uniform goals"
 

@@ -11,6 +11,7 @@
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/world_yaml.hpp"
 #include "planner/limits/breaches.hpp"
+#include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/methods/registry.hpp"
 #include "planner/relay/virtual_zones.hpp"
@@ -176,4 +177,27 @@ TEST_CASE("relay: power cells are the Voronoi cells at zero weight and move with
   REQUIRE(moved.size() == 2);
   CHECK(area(moved[0].polygon) == Approx(60.0 * 50.0));
   CHECK(area(moved[1].polygon) == Approx(40.0 * 50.0));
+}
+
+TEST_CASE("relay: on long-haul it relays what no robot can deliver alone, within every range",
+          "[relay]") {
+  const std::string file = testing::limit_world_files()[1];
+  REQUIRE(file.find("long-haul") != std::string::npos);
+  const Scenario s = sample(file, 1, false);
+  const auto reach = limits::direct_reach(s);
+  const auto needing = limits::packages_needing_handoff(reach);
+  REQUIRE_FALSE(needing.empty());
+  const Plan cvrp = run("cvrp", s, 100);
+  CHECK(cvrp.status == PlanStatus::kInfeasible);
+  for (int k : needing) {
+    CHECK(std::binary_search(cvrp.unserved.begin(), cvrp.unserved.end(), k));
+  }
+  const Plan relay = run("relay", s, 100);
+  INFO(relay.reason);
+  REQUIRE(feasible(s, relay));
+  CHECK(relay.predicted.handoffs > 0);
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    CHECK(relay.predicted.robot_distance[m] <= s.range_of(m));
+  }
+  CHECK(check::validate_plan(s, relay).empty());
 }
