@@ -47,6 +47,7 @@ add_library(relayfleet_planner STATIC
   relay/zone_tree.cpp
   relay/virtual_zones.cpp
   relay/rescue.cpp
+  relay/repack.cpp
   relay/relay.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})

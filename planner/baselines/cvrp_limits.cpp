@@ -44,25 +44,6 @@ std::vector<Group> group_by_zone(const Scenario& s, const std::vector<std::strin
   return groups;
 }
 
-// The group's own scenario: its robots and goals, renumbered from 0, no zones.
-Scenario group_scenario(const Scenario& s, const Group& g) {
-  Scenario sub;
-  sub.workspace = s.workspace;
-  sub.depot = s.depot;
-  sub.capacity = s.capacity;
-  sub.speed = s.speed;
-  sub.service_time = s.service_time;
-  sub.seed = s.seed;
-  sub.world = s.world;
-  sub.deadline = s.deadline;
-  for (int m : g.robots) {
-    sub.robots.push_back(s.robots[m]);
-    if (!s.range.empty()) sub.range.push_back(s.range[m]);
-  }
-  for (int k : g.packages) sub.goals.push_back(s.goals[k]);
-  return sub;
-}
-
 }  // namespace
 
 Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
@@ -82,7 +63,9 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
   all.trips_of.assign(s.fleet_size(), {});
   for (const Group& g : group_by_zone(s, why, ret)) {
     if (g.packages.empty()) continue;
-    const Scenario sub = group_scenario(s, g);
+    std::vector<Vec2> goals;
+    for (int k : g.packages) goals.push_back(s.goals[k]);
+    const Scenario sub = part_scenario(s, s.depot, g.robots, std::move(goals), true, s.deadline);
     std::vector<Trip> own = solve_trips(sub, p);
     bool met = true;
     Schedule sch = assign_trips(sub, own, p, target, &met);

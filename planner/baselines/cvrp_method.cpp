@@ -30,14 +30,35 @@ Trip make_trip(const Scenario& s, std::vector<int> packages) {
   return t;
 }
 
-std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
+Scenario part_scenario(const Scenario& s, Vec2 depot, const std::vector<int>& robots,
+                       std::vector<Vec2> goals, bool with_ranges, double deadline) {
+  Scenario sub;
+  sub.workspace = s.workspace;
+  sub.depot = depot;
+  sub.capacity = s.capacity;
+  sub.speed = s.speed;
+  sub.service_time = s.service_time;
+  sub.seed = s.seed;
+  sub.world = s.world;
+  sub.deadline = deadline;
+  for (int m : robots) {
+    sub.robots.push_back(s.robots[m]);
+    if (with_ranges && !s.range.empty()) sub.range.push_back(s.range[m]);
+  }
+  sub.goals = std::move(goals);
+  return sub;
+}
+
+std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
+                                           const std::vector<int>& demand, int capacity,
+                                           const CvrpMethodParams& p) {
   cvrp::CvrpProblem prob;
-  prob.num_customers = s.packages();
-  prob.demand.assign(s.goals.size() + 1, 1);
-  prob.demand[0] = 0;
-  prob.capacity = s.capacity;
-  prob.coordinates.push_back(s.depot);
-  prob.coordinates.insert(prob.coordinates.end(), s.goals.begin(), s.goals.end());
+  prob.num_customers = static_cast<int>(points.size());
+  prob.capacity = capacity;
+  prob.demand.push_back(0);
+  prob.demand.insert(prob.demand.end(), demand.begin(), demand.end());
+  prob.coordinates.push_back(depot);
+  prob.coordinates.insert(prob.coordinates.end(), points.begin(), points.end());
   const auto& pts = prob.coordinates;
   prob.distance_fn = [&pts](int i, int j) { return distance(pts[i], pts[j]); };
   cvrp::CvrpParams cp;
@@ -46,13 +67,22 @@ std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
   cp.restart_after = p.iterations;
   cp.time_limit_seconds = p.time_limit;
   const cvrp::CvrpResult r = cvrp::solve_cvrp(prob, cp);
-  assert(r.status != cvrp::CvrpStatus::kInfeasible);
-  std::vector<Trip> trips;
-  for (const auto& route : r.solution.routes) {
-    std::vector<int> packages;
-    for (int c : route) packages.push_back(c - 1);
-    trips.push_back(make_trip(s, std::move(packages)));
+  std::vector<std::vector<int>> routes;
+  if (r.status == cvrp::CvrpStatus::kInfeasible || !cvrp::validate_solution(prob, r.solution).empty()) {
+    return routes;
   }
+  for (const auto& route : r.solution.routes) {
+    routes.emplace_back();
+    for (int c : route) routes.back().push_back(c - 1);
+  }
+  return routes;
+}
+
+std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
+  const auto routes = solve_routes(s.depot, s.goals, std::vector<int>(s.goals.size(), 1), s.capacity, p);
+  assert(!routes.empty());
+  std::vector<Trip> trips;
+  for (const auto& route : routes) trips.push_back(make_trip(s, route));
   return trips;
 }
 

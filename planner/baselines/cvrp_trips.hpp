@@ -26,6 +26,19 @@ struct Schedule {
 /// The trip through `packages` in that order or reversed, whichever ends on the longer depot leg.
 Trip make_trip(const Scenario& scenario, std::vector<int> packages);
 
+/// The scenario of a part of the fleet: the scenario's workspace, capacity, speed, service time,
+/// seed and world name, with `depot`, the starts of `robots` (and their ranges when
+/// `with_ranges`), `goals` and `deadline` (s). No zones.
+Scenario part_scenario(const Scenario& scenario, Vec2 depot, const std::vector<int>& robots,
+                       std::vector<Vec2> goals, bool with_ranges, double deadline);
+
+/// Closed routes from `depot` through `points` (point i demands demand[i] packages, each at most
+/// `capacity`) by the route solver, each a list of point indices; empty when the solver ends
+/// without a feasible solution (a small iteration budget can, with many points on one spot).
+std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
+                                           const std::vector<int>& demand, int capacity,
+                                           const CvrpMethodParams& params);
+
 /// Closed CVRP on the depot and every goal of the scenario, by the route solver.
 /// Precondition: at least one goal.
 std::vector<Trip> solve_trips(const Scenario& scenario, const CvrpMethodParams& params);

@@ -50,4 +50,13 @@ bool parse_plan_status(const std::string& name, PlanStatus* status) {
   return value_of(kStatusNames, name, status);
 }
 
+Action make_action(ActionKind kind, Vec2 to, std::vector<int> packages, int relay) {
+  Action a;
+  a.kind = kind;
+  a.to = to;
+  a.packages = std::move(packages);
+  a.relay = relay;
+  return a;
+}
+
 }  // namespace relayfleet

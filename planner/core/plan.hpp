@@ -28,6 +28,9 @@ struct Action {
   double t_end = 0.0;         // s, predicted
 };
 
+/// An action with no times set yet (schedule::retime sets them).
+Action make_action(ActionKind kind, Vec2 to, std::vector<int> packages = {}, int relay = -1);
+
 struct Timeline {
   int robot = -1;
   std::vector<Action> actions;

@@ -8,6 +8,7 @@
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/limits/breaches.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
 #include "planner/relay/virtual_zones.hpp"
 #include "planner/relay/zone_tree.hpp"
@@ -56,7 +57,7 @@ class Search {
     vp.seed = p_.seed;
     offer(vcst::plan_vcst(s_, vcst::Variant::kRcp, vp));
     if (s_.has_zones()) {
-      for (const auto [weight, side] : kZoneTreeVariants) {
+      for (const auto& [weight, side] : kZoneTreeVariants) {
         if (out_of_time()) break;
         TreeOptions o = options(weight);
         o.side_entries = side;
@@ -179,9 +180,16 @@ class Search {
     return elapsed >= p_.time_limit;
   }
 
-  // Keeps the better of the plan and, when it leaves packages out, the plan with rescue chains.
+  // Keeps the best of the plan, the plan with rescue chains when it leaves packages out, and
+  // its trips repacked onto fewer robots when it is a direct plan under a deadline or ranges.
   void offer(Plan plan) {
-    if (!plan.unserved.empty() && !s_.has_zones()) keep(rescue_unserved(s_, plan));
+    if (!s_.has_zones()) {
+      if (!plan.unserved.empty()) {
+        keep(rescue_unserved(s_, plan));
+      } else if (s_.has_limits()) {
+        keep(repack_trips(s_, plan));
+      }
+    }
     keep(std::move(plan));
   }
 

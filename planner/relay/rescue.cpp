@@ -9,14 +9,7 @@
 namespace relayfleet::relay {
 namespace {
 
-Action make(ActionKind kind, Vec2 to, std::vector<int> packages, int relay) {
-  Action a;
-  a.kind = kind;
-  a.to = to;
-  a.packages = std::move(packages);
-  a.relay = relay;
-  return a;
-}
+constexpr double kRangeReserve = 1e-4;  // share of each range rescue legs leave unused
 
 bool is_service(ActionKind k) {
   return k == ActionKind::kPickup || k == ActionKind::kDeposit || k == ActionKind::kDeliver;
@@ -54,8 +47,9 @@ class Rescue {
     for (int r = 0; r < m; ++r) {
       for (const Action& a : skeleton_[r].actions) end_[r] = a.to;
       const double b = s.range_of(r);
-      // A hair kept back for rounding.
-      if (b < kUnlimited) left_[r] = b * (1.0 - 1e-9) - plan.predicted.robot_distance[r];
+      // A tenth of a millimetre per metre kept back: the simulator's odometer sums single
+      // precision positions.
+      if (b < kUnlimited) left_[r] = b * (1.0 - kRangeReserve) - plan.predicted.robot_distance[r];
     }
   }
 
@@ -215,19 +209,19 @@ class Rescue {
         // Left at a stop that serves another package: a deposit of its own after it.
         from_relay = new_relay(drop.to);
         acts.insert(acts.begin() + static_cast<std::ptrdiff_t>(st.drop) + 1,
-                    make(ActionKind::kDeposit, drop.to, {k}, from_relay));
+                    make_action(ActionKind::kDeposit, drop.to, {k}, from_relay));
       }
     }
     for (const Leg& leg : legs) {
       auto& acts = skeleton_[leg.robot].actions;
-      acts.push_back(make(ActionKind::kTravel, leg.from, {}, -1));
-      acts.push_back(make(ActionKind::kPickup, leg.from, {k}, from_relay));
-      acts.push_back(make(ActionKind::kTravel, leg.to, {}, -1));
+      acts.push_back(make_action(ActionKind::kTravel, leg.from, {}, -1));
+      acts.push_back(make_action(ActionKind::kPickup, leg.from, {k}, from_relay));
+      acts.push_back(make_action(ActionKind::kTravel, leg.to, {}, -1));
       if (leg.delivers) {
-        acts.push_back(make(ActionKind::kDeliver, leg.to, {k}, -1));
+        acts.push_back(make_action(ActionKind::kDeliver, leg.to, {k}, -1));
       } else {
         from_relay = new_relay(leg.to);
-        acts.push_back(make(ActionKind::kDeposit, leg.to, {k}, from_relay));
+        acts.push_back(make_action(ActionKind::kDeposit, leg.to, {k}, from_relay));
       }
       left_[leg.robot] -= distance(end_[leg.robot], leg.from) + distance(leg.from, leg.to);
       end_[leg.robot] = leg.to;

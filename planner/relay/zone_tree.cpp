@@ -9,7 +9,6 @@
 #include <tuple>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/cvrp/solver.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
@@ -173,7 +172,7 @@ class ZoneTreePlanner {
     }
     if (!o_.side_entries) return;
     for (const auto& e : tree_.edges) {
-      for (const auto [z, y] : {std::pair(e.a, e.b), std::pair(e.b, e.a)}) {
+      for (const auto& [z, y] : {std::pair(e.a, e.b), std::pair(e.b, e.a)}) {
         if (primary_[z] == kNone || primary_[y] == kNone) continue;
         if (tree_.parent[z] == y || tree_.parent[y] == z) continue;  // the tree's own edge
         const Vec2 at = closest_on_segment(tree_.anchor[y], e.p, e.q);
@@ -214,28 +213,26 @@ class ZoneTreePlanner {
       }
     }
     if (stops.empty()) return;
-    // The component's own problem: its zone's robots, its entry as the depot, one goal a stop.
-    Scenario sub;
-    sub.workspace = s_.workspace;
-    sub.depot = comp.anchor;
-    sub.capacity = s_.capacity;
-    sub.speed = s_.speed;
-    sub.service_time = s_.service_time;
-    sub.seed = s_.seed;
+    // The component's own problem: its zone's robots, its entry as the depot, one goal a stop;
+    // the zones holding the depot get the deadline as their makespan target.
     const bool root = comp.feeder == kNone;
-    if (root) sub.deadline = s_.deadline;
-    for (int m : zones_[z].robots) {
-      sub.robots.push_back(s_.robots[m]);
-      if (!s_.range.empty() && o_.respect_range) sub.range.push_back(s_.range[m]);
+    std::vector<Vec2> points;
+    std::vector<int> demand;
+    for (const Stop& st : stops) {
+      points.push_back(st.at);
+      demand.push_back(static_cast<int>(st.packages.size()));
     }
-    for (const Stop& st : stops) sub.goals.push_back(st.at);
+    const Scenario sub = baselines::part_scenario(s_, comp.anchor, zones_[z].robots, points,
+                                                  o_.respect_range, root ? s_.deadline : kUnlimited);
     baselines::CvrpMethodParams cp;
     cp.seed = o_.seed;
     cp.iterations = o_.iterations;
     cp.time_limit = o_.time_limit;
     cp.fleet = o_.fleet_all ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
+    auto routes = baselines::solve_routes(comp.anchor, points, demand, s_.capacity, cp);
+    if (routes.empty()) routes = sweep_routes(comp.anchor, stops);
     std::vector<baselines::Trip> trips;
-    for (auto& route : solve_routes(sub.depot, stops)) trips.push_back(baselines::make_trip(sub, std::move(route)));
+    for (auto& route : routes) trips.push_back(baselines::make_trip(sub, std::move(route)));
     bool met = true;
     const double target = sub.deadline < kUnlimited ? sub.deadline : 0.0;
     baselines::Schedule sch = baselines::assign_trips(sub, trips, cp, target, &met);
@@ -274,39 +271,14 @@ class ZoneTreePlanner {
     }
   }
 
-  // The zone's routes from `entry` through its stops (stop indices), by the CVRP engine: each stop
-  // demands its packages. Should the solver end without a feasible solution (a small iteration
-  // budget can), the stops are swept by angle around the entry into routes of up to C packages.
-  std::vector<std::vector<int>> solve_routes(Vec2 entry, const std::vector<Stop>& stops) const {
-    cvrp::CvrpProblem prob;
-    prob.num_customers = static_cast<int>(stops.size());
-    prob.capacity = s_.capacity;
-    prob.demand.push_back(0);
-    prob.coordinates.push_back(entry);
-    for (const Stop& st : stops) {
-      prob.demand.push_back(static_cast<int>(st.packages.size()));
-      prob.coordinates.push_back(st.at);
-    }
-    const auto& pts = prob.coordinates;
-    prob.distance_fn = [&pts](int i, int j) { return distance(pts[i], pts[j]); };
-    cvrp::CvrpParams cp;
-    cp.seed = o_.seed;
-    cp.max_iterations_without_improvement = o_.iterations;
-    cp.restart_after = o_.iterations;
-    cp.time_limit_seconds = o_.time_limit;
-    const cvrp::CvrpResult r = cvrp::solve_cvrp(prob, cp);
-    std::vector<std::vector<int>> routes;
-    if (r.status != cvrp::CvrpStatus::kInfeasible && cvrp::validate_solution(prob, r.solution).empty()) {
-      for (const auto& route : r.solution.routes) {
-        routes.emplace_back();
-        for (int c : route) routes.back().push_back(c - 1);
-      }
-      return routes;
-    }
+  // Routes of up to C packages by sweeping the stops by angle around the entry: the fallback
+  // for a route solver that ended without a feasible solution.
+  std::vector<std::vector<int>> sweep_routes(Vec2 entry, const std::vector<Stop>& stops) const {
     std::vector<int> order(stops.size());
     std::iota(order.begin(), order.end(), 0);
     auto angle = [&](int i) { return std::atan2(stops[i].at.y - entry.y, stops[i].at.x - entry.x); };
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle(a) < angle(b); });
+    std::vector<std::vector<int>> routes;
     int load = s_.capacity;
     for (int i : order) {
       const int d = static_cast<int>(stops[i].packages.size());
@@ -356,23 +328,14 @@ class ZoneTreePlanner {
       const double fwd = distance(t.start, a) + (last ? 0.0 : distance(b, next_start));
       const double rev = distance(t.start, b) + (last ? 0.0 : distance(a, next_start));
       if (rev < fwd) std::reverse(t.stops.begin(), t.stops.end());
-      acts.push_back(make(ActionKind::kTravel, t.start, {}, kNone));
-      acts.push_back(make(ActionKind::kPickup, t.start, t.packages, t.relay));
+      acts.push_back(make_action(ActionKind::kTravel, t.start, {}, kNone));
+      acts.push_back(make_action(ActionKind::kPickup, t.start, t.packages, t.relay));
       for (const Stop& st : t.stops) {
-        acts.push_back(make(ActionKind::kTravel, st.at, {}, kNone));
+        acts.push_back(make_action(ActionKind::kTravel, st.at, {}, kNone));
         const ActionKind kind = st.relay == kNone ? ActionKind::kDeliver : ActionKind::kDeposit;
-        acts.push_back(make(kind, st.at, st.packages, st.relay));
+        acts.push_back(make_action(kind, st.at, st.packages, st.relay));
       }
     }
-  }
-
-  static Action make(ActionKind kind, Vec2 to, std::vector<int> packages, int relay) {
-    Action a;
-    a.kind = kind;
-    a.to = to;
-    a.packages = std::move(packages);
-    a.relay = relay;
-    return a;
   }
 
   // Drops the unserved packages from every action (a package left out of one leg is left out

@@ -17,6 +17,21 @@ sim::SimEvent log_event(double t, double t_start, int robot, const char* kind,
   return e;
 }
 
+std::vector<int> undelivered(const Scenario& s, const Plan& p) {
+  std::vector<char> done(s.goals.size(), 0);
+  for (const auto& t : p.timelines) {
+    for (const auto& a : t.actions) {
+      if (a.kind != ActionKind::kDeliver) continue;
+      for (int k : a.packages) done[k] = 1;
+    }
+  }
+  std::vector<int> out;
+  for (int k = 0; k < s.packages(); ++k) {
+    if (!done[k]) out.push_back(k);
+  }
+  return out;
+}
+
 int kind_count(const sim::SimLog& log, const std::string& violation) {
   const auto it = log.summary.violation_kinds.find(violation);
   return it == log.summary.violation_kinds.end() ? 0 : it->second;

@@ -19,6 +19,10 @@ Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<V
 sim::SimEvent log_event(double t, double t_start, int robot, const char* kind,
                         std::vector<int> packages, int relay = -1);
 
+/// The packages no delivery action of the plan delivers, increasing (what it must list as
+/// unserved).
+std::vector<int> undelivered(const Scenario& s, const Plan& p);
+
 /// How many violations of that kind the simulation counted.
 int kind_count(const sim::SimLog& log, const std::string& violation);
 

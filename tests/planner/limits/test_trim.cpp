@@ -25,15 +25,6 @@ using Catch::Contains;
 
 namespace {
 
-Action act(ActionKind kind, Vec2 to, std::vector<int> packages = {}, int relay = -1) {
-  Action a;
-  a.kind = kind;
-  a.to = to;
-  a.packages = std::move(packages);
-  a.relay = relay;
-  return a;
-}
-
 // Packages some action of the plan moves.
 std::set<int> moved(const Plan& p) {
   std::set<int> out;
@@ -41,20 +32,6 @@ std::set<int> moved(const Plan& p) {
     for (const auto& a : t.actions) {
       if (a.kind != ActionKind::kTravel) out.insert(a.packages.begin(), a.packages.end());
     }
-  }
-  return out;
-}
-
-std::vector<int> undelivered(const Scenario& s, const Plan& p) {
-  std::set<int> done;
-  for (const auto& t : p.timelines) {
-    for (const auto& a : t.actions) {
-      if (a.kind == ActionKind::kDeliver) done.insert(a.packages.begin(), a.packages.end());
-    }
-  }
-  std::vector<int> out;
-  for (int k = 0; k < s.packages(); ++k) {
-    if (done.count(k) == 0) out.push_back(k);
   }
   return out;
 }
@@ -79,15 +56,15 @@ testing::LimitCase relay_out_of_range() {
   const Vec2 h{50, 10};
   std::vector<Timeline> sk(3);
   for (int r = 0; r < 3; ++r) sk[r].robot = r;
-  sk[0].actions = {act(ActionKind::kPickup, {0, 10}, {0, 1, 2}), act(ActionKind::kTravel, {20, 10}),
-                   act(ActionKind::kDeliver, {20, 10}, {2}), act(ActionKind::kTravel, h),
-                   act(ActionKind::kDeposit, h, {0, 1}, 0)};
-  sk[2].actions = {act(ActionKind::kPickup, {0, 10}, {3}), act(ActionKind::kTravel, h),
-                   act(ActionKind::kDeposit, h, {3}, 0)};
-  sk[1].actions = {act(ActionKind::kTravel, h),        act(ActionKind::kPickup, h, {0, 1, 3}, 0),
-                   act(ActionKind::kTravel, {70, 15}), act(ActionKind::kDeliver, {70, 15}, {3}),
-                   act(ActionKind::kTravel, {80, 10}), act(ActionKind::kDeliver, {80, 10}, {0}),
-                   act(ActionKind::kTravel, {90, 10}), act(ActionKind::kDeliver, {90, 10}, {1})};
+  sk[0].actions = {make_action(ActionKind::kPickup, {0, 10}, {0, 1, 2}), make_action(ActionKind::kTravel, {20, 10}),
+                   make_action(ActionKind::kDeliver, {20, 10}, {2}), make_action(ActionKind::kTravel, h),
+                   make_action(ActionKind::kDeposit, h, {0, 1}, 0)};
+  sk[2].actions = {make_action(ActionKind::kPickup, {0, 10}, {3}), make_action(ActionKind::kTravel, h),
+                   make_action(ActionKind::kDeposit, h, {3}, 0)};
+  sk[1].actions = {make_action(ActionKind::kTravel, h),        make_action(ActionKind::kPickup, h, {0, 1, 3}, 0),
+                   make_action(ActionKind::kTravel, {70, 15}), make_action(ActionKind::kDeliver, {70, 15}, {3}),
+                   make_action(ActionKind::kTravel, {80, 10}), make_action(ActionKind::kDeliver, {80, 10}, {0}),
+                   make_action(ActionKind::kTravel, {90, 10}), make_action(ActionKind::kDeliver, {90, 10}, {1})};
   c.plan = testing::hand_plan(c.scenario, schedule::retime(c.scenario, sk), {h});
   return c;
 }
@@ -106,7 +83,7 @@ TEST_CASE("trim: a robot out of range before its deposit takes its packages out 
   CHECK(p.status == PlanStatus::kInfeasible);
   CHECK(p.unserved == std::vector<int>{0, 1});
   CHECK(moved(p) == std::set<int>{2, 3});
-  CHECK(undelivered(s, p) == p.unserved);
+  CHECK(testing::undelivered(s, p) == p.unserved);
   const auto v = check::validate_plan(s, p);
   INFO(violations_text(v));
   CHECK(v.empty());
@@ -212,7 +189,7 @@ TEST_CASE("trim: vcst-rcp on the limit worlds plans within the limits", "[limits
       INFO(violations_text(v));
       CHECK(v.empty());
       CHECK(limits::find_limit_breaches(s, p).empty());
-      CHECK(p.unserved == undelivered(s, p));
+      CHECK(p.unserved == testing::undelivered(s, p));
       // No back-to-back travel is left where services were cut out (the simulator starts each
       // travel a step after the previous one lands).
       for (const Timeline& t : p.timelines) {

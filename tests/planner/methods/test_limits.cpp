@@ -12,6 +12,7 @@
 #include "planner/schedule/timeline_builder.hpp"
 #include "planner/vcst/vcst.hpp"
 #include "planner/world/world.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -73,20 +74,6 @@ std::vector<MethodCase> method_cases() {
   return out;
 }
 
-std::vector<int> undelivered(const Scenario& s, const Plan& p) {
-  std::set<int> done;
-  for (const auto& t : p.timelines) {
-    for (const auto& a : t.actions) {
-      if (a.kind == ActionKind::kDeliver) done.insert(a.packages.begin(), a.packages.end());
-    }
-  }
-  std::vector<int> out;
-  for (int k = 0; k < s.packages(); ++k) {
-    if (done.count(k) == 0) out.push_back(k);
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("limits: every method's plan is ok within the limits or infeasible with a reason",
@@ -101,7 +88,7 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         INFO("zones " << static_cast<int>(zones) << ", seed " << seed << ": " << c.label);
         const Plan p = methods::run_method(*c.method, s, c.params);
         INFO("status " << to_string(p.status) << ": " << p.reason);
-        CHECK(p.unserved == undelivered(s, p));
+        CHECK(p.unserved == testing::undelivered(s, p));
         // Every plan, ok or infeasible, validates: what it serves it serves within the limits,
         // and the packages it lists as unserved are untouched.
         for (const auto& v : check::validate_plan(s, p)) FAIL_CHECK(v.kind << ": " << v.message);

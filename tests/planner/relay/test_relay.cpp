@@ -201,3 +201,21 @@ TEST_CASE("relay: on long-haul it relays what no robot can deliver alone, within
   }
   CHECK(check::validate_plan(s, relay).empty());
 }
+
+TEST_CASE("relay: under a deadline, cvrp's trips repacked onto fewer robots", "[relay]") {
+  const std::string file = testing::limit_world_files()[0];
+  REQUIRE(file.find("deadline-rush") != std::string::npos);
+  int shorter = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Scenario s = sample(file, seed, false);
+    const Plan cvrp = run("cvrp", s, 100);
+    const Plan relay = run("relay", s, 100);
+    INFO("seed " << seed);
+    REQUIRE(feasible(s, cvrp));
+    REQUIRE(feasible(s, relay));
+    CHECK(relay.predicted.makespan <= s.deadline);
+    CHECK(relay.predicted.fleet_distance <= cvrp.predicted.fleet_distance);
+    if (relay.predicted.fleet_distance < cvrp.predicted.fleet_distance - 1.0) ++shorter;
+  }
+  CHECK(shorter >= 1);  // seeds 2 and 5 when this was written
+}

@@ -10,19 +10,6 @@
 
 using namespace relayfleet;
 
-namespace {
-
-Action act(ActionKind kind, Vec2 to, std::vector<int> packages = {}, int relay = -1) {
-  Action a;
-  a.kind = kind;
-  a.to = to;
-  a.packages = std::move(packages);
-  a.relay = relay;
-  return a;
-}
-
-}  // namespace
-
 TEST_CASE("retime gives a vcst-rcp plan the times stage 2 gave it", "[retime]") {
   for (const Scenario& s : testing::sampled_scenarios(1, 3)) {
     const Plan plan = vcst::plan_vcst(s, vcst::Variant::kRcp, {});
@@ -53,11 +40,11 @@ TEST_CASE("retime makes a pickup wait for the deposit of another robot", "[retim
   const Vec2 h{10, 0};
   std::vector<Timeline> sk(2);
   sk[0].robot = 0;
-  sk[0].actions = {act(ActionKind::kPickup, {0, 0}, {0}), act(ActionKind::kTravel, h),
-                   act(ActionKind::kDeposit, h, {0}, 0)};
+  sk[0].actions = {make_action(ActionKind::kPickup, {0, 0}, {0}), make_action(ActionKind::kTravel, h),
+                   make_action(ActionKind::kDeposit, h, {0}, 0)};
   sk[1].robot = 1;
-  sk[1].actions = {act(ActionKind::kWait, h, {0}, 0), act(ActionKind::kPickup, h, {0}, 0),
-                   act(ActionKind::kTravel, {20, 0}), act(ActionKind::kDeliver, {20, 0}, {0})};
+  sk[1].actions = {make_action(ActionKind::kWait, h, {0}, 0), make_action(ActionKind::kPickup, h, {0}, 0),
+                   make_action(ActionKind::kTravel, {20, 0}), make_action(ActionKind::kDeliver, {20, 0}, {0})};
   const auto t = schedule::retime(s, sk);
   REQUIRE(t[0].actions.size() == 3);
   CHECK(t[0].actions[2].t_end == Approx(14.0));  // 2 s pickup, 10 s drive, 2 s deposit
@@ -74,6 +61,6 @@ TEST_CASE("retime refuses a pickup that can never be served", "[retime]") {
   std::vector<Timeline> sk(2);
   sk[0].robot = 0;
   sk[1].robot = 1;
-  sk[1].actions = {act(ActionKind::kPickup, {10, 0}, {0}, 0)};
+  sk[1].actions = {make_action(ActionKind::kPickup, {10, 0}, {0}, 0)};
   CHECK_THROWS_AS(schedule::retime(s, sk), std::logic_error);
 }
