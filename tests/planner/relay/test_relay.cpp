@@ -219,3 +219,24 @@ TEST_CASE("relay: under a deadline, cvrp's trips repacked onto fewer robots", "[
   }
   CHECK(shorter >= 1);  // seeds 2 and 5 when this was written
 }
+
+TEST_CASE("relay: the hand cases, with and without zones and ranges", "[relay]") {
+  for (auto [name, s] : testing::hand_cases()) {
+    INFO(name);
+    check_guarantees(s, 20);
+    // The same scenario with every robot in its Voronoi cell, and with tight equal ranges.
+    Scenario zoned = s;
+    zoned.zone_kind = ZoneKind::kVoronoi;
+    zoned.zones = limits::voronoi_zones(s.robots, s.workspace);
+    if (find_scenario_problems(zoned).empty()) check_guarantees(zoned, 20);
+    Scenario ranged = s;
+    ranged.range.assign(s.robots.size(), 150.0);
+    if (find_scenario_problems(ranged).empty()) check_guarantees(ranged, 20);
+  }
+  // No packages at all.
+  Scenario empty = testing::hand_scenario(testing::rectangle(50, 50), {5, 5}, {}, {{10, 10}}, 2);
+  empty.range = {100.0};
+  const Plan p = run("relay", empty, 20);
+  CHECK(p.status == PlanStatus::kOk);
+  CHECK(p.predicted.fleet_distance == 0.0);
+}
