@@ -51,7 +51,7 @@ struct MethodCase {
   std::string label;
   const methods::MethodInfo* method;
   methods::ParamValues params;
-  bool direct;  // a baseline that plans within the limits (else it only reports breaches)
+  bool within;  // plans within the limits (a direct baseline or relay; else it only reports breaches)
 };
 
 std::vector<MethodCase> method_cases() {
@@ -64,11 +64,12 @@ std::vector<MethodCase> method_cases() {
       ParamList given;
       if (direct) given.emplace_back("return", ret);
       if (name == "cvrp") given.emplace_back("iterations", 200LL);  // structure, not quality
+      if (name == "relay") given.emplace_back("iterations", 50LL);
       if (name == "gmm-lloyd") given.emplace_back("lloyd_samples", 1000LL);
       std::vector<methods::ParamProblem> problems;
       auto params = methods::resolve_params(*m, given, &problems);
       REQUIRE(problems.empty());
-      out.push_back({name + (ret ? " return" : ""), m, std::move(params), direct});
+      out.push_back({name + (ret ? " return" : ""), m, std::move(params), direct || name == "relay"});
     }
   }
   return out;
@@ -102,7 +103,7 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         ++infeasible;
         CHECK(p.status == PlanStatus::kInfeasible);
         CHECK_FALSE(p.reason.empty());
-        if (!c.direct) {
+        if (!c.within) {
           // A relay method's plan was cut before its breaches, which the reason names first.
           const auto breaches = limits::find_limit_breaches(s, c.method->solve(s, c.params));
           REQUIRE_FALSE(breaches.empty());
