@@ -7,7 +7,6 @@
 
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/limits/breaches.hpp"
-#include "planner/limits/zones.hpp"
 #include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
 #include "planner/relay/virtual_zones.hpp"
@@ -128,6 +127,7 @@ class Search {
       const auto zones = power_zones(s_, groups, t.w);
       Plan plan = plan_zone_tree(s_, zones, cheap);
       for (int i = 0; i < n; ++i) {
+        if (range[i] >= kUnlimited) continue;  // no range to balance against (a deadline only)
         double used = 0.0;
         int trips = 0;
         for (int r : groups.robots[i]) {
