@@ -186,3 +186,48 @@ TEST_CASE("batch: a world label with a comma and a quote round-trips through the
   CHECK_THAT(summary, Contains("\"sparse, \"\"small\"\"\""));
   CHECK_THAT(read_file(dir + "/report/report.md"), Contains("sparse, \"small\""));
 }
+
+TEST_CASE("batch: one thread or two, the same table and journal, limits and relay included",
+          "[batch][slow]") {
+  const std::string dir = relayfleet::testing::temp_path("threads");
+  fs::create_directories(dir);
+  const std::string src = RELAYFLEET_SOURCE_DIR;
+  {
+    std::ofstream cfg(dir + "/study.yaml");
+    cfg << "name: threads\n"
+           "worlds:\n"
+           "  - " << src << "/worlds/zoned-floors.yaml\n"
+           "  - " << src << "/worlds/tight-battery.yaml\n"
+           "  - " << src << "/worlds/deadline-rush.yaml\n"
+           "  - {path: " << src << "/worlds/small-dense.yaml, label: small-dense-voronoi, zones: voronoi}\n"
+           "methods:\n"
+           "  - {method: cvrp, params: {iterations: 20}}\n"
+           "  - vcst-rcp\n"
+           "  - {method: relay, params: {iterations: 20}}\n"
+           "trials: 2\n"
+           "seed: 1\n"
+           "simulate: true\n"
+           "sim: {dt: 0.5, trajectory_rate: 0.05}\n"
+           "replays: none\n";
+  }
+  for (const char* threads : {"1", "2"}) {
+    REQUIRE(sh(bin() + " batch " + dir + "/study.yaml -o " + dir + "/t" + threads + " --threads " +
+               threads + " 2>/dev/null") == 0);
+  }
+  const std::string one = read_file(dir + "/t1/results.csv");
+  REQUIRE_FALSE(one.empty());
+  CHECK(drop_columns(one, {"planner_seconds"}) ==
+        drop_columns(read_file(dir + "/t2/results.csv"), {"planner_seconds"}));
+  // The same scenario planned twice gives the same plan bytes but for its wall-clock time.
+  for (const char* run : {"a", "b"}) {
+    REQUIRE(sh(bin() + " plan worlds/zoned-floors.yaml --seed 3 --method relay --set iterations=20 -o " +
+               dir + "/plan-" + run + ".json >/dev/null") == 0);
+  }
+  auto without_time = [](std::string text) {
+    const auto at = text.find("\"planner_seconds\"");
+    REQUIRE(at != std::string::npos);
+    const auto end = text.find_first_of(",}", at);
+    return text.erase(at, end - at);
+  };
+  CHECK(without_time(read_file(dir + "/plan-a.json")) == without_time(read_file(dir + "/plan-b.json")));
+}
