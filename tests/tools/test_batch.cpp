@@ -187,7 +187,7 @@ TEST_CASE("batch: a world label with a comma and a quote round-trips through the
   CHECK_THAT(read_file(dir + "/report/report.md"), Contains("sparse, \"small\""));
 }
 
-TEST_CASE("batch: one thread or two, the same table and journal, limits and relay included",
+TEST_CASE("batch: one thread or two, the same table with limits and relay, and plans and logs repeat",
           "[batch][slow]") {
   const std::string dir = relayfleet::testing::temp_path("threads");
   fs::create_directories(dir);
@@ -230,4 +230,15 @@ TEST_CASE("batch: one thread or two, the same table and journal, limits and rela
     return text.erase(at, end - at);
   };
   CHECK(without_time(read_file(dir + "/plan-a.json")) == without_time(read_file(dir + "/plan-b.json")));
+  // Simulated twice, the same log and summary bytes.
+  const std::string scenario = dir + "/scenario.json";
+  REQUIRE(sh(bin() + " sample worlds/zoned-floors.yaml --seed 3 -o " + scenario + " >/dev/null") == 0);
+  for (const char* run : {"a", "b"}) {
+    REQUIRE(sh(bin() + " sim " + scenario + " " + dir + "/plan-a.json -o " + dir + "/log-" + run +
+               ".jsonl --summary " + dir + "/summary-" + run + ".json --dt 0.25 >/dev/null") == 0);
+  }
+  const std::string log = read_file(dir + "/log-a.jsonl");
+  REQUIRE_FALSE(log.empty());
+  CHECK(log == read_file(dir + "/log-b.jsonl"));
+  CHECK(read_file(dir + "/summary-a.json") == read_file(dir + "/summary-b.json"));
 }
