@@ -4,10 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 #include <tuple>
 
-#include "planner/schedule/timeline_builder.hpp"
+#include "planner/schedule/retime.hpp"
 #include "planner/vcst/tour.hpp"
 
 namespace relayfleet::vcst {
@@ -60,7 +59,6 @@ struct Batch {
 
 struct RobotWork {
   std::vector<Batch> batches;
-  std::size_t next = 0;
 };
 
 // Legs of every package, grouped per robot and entry; entries ordered nearest the depot first.
@@ -158,38 +156,19 @@ void order_stops(const RelayGraph& g, const Stage2Params& p, RobotWork* w) {
   }
 }
 
-struct Availability {
-  std::vector<int> node;      // per package: relay node it was last deposited at, -1 none
-  std::vector<double> time;   // s, when that deposit ends
-};
-
-bool ready(const RelayGraph& g, const Batch& b, const Availability& a) {
-  if (!g.is_relay(b.entry)) return true;
-  return std::all_of(b.packages.begin(), b.packages.end(), [&](int k) { return a.node[k] == b.entry; });
-}
-
-void execute(const RelayGraph& g, const Batch& b, schedule::TimelineBuilder* tb, Availability* a) {
-  tb->travel(g.position[b.entry]);
-  if (g.is_relay(b.entry)) {
-    const int relay = b.entry - g.terminals;
-    double t = 0.0;
-    for (int k : b.packages) t = std::max(t, a->time[k]);
-    tb->wait_until(t, b.packages, relay);
-    tb->service(ActionKind::kPickup, b.packages, relay);
-  } else {
-    tb->service(ActionKind::kPickup, b.packages);
-  }
+// The batch's actions, untimed: to the entry, the pickup (at the depot or the entry's relay), then
+// every stop in order, a deposit at a relay or a delivery at a goal.
+void append_batch(const RelayGraph& g, const Batch& b, std::vector<Action>* acts) {
+  const int entry_relay = g.is_relay(b.entry) ? b.entry - g.terminals : -1;
+  acts->push_back(make_action(ActionKind::kTravel, g.position[b.entry]));
+  acts->push_back(make_action(ActionKind::kPickup, g.position[b.entry], b.packages, entry_relay));
   for (int q : b.order) {
     const int v = b.stop_nodes[q];
-    tb->travel(g.position[v]);
+    acts->push_back(make_action(ActionKind::kTravel, g.position[v]));
     if (g.is_relay(v)) {
-      tb->service(ActionKind::kDeposit, b.stop_packages[q], v - g.terminals);
-      for (int k : b.stop_packages[q]) {
-        a->node[k] = v;
-        a->time[k] = tb->time();
-      }
+      acts->push_back(make_action(ActionKind::kDeposit, g.position[v], b.stop_packages[q], v - g.terminals));
     } else {
-      tb->service(ActionKind::kDeliver, b.stop_packages[q]);
+      acts->push_back(make_action(ActionKind::kDeliver, g.position[v], b.stop_packages[q]));
     }
   }
 }
@@ -200,28 +179,15 @@ std::vector<Timeline> build_timelines(const Scenario& s, const RelayGraph& g, co
                                       const std::vector<int>& cell_robot, const Stage2Params& p) {
   auto work = assign_batches(s, g, t, cell_robot);
   for (auto& w : work) order_stops(g, p, &w);
-  std::vector<schedule::TimelineBuilder> builders;
-  for (int r = 0; r < s.fleet_size(); ++r) builders.emplace_back(r, s.robots[r], s.speed, s.service_time);
-  Availability avail{std::vector<int>(s.goals.size(), -1), std::vector<double>(s.goals.size(), 0.0)};
-  // List scheduling: a robot advances while its next batch's packages have all been deposited.
-  // Entries are served nearest the depot first, so some robot can always advance (docs/design.md §3.7).
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (std::size_t r = 0; r < work.size(); ++r) {
-      auto& w = work[r];
-      while (w.next < w.batches.size() && ready(g, w.batches[w.next], avail)) {
-        execute(g, w.batches[w.next], &builders[r], &avail);
-        ++w.next;
-        progress = true;
-      }
-    }
+  std::vector<Timeline> skeleton(s.robots.size());
+  for (std::size_t r = 0; r < work.size(); ++r) {
+    skeleton[r].robot = static_cast<int>(r);
+    for (const Batch& b : work[r].batches) append_batch(g, b, &skeleton[r].actions);
   }
-  for (const auto& w : work) {
-    if (w.next != w.batches.size()) throw std::logic_error("stage 2: relay schedule deadlocked");
-  }
-  std::vector<Timeline> timelines;
-  for (auto& b : builders) timelines.push_back(b.take());
-  return timelines;
+  // List scheduling: a relay pickup waits until every package of its batch has been deposited.
+  // Entries are served nearest the depot first, so some robot can always advance
+  // (docs/design.md §3.7).
+  return schedule::retime(s, skeleton);
 }
 
 }  // namespace relayfleet::vcst

@@ -10,7 +10,7 @@
 
 using namespace relayfleet;
 
-TEST_CASE("retime gives a vcst-rcp plan the times stage 2 gave it", "[retime]") {
+TEST_CASE("retime gives a timed vcst-rcp plan its own times again", "[retime]") {
   for (const Scenario& s : testing::sampled_scenarios(1, 3)) {
     const Plan plan = vcst::plan_vcst(s, vcst::Variant::kRcp, {});
     auto skeleton = plan.timelines;
