@@ -12,6 +12,7 @@ add_library(relayfleet_planner STATIC
   limits/trim.cpp
   limits/certificate.cpp
   geometry/polygon.cpp
+  geometry/segment_search.cpp
   world/sampler.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "planner/baselines/cvrp_trips.hpp"
+#include "planner/geometry/segment_search.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
@@ -103,27 +104,6 @@ struct ZoneTrip {
   std::vector<int> packages;  // what the trip picks up
   std::vector<Stop> stops;
 };
-
-// argmin over the segment [a, b] of a convex function, by golden-section search.
-template <class F>
-Vec2 minimise_on_segment(Vec2 a, Vec2 b, F f) {
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double lo = 0.0, hi = 1.0;
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double f1 = f(a + x1 * (b - a)), f2 = f(a + x2 * (b - a));
-  for (int i = 0; i < 60; ++i) {
-    if (f1 <= f2) {
-      hi = x2, x2 = x1, f2 = f1;
-      x1 = hi - g * (hi - lo);
-      f1 = f(a + x1 * (b - a));
-    } else {
-      lo = x1, x1 = x2, f1 = f2;
-      x2 = lo + g * (hi - lo);
-      f2 = f(a + x2 * (b - a));
-    }
-  }
-  return a + (0.5 * (lo + hi)) * (b - a);
-}
 
 // Where one zone's robots pick packages up: the depot, or the edge shared with a feeder zone
 // whose robots deposit them there. Each reached zone has its primary component, entered from
@@ -255,7 +235,7 @@ class ZoneTreePlanner {
           const Vec2 first = zt.stops.front().at, last = zt.stops.back().at;
           const double share = o_.handoff_weight * 2.0 * static_cast<double>(zt.packages.size()) /
                                static_cast<double>(s_.capacity);
-          zt.start = minimise_on_segment(comp.edge.p, comp.edge.q, [&](Vec2 h) {
+          zt.start = geometry::minimise_on_segment(comp.edge.p, comp.edge.q, [&](Vec2 h) {
             return distance(h, first) + distance(h, last) + share * distance(h, feeder_anchor);
           });
         }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "planner/geometry/polygon.hpp"
+#include "planner/geometry/segment_search.hpp"
 #include "planner/world/world.hpp"
 
 namespace relayfleet::vcst {
@@ -16,7 +17,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Golden-section stop on the segment parameter t in [0, 1].
-constexpr double kLineSearchTolerance = 1e-12;
 // Rejection sampling: tries per point before falling back to a uniform workspace point.
 constexpr int kMaxGmmTries = 1000;
 constexpr int kMaxUniformTries = 1000000;
@@ -61,46 +61,8 @@ double relay_objective(const Gmm& gmm, Vec2 q) {
 }
 
 Vec2 demand_relay_point(Vec2 a, Vec2 b, const Gmm& gmm) {
-  if (a == b || gmm.components.empty()) return a;
-  const Vec2 d = b - a;
-  const auto f = [&](double t) { return relay_objective(gmm, a + t * d); };
-
-  // Golden section: f is convex in t, so on ties a minimiser lies in both halves and the
-  // bracket always keeps one. ~58 evaluations bring the bracket below 1e-12.
-  constexpr double kInvPhi = 0.61803398874989484820;
-  double lo = 0.0, hi = 1.0;
-  double c = hi - kInvPhi * (hi - lo), e = lo + kInvPhi * (hi - lo);
-  double fc = f(c), fe = f(e);
-  for (int it = 0; it < 200 && hi - lo > kLineSearchTolerance; ++it) {
-    if (fc <= fe) {
-      hi = e;
-      e = c;
-      fe = fc;
-      c = hi - kInvPhi * (hi - lo);
-      fc = f(c);
-    } else {
-      lo = c;
-      c = e;
-      fc = fe;
-      e = lo + kInvPhi * (hi - lo);
-      fe = f(e);
-    }
-  }
-  // The bracket never contains the endpoints themselves, so compare with them explicitly.
-  Vec2 best = a + (0.5 * (lo + hi)) * d;
-  double f_best = relay_objective(gmm, best);
-  const auto consider = [&](Vec2 q) {
-    const double fq = relay_objective(gmm, q);
-    if (fq < f_best) {
-      best = q;
-      f_best = fq;
-    }
-  };
-  consider(a + c * d);
-  consider(a + e * d);
-  consider(a);
-  consider(b);
-  return best;
+  if (gmm.components.empty()) return a;
+  return geometry::minimise_on_segment(a, b, [&](Vec2 q) { return relay_objective(gmm, q); });
 }
 
 namespace {
