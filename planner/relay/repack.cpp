@@ -39,8 +39,8 @@ class Packing {
       : s_(s), trips_(trips), robots_(std::move(robots)), of_(robots_.size()) {}
 
   // Longest first onto the robot free earliest, then moves and swaps that lower the latest
-  // finish. Returns the latest finish (s).
-  double pack() {
+  // finish.
+  void pack() {
     std::vector<int> order(trips_.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
@@ -54,7 +54,6 @@ class Packing {
     }
     for (int guard = 0; guard < 1000 && improve(); ++guard) {
     }
-    return latest();
   }
 
   // Robot i's time with trips `list` (plus `extra` when >= 0): drive to the depot, every trip
@@ -113,12 +112,6 @@ class Packing {
   }
 
  private:
-  double latest() const {
-    double t = 0.0;
-    for (std::size_t i = 0; i < robots_.size(); ++i) t = std::max(t, finish(i, of_[i]));
-    return t;
-  }
-
   // One move or swap of a trip of the latest robot that lowers the pair's later finish.
   bool improve() {
     std::size_t worst = 0;
