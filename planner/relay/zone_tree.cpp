@@ -239,7 +239,7 @@ class ZoneTreePlanner {
             return distance(h, first) + distance(h, last) + share * distance(h, feeder_anchor);
           });
         }
-        if (!root) zt.relay = relay_at(zt.start);
+        if (!root) zt.relay = relay_at(c, zt.start);
         trip_index[t] = static_cast<int>(trips_[c].size());
         trips_[c].push_back(std::move(zt));
       }
@@ -269,12 +269,16 @@ class ZoneTreePlanner {
     return routes;
   }
 
-  // The relay id of a handoff point, made on first use.
-  int relay_at(Vec2 p) {
+  // The relay id of component c's handoff point p, made on first use. Trips of one component
+  // at one point share it; another component's point stays a relay of its own even where the
+  // two coincide (a corner shared by three zones): a package passing such a point twice, in and
+  // out of a zone, must not look available to the next zone's robot before it is out.
+  int relay_at(int c, Vec2 p) {
     for (std::size_t i = 0; i < relays_.size(); ++i) {
-      if (relays_[i] == p) return static_cast<int>(i);
+      if (relays_[i] == p && relay_component_[i] == c) return static_cast<int>(i);
     }
     relays_.push_back(p);
+    relay_component_.push_back(c);
     return static_cast<int>(relays_.size()) - 1;
   }
 
@@ -356,6 +360,7 @@ class ZoneTreePlanner {
   std::vector<std::vector<ZoneTrip>> trips_;  // per component, its trips
   std::vector<std::vector<std::pair<int, std::vector<int>>>> pending_;  // per robot: (component, trips)
   std::vector<Vec2> relays_;
+  std::vector<int> relay_component_;  // per relay, the component whose trips pick up there
   std::vector<Timeline> skeleton_;
   std::set<int> unserved_;
 };

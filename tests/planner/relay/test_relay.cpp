@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/check/validator.hpp"
@@ -239,4 +240,33 @@ TEST_CASE("relay: the hand cases, with and without zones and ranges", "[relay]")
   const Plan p = run("relay", empty, 20);
   CHECK(p.status == PlanStatus::kOk);
   CHECK(p.predicted.fleet_distance == 0.0);
+}
+
+TEST_CASE("relay: handoff points of different zone entries stay distinct relays where they meet",
+          "[relay]") {
+  // capacity-constrained seed 32 with Voronoi zones: two entries' handoff points fall on one
+  // corner of three cells. Shared as one relay, the next zone's robot took the packages as
+  // "available" before the middle zone's robot had carried them out, and missed them.
+  std::string file;
+  for (const std::string& f : testing::world_files()) {
+    if (f.find("capacity-constrained") != std::string::npos) file = f;
+  }
+  REQUIRE_FALSE(file.empty());
+  const Scenario s = sample(file, 32, true);
+  const Plan relay = run("relay", s, 100);
+  REQUIRE(feasible(s, relay));
+  // No package is deposited twice at one relay.
+  std::set<std::pair<int, int>> deposited;  // (relay, package)
+  for (const Timeline& t : relay.timelines) {
+    for (const Action& a : t.actions) {
+      if (a.kind != ActionKind::kDeposit) continue;
+      for (int k : a.packages) CHECK(deposited.insert({a.relay, k}).second);
+    }
+  }
+  sim::SimConfig config;
+  config.dt = 0.5;
+  const sim::SimLog log = sim::simulate(s, relay, config);
+  INFO(testing::violations_text(log));
+  CHECK(log.summary.violations == 0);
+  CHECK(sim::check_run(relay, log.summary).passed);
 }
