@@ -42,6 +42,7 @@ add_executable(relayfleet_tests
   tools/test_limits_worlds.cpp
   tools/test_cli.cpp
   tools/test_report.cpp
+  tools/test_determinism.cpp
   support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp

@@ -100,4 +100,28 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+std::string drop_csv_columns(const std::string& csv, const std::vector<std::string>& names) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::vector<bool> keep;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (keep.empty()) {
+      for (const auto& c : cells) {
+        bool drop = false;
+        for (const auto& n : names) drop = drop || c.rfind(n, 0) == 0;
+        keep.push_back(!drop);
+      }
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i < keep.size() && keep[i]) out += cells[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace relayfleet::testing

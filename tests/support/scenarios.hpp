@@ -33,6 +33,10 @@ std::vector<std::pair<std::string, Scenario>> hand_cases();
 /// The bytes of the file at `path`, or "" when it cannot be read (tests compare outputs).
 std::string read_file(const std::string& path);
 
+/// A CSV table without the columns whose header starts with one of `names` (wall-clock times
+/// differ between any two runs). Splits at every comma: for tables whose cells hold none.
+std::string drop_csv_columns(const std::string& csv, const std::vector<std::string>& names);
+
 /// A path in a fresh temporary folder (removed at exit is not promised; names are unique).
 std::string temp_path(const std::string& name);
 

@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using relayfleet::testing::read_file;
+using relayfleet::testing::drop_csv_columns;
 
 int sh(const std::string& cmd) {
   const int status = std::system(("cd '" RELAYFLEET_SOURCE_DIR "' && " + cmd).c_str());
@@ -27,31 +28,6 @@ int sh(const std::string& cmd) {
 }
 
 std::string bin() { return RELAYFLEET_BINARY; }
-
-// A CSV without the named columns (wall-clock times differ between any two runs).
-std::string drop_columns(const std::string& csv, const std::vector<std::string>& names) {
-  std::istringstream in(csv);
-  std::string line, out;
-  std::vector<bool> keep;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (keep.empty()) {
-      for (const auto& c : cells) {
-        bool drop = false;
-        for (const auto& n : names) drop = drop || c.rfind(n, 0) == 0;
-        keep.push_back(!drop);
-      }
-    }
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (i < keep.size() && keep[i]) out += cells[i] + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
 
 // Starts the batch in the background, kills it with SIGKILL after `ms` milliseconds.
 void run_and_kill(const std::string& out, int ms) {
@@ -74,7 +50,7 @@ void run_and_kill(const std::string& out, int ms) {
 TEST_CASE("batch: kill -9 at any moment, resume, and get the uninterrupted table", "[batch][slow]") {
   const std::string whole = relayfleet::testing::temp_path("whole");
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + whole + " --threads 2 2>/dev/null") == 0);
-  const std::string reference = drop_columns(read_file(whole + "/results.csv"), {"planner_seconds"});
+  const std::string reference = drop_csv_columns(read_file(whole + "/results.csv"), {"planner_seconds"});
   CHECK(std::count(reference.begin(), reference.end(), '\n') == 1 + 2 * 4 * 5);
 
   const std::string resumed = relayfleet::testing::temp_path("resumed");
@@ -82,13 +58,13 @@ TEST_CASE("batch: kill -9 at any moment, resume, and get the uninterrupted table
   const std::string journal = read_file(resumed + "/results.jsonl");
   INFO("rows journaled before the final resume: " << std::count(journal.begin(), journal.end(), '\n'));
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + resumed + " --threads 2 2>/dev/null") == 0);
-  CHECK(drop_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
+  CHECK(drop_csv_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
   const std::string rows = read_file(resumed + "/results.jsonl");
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 2 * 4 * 5);  // none lost, none twice
 
   // A second resume has nothing left to do and changes nothing.
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + resumed + " 2>/dev/null") == 0);
-  CHECK(drop_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
+  CHECK(drop_csv_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
 }
 
 TEST_CASE("batch: three shards through GNU parallel merge into the single-run report",
@@ -103,8 +79,8 @@ TEST_CASE("batch: three shards through GNU parallel merge into the single-run re
              "/report-shards >/dev/null 2>&1") == 0);
   for (const char* file : {"results.csv", "summary.csv"}) {
     INFO(file);
-    CHECK(drop_columns(read_file(dir + "/report-shards/" + file), {"planner_seconds"}) ==
-          drop_columns(read_file(dir + "/report-all/" + file), {"planner_seconds"}));
+    CHECK(drop_csv_columns(read_file(dir + "/report-shards/" + file), {"planner_seconds"}) ==
+          drop_csv_columns(read_file(dir + "/report-all/" + file), {"planner_seconds"}));
   }
   CHECK(fs::exists(dir + "/report-shards/report.md"));
   CHECK(fs::exists(dir + "/report-shards/report.html"));
@@ -216,8 +192,8 @@ TEST_CASE("batch: one thread or two, the same table with limits and relay, and p
   }
   const std::string one = read_file(dir + "/t1/results.csv");
   REQUIRE_FALSE(one.empty());
-  CHECK(drop_columns(one, {"planner_seconds"}) ==
-        drop_columns(read_file(dir + "/t2/results.csv"), {"planner_seconds"}));
+  CHECK(drop_csv_columns(one, {"planner_seconds"}) ==
+        drop_csv_columns(read_file(dir + "/t2/results.csv"), {"planner_seconds"}));
   // The same scenario planned twice gives the same plan bytes but for its wall-clock time.
   for (const char* run : {"a", "b"}) {
     REQUIRE(sh(bin() + " plan worlds/zoned-floors.yaml --seed 3 --method relay --set iterations=20 -o " +
