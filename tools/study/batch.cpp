@@ -1,8 +1,14 @@
 #include "tools/study/batch.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -45,27 +51,18 @@ std::vector<RunId> shard_runs(const BatchConfig& c, Shard shard) {
   return runs;
 }
 
-// OUT/batch.yaml and OUT/shard remember what the journal belongs to.
-void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
-  namespace fs = std::filesystem;
-  const std::string text = io::read_text_file(c.file);
-  const std::string shard_text = std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n";
-  const fs::path batch_copy = fs::path(out) / "batch.yaml", shard_file = fs::path(out) / "shard";
-  if (fs::exists(batch_copy)) {
-    const bool same = io::read_text_file(batch_copy.string()) == text && fs::exists(shard_file) &&
-                      io::read_text_file(shard_file.string()) == shard_text;
-    if (!same) {
-      throw InputError({out, 0, 0, ""},
-                       "this folder holds results of a different batch file or shard; "
-                       "use a new output folder (or delete this one)");
-    }
-    return;
+// io::write_file for the batch's outputs: a file that cannot be written is an OutputError (the
+// environment, not the input, is at fault).
+void write_output(const std::string& path, const std::string& content) {
+  try {
+    io::write_file(path, content);
+  } catch (const InputError& e) {
+    throw OutputError(e.what());
   }
-  // The shard file first: batch.yaml marks the folder as claimed, so a kill between the two
-  // writes must leave a folder that a resume still recognises.
-  io::write_file(shard_file.string(), shard_text);
-  io::write_file(batch_copy.string(), text);
-  // The order and identity of worlds and methods, for `relayfleet report`.
+}
+
+// The order and identity of worlds and methods, for `relayfleet report`.
+std::string batch_meta(const BatchConfig& c) {
   io::Json meta;
   meta["format"] = "relayfleet-batch";
   meta["version"] = 1;
@@ -82,8 +79,36 @@ void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
   }
   meta["worlds"] = worlds;
   meta["methods"] = methods;
-  io::write_file((fs::path(out) / "batch.json").string(), io::to_json_text(meta));
+  return io::to_json_text(meta);
 }
+
+// OUT/batch.yaml and OUT/shard remember what the journal belongs to.
+void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
+  namespace fs = std::filesystem;
+  const std::string text = io::read_text_file(c.file);
+  const std::string shard_text = std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n";
+  const fs::path batch_copy = fs::path(out) / "batch.yaml", shard_file = fs::path(out) / "shard";
+  const fs::path meta_file = fs::path(out) / "batch.json";
+  if (fs::exists(batch_copy)) {
+    const bool same = io::read_text_file(batch_copy.string()) == text && fs::exists(shard_file) &&
+                      io::read_text_file(shard_file.string()) == shard_text;
+    if (!same) {
+      throw InputError({out, 0, 0, ""},
+                       "this folder holds results of a different batch file or shard; "
+                       "use a new output folder (or delete this one)");
+    }
+    // A folder claimed before batch.json came last may lack it.
+    if (!fs::exists(meta_file)) write_output(meta_file.string(), batch_meta(c));
+    return;
+  }
+  // batch.yaml last: it marks the folder as claimed, so a kill or a failed write before it
+  // leaves a folder that is claimed afresh, and one after it a folder that a resume recognises.
+  write_output(shard_file.string(), shard_text);
+  write_output(meta_file.string(), batch_meta(c));
+  write_output(batch_copy.string(), text);
+}
+
+std::string errno_text(int error) { return std::strerror(error); }
 
 }  // namespace
 
@@ -106,10 +131,71 @@ Shard parse_shard(const std::string& text, const std::string& source) {
   return s;
 }
 
+std::size_t BatchControl::request_stop() {
+  std::lock_guard<std::mutex> lock(state_);
+  stop_ = true;
+  return running_;
+}
+
+bool BatchControl::stop_requested() const {
+  std::lock_guard<std::mutex> lock(state_);
+  return stop_;
+}
+
+bool BatchControl::begin_run() {
+  std::lock_guard<std::mutex> lock(state_);
+  if (stop_) return false;
+  ++running_;
+  return true;
+}
+
+void BatchControl::end_run() {
+  std::lock_guard<std::mutex> lock(state_);
+  --running_;
+}
+
+FolderLock::FolderLock(const std::string& folder) {
+  const std::string path = (std::filesystem::path(folder) / "batch.lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError("cannot create " + path + ": " + errno_text(errno));
+  int rc = 0;
+  while ((rc = ::flock(fd_, LOCK_EX | LOCK_NB)) != 0 && errno == EINTR) {
+  }
+  if (rc != 0) {
+    const int error = errno;
+    char holder[256] = {};
+    const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
+    std::string who = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "";
+    while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+    ::close(fd_);
+    fd_ = -1;
+    if (error != EWOULDBLOCK) throw OutputError("cannot lock " + path + ": " + errno_text(error));
+    throw FolderBusyError(folder + " is in use by another batch (" +
+                          (who.empty() ? "process unknown" : who) + ", which holds " + path +
+                          "): wait for it to finish or stop it, or use another output folder");
+  }
+  // Who holds the lock, for the message of a batch refused (best effort: the lock is the flock).
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  const std::string me = "pid " + std::to_string(::getpid()) + " on " + (host[0] ? host : "?") + "\n";
+  // Best effort: the flock is the lock; a full disk shows up in the batch's own writes.
+  if (::ftruncate(fd_, 0) == 0) {
+    const ssize_t written = ::pwrite(fd_, me.data(), me.size(), 0);
+    static_cast<void>(written);
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads, Shard shard,
                        const BatchHooks& hooks) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw OutputError("cannot create folder " + out + ": " + ec.message());
+  const FolderLock folder_lock(out);
   claim_output(c, out, shard);
   Journal journal((std::filesystem::path(out) / "results.jsonl").string());
 
@@ -133,8 +219,11 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   summary.skipped = runs.size() - todo;
 
   const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check};
+  BatchControl no_control;
+  BatchControl& control = hooks.control ? *hooks.control : no_control;
   std::atomic<std::size_t> next{0};
-  std::mutex mutex;  // guards the journal, the summary, progress and the first error
+  // Guards the journal, the summary, progress and the first error.
+  std::mutex& mutex = control.journal_mutex();
   std::exception_ptr error;
   auto run_group = [&](const std::vector<RunId>& group) {
     const StudyWorld& w = c.worlds[group.front().world];
@@ -146,10 +235,19 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
         std::lock_guard<std::mutex> lock(mutex);
         if (error) return;
       }
+      if (!control.begin_run()) return;
+      struct Running {
+        BatchControl& control;
+        ~Running() { control.end_run(); }
+      } running{control};
       const MethodRun& m = c.methods[id.method];
       const PipelineResult r = run_pipeline(trial, m, options);
       if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0) {
-        hooks.replay(trial, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
+        try {
+          hooks.replay(trial, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
+        } catch (const InputError& e) {
+          throw OutputError(e.what());  // the replay's files could not be written
+        }
       }
       const ResultRow row = make_row(trial, m, r);
       std::lock_guard<std::mutex> lock(mutex);
@@ -163,7 +261,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     }
   };
   auto worker = [&] {
-    for (std::size_t i = next++; i < groups.size(); i = next++) {
+    for (std::size_t i = next++; i < groups.size() && !control.stop_requested(); i = next++) {
       try {
         run_group(groups[i]);
       } catch (...) {
@@ -178,6 +276,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   for (int k = 0; k < n; ++k) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  summary.stopped = summary.ran < todo;  // only a stop leaves runs undone without an error
 
   // The table in canonical order, whatever order the threads finished in.
   std::map<RunKey, const ResultRow*> by_key;
@@ -187,7 +286,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     auto it = by_key.find(key_of(c, id));
     if (it != by_key.end()) ordered.push_back(*it->second);
   }
-  io::write_file((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
+  write_output((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -121,9 +121,9 @@ Journal::Journal(const std::string& path) : path_(path) {
   std::size_t complete = 0;
   rows_ = parse_journal(path, text, &complete);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError({path, 0, 0, ""}, std::string("cannot open: ") + std::strerror(errno));
+  if (fd_ < 0) throw OutputError("cannot open " + path + " for appending: " + std::strerror(errno));
   if (complete < text.size() && ::ftruncate(fd_, static_cast<off_t>(complete)) != 0) {
-    throw InputError({path, 0, 0, ""}, std::string("cannot cut a partial row: ") + std::strerror(errno));
+    throw OutputError("cannot cut a partial row off " + path + ": " + std::strerror(errno));
   }
 }
 
@@ -132,15 +132,31 @@ Journal::~Journal() {
 }
 
 void Journal::append(const ResultRow& row) {
+  if (broken_) throw OutputError("cannot append to " + path_ + ": an earlier append failed");
   const std::string line = row_to_jsonl(row);
+  // Where the row starts: a failed write is cut back to here, so that the file never holds a
+  // partial row followed by complete ones (a resume would read that as a malformed line).
+  const off_t start = ::lseek(fd_, 0, SEEK_END);
   std::size_t done = 0;
-  while (done < line.size()) {
+  int error = start < 0 ? errno : 0;
+  while (error == 0 && done < line.size()) {
     const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot append to " + path_ + ": " + std::strerror(errno));
+    if (n <= 0) {
+      error = n < 0 ? errno : EIO;
+      break;
+    }
     done += static_cast<std::size_t>(n);
   }
-  ::fdatasync(fd_);
+  if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
+  if (error != 0) {
+    broken_ = true;
+    std::string what = "cannot append to " + path_ + ": " + std::strerror(error);
+    if (done > 0 && done < line.size() && ::ftruncate(fd_, start) != 0) {
+      what += " (the partial row left at its end is cut off on resume)";
+    }
+    throw OutputError(what);
+  }
   rows_.push_back(row);
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -41,6 +42,14 @@ struct ResultRow {
   std::tuple<std::string, int, std::string> key() const { return {world, trial, method}; }
 };
 
+/// An output that cannot be written (disk full, file too large, read-only or forbidden folder):
+/// what() names the file and the OS reason. Not bad input: the same command succeeds once the
+/// cause is gone (docs/batch.md, "When the disk is full").
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Column names of results.csv, in order.
 const std::vector<std::string>& result_columns();
 /// One CSV record (RFC 4180 quoting: a world label with a comma round-trips).
@@ -48,11 +57,14 @@ std::string row_to_csv(const ResultRow& row);
 std::string row_to_jsonl(const ResultRow& row);  // one line, ending in '\n'
 
 /// Appends whole rows to OUT/results.jsonl: each row is one write of one line, flushed to
-/// disk before append returns. Not thread-safe: the caller serialises appends.
+/// disk before append returns. A write that fails (ENOSPC, EFBIG, ...) cuts the file back to
+/// its last complete row and throws OutputError; the journal then refuses further appends.
+/// Not thread-safe: the caller serialises appends.
 class Journal {
  public:
   /// Opens (creating) the journal. A trailing partial line left by a killed run is cut off;
-  /// the complete rows already there are returned by rows().
+  /// the complete rows already there are returned by rows(). OutputError when the file cannot
+  /// be opened for appending or cut.
   explicit Journal(const std::string& path);
   ~Journal();
   Journal(const Journal&) = delete;
@@ -64,6 +76,7 @@ class Journal {
  private:
   std::string path_;
   int fd_ = -1;
+  bool broken_ = false;  // an append failed: the journal takes no more rows
   std::vector<ResultRow> rows_;
 };
 
