@@ -38,6 +38,7 @@ add_executable(relayfleet_tests
   sim/test_simulate.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
+  tools/test_batch_faults.cpp
   tools/test_study_config.cpp
   tools/test_limits_worlds.cpp
   tools/test_cli.cpp

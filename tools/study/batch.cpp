@@ -236,9 +236,15 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
         if (error) return;
       }
       if (!control.begin_run()) return;
+      // The run is in progress until its row is journalled (or it throws).
       struct Running {
         BatchControl& control;
-        ~Running() { control.end_run(); }
+        bool active = true;
+        void end() {
+          if (active) control.end_run();
+          active = false;
+        }
+        ~Running() { end(); }
       } running{control};
       const MethodRun& m = c.methods[id.method];
       const PipelineResult r = run_pipeline(trial, m, options);
@@ -252,6 +258,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
       const ResultRow row = make_row(trial, m, r);
       std::lock_guard<std::mutex> lock(mutex);
       journal.append(row);
+      running.end();
       ++summary.ran;
       if (row.check == "fail") ++summary.failed_checks;
       if (hooks.progress) {
