@@ -184,7 +184,7 @@ int batch_command(const BatchArgs& a, const std::string& program) {
   }
   if (s.stopped) {
     std::cerr << "batch: stopped by " << signal_name(stopped_by) << ": " << s.skipped + s.ran << " of "
-              << s.runs << " runs done (" << s.ran << " now); results.csv holds those rows.\n"
+              << s.runs << " runs done (" << s.ran << " in this invocation); results.csv holds those rows.\n"
               << "batch: resume with: " << resume << "\n";
     return 128 + stopped_by;
   }
