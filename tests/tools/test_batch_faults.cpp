@@ -2,10 +2,10 @@
 // full disk or a read-only folder stops with the file and the reason, a second batch on a folder
 // is refused; each time the same command resumes to the uninterrupted table.
 
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -77,7 +77,8 @@ int lines_of(const std::string& path) {
 
 // Polls until `done` holds (at most a minute: a safety net, not a speed target).
 void wait_until(const std::function<bool()>& done) {
-  for (int i = 0; i < 12000 && !done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 12000 && !done(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   REQUIRE(done());
 }
 
@@ -203,7 +204,8 @@ TEST_CASE("batch: a full disk (ulimit -f) stops with the file and the reason, an
   CHECK(wait_exit(pid) == 1);
   const std::string message = read_file(err);
   INFO(message);
-  CHECK_THAT(message, Contains("error: cannot append to " + out + "/results.jsonl: File too large"));
+  CHECK_THAT(message,
+             Contains("error: cannot append to " + out + "/results.jsonl: File too large"));
   CHECK_THAT(message, Contains("resume with: " + kBin + " batch " + kQuick + " -o " + out));
   // The row that did not fit was cut off: whole rows only, within the limit.
   CHECK(fs::file_size(out + "/results.jsonl") <= kLimit);
@@ -220,7 +222,8 @@ TEST_CASE("batch: a partial last row left in the journal is cut off and redone",
   std::size_t cut = 0;
   for (int row = 0; row < 7; ++row) cut = journal.find('\n', cut) + 1;
   cut += 40;  // into the eighth row
-  std::ofstream(whole + "/results.jsonl", std::ios::binary | std::ios::trunc) << journal.substr(0, cut);
+  std::ofstream(whole + "/results.jsonl", std::ios::binary | std::ios::trunc)
+      << journal.substr(0, cut);
   fs::remove(whole + "/results.csv");
   check_resume_exact(whole);
 }
@@ -231,8 +234,10 @@ TEST_CASE("batch: a folder that turns read-only stops with the file and the reas
   std::vector<std::string> as_user;
   if (::geteuid() == 0) {
     as_user = {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"};
-    if (sh("setpriv --reuid=65534 --regid=65534 --clear-groups " + kBin + " --version >/dev/null 2>&1") != 0) {
-      WARN("skipped: running as root and cannot run the batch as an unprivileged user with setpriv");
+    if (sh("setpriv --reuid=65534 --regid=65534 --clear-groups " + kBin +
+           " --version >/dev/null 2>&1") != 0) {
+      WARN(
+          "skipped: running as root and cannot run the batch as an unprivileged user with setpriv");
       return;
     }
   }
@@ -252,7 +257,8 @@ TEST_CASE("batch: a folder that turns read-only stops with the file and the reas
   REQUIRE(::chmod(out.c_str(), 0555) == 0);
   CHECK(wait_exit(batch()) == 1);
   INFO(read_file(err));
-  CHECK_THAT(read_file(err), Contains("error: cannot create " + out + "/batch.lock: Permission denied"));
+  CHECK_THAT(read_file(err),
+             Contains("error: cannot create " + out + "/batch.lock: Permission denied"));
   CHECK_FALSE(fs::exists(out + "/results.jsonl"));
   // Read-only while it runs: the journal (open) takes every row, results.csv cannot be created.
   REQUIRE(::chmod(out.c_str(), 0755) == 0);
@@ -282,7 +288,8 @@ TEST_CASE("batch: a second batch on a folder in use is refused, naming the folde
   const std::string second_err = out + ".second.err";
   CHECK(sh(kBin + " batch " + kQuick + " -o " + out + " 2>" + second_err) == 1);
   INFO(read_file(second_err));
-  CHECK_THAT(read_file(second_err), Contains("error: " + out + " is in use by another batch (" + holder));
+  CHECK_THAT(read_file(second_err),
+             Contains("error: " + out + " is in use by another batch (" + holder));
   // Another shard of the study in its own folder is not affected.
   CHECK(sh(kBin + " batch " + kQuick + " -o " + out + "-shard2 --shard 2/2 2>/dev/null") == 0);
   // A holder killed with SIGKILL leaves no stale lock: the same command resumes.
@@ -302,7 +309,8 @@ TEST_CASE("batch: the folder lock is exclusive while held and free once released
       const study::FolderLock again(dir);
       FAIL("a second lock on a held folder was granted");
     } catch (const study::FolderBusyError& e) {
-      CHECK_THAT(e.what(), Contains(dir + " is in use by another batch (pid " + std::to_string(::getpid())));
+      CHECK_THAT(e.what(),
+                 Contains(dir + " is in use by another batch (pid " + std::to_string(::getpid())));
     }
   }
   CHECK_NOTHROW(study::FolderLock(dir));

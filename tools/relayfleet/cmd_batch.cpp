@@ -75,13 +75,16 @@ std::string shell_quoted(const std::string& word) {
 
 // The command that resumes this batch: the same program, file, folder, threads and shard.
 std::string resume_command(const std::string& program, const BatchArgs& a) {
-  std::string cmd = shell_quoted(program) + " batch " + shell_quoted(a.batch) + " -o " + shell_quoted(a.out);
+  std::string cmd =
+      shell_quoted(program) + " batch " + shell_quoted(a.batch) + " -o " + shell_quoted(a.out);
   if (a.threads > 0) cmd += " --threads " + std::to_string(a.threads);
   if (a.shard != "1/1") cmd += " --shard " + shell_quoted(a.shard);
   return cmd;
 }
 
-const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+const char* signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+}
 
 // SIGINT and SIGTERM stop the batch (docs/batch.md, "Stopping a batch"). They are blocked in
 // every thread (the workers start after this object) and taken by one thread with sigwait, which
@@ -91,7 +94,8 @@ const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGT
 // so a Ctrl-C leaves a replay in progress to finish.
 class SignalStop {
  public:
-  SignalStop(study::BatchControl& control, std::string resume) : control_(control), resume_(std::move(resume)) {
+  SignalStop(study::BatchControl& control, std::string resume)
+      : control_(control), resume_(std::move(resume)) {
     sigemptyset(&set_);
     for (int sig : {SIGINT, SIGTERM}) {
       struct sigaction old {};
@@ -125,15 +129,18 @@ class SignalStop {
         first_ = sig;
         const std::size_t running = control_.request_stop();
         const auto hold = control_.hold_journal();  // not in the middle of a progress line
-        std::cerr << lead << "batch: " << signal_name(sig) << " received: no new run starts; waiting for the "
-                  << running << " run" << (running == 1 ? "" : "s") << " in progress to finish ("
-                  << signal_name(sig) << " again stops at once)\n";
+        std::cerr << lead << "batch: " << signal_name(sig)
+                  << " received: no new run starts; waiting for the " << running << " run"
+                  << (running == 1 ? "" : "s") << " in progress to finish (" << signal_name(sig)
+                  << " again stops at once)\n";
         continue;
       }
       // Whole rows only: the journal is not being written while this lock is held.
       const auto hold = control_.hold_journal();
-      std::cerr << lead << "batch: " << signal_name(sig) << " again: stopped at once; the journal keeps every "
-                << "finished run.\nbatch: resume with: " << resume_ << "\n" << std::flush;
+      std::cerr << lead << "batch: " << signal_name(sig)
+                << " again: stopped at once; the journal keeps every "
+                << "finished run.\nbatch: resume with: " << resume_ << "\n"
+                << std::flush;
       ::_exit(128 + sig);
     }
   }
@@ -179,12 +186,14 @@ int batch_command(const BatchArgs& a, const std::string& program) {
     return kExitEnvironment;
   } catch (const study::OutputError& e) {
     std::cerr << "error: " << e.what() << "\nbatch: stopped; the journal keeps every finished run. "
-              << "Once the cause is gone (space freed, folder writable), resume with: " << resume << "\n";
+              << "Once the cause is gone (space freed, folder writable), resume with: " << resume
+              << "\n";
     return kExitEnvironment;
   }
   if (s.stopped) {
-    std::cerr << "batch: stopped by " << signal_name(stopped_by) << ": " << s.skipped + s.ran << " of "
-              << s.runs << " runs done (" << s.ran << " in this invocation); results.csv holds those rows.\n"
+    std::cerr << "batch: stopped by " << signal_name(stopped_by) << ": " << s.skipped + s.ran
+              << " of " << s.runs << " runs done (" << s.ran
+              << " in this invocation); results.csv holds those rows.\n"
               << "batch: resume with: " << resume << "\n";
     return 128 + stopped_by;
   }
@@ -212,7 +221,9 @@ Command add_batch_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", a->shard, "run only shard K of N (1-based), e.g. 3/8");
   // CLI11 names the top-level app after argv[0] when it parses: the program to resume with.
-  return {sub, [a, &app] { return batch_command(*a, app.get_name().empty() ? "relayfleet" : app.get_name()); }};
+  return {sub, [a, &app] {
+            return batch_command(*a, app.get_name().empty() ? "relayfleet" : app.get_name());
+          }};
 }
 
 }  // namespace relayfleet::cli

@@ -86,7 +86,8 @@ std::string batch_meta(const BatchConfig& c) {
 void claim_output(const BatchConfig& c, const std::string& out, Shard shard) {
   namespace fs = std::filesystem;
   const std::string text = io::read_text_file(c.file);
-  const std::string shard_text = std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n";
+  const std::string shard_text =
+      std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n";
   const fs::path batch_copy = fs::path(out) / "batch.yaml", shard_file = fs::path(out) / "shard";
   const fs::path meta_file = fs::path(out) / "batch.json";
   if (fs::exists(batch_copy)) {
@@ -177,7 +178,8 @@ FolderLock::FolderLock(const std::string& folder) {
   // Who holds the lock, for the message of a batch refused (best effort: the lock is the flock).
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
-  const std::string me = "pid " + std::to_string(::getpid()) + " on " + (host[0] ? host : "?") + "\n";
+  const std::string me =
+      "pid " + std::to_string(::getpid()) + " on " + (host[0] ? host : "?") + "\n";
   // Best effort: the flock is the lock; a full disk shows up in the batch's own writes.
   if (::ftruncate(fd_, 0) == 0) {
     const ssize_t written = ::pwrite(fd_, me.data(), me.size(), 0);
@@ -250,7 +252,8 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
       const PipelineResult r = run_pipeline(trial, m, options);
       if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0) {
         try {
-          hooks.replay(trial, r, (std::filesystem::path(out) / "replays" / w.label / m.label).string());
+          hooks.replay(trial, r,
+                       (std::filesystem::path(out) / "replays" / w.label / m.label).string());
         } catch (const InputError& e) {
           throw OutputError(e.what());  // the replay's files could not be written
         }

@@ -91,7 +91,7 @@ struct BatchSummary {
   std::size_t skipped = 0;  // already in the journal
   std::size_t ran = 0;
   std::size_t failed_checks = 0;
-  bool stopped = false;     // a stop was requested and runs are left (a rerun resumes)
+  bool stopped = false;  // a stop was requested and runs are left (a rerun resumes)
   double wall_seconds = 0.0;
 };
 
