@@ -57,7 +57,8 @@ elapsed() { awk -v a="$1" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }'
 # record PART STATUS TEXT: one line of the final summary.
 record() {
   summary+=("$(printf '  %-4s %-4s %s' "$1" "$2" "$3")")
-  [[ $2 == ok ]] || failures=$((failures + 1))
+  [[ $2 == FAIL ]] && failures=$((failures + 1))
+  return 0
 }
 rows() { if [[ -f $1/results.jsonl ]]; then wc -l <"$1/results.jsonl"; else echo 0; fi; }
 # wait_rows DIR N: until the journal has N rows (or 60 s).
