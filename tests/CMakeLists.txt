@@ -41,6 +41,8 @@ add_executable(relayfleet_tests
   tools/test_study_config.cpp
   tools/test_limits_worlds.cpp
   tools/test_cli.cpp
+  tools/test_bad_inputs.cpp
+  tools/bad_input_cases.cpp
   tools/test_report.cpp
   support/limit_cases.cpp
   support/scenarios.cpp

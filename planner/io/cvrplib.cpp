@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "planner/core/error.hpp"
+#include "planner/io/input_limits.hpp"
 #include "planner/io/text_file.hpp"
 
 namespace relayfleet::io {
@@ -129,8 +130,10 @@ void VrpParser::parse_header(int line, std::string_view text, std::size_t colon)
     weight_type_seen_ = true;
   } else if (key == "DIMENSION") {
     dimension_ = integer(token, line, key, "expected an integer number of nodes");
-    if (dimension_ < 1 || dimension_ > 1000000) {
-      fail(line, column, key, "expected 1 to 1000000 nodes (the depot included)");
+    if (dimension_ < 1 || dimension_ > kMaxGoals + 1) {
+      fail(line, column, key,
+           "expected 1 to " + std::to_string(kMaxGoals + 1) +
+               " nodes (the depot included), found " + std::string(token.text));
     }
     dimension_line_ = line;
   } else if (key == "CAPACITY") {
@@ -168,9 +171,10 @@ void VrpParser::read_coordinates(std::size_t index, const std::vector<Token>& to
   }
   for (int k = 1; k <= 2; ++k) {
     const std::optional<double> value = to_number(tokens[k].text);
-    if (!value) {
+    if (!value || std::abs(*value) > kMaxCoordinate) {
       fail(line, tokens[k].column, key,
-           "expected a number, found '" + std::string(tokens[k].text) + "'");
+           std::string(value ? "expected a coordinate within +-1e7 m" : "expected a number") +
+               ", found '" + std::string(tokens[k].text) + "'");
     }
     (k == 1 ? coordinates_[id - 1].x : coordinates_[id - 1].y) = *value;
   }
@@ -365,7 +369,7 @@ CvrplibInstance parse_cvrplib_instance(const std::string& text, const std::strin
 }
 
 CvrplibInstance read_cvrplib_instance(const std::string& path) {
-  return parse_cvrplib_instance(read_text_file(path), path);
+  return parse_cvrplib_instance(read_text_file(path, kCvrplibFileLimit), path);
 }
 
 CvrplibSolution parse_cvrplib_solution(const std::string& text, const std::string& file) {
@@ -373,7 +377,7 @@ CvrplibSolution parse_cvrplib_solution(const std::string& text, const std::strin
 }
 
 CvrplibSolution read_cvrplib_solution(const std::string& path) {
-  return parse_cvrplib_solution(read_text_file(path), path);
+  return parse_cvrplib_solution(read_text_file(path, kCvrplibFileLimit), path);
 }
 
 }  // namespace relayfleet::io

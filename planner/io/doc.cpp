@@ -1,7 +1,5 @@
 #include "planner/io/doc.hpp"
 
-#include "planner/core/suggest.hpp"
-
 #include <algorithm>
 #include <charconv>
 #include <climits>
@@ -10,6 +8,9 @@
 #include <numeric>
 #include <string_view>
 #include <type_traits>
+
+#include "planner/core/suggest.hpp"
+#include "planner/io/input_limits.hpp"
 
 namespace relayfleet::io {
 namespace {
@@ -431,12 +432,30 @@ Vec2 as_point(const Document& doc, const DocNode& node, const std::string& key_p
   if (node.kind != DocKind::kArray || node.items.size() != 2) {
     fail_expected(doc, node, key_path, "a point [x, y]");
   }
-  return Vec2{as_double(doc, node.items[0], index_key(key_path, 0)),
-              as_double(doc, node.items[1], index_key(key_path, 1))};
+  // A non-number keeps the plain "expected a number"; the bound has its own message.
+  const auto coordinate = [&](std::size_t i) {
+    const std::string key = index_key(key_path, i);
+    const double v = as_double(doc, node.items[i], key);
+    if (std::abs(v) > kMaxCoordinate) {
+      fail_expected(doc, node.items[i], key, "a coordinate within +-1e7 m (the limit)");
+    }
+    return v;
+  };
+  return Vec2{coordinate(0), coordinate(1)};
+}
+
+void require_count_at_most(const Document& doc, const DocNode& node, const std::string& key_path,
+                           long long max, const std::string& noun) {
+  if (node.kind != DocKind::kArray) return;
+  const auto n = static_cast<long long>(node.items.size());
+  if (n <= max) return;
+  fail(doc, node, key_path,
+       std::to_string(n) + " " + noun + ", more than the limit of " + std::to_string(max));
 }
 
 std::vector<Vec2> as_points(const Document& doc, const DocNode& node, const std::string& key_path) {
   if (node.kind != DocKind::kArray) fail_expected(doc, node, key_path, "a list of points [x, y]");
+  require_count_at_most(doc, node, key_path, kMaxPointList, "points");
   std::vector<Vec2> points;
   points.reserve(node.items.size());
   for (std::size_t i = 0; i < node.items.size(); ++i) {

@@ -85,15 +85,20 @@ std::uint64_t as_uint64(const Document& doc, const DocNode& node, const std::str
 bool as_bool(const Document& doc, const DocNode& node, const std::string& key_path);
 /// The text of any scalar (string, number, boolean); null, lists and mappings are errors.
 std::string as_string(const Document& doc, const DocNode& node, const std::string& key_path);
-/// [x, y]: a list of exactly two finite numbers, m.
+/// [x, y]: a list of exactly two finite numbers within +-kMaxCoordinate, m.
 Vec2 as_point(const Document& doc, const DocNode& node, const std::string& key_path);
-/// [[x, y], ...]; element errors name "key[3]".
+/// [[x, y], ...] of at most kMaxPointList points; element errors name "key[3]".
 std::vector<Vec2> as_points(const Document& doc, const DocNode& node, const std::string& key_path);
 /// A list of integers that fit in int; element errors name "key[3]".
 std::vector<int> as_int_list(const Document& doc, const DocNode& node, const std::string& key_path);
 /// [a, b, ...] of finite numbers, element paths "key[3]".
 std::vector<double> as_double_list(const Document& doc, const DocNode& node,
                                    const std::string& key_path);
+
+/// Throws "<n> <noun>, more than the limit of <max>" at `node` when it is a list longer than
+/// `max` (docs/formats.md, "Limits"); anything else passes, for the reader to judge.
+void require_count_at_most(const Document& doc, const DocNode& node, const std::string& key_path,
+                           long long max, const std::string& noun);
 
 /// Closest candidate by edit distance (optimal string alignment: insert, delete, substitute,
 /// swap neighbours) when it is close enough (distance <= max(1, word length / 3)), else "".

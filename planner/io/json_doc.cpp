@@ -320,6 +320,10 @@ class JsonParser {
         ++p_;
       }
       out.append(run, p_);
+      if (out.size() > kMaxStringBytes) {
+        fail_at(open, "string longer than " + std::to_string(kMaxStringBytes) +
+                          " bytes (the limit for one string value)");
+      }
       if (p_ == end_) fail_at(open, "unterminated string");
       if (*p_ == '"') {
         ++p_;
@@ -338,7 +342,8 @@ class JsonParser {
     if (depth < kMaxJsonDepth) return;
     // The key path would be hundreds of "[0]"s; the position says enough.
     throw InputError(InputLocation{file_, line_, column_at(p_), ""},
-                     "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+                     "nesting deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels (the limit for lists and mappings)");
   }
 
   void parse_array(DocNode& out, int depth) {

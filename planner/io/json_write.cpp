@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace relayfleet::io {
 namespace {
@@ -54,9 +56,33 @@ void write(const Json& v, int indent, std::string* out) {
   *out += obj ? "}" : "]";
 }
 
+// Every number a writer produces must read back: JSON has no NaN or infinity (the library would
+// print null), so one reaching a writer is a bug in what computed it.
+void require_finite(const Json& v, const std::string& path) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) {
+    throw std::logic_error("relayfleet bug: a non-finite number (" +
+                           std::to_string(v.get<double>()) + ") reached the JSON writer at '" +
+                           path + "'");
+  }
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      require_finite(*it, path.empty() ? it.key() : path + "." + it.key());
+    }
+  } else if (v.is_array()) {
+    std::size_t i = 0;
+    for (const auto& e : v) require_finite(e, path + "[" + std::to_string(i++) + "]");
+  }
+}
+
 }  // namespace
 
+std::string to_json_line(const Json& value) {
+  require_finite(value, "");
+  return value.dump();
+}
+
 std::string to_json_text(const Json& value) {
+  require_finite(value, "");
   std::string out;
   write(value, 0, &out);
   out += "\n";

@@ -14,8 +14,12 @@ namespace relayfleet::io {
 using Json = nlohmann::ordered_json;
 
 /// Pretty JSON with small arrays and objects kept on one line (a point, an action), ending in
-/// a newline. Deterministic: the same value gives the same bytes.
+/// a newline. Deterministic: the same value gives the same bytes. A NaN or infinite number
+/// anywhere in `value` throws std::logic_error naming its key (a bug upstream: JSON cannot hold
+/// it), so no file ever holds one.
 std::string to_json_text(const Json& value);
+/// One line of JSON Lines (no newline), with the same check for non-finite numbers.
+std::string to_json_line(const Json& value);
 
 Json point_json(Vec2 p);
 Json points_json(const std::vector<Vec2>& points);

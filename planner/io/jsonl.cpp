@@ -1,5 +1,12 @@
 #include "planner/io/jsonl.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "planner/io/input_limits.hpp"
 #include "planner/io/json_doc.hpp"
 
 namespace relayfleet::io {
@@ -46,6 +53,50 @@ std::size_t read_json_lines(const std::string& text, const std::string& file,
     on_line(doc, line_no);
   }
   return text.size();
+}
+
+int read_json_lines_file(const std::string& path,
+                         const std::function<void(const Document&, int line)>& on_line) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError({path, 0, 0, ""}, std::string("cannot read file: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  std::string line;
+  int line_no = 0;
+  const auto take = [&]() {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      on_line(parse_line(line, path, line_no), line_no);
+    line.clear();
+  };
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0)
+      throw InputError({path, 0, 0, ""}, std::string("cannot read file: ") + std::strerror(errno));
+    if (n == 0) break;
+    const char* p = buffer;
+    const char* end = buffer + n;
+    while (p < end) {
+      const char* nl =
+          static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+      line.append(p, nl != nullptr ? nl : end);
+      if (line.size() > kMaxJsonLineBytes) {
+        throw InputError({path, line_no + 1, 0, ""},
+                         "line longer than " + std::to_string(kMaxJsonLineBytes) +
+                             " bytes (the limit for one JSON Lines line)");
+      }
+      if (nl == nullptr) break;
+      take();
+      p = nl + 1;
+    }
+  }
+  if (!line.empty()) take();
+  return line_no;
 }
 
 }  // namespace relayfleet::io

@@ -23,4 +23,10 @@ std::size_t read_json_lines(const std::string& text, const std::string& file,
                             const std::function<void(const Document&, int line)>& on_line,
                             JsonLinesOptions options = {});
 
+/// read_json_lines over the file at `path`, read as a stream: memory is one line (at most
+/// kMaxJsonLineBytes; a longer line is refused naming its line number) plus a 64 KiB buffer,
+/// whatever the size of the file. Returns the number of lines read.
+int read_json_lines_file(const std::string& path,
+                         const std::function<void(const Document&, int line)>& on_line);
+
 }  // namespace relayfleet::io

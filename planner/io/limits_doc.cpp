@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/geometry/polygon.hpp"
+#include "planner/io/input_limits.hpp"
 #include "planner/limits/zones.hpp"
 
 namespace relayfleet::io {
@@ -38,6 +39,7 @@ world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const st
   world::ZoneSpec spec;
   spec.mode = world::ZoneMode::kPolygons;
   if (list.items.empty()) fail(doc, list, path, "expected at least one zone polygon");
+  require_count_at_most(doc, list, path, kMaxZones, "zones");
   std::size_t with_robots = 0;
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const std::string key = index_key(path, i);

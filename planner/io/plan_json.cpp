@@ -1,6 +1,7 @@
 #include "planner/io/plan_json.hpp"
 
 #include "planner/io/fields.hpp"
+#include "planner/io/input_limits.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/io/scenario_json.hpp"
@@ -145,9 +146,13 @@ Plan plan_from_doc(const Document& doc) {
       p.robot_finish = as_double_list(doc, *rf, pf.path_of("robot_finish"));
     }
   }
-  if (const DocNode* r = f.optional("relays")) plan.relays = as_points(doc, *r, "relays");
+  if (const DocNode* r = f.optional("relays")) {
+    require_count_at_most(doc, *r, "relays", kMaxRelays, "relays");
+    plan.relays = as_points(doc, *r, "relays");
+  }
   if (const DocNode* tr = f.optional("trunk")) {
     if (tr->kind != DocKind::kArray) fail(doc, *tr, "trunk", "expected a list of edges");
+    require_count_at_most(doc, *tr, "trunk", kMaxGoals + kMaxRelays, "edges");
     for (std::size_t i = 0; i < tr->items.size(); ++i) {
       const std::string path = "trunk[" + std::to_string(i) + "]";
       const Fields ef(doc, tr->items[i], path, {"from", "to", "flow"});
@@ -160,12 +165,27 @@ Plan plan_from_doc(const Document& doc) {
   if (const DocNode* cr = f.optional("cell_robot")) plan.cell_robot = as_int_list(doc, *cr, "cell_robot");
   const DocNode& tls = f.required("timelines");
   if (tls.kind != DocKind::kArray) fail(doc, tls, "timelines", "expected a list, one per robot");
+  require_count_at_most(doc, tls, "timelines", kMaxRobots, "timelines");
+  // The actions of all timelines together, counted before any is read.
+  long long actions = 0;
+  for (const DocNode& t : tls.items) {
+    const DocNode* a = t.find("actions");
+    if (a != nullptr && a->kind == DocKind::kArray)
+      actions += static_cast<long long>(a->items.size());
+  }
+  if (actions > kMaxActions) {
+    fail(doc, tls, "timelines",
+         std::to_string(actions) + " actions, more than the limit of " +
+             std::to_string(kMaxActions));
+  }
   for (std::size_t i = 0; i < tls.items.size(); ++i) {
     plan.timelines.push_back(timeline_from(doc, tls.items[i], "timelines[" + std::to_string(i) + "]"));
   }
   return plan;
 }
 
-Plan load_plan_file(const std::string& path) { return plan_from_doc(load_json_file(path)); }
+Plan load_plan_file(const std::string& path) {
+  return plan_from_doc(load_json_file(path, kPlanFileLimit));
+}
 
 }  // namespace relayfleet::io

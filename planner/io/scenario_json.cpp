@@ -1,14 +1,16 @@
 #include "planner/io/scenario_json.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
-#include "planner/io/limits_doc.hpp"
-#include "planner/limits/zones.hpp"
+#include "planner/io/input_limits.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
+#include "planner/io/limits_doc.hpp"
 #include "planner/io/text_file.hpp"
+#include "planner/limits/zones.hpp"
 
 namespace relayfleet::io {
 
@@ -68,7 +70,12 @@ Scenario scenario_from_doc(const Document& doc) {
   Scenario s;
   if (const DocNode* n = f.optional("world")) s.world = as_string(doc, *n, "world");
   if (const DocNode* n = f.optional("seed")) s.seed = as_uint64(doc, *n, "seed");
+  // Counts first, so that an absurd list is refused before its elements are read.
+  require_count_at_most(doc, f.required("workspace"), "workspace", kMaxPolygonVertices, "vertices");
+  require_count_at_most(doc, f.required("robots"), "robots", kMaxRobots, "robots");
+  require_count_at_most(doc, f.required("goals"), "goals", kMaxGoals, "goals");
   s.workspace = as_points(doc, f.required("workspace"), "workspace");
+  require_extent(doc, f.required("workspace"), "workspace", s.workspace);
   s.depot = as_point(doc, f.required("depot"), "depot");
   const DocNode& cap = f.required("capacity");
   const long long c = as_integer(doc, cap, "capacity");
@@ -89,6 +96,19 @@ Scenario scenario_from_doc(const Document& doc) {
   s.deadline = read_deadline(f);
   require_usable(s, &doc, doc.file);
   return s;
+}
+
+void require_extent(const Document& doc, const DocNode& node, const std::string& key,
+                    const std::vector<Vec2>& vertices) {
+  if (vertices.empty()) return;
+  const geometry::Box box = geometry::bounding_box(vertices);
+  const double extent = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+  if (extent > kMaxExtent) {
+    char text[96];
+    std::snprintf(text, sizeof text, "workspace is %.6g m across, more than the limit of %.6g m",
+                  extent, kMaxExtent);
+    fail(doc, node, key, text);
+  }
 }
 
 void require_usable(const Scenario& scenario, const Document* doc, const std::string& source) {
@@ -130,7 +150,7 @@ void require_servable(const Scenario& scenario, const Document* doc, const std::
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  return scenario_from_doc(load_json_file(path));
+  return scenario_from_doc(load_json_file(path, kScenarioFileLimit));
 }
 
 }  // namespace relayfleet::io

@@ -29,6 +29,11 @@ void require_usable(const Scenario& scenario, const Document* doc, const std::st
 /// YAML) when found there; pass nullptr when there is no document.
 void require_servable(const Scenario& scenario, const Document* doc, const std::string& source);
 
+/// Throws at `node` (naming `key`) when the bounding box of `vertices` is wider or taller than
+/// kMaxExtent m (docs/formats.md, "Limits"). Shared by the scenario and world readers.
+void require_extent(const Document& doc, const DocNode& node, const std::string& key,
+                    const std::vector<Vec2>& vertices);
+
 /// Checks "format" and "version" of a relayfleet JSON document.
 void check_format(const Document& doc, const std::string& format, int max_version);
 

@@ -50,12 +50,26 @@ int create_temporary(const std::string& path, std::string* temp_path) {
 
 }  // namespace
 
-std::string read_text_file(const std::string& path) {
+std::string size_limit_message(std::uint64_t found, FileLimit limit, bool at_least) {
+  const auto mib = [](std::uint64_t bytes) {
+    return std::to_string((bytes + kMiB / 2) / kMiB) + " MiB";
+  };
+  return std::string("file is ") + (at_least ? "more than " : "") + std::to_string(found) +
+         " bytes (" + mib(found) + "); " + limit.what + " is limited to " +
+         std::to_string(limit.max_bytes) + " bytes (" + mib(limit.max_bytes) + ")";
+}
+
+std::string read_text_file(const std::string& path, FileLimit limit) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) fail_io(path, "cannot read file", errno);
   std::string content;
   struct stat st {};
   if (::fstat(fd, &st) == 0 && st.st_size > 0) {
+    const auto size = static_cast<std::uint64_t>(st.st_size);
+    if (size > limit.max_bytes) {
+      ::close(fd);
+      throw InputError(InputLocation{path, 0, 0, ""}, size_limit_message(size, limit));
+    }
     content.reserve(static_cast<std::size_t>(st.st_size));
   }
   char buffer[1 << 16];
@@ -69,6 +83,11 @@ std::string read_text_file(const std::string& path) {
       fail_io(path, "cannot read file", error);
     }
     content.append(buffer, static_cast<std::size_t>(n));
+    if (content.size() > limit.max_bytes) {
+      ::close(fd);
+      throw InputError(InputLocation{path, 0, 0, ""},
+                       size_limit_message(limit.max_bytes, limit, /*at_least=*/true));
+    }
   }
   ::close(fd);
   return content;
@@ -109,8 +128,12 @@ void write_file(const std::string& path, const std::string& content) {
   write_file_atomic(path, content);
 }
 
-Document load_json_file(const std::string& path) { return parse_json(read_text_file(path), path); }
+Document load_json_file(const std::string& path, FileLimit limit) {
+  return parse_json(read_text_file(path, limit), path);
+}
 
-Document load_yaml_file(const std::string& path) { return parse_yaml(read_text_file(path), path); }
+Document load_yaml_file(const std::string& path, FileLimit limit) {
+  return parse_yaml(read_text_file(path, limit), path);
+}
 
 }  // namespace relayfleet::io

@@ -4,11 +4,17 @@
 #include <string>
 
 #include "planner/io/doc.hpp"
+#include "planner/io/input_limits.hpp"
 
 namespace relayfleet::io {
 
-/// The bytes of the file at `path`. Throws InputError{file = path} "cannot read file: <reason>".
-std::string read_text_file(const std::string& path);
+/// The bytes of the file at `path`. Throws InputError{file = path} "cannot read file: <reason>",
+/// and refuses a file larger than `limit` from its size before reading it (and one that grows
+/// past the limit while it is read: a pipe or a file being written).
+std::string read_text_file(const std::string& path, FileLimit limit = kAnyFileLimit);
+
+/// "file is 1073741824 bytes (1024 MiB); a world file is limited to 16777216 bytes (16 MiB)".
+std::string size_limit_message(std::uint64_t found, FileLimit limit, bool at_least = false);
 
 /// Replaces the file at `path` with `content`: writes a temporary file in the same directory,
 /// flushes it to disk, then renames it over `path`, so readers see the old or the new content and
@@ -20,8 +26,8 @@ void write_file_atomic(const std::string& path, const std::string& content);
 void write_file(const std::string& path, const std::string& content);
 
 /// read_text_file + parse_json.
-Document load_json_file(const std::string& path);
+Document load_json_file(const std::string& path, FileLimit limit = kAnyFileLimit);
 /// read_text_file + parse_yaml.
-Document load_yaml_file(const std::string& path);
+Document load_yaml_file(const std::string& path, FileLimit limit = kAnyFileLimit);
 
 }  // namespace relayfleet::io

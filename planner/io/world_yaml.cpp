@@ -3,6 +3,7 @@
 #include "planner/io/world_yaml.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -11,7 +12,9 @@
 
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
+#include "planner/io/input_limits.hpp"
 #include "planner/io/limits_doc.hpp"
+#include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 
 namespace relayfleet::io {
@@ -110,8 +113,18 @@ Region load_workspace(const Document& doc, const DocNode& node) {
     if (const DocNode* origin = r.optional("origin"))
       o = as_point(doc, *origin, r.path_of("origin"));
     vertices = {o, {o.x + width, o.y}, {o.x + width, o.y + height}, {o.x, o.y + height}};
+    require_extent(doc, *rectangle, path, vertices);
+    for (const Vec2& v : vertices) {
+      if (std::abs(v.x) > kMaxCoordinate || std::abs(v.y) > kMaxCoordinate) {
+        fail(doc, *rectangle, path,
+             "corner " + point_text(v) + " lies beyond +-" + number_text(kMaxCoordinate) +
+                 " m (the limit for coordinates)");
+      }
+    }
   } else {
+    require_count_at_most(doc, *polygon, f.path_of("polygon"), kMaxPolygonVertices, "vertices");
     vertices = as_points(doc, *polygon, f.path_of("polygon"));
+    require_extent(doc, *polygon, f.path_of("polygon"), vertices);
     if (!geometry::is_convex(vertices)) {
       fail(doc, *polygon, f.path_of("polygon"),
            "expected a convex polygon: at least 3 distinct vertices, positive area, every turn "
@@ -148,6 +161,7 @@ void load_explicit(const Document& doc, const Fields& f, const std::string& key,
                    const Region& region, world::PointSpec* spec) {
   const DocNode& list = f.required("positions");
   const std::string path = f.path_of("positions");
+  require_count_at_most(doc, list, path, key == "robots" ? kMaxRobots : kMaxGoals, key);
   spec->positions = points_inside(doc, list, path, region);
   std::map<std::pair<double, double>, std::size_t> seen;
   for (std::size_t i = 0; key == "goals" && i < spec->positions.size(); ++i) {
@@ -189,6 +203,11 @@ void load_clustered(const Document& doc, const DocNode& node, const Fields& f, c
   }
   if (clusters != nullptr) {
     spec->clusters = integer_at_least(doc, *clusters, f.path_of("clusters"), 1);
+    if (spec->clusters > kMaxGoals) {
+      fail(doc, *clusters, f.path_of("clusters"),
+           std::to_string(spec->clusters) + " clusters, more than the limit of " +
+               std::to_string(kMaxGoals));
+    }
     if (centres != nullptr && spec->clusters != static_cast<int>(spec->centres.size())) {
       fail(doc, *clusters, f.path_of("clusters"),
            "expected " + std::to_string(spec->centres.size()) +
@@ -223,8 +242,14 @@ world::PointSpec load_points(const Document& doc, const DocNode& node, const std
     load_explicit(doc, f, key, region, &spec);
     return spec;
   }
-  spec.count =
-      integer_at_least(doc, f.required("count"), f.path_of("count"), key == "robots" ? 1 : 0);
+  const DocNode& count = f.required("count");
+  spec.count = integer_at_least(doc, count, f.path_of("count"), key == "robots" ? 1 : 0);
+  const long long max = key == "robots" ? kMaxRobots : kMaxGoals;
+  if (spec.count > max) {
+    fail(
+        doc, count, f.path_of("count"),
+        std::to_string(spec.count) + " " + key + ", more than the limit of " + std::to_string(max));
+  }
   if (spec.placement == Placement::kClustered) load_clustered(doc, node, f, region, &spec);
   return spec;
 }
@@ -265,7 +290,7 @@ world::World load_world(const Document& doc) {
 }
 
 world::World load_world_file(const std::string& path) {
-  const Document doc = load_yaml_file(path);
+  const Document doc = load_yaml_file(path, kWorldFileLimit);
   return load_world(doc);
 }
 

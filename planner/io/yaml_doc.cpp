@@ -1,5 +1,6 @@
 #include "planner/io/yaml_doc.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/mark.h>
@@ -11,8 +12,126 @@
 #include <utility>
 #include <vector>
 
+#include "planner/io/input_limits.hpp"
+
 namespace relayfleet::io {
 namespace {
+
+// Where a scan of the text first finds nesting deeper than the limit; line 0 when it does not.
+struct DeepSpot {
+  int line = 0;
+  int column = 0;
+};
+
+int char_column(const char* line, std::size_t byte) {
+  int column = 1;
+  for (std::size_t i = 0; i < byte; ++i) {
+    if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80) ++column;
+  }
+  return column;
+}
+
+// An estimate of how deeply the YAML text nests lists and mappings, made line by line without
+// building anything, so that deep input is refused before yaml-cpp (whose parser recurses once
+// per level) reads it. It counts block indentation levels, each "- " or "? " indicator and each
+// open flow bracket, skipping comments, quoted scalars and block scalars; it errs on the deep
+// side (a "- key:" line counts one level more than it opens). yaml-cpp's own recursion guard
+// (500 levels) stays behind it for text this estimate misreads.
+DeepSpot find_deep_nesting(const std::string& text, int limit) {
+  std::vector<std::size_t> indents;  // block levels open before the current line: their columns
+  int depth = 0;                     // levels open at the current character
+  int flow = 0;                      // open '[' and '{'
+  char quote = 0;                    // inside a quoted scalar (it may span lines)
+  long block_scalar = -1;            // inside a '|' or '>' scalar: lines indented more than this
+  int line_no = 0;
+  for (std::size_t pos = 0; pos < text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const char* s = text.data() + pos;
+    const std::size_t n = end - pos;
+    pos = end + 1;
+    ++line_no;
+    std::size_t i = 0;
+    while (i < n && s[i] == ' ') ++i;
+    const bool blank = i == n || s[i] == '#' || s[i] == '\r';
+    if (block_scalar >= 0) {
+      if (blank || static_cast<long>(i) > block_scalar) continue;
+      block_scalar = -1;
+    }
+    bool at_start = true;   // a scalar, an indicator or a collection may start here
+    std::size_t entry = i;  // column of the node a block scalar on this line belongs to
+    if (quote == 0 && flow == 0) {
+      if (blank) continue;
+      while (!indents.empty() && indents.back() >= i) indents.pop_back();
+      depth = static_cast<int>(indents.size()) + 1;
+      indents.push_back(i);
+      if (n - i >= 3 && (s[i] == '-' || s[i] == '.') && s[i + 1] == s[i] && s[i + 2] == s[i] &&
+          (n - i == 3 || s[i + 3] == ' ')) {
+        i += 3;  // "---" or "..." marks a document; what follows starts a node
+      }
+    } else {
+      i = 0;
+      at_start = quote == 0;
+    }
+    for (; i < n; ++i) {
+      const char c = s[i];
+      if (quote != 0) {
+        if (quote == '"' && c == '\\') {
+          ++i;
+        } else if (c == quote) {
+          if (quote == '\'' && i + 1 < n && s[i + 1] == '\'') {
+            ++i;
+          } else {
+            quote = 0;
+            at_start = false;
+          }
+        }
+        continue;
+      }
+      if (c == ' ' || c == '\t' || c == '\r') continue;
+      if (c == '#' && (i == 0 || s[i - 1] == ' ' || s[i - 1] == '\t')) break;
+      const bool spaced = i + 1 == n || s[i + 1] == ' ' || s[i + 1] == '\t' || s[i + 1] == '\r';
+      if (at_start && (c == '"' || c == '\'')) {
+        quote = c;
+      } else if (at_start && flow == 0 && (c == '-' || c == '?') && spaced) {
+        ++depth;
+        entry = i;
+        std::size_t j = i + 1;
+        while (j < n && s[j] == ' ') ++j;
+        indents.push_back(j);
+      } else if (at_start && flow == 0 && (c == '|' || c == '>')) {
+        block_scalar = static_cast<long>(entry);
+        break;  // the rest of the line is the block scalar's header
+      } else if ((c == '[' || c == '{') && (at_start || flow > 0)) {
+        ++flow;
+        ++depth;
+        at_start = true;
+      } else if (flow > 0 && (c == ']' || c == '}')) {
+        --flow;
+        --depth;
+        at_start = false;
+      } else if ((flow > 0 && (c == ',' || c == ':')) || (c == ':' && spaced)) {
+        at_start = true;
+      } else if (at_start && (c == '&' || c == '!')) {
+        while (i + 1 < n && s[i + 1] != ' ' && s[i + 1] != '\t') ++i;  // an anchor or a tag
+      } else {
+        if (at_start) entry = i;
+        at_start = false;
+      }
+      if (depth > limit) return DeepSpot{line_no, char_column(s, i)};
+    }
+    if (depth > limit) return DeepSpot{line_no, char_column(s, n)};
+  }
+  return {};
+}
+
+// Nodes in `node`, itself included.
+std::uint64_t count_nodes(const DocNode& node) {
+  std::uint64_t n = 1;
+  for (const DocNode& item : node.items) n += count_nodes(item);
+  for (const auto& member : node.members) n += count_nodes(member.second);
+  return n;
+}
 
 // Builds the DocNode tree from yaml-cpp's parse events. The event level (rather than YAML::Node)
 // keeps every key's position, sees duplicate keys that YAML::Node would silently merge, and tells
@@ -40,7 +159,14 @@ class DocBuilder : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto it = anchors_.find(anchor);
     if (it == anchors_.end()) fail_at(mark, "alias refers to a node that contains it");
-    DocNode node = it->second;
+    // Aliases of aliases grow exponentially (a "billion laughs" file): count what they copy.
+    alias_nodes_ += it->second.second;
+    if (alias_nodes_ > kMaxAliasNodes) {
+      fail_at(mark, "aliases copy more than " + std::to_string(kMaxAliasNodes) +
+                        " nodes (the limit for one file; " + std::to_string(alias_nodes_) +
+                        " so far)");
+    }
+    DocNode node = it->second.first;
     place(node, mark);
     add(std::move(node), false);
   }
@@ -50,6 +176,10 @@ class DocBuilder : public YAML::EventHandler {
     DocNode node;
     place(node, mark);
     node.kind = DocKind::kString;
+    if (value.size() > kMaxStringBytes) {
+      fail_at(mark, "string of " + std::to_string(value.size()) + " bytes, longer than " +
+                        std::to_string(kMaxStringBytes) + " (the limit for one string value)");
+    }
     node.text = value;
     // Tag "?" is a plain scalar, "!" a quoted or block one; !!str also forces a string.
     node.quoted = tag == "!" || tag == "tag:yaml.org,2002:str";
@@ -160,7 +290,7 @@ class DocBuilder : public YAML::EventHandler {
   }
 
   void finish(DocNode node, YAML::anchor_t anchor, bool empty_value) {
-    if (anchor != YAML::NullAnchor) anchors_[anchor] = node;
+    if (anchor != YAML::NullAnchor) anchors_[anchor] = {node, count_nodes(node)};
     add(std::move(node), empty_value);
   }
 
@@ -241,7 +371,8 @@ class DocBuilder : public YAML::EventHandler {
   std::string file_;
   std::vector<std::size_t> line_starts_;  // byte offset of each line's first character
   std::vector<Frame> stack_;              // open sequences and mappings
-  std::unordered_map<YAML::anchor_t, DocNode> anchors_;
+  std::unordered_map<YAML::anchor_t, std::pair<DocNode, std::uint64_t>> anchors_;  // and size
+  std::uint64_t alias_nodes_ = 0;  // nodes copied by aliases so far
   DocNode root_;
   bool has_root_ = false;
   int documents_ = 0;
@@ -250,6 +381,11 @@ class DocBuilder : public YAML::EventHandler {
 }  // namespace
 
 Document parse_yaml(const std::string& text, const std::string& file) {
+  const std::string deep_message = "nesting deeper than " + std::to_string(kMaxNestingDepth) +
+                                   " levels (the limit for lists and mappings)";
+  if (const DeepSpot deep = find_deep_nesting(text, kMaxNestingDepth); deep.line > 0) {
+    throw InputError(InputLocation{file, deep.line, deep.column, ""}, deep_message);
+  }
   std::istringstream stream(text);
   DocBuilder builder(text, file);
   try {
@@ -258,6 +394,9 @@ Document parse_yaml(const std::string& text, const std::string& file) {
       // A second document fails inside OnDocumentStart.
       parser.HandleNextDocument(builder);
     }
+  } catch (const YAML::DeepRecursion& e) {
+    const auto [line, column] = builder.position_of(e.mark);
+    throw InputError(InputLocation{file, line, column, ""}, deep_message);
   } catch (const YAML::Exception& e) {
     throw InputError(builder.location_of(e.mark), "invalid YAML: " + e.msg);
   }

@@ -2,11 +2,12 @@
 
 #include <limits>
 #include <string_view>
+#include <utility>
 
 #include "planner/io/fields.hpp"
-#include "planner/io/jsonl.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
+#include "planner/io/jsonl.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
@@ -131,8 +132,8 @@ void read_header(const Document& doc, SimLog* log) {
                  {"format", "version", "method", "robots", "packages", "scenario_hash", "plan_hash",
                   "config"});
   log->method = f.text("method");
-  log->robots = static_cast<int>(f.integer("robots", 0, std::numeric_limits<int>::max()));
-  log->packages = static_cast<int>(f.integer("packages", 0, std::numeric_limits<int>::max()));
+  log->robots = static_cast<int>(f.integer("robots", 0, rio::kMaxRobots));
+  log->packages = static_cast<int>(f.integer("packages", 0, rio::kMaxGoals));
   log->scenario_hash = f.uint64("scenario_hash");
   log->plan_hash = f.uint64("plan_hash");
   log->config = logged_sim_config_from(Fields(doc, f.required("config"), "config", sim_config_keys()));
@@ -203,7 +204,7 @@ std::string log_to_jsonl(const SimLog& log) {
   header["scenario_hash"] = log.scenario_hash;
   header["plan_hash"] = log.plan_hash;
   header["config"] = config_json(log.config);
-  std::string out = header.dump() + "\n";
+  std::string out = rio::to_json_line(header) + "\n";
   // Merge events and poses by time; at equal times events come first, as a pose sample at an
   // event's time shows the state after it.
   std::size_t e = 0;
@@ -211,41 +212,62 @@ std::string log_to_jsonl(const SimLog& log) {
   while (e < log.events.size() || p < log.poses.size()) {
     const bool take_event =
         p == log.poses.size() || (e < log.events.size() && log.events[e].t <= log.poses[p].t);
-    out += (take_event ? event_json(log.events[e++]) : poses_json(log.poses[p++])).dump();
+    out += rio::to_json_line(take_event ? event_json(log.events[e++]) : poses_json(log.poses[p++]));
     out += "\n";
   }
   Json summary;
   summary["type"] = "summary";
   add_summary(log.summary, &summary);
-  out += summary.dump() + "\n";
+  out += rio::to_json_line(summary) + "\n";
   return out;
 }
 
-SimLog log_from_jsonl(const std::string& text, const std::string& file) {
-  SimLog log;
-  bool have_header = false;
-  bool have_summary = false;
-  int last_line = 0;
-  rio::read_json_lines(text, file, [&](const Document& doc, int line) {
-    last_line = line;
-    if (!have_header) {
-      read_header(doc, &log);
-      have_header = true;
-    } else if (have_summary) {
+namespace {
+
+// Reads a log's lines in order: the header, the body, the summary.
+class LogReader {
+ public:
+  void line(const Document& doc, int line_no) {
+    last_line_ = line_no;
+    if (!have_header_) {
+      read_header(doc, &log_);
+      have_header_ = true;
+    } else if (have_summary_) {
       rio::fail(doc, doc.root, "type", "expected nothing after the summary line");
     } else {
-      have_summary = read_body_line(doc, &log);
+      have_summary_ = read_body_line(doc, &log_);
     }
-  });
-  if (!have_header) throw InputError({file, 1, 0, "format"}, "empty log: expected a header line");
-  if (!have_summary) {
-    throw InputError({file, last_line, 0, "type"}, "the log ends without its summary line");
   }
-  return log;
+
+  SimLog finish(const std::string& file) {
+    if (!have_header_)
+      throw InputError({file, 1, 0, "format"}, "empty log: expected a header line");
+    if (!have_summary_) {
+      throw InputError({file, last_line_, 0, "type"}, "the log ends without its summary line");
+    }
+    return std::move(log_);
+  }
+
+ private:
+  SimLog log_;
+  bool have_header_ = false;
+  bool have_summary_ = false;
+  int last_line_ = 0;
+};
+
+}  // namespace
+
+SimLog log_from_jsonl(const std::string& text, const std::string& file) {
+  LogReader reader;
+  rio::read_json_lines(text, file, [&](const Document& doc, int line) { reader.line(doc, line); });
+  return reader.finish(file);
 }
 
 SimLog load_log_file(const std::string& path) {
-  return log_from_jsonl(rio::read_text_file(path), path);
+  // Read as a stream: a log of a large fleet can be gigabytes, and only its lines' content is kept.
+  LogReader reader;
+  rio::read_json_lines_file(path, [&](const Document& doc, int line) { reader.line(doc, line); });
+  return reader.finish(path);
 }
 
 void save_log_file(const std::string& path, const SimLog& log) {
@@ -266,7 +288,7 @@ SimSummary summary_from_doc(const Document& doc) {
 }
 
 SimSummary load_summary_file(const std::string& path) {
-  return summary_from_doc(rio::load_json_file(path));
+  return summary_from_doc(rio::load_json_file(path, rio::kSummaryFileLimit));
 }
 
 void save_summary_file(const std::string& path, const SimSummary& summary) {

@@ -21,7 +21,7 @@ struct SampleArgs {
 };
 
 int sample_command(const SampleArgs& a) {
-  const io::Document doc = io::load_yaml_file(a.world);
+  const io::Document doc = io::load_yaml_file(a.world, io::kWorldFileLimit);
   const Scenario s = world::sample_scenario(io::load_world(doc), a.seed);
   io::require_usable(s, nullptr, a.world);
   io::require_servable(s, &doc, a.world);

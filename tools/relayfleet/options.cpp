@@ -1,5 +1,6 @@
 #include "tools/relayfleet/options.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "render/io/options_io.hpp"
@@ -26,6 +27,7 @@ CLI::Validator range_check(const io::Range& range) {
         } catch (const std::exception&) {
           return "expected a number, got " + text;
         }
+        if (!std::isfinite(v)) return "expected a finite number, got " + text;
         if (v < range.min || v > range.max) {
           return "expected a number in [" + CLI::detail::to_string(range.min) + ", " +
                  CLI::detail::to_string(range.max) + "]" +

@@ -161,7 +161,7 @@ RunConfig run_config_from_doc(const io::Document& doc) {
 }
 
 RunConfig load_run_config(const std::string& path) {
-  return run_config_from_doc(io::load_yaml_file(path));
+  return run_config_from_doc(io::load_yaml_file(path, io::kConfigFileLimit));
 }
 
 BatchConfig batch_config_from_doc(const io::Document& doc) {
@@ -199,7 +199,7 @@ BatchConfig batch_config_from_doc(const io::Document& doc) {
 }
 
 BatchConfig load_batch_config(const std::string& path) {
-  return batch_config_from_doc(io::load_yaml_file(path));
+  return batch_config_from_doc(io::load_yaml_file(path, io::kConfigFileLimit));
 }
 
 }  // namespace relayfleet::study

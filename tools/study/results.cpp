@@ -114,10 +114,12 @@ std::string row_to_csv(const ResultRow& row) {
   return io::csv_record(fields);
 }
 
-std::string row_to_jsonl(const ResultRow& row) { return row_json(row).dump() + "\n"; }
+std::string row_to_jsonl(const ResultRow& row) { return io::to_json_line(row_json(row)) + "\n"; }
 
 Journal::Journal(const std::string& path) : path_(path) {
-  const std::string text = std::filesystem::exists(path) ? io::read_text_file(path) : std::string();
+  const std::string text = std::filesystem::exists(path)
+                               ? io::read_text_file(path, io::kJournalFileLimit)
+                               : std::string();
   std::size_t complete = 0;
   rows_ = parse_journal(path, text, &complete);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -146,7 +148,7 @@ void Journal::append(const ResultRow& row) {
 
 std::vector<ResultRow> read_journal(const std::string& path) {
   std::size_t complete = 0;
-  return parse_journal(path, io::read_text_file(path), &complete);
+  return parse_journal(path, io::read_text_file(path, io::kJournalFileLimit), &complete);
 }
 
 std::vector<ResultRow> merge_rows(const std::vector<std::vector<ResultRow>>& parts,

@@ -34,7 +34,8 @@ Scenario load_scenario_source(const std::string& path, std::optional<std::uint64
 void require_servable_source(const Scenario& scenario, const std::string& path) {
   if (limits::stranded_zones(scenario).empty()) return;
   // Only on failure: read the file again to locate the zone in it.
-  const io::Document doc = is_world_file(path) ? io::load_yaml_file(path) : io::load_json_file(path);
+  const io::Document doc = is_world_file(path) ? io::load_yaml_file(path, io::kWorldFileLimit)
+                                               : io::load_json_file(path, io::kScenarioFileLimit);
   io::require_servable(scenario, &doc, path);
 }
 
