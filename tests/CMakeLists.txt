@@ -3,6 +3,7 @@
 # end-to-end runs, videos, batch kill/resume and shards), [gl] for OpenGL, [e2e] for the CLI.
 add_executable(relayfleet_tests
   planner/io/test_doc.cpp
+  planner/io/test_input_limits.cpp
   planner/io/test_world_yaml.cpp
   planner/io/test_scenario_plan_json.cpp
   planner/io/test_method_params.cpp

@@ -593,6 +593,15 @@ std::vector<BadInputCase> bad_input_cases() {
                0,
                "",
                "expected a finite number, got inf"});
+  c.push_back({"cli-nan-tolerance",
+               "CLI number",
+               {{"p.json", plan("[]")}, {"sum.json", "{}"}},
+               "check {in}/p.json {in}/sum.json --tol-distance nan",
+               "--tol-distance",
+               0,
+               0,
+               "",
+               "expected a finite number >= 0, got nan"});
   return c;
 }
 

@@ -18,6 +18,7 @@
 #include "planner/methods/registry.hpp"
 #include "tools/relayfleet/bench.hpp"
 #include "tools/relayfleet/commands.hpp"
+#include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/resources.hpp"
 #include "tools/study/text.hpp"
 
@@ -144,7 +145,7 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--method", a->methods, "planner: only these methods (repeatable)");
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber & finite_non_negative());
   sub->add_option("--iterations", a->iterations,
                   "cvrp: instead of a time limit, stop after K iterations without improvement, "
                   "as the cvrp method's `iterations` (repeatable)")

@@ -10,6 +10,7 @@
 #include "planner/cvrp/solver.hpp"
 #include "planner/io/cvrplib.hpp"
 #include "tools/relayfleet/commands.hpp"
+#include "tools/relayfleet/options.hpp"
 
 namespace relayfleet::cli {
 
@@ -60,7 +61,7 @@ Command add_cvrplib_command(CLI::App& app) {
   sub->add_option("FILE", a->file, "CVRPLIB .vrp file")->required();
   sub->add_option("--time-limit", a->time_limit,
                   "seconds of search (default 10; 0 = stop by --iterations only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   sub->add_option("--iterations", a->iterations,
                   "stop after this many iterations without improvement (deterministic); 0 = none")
       ->check(CLI::NonNegativeNumber);

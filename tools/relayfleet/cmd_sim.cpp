@@ -90,10 +90,12 @@ Command add_check_command(CLI::App& app) {
       "check", "compare a simulation summary with the plan's predictions (exit 3 when it fails)");
   sub->add_option("PLAN", a->plan, "plan JSON")->required();
   sub->add_option("SUMMARY", a->summary, "summary JSON written by relayfleet sim")->required();
-  sub->add_option("--tol-distance", a->tol_distance, "relative tolerance on fleet and robot distance")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--tol-makespan", a->tol_makespan, "relative makespan tolerance (0 = report only)")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tol-distance", a->tol_distance,
+                  "relative tolerance on fleet and robot distance")
+      ->check(finite_non_negative());
+  sub->add_option("--tol-makespan", a->tol_makespan,
+                  "relative makespan tolerance (0 = report only)")
+      ->check(finite_non_negative());
   return {sub, [a] { return check_command(*a); }};
 }
 

@@ -40,6 +40,23 @@ CLI::Validator range_check(const io::Range& range) {
 
 }  // namespace
 
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "expected a number, got " + text;
+        } catch (const std::exception&) {
+          return "expected a number, got " + text;
+        }
+        if (!std::isfinite(v) || v < 0.0) return "expected a finite number >= 0, got " + text;
+        return "";
+      },
+      "NUMBER >= 0");
+}
+
 void add_sim_options(CLI::App* sub, sim::SimConfig* config) {
   for (const sim::io::SimNumberKey& k : sim::io::sim_number_keys()) {
     sub->add_option(flag_of(k.key), config->*k.member, k.doc)->check(range_check(k.range));

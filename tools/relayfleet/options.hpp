@@ -17,4 +17,8 @@ void add_sim_options(CLI::App* sub, sim::SimConfig* config);
 /// --msaa.
 void add_render_options(CLI::App* sub, render::RenderOptions* options);
 
+/// A CLI11 check for a finite number >= 0 (tolerances, time limits): NaN and infinity are refused
+/// with "expected a finite number >= 0, got nan".
+CLI::Validator finite_non_negative();
+
 }  // namespace relayfleet::cli
