@@ -100,6 +100,15 @@ TEST_CASE("yaml nesting scan: quoted, block and commented brackets are not nesti
   }
 }
 
+TEST_CASE("yaml nesting: what the scan misreads is still refused, by yaml-cpp's guard",
+          "[io][limits]") {
+  // A plain scalar continued on a line that starts with a quote: the scan takes the quote as
+  // opening a quoted scalar and skips the rest, yaml-cpp reads on and stops at 500 levels.
+  const std::string text =
+      "a: plain\n  'continued\nb: " + std::string(600, '[') + std::string(600, ']');
+  CHECK_THAT(yaml_failure(text), Catch::Contains("nesting deeper than"));
+}
+
 TEST_CASE("yaml aliases: ordinary use passes, exponential expansion is refused", "[io][limits]") {
   const Document doc =
       parse_yaml("base: &b {speed: 1.5, capacity: 3}\nx: *b\ny: {<<: *b, speed: 2}\n", "in.yaml");
