@@ -52,5 +52,10 @@ inline constexpr long long kMaxPointList = kMaxGoals;
 inline constexpr double kMaxCoordinate = 1e7;
 /// Width, height and diameter of a workspace, m.
 inline constexpr double kMaxExtent = 1e7;
+/// Robot speed, m/s, and service time, s. With the bounds above they keep every derived time
+/// finite: a leg takes at most 2e7 m / 1e-6 m/s = 2e13 s, a plan at most 1e6 actions of them.
+inline constexpr double kMinSpeed = 1e-6;
+inline constexpr double kMaxSpeed = 1e6;
+inline constexpr double kMaxServiceTime = 1e9;
 
 }  // namespace relayfleet::io

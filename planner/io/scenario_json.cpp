@@ -83,6 +83,8 @@ Scenario scenario_from_doc(const Document& doc) {
   s.capacity = static_cast<int>(c);
   s.speed = as_double(doc, f.required("speed"), "speed");
   s.service_time = as_double(doc, f.required("service_time"), "service_time");
+  // Zero and negative values are reported by require_usable below, as for a sampled scenario.
+  require_time_scales(doc, f, s.speed, s.service_time);
   s.robots = as_points(doc, f.required("robots"), "robots");
   s.goals = as_points(doc, f.required("goals"), "goals");
   const world::ZoneSpec zones = read_zones(f, /*allow_grid=*/false);
@@ -96,6 +98,20 @@ Scenario scenario_from_doc(const Document& doc) {
   s.deadline = read_deadline(f);
   require_usable(s, &doc, doc.file);
   return s;
+}
+
+void require_time_scales(const Document& doc, const Fields& f, double speed, double service_time) {
+  char text[128];
+  if (speed > 0.0 && (speed < kMinSpeed || speed > kMaxSpeed)) {
+    std::snprintf(text, sizeof text, "expected a speed in [%g, %g] m/s (the limit), got %g",
+                  kMinSpeed, kMaxSpeed, speed);
+    fail(doc, f.required("speed"), f.path_of("speed"), text);
+  }
+  if (service_time > kMaxServiceTime) {
+    std::snprintf(text, sizeof text, "expected a service time <= %g s (the limit), got %g",
+                  kMaxServiceTime, service_time);
+    fail(doc, f.required("service_time"), f.path_of("service_time"), text);
+  }
 }
 
 void require_extent(const Document& doc, const DocNode& node, const std::string& key,

@@ -10,6 +10,8 @@
 
 namespace relayfleet::io {
 
+class Fields;  // planner/io/fields.hpp
+
 inline constexpr int kScenarioVersion = 2;
 
 std::string scenario_to_json(const Scenario& scenario);
@@ -33,6 +35,11 @@ void require_servable(const Scenario& scenario, const Document* doc, const std::
 /// kMaxExtent m (docs/formats.md, "Limits"). Shared by the scenario and world readers.
 void require_extent(const Document& doc, const DocNode& node, const std::string& key,
                     const std::vector<Vec2>& vertices);
+
+/// Throws at `speed` or `service_time` of the mapping `f` when a positive speed lies outside
+/// [kMinSpeed, kMaxSpeed] or the service time exceeds kMaxServiceTime. Shared with the world
+/// reader.
+void require_time_scales(const Document& doc, const Fields& f, double speed, double service_time);
 
 /// Checks "format" and "version" of a relayfleet JSON document.
 void check_format(const Document& doc, const std::string& format, int max_version);

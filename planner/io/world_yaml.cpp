@@ -283,6 +283,7 @@ world::World load_world(const Document& doc) {
     fail(doc, service, "service_time",
          "expected a number >= 0 (s), got " + number_text(w.service_time));
   }
+  require_time_scales(doc, f, w.speed, w.service_time);
   w.zones = read_zones(f, /*allow_grid=*/true);
   w.range = read_world_range(f);
   w.deadline = read_deadline(f);

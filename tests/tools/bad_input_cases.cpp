@@ -289,6 +289,17 @@ std::vector<BadInputCase> bad_input_cases() {
                "workspace",
                "workspace is 1.8e+07 m across, more than the limit of 1e+07 m",
                true});
+  c.push_back({"scenario-service-time",
+               "scenario",
+               {{"s.json",
+                 scenario_line(5, "  \"capacity\": 3, \"speed\": 1.5, \"service_time\": 1e308,")}},
+               plan_cmd,
+               "{in}/s.json",
+               5,
+               48,
+               "service_time",
+               "expected a service time <= 1e+09 s (the limit), got 1e+308",
+               true});
   // World YAML.
   c.push_back({"world-truncated",
                "world",
