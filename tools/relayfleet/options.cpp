@@ -1,5 +1,6 @@
 #include "tools/relayfleet/options.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "render/io/options_io.hpp"
@@ -26,6 +27,7 @@ CLI::Validator range_check(const io::Range& range) {
         } catch (const std::exception&) {
           return "expected a number, got " + text;
         }
+        if (!std::isfinite(v)) return "expected a finite number, got " + text;
         if (v < range.min || v > range.max) {
           return "expected a number in [" + CLI::detail::to_string(range.min) + ", " +
                  CLI::detail::to_string(range.max) + "]" +
@@ -37,6 +39,23 @@ CLI::Validator range_check(const io::Range& range) {
 }
 
 }  // namespace
+
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "expected a number, got " + text;
+        } catch (const std::exception&) {
+          return "expected a number, got " + text;
+        }
+        if (!std::isfinite(v) || v < 0.0) return "expected a finite number >= 0, got " + text;
+        return "";
+      },
+      "NUMBER >= 0");
+}
 
 void add_sim_options(CLI::App* sub, sim::SimConfig* config) {
   for (const sim::io::SimNumberKey& k : sim::io::sim_number_keys()) {
