@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "planner/check/validator.hpp"
 #include "sim/text.hpp"
 
 namespace relayfleet::sim {
@@ -10,6 +11,14 @@ namespace {
 
 std::string place_name(int relay) {
   return relay < 0 ? "the depot" : "relay " + std::to_string(relay);
+}
+
+/// s, slack on the plan's stated times: the validator's, since plans' times are rounded alike.
+double time_tolerance() { return check::ValidationOptions{}.time_tolerance; }
+
+std::string action_name(int robot, int index, const Action& a) {
+  return "robot " + std::to_string(robot) + "'s action " + std::to_string(index) + " (" +
+         to_string(a.kind) + ")";
 }
 
 }  // namespace
@@ -98,6 +107,7 @@ void Executor::start_action(int robot, double t) {
     return;
   }
   const Action& a = tl->actions[run.action];
+  check_statements(robot, a, t);
   switch (a.kind) {
     case ActionKind::kTravel:
       run.phase = Phase::kTravel;
@@ -197,11 +207,7 @@ void Executor::start_service(int robot, double t) {
     const Vec2 at = physics_.position(robot);
     const std::optional<Vec2> place = place_of(a.relay);
     if (!place) {
-      violation(robot, t, "off-location",
-                "relay " + std::to_string(a.relay) + " of a " + to_string(a.kind) +
-                    " is not a relay of the plan",
-                a.packages, a.relay);
-      run.service_ok = false;
+      run.service_ok = false;  // an unknown relay id, reported as such when the action began
     } else if (const double d = distance(at, *place); d > service_tolerance()) {
       violation(robot, t, "off-location",
                 "robot " + std::to_string(robot) + " starts a " + to_string(a.kind) + " " +
@@ -237,6 +243,7 @@ void Executor::do_pickup(int robot, const Action& a, std::vector<int>* moved) {
   const RobotRun& run = runs_[robot];
   std::vector<int> left;
   for (int k : a.packages) {
+    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
     // The package must have been there when the pickup started, within one step (the
     // simulator's time resolution: float rounding moves arrivals by microseconds, which must
     // not turn a planned back-to-back hand-over into a miss), and still be there now.
@@ -266,6 +273,7 @@ void Executor::do_pickup(int robot, const Action& a, std::vector<int>* moved) {
 void Executor::do_deposit(int robot, const Action& a, std::vector<int>* moved) {
   const RobotRun& run = runs_[robot];
   for (int k : a.packages) {
+    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
     if (!custody_.carried_by(k, robot)) {
       violation(robot, run.until, "not-carried",
                 "robot " + std::to_string(robot) + " deposits package " + std::to_string(k) +
@@ -283,6 +291,14 @@ void Executor::do_deliver(int robot, const Action& a, std::vector<int>* moved) {
   const RobotRun& run = runs_[robot];
   const Vec2 at = physics_.position(robot);
   for (int k : a.packages) {
+    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
+    if (custody_.state(k).holder == Holder::kDelivered) {
+      violation(robot, run.until, "delivered-twice",
+                "robot " + std::to_string(robot) + " delivers package " + std::to_string(k) +
+                    ", which has been delivered already",
+                {k});
+      continue;
+    }
     if (!custody_.carried_by(k, robot)) {
       violation(robot, run.until, "not-carried",
                 "robot " + std::to_string(robot) + " delivers package " + std::to_string(k) +
@@ -318,6 +334,64 @@ void Executor::check_deadline(int robot, int package, double t) {
                 " at t = " + format_number(t) + " s, " + format_number(t - scenario_.deadline) +
                 " s after the deadline of " + format_number(scenario_.deadline) + " s",
             {package});
+}
+
+double Executor::travel_slack() const {
+  // Where a travel ends is known to the arrival tolerance only; with solid robots a blocked
+  // travel may end anywhere within the service radius.
+  return config_.collisions ? config_.service_radius : config_.arrival_tolerance;
+}
+
+void Executor::check_statements(int robot, const Action& a, double t) {
+  RobotRun& run = runs_[robot];
+  const double tol = time_tolerance();
+  const std::string name = action_name(robot, run.action, a);
+  if (a.t_start < run.stated_end - tol) {
+    violation(robot, t, "time-order",
+              "the plan starts " + name + " at t = " + format_number(a.t_start) +
+                  " s, before its previous action ends at t = " + format_number(run.stated_end) +
+                  " s");
+  }
+  if (a.t_end < a.t_start - tol) {
+    violation(robot, t, "time-order",
+              "the plan ends " + name + " at t = " + format_number(a.t_end) +
+                  " s, before it starts at t = " + format_number(a.t_start) + " s");
+  }
+  run.stated_end = std::max(run.stated_end, a.t_end);
+  const double stated = a.t_end - a.t_start;
+  if (a.kind == ActionKind::kTravel) {
+    const double d = distance(physics_.position(robot), a.to);
+    const double need = std::max(0.0, d - travel_slack()) / scenario_.speed;
+    if (stated < need - tol) {
+      violation(robot, t, "too-fast",
+                "the plan gives " + name + " " + format_number(stated) + " s for " +
+                    format_number(d) + " m from where the robot is, which takes at least " +
+                    format_number(d / scenario_.speed) + " s at " +
+                    format_number(scenario_.speed) + " m/s; it travels at that speed");
+    }
+  } else if (a.kind != ActionKind::kWait && stated < scenario_.service_time - tol) {
+    violation(robot, t, "short-service",
+              "the plan gives " + name + " " + format_number(stated) +
+                  " s, the service time is " + format_number(scenario_.service_time) +
+                  " s; it lasts the service time");
+  }
+  std::vector<int> unknown;
+  for (int k : a.packages) {
+    if (!custody_.exists(k)) unknown.push_back(k);
+  }
+  if (!unknown.empty()) {
+    violation(robot, t, "package-id",
+              name + " names package(s) " + format_ids(unknown) + ", not packages of the scenario (" +
+                  std::to_string(custody_.packages()) + " packages); they are ignored",
+              unknown, a.relay);
+  }
+  if (a.kind != ActionKind::kTravel &&
+      (a.relay < -1 || a.relay >= static_cast<int>(plan_.relays.size()))) {
+    violation(robot, t, "relay-id",
+              name + " names relay " + std::to_string(a.relay) + ", not a relay of the plan (" +
+                  std::to_string(plan_.relays.size()) + " relays)",
+              a.packages, a.relay);
+  }
 }
 
 void Executor::start_wait(int robot, double t) {

@@ -38,6 +38,7 @@ struct RobotRun {
   double best_remaining = std::numeric_limits<double>::infinity();  // m, closest approach
   double progress_time = 0.0;  // s, when the robot last got noticeably closer
   int version = 0;             // bumps on every scheduling change, to drop stale entries
+  double stated_end = 0.0;     // s, latest end the plan states for the actions begun so far
 };
 
 class Executor {
@@ -106,6 +107,11 @@ class Executor {
   void advance(int robot, double t);
   void finish(int robot, double t);
   void schedule_wait_release(int robot);
+  /// Reports what the plan states about the action the robot begins at time t (s) that cannot
+  /// be true: times out of order, a service shorter than T_s, a travel faster than v from
+  /// where the robot is, unknown package or relay ids. Execution does not depend on them.
+  void check_statements(int robot, const Action& a, double t);
+  double travel_slack() const;
 
   void do_pickup(int robot, const Action& a, std::vector<int>* moved);
   void do_deposit(int robot, const Action& a, std::vector<int>* moved);

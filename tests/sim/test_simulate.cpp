@@ -162,7 +162,13 @@ TEST_CASE("sim: a wait whose packages are already there ends at once", "[sim]") 
   rest.service(ActionKind::kPickup, {0}, 0);
   rest.travel(s.goals[0]);
   rest.service(ActionKind::kDeliver, {0});
-  for (const Action& a : rest.take().actions) t1.actions.push_back(a);
+  // The rest of the timeline goes on from the wait's end (the simulator reports times that
+  // run backwards).
+  for (Action a : rest.take().actions) {
+    a.t_start += wait.t_end;
+    a.t_end += wait.t_end;
+    t1.actions.push_back(a);
+  }
   const Plan plan = hand_plan(s, {r0.take(), t1}, {relay});
   const sim::SimLog log = sim::simulate(s, plan, {});
   INFO(violations_text(log));
@@ -272,7 +278,8 @@ TEST_CASE("sim: tampered plans are caught", "[sim]") {
     const Scenario s = three_goals(3);
     Plan plan = collect_and_deliver(s, {{0, 1, 2}}, {0, 1, 2, 2});
     const auto log = sim::simulate(s, plan, {});
-    require_fails_with(plan, log, "not-carried");
+    require_fails_with(plan, log, "delivered-twice");
+    CHECK(kind_count(log, "not-carried") == 0);
     CHECK(log.summary.delivered == 3);
   }
 }
