@@ -14,7 +14,9 @@ namespace relayfleet::sim {
 struct CheckTolerances {
   double fleet_distance = 0.01;    // relative, |sim - plan| / plan
   double robot_distance = 0.01;    // relative to max(planned robot distance, 1 m)
-  std::optional<double> makespan;  // relative; unset = reported, never failed
+  // Relative; unset = reported, never failed. A plan whose times are a lie (docs/simulator.md,
+  // "Plans that lie") finishes at the real pace, later than it predicts.
+  std::optional<double> makespan = 0.01;
 };
 
 struct CheckRow {
@@ -32,7 +34,7 @@ struct CheckReport {
 };
 
 /// Compares `summary` with `plan`'s predictions: fleet distance and per-robot distances within
-/// their relative tolerances, makespan (fails only when a tolerance is set), robot count,
+/// their relative tolerances, makespan (relative to max(planned, 1 s)), robot count,
 /// package count and deliveries exactly, and no violation at all; with limits (summary.limits)
 /// also no late and no undelivered package.
 CheckReport check_run(const Plan& plan, const SimSummary& summary,

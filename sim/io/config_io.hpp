@@ -30,8 +30,8 @@ SimConfig sim_config_from(const relayfleet::io::Fields& f);
 /// Reads the `config` of a log header, where every key must be present.
 SimConfig logged_sim_config_from(const relayfleet::io::Fields& f);
 
-/// Reads a `check:` mapping {tol_distance, tol_makespan} (relative tolerances; tol_makespan
-/// absent = the makespan is reported, never failed).
+/// Reads a `check:` mapping {tol_distance, tol_makespan} (relative tolerances, both 0.01 when
+/// absent).
 CheckTolerances check_tolerances_from(const relayfleet::io::Fields& f);
 /// The keys of a `check:` mapping.
 std::vector<std::string> check_keys();

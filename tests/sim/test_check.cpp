@@ -86,18 +86,29 @@ TEST_CASE("sim: an idle robot's distance is compared against 1 m", "[sim][check]
   CHECK(row(report, "fleet distance [m]").ok);  // 0.5% of the fleet's 100 m
 }
 
-TEST_CASE("sim: makespan is reported, and fails only with a tolerance", "[sim][check]") {
+TEST_CASE("sim: makespan fails outside 1% by default, the tolerance is configurable",
+          "[sim][check]") {
   auto s = matching_summary();
+  s.makespan = 201.9;  // 0.95%
+  CHECK(sim::check_run(two_robot_plan(), s).passed);
   s.makespan = 260.0;
   const auto report = sim::check_run(two_robot_plan(), s);
-  CHECK(report.passed);
+  CHECK_FALSE(report.passed);
+  CHECK_FALSE(row(report, "makespan [s]").ok);
   CHECK(row(report, "makespan [s]").difference_pct == Approx(30.0));
-  CHECK(row(report, "makespan [s]").limit == "report only");
+  CHECK(row(report, "makespan [s]").limit == "1.00%");
+  s.makespan = 140.0;  // early is as wrong as late
+  CHECK_FALSE(sim::check_run(two_robot_plan(), s).passed);
+  s.makespan = 260.0;
   sim::CheckTolerances t;
   t.makespan = 0.1;
   CHECK_FALSE(sim::check_run(two_robot_plan(), s, t).passed);
   t.makespan = 0.5;
   CHECK(sim::check_run(two_robot_plan(), s, t).passed);
+  // Unset: reported, never failed.
+  t.makespan.reset();
+  CHECK(sim::check_run(two_robot_plan(), s, t).passed);
+  CHECK(row(sim::check_run(two_robot_plan(), s, t), "makespan [s]").limit == "report only");
 }
 
 TEST_CASE("sim: count mismatches and violations fail the check", "[sim][check]") {

@@ -380,10 +380,16 @@ TEST_CASE("sim: solid robots on crossing paths still finish", "[sim]") {
   const auto report = sim::check_run(plan, log.summary);
   INFO(sim::format_check_report(report));
   REQUIRE(report.rows[0].quantity == "fleet distance [m]");
-  // Measured: about +0.7% distance and +3% makespan, so this one still passes at 1%.
+  // Measured: about +0.7% distance and +3% makespan: the distance passes at 1%, the makespan
+  // only with a looser tolerance.
   CHECK(report.rows[0].difference_pct > 0.1);
   CHECK(report.rows[0].difference_pct < 1.0);
-  CHECK(report.passed);
+  REQUIRE(report.rows[1].quantity == "makespan [s]");
+  CHECK(report.rows[1].difference_pct > 1.0);
+  CHECK_FALSE(report.passed);
+  sim::CheckTolerances loose;
+  loose.makespan = 0.05;
+  CHECK(sim::check_run(plan, log.summary, loose).passed);
   CHECK(log.summary.makespan > plan.predicted.makespan);
   // The same plan without collisions matches the prediction.
   const auto free_log = sim::simulate(s, plan, {});

@@ -1,5 +1,5 @@
 // relayfleet sim SCENARIO plan.json -o log.jsonl [--summary summary.json]
-// relayfleet check plan.json summary.json [--tol-distance 0.01] [--tol-makespan R]
+// relayfleet check plan.json summary.json [--tol-distance 0.01] [--tol-makespan 0.01]
 
 #include <chrono>
 #include <iostream>
@@ -68,7 +68,7 @@ struct CheckArgs {
   std::string plan;
   std::string summary;
   double tol_distance = 0.01;
-  double tol_makespan = 0.0;
+  double tol_makespan = 0.01;
 };
 
 int check_command(const CheckArgs& a) {
@@ -76,7 +76,7 @@ int check_command(const CheckArgs& a) {
   const sim::SimSummary summary = sim::io::load_summary_file(a.summary);
   sim::CheckTolerances tol;
   tol.fleet_distance = tol.robot_distance = a.tol_distance;
-  if (a.tol_makespan > 0.0) tol.makespan = a.tol_makespan;
+  tol.makespan = a.tol_makespan;
   const sim::CheckReport report = sim::check_run(plan, summary, tol);
   std::cout << sim::format_check_report(report);
   return report.passed ? kExitOk : kExitCheckFailed;
@@ -92,7 +92,7 @@ Command add_check_command(CLI::App& app) {
   sub->add_option("SUMMARY", a->summary, "summary JSON written by relayfleet sim")->required();
   sub->add_option("--tol-distance", a->tol_distance, "relative tolerance on fleet and robot distance")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--tol-makespan", a->tol_makespan, "relative makespan tolerance (0 = report only)")
+  sub->add_option("--tol-makespan", a->tol_makespan, "relative tolerance on the makespan")
       ->check(CLI::NonNegativeNumber);
   return {sub, [a] { return check_command(*a); }};
 }

@@ -59,7 +59,9 @@ TEST_CASE("check settings: tolerances in [0, 10]", "[sim][io][config]") {
   CHECK(t.robot_distance == 0.02);
   REQUIRE(t.makespan.has_value());
   CHECK(*t.makespan == 0.05);
-  CHECK_FALSE(read("tol_distance: 0.02\n").makespan.has_value());
+  // Absent: the default 1% (a plan whose times are a lie fails its run).
+  REQUIRE(read("tol_distance: 0.02\n").makespan.has_value());
+  CHECK(*read("tol_distance: 0.02\n").makespan == 0.01);
   CHECK_THROWS_WITH(read("tol_distance: -1\n"), Contains("'check.tol_distance'"));
   CHECK_THROWS_WITH(read("tol_distanse: 0.1\n"), Contains("did you mean 'tol_distance'"));
 }
