@@ -36,6 +36,7 @@ add_executable(relayfleet_tests
   sim/test_limit_watch.cpp
   sim/test_log_io.cpp
   sim/test_simulate.cpp
+  sim/test_tampering.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_study_config.cpp
@@ -45,6 +46,7 @@ add_executable(relayfleet_tests
   support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
+  support/tampering.cpp
 )
 target_link_libraries(relayfleet_tests PRIVATE relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render Catch2::Catch2WithMain)
 target_include_directories(relayfleet_tests PRIVATE ${PROJECT_SOURCE_DIR})
