@@ -381,8 +381,9 @@ void Executor::check_statements(int robot, const Action& a, double t) {
   }
   if (!unknown.empty()) {
     violation(robot, t, "package-id",
-              name + " names package(s) " + format_ids(unknown) + ", not packages of the scenario (" +
-                  std::to_string(custody_.packages()) + " packages); they are ignored",
+              name + " names package(s) " + format_ids(unknown) +
+                  ", not packages of the scenario (" + std::to_string(custody_.packages()) +
+                  " packages); they are ignored",
               unknown, a.relay);
   }
   if (a.kind != ActionKind::kTravel &&

@@ -28,7 +28,7 @@ namespace {
 
 /// A valid plan to tamper with.
 struct Base {
-  std::string label;   // "method on world"
+  std::string label;  // "method on world"
   std::string method;
   Scenario scenario;
   Plan plan;
@@ -180,7 +180,8 @@ TEST_CASE("sim: a plan stating 0 s services and 10x the speed runs at the real p
     CHECK(kind_count(fast, "short-service") == services);
     CHECK(kind_count(fast, "too-fast") >= long_travels);
     CHECK(kind_count(fast, "too-fast") <= travels);
-    CHECK(fast.summary.violations == kind_count(fast, "short-service") + kind_count(fast, "too-fast"));
+    CHECK(fast.summary.violations ==
+          kind_count(fast, "short-service") + kind_count(fast, "too-fast"));
     // The check: the honest plan passes, the hurried one fails, on its makespan too.
     CHECK(sim::check_run(b.plan, honest.summary).passed);
     const auto report = sim::check_run(lie, fast.summary);
@@ -226,8 +227,8 @@ TEST_CASE("tampering: every corruption is caught by the validator, the simulator
       std::set<std::string> sim_kinds;
       for (const Base& b : bases()) {
         // Limit corruptions go to the plans of their world, the others to every plan.
-        const bool fits = t.needs == TamperNeeds::kAny || t.needs == TamperNeeds::kRelays ||
-                          b.offers == t.needs;
+        const bool fits =
+            t.needs == TamperNeeds::kAny || t.needs == TamperNeeds::kRelays || b.offers == t.needs;
         if (!fits) continue;
         const std::optional<Plan> tampered = t.apply(b.scenario, b.plan);
         if (!tampered) continue;  // the plan lacks what the corruption changes

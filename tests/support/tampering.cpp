@@ -466,11 +466,16 @@ Result unknown_relay(const Scenario& s, const Plan& plan) {
 
 const char* to_string(TamperNeeds needs) {
   switch (needs) {
-    case TamperNeeds::kAny: return "any";
-    case TamperNeeds::kRelays: return "relays";
-    case TamperNeeds::kZones: return "zones";
-    case TamperNeeds::kRanges: return "ranges";
-    case TamperNeeds::kDeadline: return "deadline";
+    case TamperNeeds::kAny:
+      return "any";
+    case TamperNeeds::kRelays:
+      return "relays";
+    case TamperNeeds::kZones:
+      return "zones";
+    case TamperNeeds::kRanges:
+      return "ranges";
+    case TamperNeeds::kDeadline:
+      return "deadline";
   }
   return "";
 }
@@ -514,8 +519,8 @@ const std::vector<Tampering>& tamperings() {
        "bad-timeline", ghost_robot},
       {"duplicate-robot", "two timelines for robot 0, none for robot 1", N::kAny, "timelines",
        "bad-timeline", duplicate_robot},
-      {"unknown-package", "a depot pickup naming a package id past the last", N::kAny,
-       "package-id", "package-id", unknown_package},
+      {"unknown-package", "a depot pickup naming a package id past the last", N::kAny, "package-id",
+       "package-id", unknown_package},
       {"unknown-relay", "a relay deposit naming a relay id past the plan's relays", N::kRelays,
        "relay-id", "relay-id", unknown_relay},
   };

@@ -17,8 +17,8 @@ enum class TamperNeeds { kAny, kRelays, kZones, kRanges, kDeadline };
 
 /// One kind of corruption of a valid plan.
 struct Tampering {
-  std::string name;            // short code, e.g. "teleport"
-  std::string description;     // what the corruption does, one line
+  std::string name;         // short code, e.g. "teleport"
+  std::string description;  // what the corruption does, one line
   TamperNeeds needs = TamperNeeds::kAny;
   std::string validator_kind;  // the violation kind check::validate_plan must report
   std::string sim_kind;        // the violation kind sim::simulate must report
