@@ -102,6 +102,14 @@ std::string kinds_text(const std::vector<check::Violation>& found) {
   return out;
 }
 
+/// The simulator's settings for the catalog: the default but for a coarser step, which keeps
+/// the file quick (services, waits and landings keep exact times at any step).
+sim::SimConfig catalog_config() {
+  sim::SimConfig c;
+  c.dt = 0.25;
+  return c;
+}
+
 /// A check row's quantity, with the per-robot distance rows taken together.
 std::string row_group(const std::string& quantity) {
   const bool per_robot =
@@ -206,7 +214,7 @@ TEST_CASE("tampering: the plans tampered with are valid and run clean", "[sim][t
   for (const Base& b : bases()) {
     INFO(b.label);
     CHECK(check::validate_plan(b.scenario, b.plan).empty());
-    const sim::SimLog log = sim::simulate(b.scenario, b.plan, {});
+    const sim::SimLog log = sim::simulate(b.scenario, b.plan, catalog_config());
     INFO(violations_text(log));
     CHECK(log.summary.violations == 0);
     const auto report = sim::check_run(b.plan, log.summary);
@@ -239,7 +247,7 @@ TEST_CASE("tampering: every corruption is caught by the validator, the simulator
         INFO("validator: " << kinds_text(found));
         for (const auto& v : found) validator_kinds.insert(v.kind);
         CHECK(reports(found, t.validator_kind));
-        const sim::SimLog log = sim::simulate(b.scenario, *tampered, {});
+        const sim::SimLog log = sim::simulate(b.scenario, *tampered, catalog_config());
         INFO("simulator: " << violations_text(log));
         for (const auto& [kind, n] : log.summary.violation_kinds) sim_kinds.insert(kind);
         CHECK(kind_count(log, t.sim_kind) >= 1);
