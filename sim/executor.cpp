@@ -395,6 +395,14 @@ void Executor::check_statements(int robot, const Action& a, double t) {
   }
 }
 
+std::vector<int> Executor::known_packages(const Action& a) const {
+  std::vector<int> known;
+  for (int k : a.packages) {
+    if (custody_.exists(k)) known.push_back(k);
+  }
+  return known;
+}
+
 void Executor::start_wait(int robot, double t) {
   RobotRun& run = runs_[robot];
   run.phase = Phase::kWait;
@@ -406,7 +414,7 @@ void Executor::start_wait(int robot, double t) {
 
 void Executor::schedule_wait_release(int robot) {
   const Action& a = action_of(robot);
-  if (const auto ready = custody_.ready_time(a.packages, a.relay)) {
+  if (const auto ready = custody_.ready_time(known_packages(a), a.relay)) {
     schedule(robot, std::max(runs_[robot].since, *ready));
   }
 }
@@ -414,7 +422,7 @@ void Executor::schedule_wait_release(int robot) {
 void Executor::end_wait(int robot, double t) {
   const Action& a = action_of(robot);
   // Someone may have taken an awaited package since the release was scheduled.
-  const auto ready = custody_.ready_time(a.packages, a.relay);
+  const auto ready = custody_.ready_time(known_packages(a), a.relay);
   if (!ready || *ready > t) return;
   std::erase(waiting_, robot);
   log(robot, t, runs_[robot].since, "wait", a.packages, a.relay);
@@ -462,7 +470,7 @@ void Executor::report_deadlock(double t) {
   for (int w : waiting_) {
     const Action& a = action_of(w);
     std::vector<int> missing;
-    for (int k : a.packages) {
+    for (int k : known_packages(a)) {
       if (!custody_.available_at(k, a.relay, t)) missing.push_back(k);
     }
     detail += "; robot " + std::to_string(w) + " waits at " + place_name(a.relay) +

@@ -112,6 +112,8 @@ class Executor {
   /// where the robot is, unknown package or relay ids. Execution does not depend on them.
   void check_statements(int robot, const Action& a, double t);
   double travel_slack() const;
+  /// The action's packages that are packages of the scenario (unknown ids are ignored).
+  std::vector<int> known_packages(const Action& a) const;
 
   void do_pickup(int robot, const Action& a, std::vector<int>* moved);
   void do_deposit(int robot, const Action& a, std::vector<int>* moved);

@@ -276,3 +276,25 @@ TEST_CASE("tampering: every corruption is caught by the validator, the simulator
     }
   }
 }
+
+TEST_CASE("sim: an unknown package id in a wait is reported and not waited for", "[sim][tamper]") {
+  const auto it = std::find_if(bases().begin(), bases().end(),
+                               [](const Base& b) { return b.label == "vcst-rcp on small-dense"; });
+  REQUIRE(it != bases().end());
+  Plan plan = it->plan;
+  bool added = false;
+  for (Timeline& tl : plan.timelines) {
+    for (Action& a : tl.actions) {
+      if (a.kind == ActionKind::kWait && !added) {
+        a.packages.push_back(it->scenario.packages());
+        added = true;
+      }
+    }
+  }
+  REQUIRE(added);
+  const sim::SimLog log = sim::simulate(it->scenario, plan, catalog_config());
+  INFO(violations_text(log));
+  CHECK(kind_count(log, "package-id") == 1);
+  CHECK(log.summary.violations == 1);  // no deadlock: the wait ends when the real ones are there
+  CHECK(log.summary.delivered == it->scenario.packages());
+}
