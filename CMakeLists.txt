@@ -14,11 +14,32 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # -ffp-contract=off keeps floating point bitwise reproducible across flags (no fused multiply-add).
 # -Wno-restrict: g++ 12 warns falsely on std::string concatenation at -O2 (GCC bug 105651).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-                    -Wno-restrict -ffp-contract=off)
+                    -ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 # Assertions stay on in every build: they guard invariants, and they are cheap.
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
 option(RELAYFLEET_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# The sanitizer build and the fuzz build (docs/reliability.md): tools/test.sh --sanitize and
+# tools/fuzz.sh share one clang build folder, build-sanitize/, in which everything is compiled
+# once with AddressSanitizer + UndefinedBehaviorSanitizer (any UB aborts) and, with
+# RELAYFLEET_FUZZ, with libFuzzer's coverage instrumentation; the fuzz targets link libFuzzer.
+option(RELAYFLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RELAYFLEET_FUZZ "Build the libFuzzer targets (clang; implies RELAYFLEET_SANITIZE)" OFF)
+if(RELAYFLEET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RELAYFLEET_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(RELAYFLEET_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(RELAYFLEET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -45,8 +45,10 @@ add_executable(relayfleet_tests
   support/limit_cases.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
+  fuzz/test_regression.cpp
 )
-target_link_libraries(relayfleet_tests PRIVATE relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render Catch2::Catch2WithMain)
+add_subdirectory(fuzz)
+target_link_libraries(relayfleet_tests PRIVATE relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render relayfleet_fuzz_targets Catch2::Catch2WithMain)
 target_include_directories(relayfleet_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(relayfleet_tests PRIVATE
   RELAYFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

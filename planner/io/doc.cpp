@@ -252,6 +252,13 @@ bool parse_decimal(std::string_view text, double* value) {
   return r.ec == std::errc() && r.ptr == text.data() + text.size();
 }
 
+DocNode::DocNode() = default;
+DocNode::DocNode(const DocNode&) = default;
+DocNode::DocNode(DocNode&&) noexcept = default;
+DocNode& DocNode::operator=(const DocNode&) = default;
+DocNode& DocNode::operator=(DocNode&&) noexcept = default;
+DocNode::~DocNode() = default;
+
 const DocNode* DocNode::find(const std::string& key) const {
   for (const auto& [k, v] : members) {
     if (k == key) return &v;

@@ -31,6 +31,15 @@ struct DocNode {
   int line = 0;                                          // 1-based, of the value's first character
   int column = 0;                                        // 1-based, in characters (not bytes)
 
+  // The special members are defined in doc.cpp, where the pair type of `members` is complete:
+  // clang 14 (the sanitizer build, docs/reliability.md) cannot define them inside the class.
+  DocNode();
+  DocNode(const DocNode&);
+  DocNode(DocNode&&) noexcept;
+  DocNode& operator=(const DocNode&);
+  DocNode& operator=(DocNode&&) noexcept;
+  ~DocNode();
+
   /// The member value for `key`, or nullptr when absent or when this is not an object.
   const DocNode* find(const std::string& key) const;
 };

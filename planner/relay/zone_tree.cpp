@@ -293,7 +293,10 @@ class ZoneTreePlanner {
              std::tie(comps_[b.first].dist, comps_[b.first].depth);
     });
     std::vector<ZoneTrip*> seq;
-    for (auto& [c, list] : work) {
+    for (auto& entry : work) {
+      // Named copies: clang 14 (the sanitizer build) cannot capture structured bindings.
+      const auto c = entry.first;
+      auto& list = entry.second;
       auto feeds = [&](int t) {
         const auto& st = trips_[c][t].stops;
         return std::any_of(st.begin(), st.end(), [](const Stop& x) { return x.relay != kNone; });

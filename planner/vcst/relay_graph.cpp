@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cassert>
 #include <numeric>
-#include <ranges>
 #include <tuple>
 #include <utility>
 
@@ -89,7 +88,10 @@ Trunk root_trunk(const RelayGraph& g, const Adjacency& adjacency, const std::vec
     }
   }
   std::vector<int> goals_below(n, 0);
-  for (const int v : std::ranges::reverse_view(order)) {
+  // Children before parents. (Reverse iterators, not std::ranges::reverse_view: clang 14, the
+  // sanitizer build's compiler, cannot compile libstdc++ 12's views.)
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int v = *it;
     if (v >= 1 && v < g.terminals) ++goals_below[v];
     if (trunk.parent[v] >= 0) goals_below[trunk.parent[v]] += goals_below[v];
   }

@@ -149,6 +149,11 @@ std::vector<ResultRow> read_journal(const std::string& path) {
   return parse_journal(path, io::read_text_file(path), &complete);
 }
 
+std::vector<ResultRow> journal_from_text(const std::string& text, const std::string& file) {
+  std::size_t complete = 0;
+  return parse_journal(file, text, &complete);
+}
+
 std::vector<ResultRow> merge_rows(const std::vector<std::vector<ResultRow>>& parts,
                                   const std::vector<std::string>& sources) {
   std::map<std::tuple<std::string, int, std::string>, std::pair<ResultRow, std::string>> seen;

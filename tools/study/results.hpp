@@ -70,6 +70,8 @@ class Journal {
 /// Reads the rows of a results.jsonl (a trailing partial line is ignored); InputError naming
 /// file and line for anything else malformed.
 std::vector<ResultRow> read_journal(const std::string& path);
+/// read_journal on text already read; `file` names it in errors.
+std::vector<ResultRow> journal_from_text(const std::string& text, const std::string& file);
 
 /// Rows merged from several journals: duplicates of one key must agree (except planner
 /// time) or it is an InputError.

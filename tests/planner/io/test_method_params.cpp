@@ -51,7 +51,9 @@ TEST_CASE("a bad parameter is refused the same way from either source", "[io][pa
       {"iterations", "1.5"}, {"iterations", "0"},     {"iterations", "many"}, {"return", "yes"},
       {"return", "1"},       {"fleet", "some"},       {"max_makespan", "-1"}, {"time_limit", ".inf"},
   };
-  for (const auto& [key, value] : cases) {
+  for (const auto& kv : cases) {
+    const std::string& key = kv.first;  // named, not a structured binding: clang 14 cannot
+    const std::string& value = kv.second;  // capture those in the lambdas below
     INFO(key << " = " << value);
     const std::string yaml = error_of([&] { from_yaml("{" + key + ": " + value + "}"); });
     const std::string set = error_of([&] { from_set({key + "=" + value}); });
