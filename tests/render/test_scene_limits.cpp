@@ -264,7 +264,8 @@ TEST_CASE("render limits: the HUD shows the deadline and the time left, red once
   REQUIRE(left != nullptr);
   CHECK(same_rgb(left->color, palette::kInk));
   CHECK(left->space == Space::kScreen);
-  const TextItem* over = find_text(scene_at(40.0), "5.0 s over");
+  const Scene later = scene_at(40.0);  // find_text points into the scene: keep it alive
+  const TextItem* over = find_text(later, "5.0 s over");
   REQUIRE(over != nullptr);
   CHECK(same_rgb(over->color, palette::kAlarm));
   CHECK(find_text(scene_at(40.0), "deadline 35.0 s") != nullptr);
