@@ -1,6 +1,7 @@
 #include "tools/study/config.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 #include "planner/io/fields.hpp"
 #include "planner/io/limits_doc.hpp"
@@ -115,7 +116,12 @@ StudyWorld world_entry(const io::Document& doc, const io::DocNode& n, const std:
     limits = read_overrides(f);
   }
   w.path = resolve_path(doc, io::as_string(doc, *file_node, key));
-  if (!std::filesystem::exists(w.path)) io::fail(doc, *file_node, key, "no world file at " + w.path);
+  // The non-throwing overload: a path the system refuses (too long, say) is bad input too.
+  std::error_code ec;
+  if (!std::filesystem::exists(w.path, ec)) {
+    io::fail(doc, *file_node, key,
+             "no world file at " + w.path + (ec ? " (" + ec.message() + ")" : std::string()));
+  }
   w.world = with_limits(io::load_world_file(w.path), limits);
   if (w.label.empty()) w.label = w.world.name;
   return w;
