@@ -174,10 +174,11 @@ Result overload(const Scenario& s, const Plan& plan) {
   return std::nullopt;
 }
 
-// A depot pickup left out: the robot calls at the depot and leaves empty-handed.
-Result skipped_service(const Scenario& s, const Plan& plan) {
+// The plan without the first robot's action that `find` picks in its timeline (-1: none).
+template <class Find>
+Result erase_action(const Scenario& s, const Plan& plan, Find find) {
   for (std::size_t r = 0; r < plan.timelines.size(); ++r) {
-    const int i = first_index(plan.timelines[r], is_depot_pickup);
+    const int i = find(plan.timelines[r]);
     if (i < 0) continue;
     Plan p = plan;
     auto& acts = p.timelines[r].actions;
@@ -185,6 +186,11 @@ Result skipped_service(const Scenario& s, const Plan& plan) {
     return restamp(s, std::move(p));
   }
   return std::nullopt;
+}
+
+// A depot pickup left out: the robot calls at the depot and leaves empty-handed.
+Result skipped_service(const Scenario& s, const Plan& plan) {
+  return erase_action(s, plan, [](const Timeline& tl) { return first_index(tl, is_depot_pickup); });
 }
 
 // The robot's final delivery stated to last 0 s; what follows moves earlier.
@@ -291,15 +297,7 @@ Result wrong_goal(const Scenario& s, const Plan& plan) {
 
 // The robot's final delivery left out: the package stays on board.
 Result never_delivered(const Scenario& s, const Plan& plan) {
-  for (std::size_t r = 0; r < plan.timelines.size(); ++r) {
-    const int i = final_delivery(plan.timelines[r]);
-    if (i < 0) continue;
-    Plan p = plan;
-    auto& acts = p.timelines[r].actions;
-    acts.erase(acts.begin() + i);
-    return restamp(s, std::move(p));
-  }
-  return std::nullopt;
+  return erase_action(s, plan, final_delivery);
 }
 
 // A depot pickup also takes a package another robot carries at the time.

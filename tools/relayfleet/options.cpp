@@ -1,6 +1,7 @@
 #include "tools/relayfleet/options.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "render/io/options_io.hpp"
@@ -15,19 +16,24 @@ std::string flag_of(const char* key) {
   return flag;
 }
 
+// The whole of `text` as a finite number, or nothing.
+std::optional<double> parse_finite(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 // A CLI11 validator for a number within `range`, with its unit in the message.
 CLI::Validator range_check(const io::Range& range) {
   return CLI::Validator(
       [range](std::string& text) -> std::string {
-        double v = 0.0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(text, &used);
-          if (used != text.size()) return "expected a number, got " + text;
-        } catch (const std::exception&) {
-          return "expected a number, got " + text;
-        }
-        if (!std::isfinite(v)) return "expected a finite number, got " + text;
+        const std::optional<double> parsed = parse_finite(text);
+        if (!parsed) return "expected a finite number, got " + text;
+        const double v = *parsed;
         if (v < range.min || v > range.max) {
           return "expected a number in [" + CLI::detail::to_string(range.min) + ", " +
                  CLI::detail::to_string(range.max) + "]" +
@@ -43,15 +49,8 @@ CLI::Validator range_check(const io::Range& range) {
 CLI::Validator finite_non_negative() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        double v = 0.0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(text, &used);
-          if (used != text.size()) return "expected a number, got " + text;
-        } catch (const std::exception&) {
-          return "expected a number, got " + text;
-        }
-        if (!std::isfinite(v) || v < 0.0) return "expected a finite number >= 0, got " + text;
+        const std::optional<double> v = parse_finite(text);
+        if (!v || *v < 0.0) return "expected a finite number >= 0, got " + text;
         return "";
       },
       "NUMBER >= 0");
