@@ -163,8 +163,7 @@ void Journal::append(const ResultRow& row) {
 }
 
 std::vector<ResultRow> read_journal(const std::string& path) {
-  std::size_t complete = 0;
-  return parse_journal(path, io::read_text_file(path, io::kJournalFileLimit), &complete);
+  return journal_from_text(io::read_text_file(path, io::kJournalFileLimit), path);
 }
 
 std::vector<ResultRow> journal_from_text(const std::string& text, const std::string& file) {
