@@ -123,7 +123,11 @@ bool is_underflow(std::string_view t) {
     const bool negative = i < t.size() && t[i] == '-';
     if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
     const auto r = std::from_chars(t.data() + i, t.data() + t.size(), exponent);
-    if (r.ec == std::errc::result_out_of_range) exponent = LLONG_MAX / 4;
+    // Far beyond any double's range either way; clamped so that adding the digit counts (at
+    // most the text's length) cannot overflow, also for an exponent that just fits (LLONG_MAX).
+    if (r.ec == std::errc::result_out_of_range || exponent > LLONG_MAX / 4) {
+      exponent = LLONG_MAX / 4;
+    }
     if (negative) exponent = -exponent;
   }
   const long long magnitude =
