@@ -350,9 +350,11 @@ Result zone_excursion(const Scenario& s, const Plan& plan) {
   return std::nullopt;
 }
 
-// Round trips within the robot's area before its final delivery, beyond its range.
-Result range_overrun(const Scenario& s, const Plan& plan) {
-  if (s.range.empty()) return std::nullopt;
+// Round trips within robot r's area, to its farthest point and back, inserted before its final
+// delivery: `count(r, delivery, trip)` of them, a trip being that round trip's length (m); the
+// first robot whose round trip is longer than kFar is chosen.
+template <class Count>
+Result shuttles_before_final_delivery(const Scenario& s, const Plan& plan, Count count) {
   for (std::size_t r = 0; r < plan.timelines.size(); ++r) {
     const Timeline& tl = plan.timelines[r];
     const int i = final_delivery(tl);
@@ -362,30 +364,28 @@ Result range_overrun(const Scenario& s, const Plan& plan) {
     const double trip = 2.0 * distance(home, q);
     if (trip <= kFar) continue;
     Plan p = plan;
-    insert_shuttles(s, &p.timelines[r], i, q, static_cast<int>(std::ceil(s.range[r] / trip)) + 1);
+    insert_shuttles(s, &p.timelines[r], i, q, count(r, tl.actions[i], trip));
     return restamp(s, std::move(p));
   }
   return std::nullopt;
 }
 
+// Round trips within the robot's area before its final delivery, beyond its range.
+Result range_overrun(const Scenario& s, const Plan& plan) {
+  if (s.range.empty()) return std::nullopt;
+  return shuttles_before_final_delivery(s, plan, [&](std::size_t r, const Action&, double trip) {
+    return static_cast<int>(std::ceil(s.range[r] / trip)) + 1;
+  });
+}
+
 // Round trips within the robot's area before its final delivery, until it is 30 s late.
 Result late_delivery(const Scenario& s, const Plan& plan) {
   if (!(s.deadline < kUnlimited)) return std::nullopt;
-  for (std::size_t r = 0; r < plan.timelines.size(); ++r) {
-    const Timeline& tl = plan.timelines[r];
-    const int i = final_delivery(tl);
-    if (i < 0) continue;
-    const Vec2 home = position_before(s, tl, i);
-    const Vec2 q = far_point(area_of(s, static_cast<int>(r)), home);
-    const double trip = 2.0 * distance(home, q) / s.speed;  // s
-    if (trip <= kFar / s.speed) continue;
-    const double behind = s.deadline + 30.0 - tl.actions[i].t_end;  // s
-    Plan p = plan;
-    insert_shuttles(s, &p.timelines[r], i, q,
-                    std::max(1, static_cast<int>(std::ceil(behind / trip))));
-    return restamp(s, std::move(p));
-  }
-  return std::nullopt;
+  return shuttles_before_final_delivery(s, plan, [&](std::size_t, const Action& delivery,
+                                                     double trip) {
+    const double behind = s.deadline + 30.0 - delivery.t_end;  // s
+    return std::max(1, static_cast<int>(std::ceil(behind / (trip / s.speed))));
+  });
 }
 
 // A travel whose stated end comes before its stated start.
