@@ -8,6 +8,8 @@ add_library(relayfleet_sim STATIC
   executor.cpp
   limit_watch.cpp
   simulate.cpp
+  event_run.cpp
+  run_parts.cpp
   check.cpp
 )
 target_link_libraries(relayfleet_sim PUBLIC relayfleet_planner PRIVATE box2d::box2d)

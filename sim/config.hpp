@@ -13,6 +13,7 @@ struct SimConfig {
   double service_radius = 1.5;      // m, with collisions on: close enough to serve when blocked
   double trajectory_rate = 2.0;     // Hz, pose samples written to the log
   double time_limit_factor = 10.0;  // stop (a violation) after factor x planned makespan + 600 s
+  bool fixed_steps = false;         // step Box2D every dt even where no contact is possible
 };
 
 }  // namespace relayfleet::sim

@@ -24,11 +24,11 @@ std::string action_name(int robot, int index, const Action& a) {
 }  // namespace
 
 Executor::Executor(const Scenario& scenario, const Plan& plan, const SimConfig& config,
-                   Physics& physics, Recorder& recorder)
+                   Bodies& bodies, Recorder& recorder)
     : scenario_(scenario),
       plan_(plan),
       config_(config),
-      physics_(physics),
+      bodies_(bodies),
       recorder_(recorder),
       custody_(scenario.packages(), scenario.fleet_size()),
       timelines_(static_cast<std::size_t>(scenario.fleet_size()), nullptr),
@@ -43,7 +43,7 @@ Executor::Executor(const Scenario& scenario, const Plan& plan, const SimConfig& 
     timelines_[tl.robot] = &tl;
   }
   for (int r = 0; r < scenario.fleet_size(); ++r) {
-    physics_.set_resting(r, true);
+    bodies_.set_resting(r, true);
     schedule(r, 0.0);
   }
 }
@@ -113,10 +113,10 @@ void Executor::start_action(int robot, double t) {
       run.phase = Phase::kTravel;
       run.since = t;
       run.velocity = {};
-      run.leg_start = physics_.position(robot);
+      run.leg_start = bodies_.position(robot);
       run.best_remaining = std::numeric_limits<double>::infinity();
       run.progress_time = t;
-      if (distance(physics_.position(robot), a.to) <= config_.arrival_tolerance) {
+      if (distance(bodies_.position(robot), a.to) <= config_.arrival_tolerance) {
         advance(robot, t);  // already there: a zero-length travel
       } else {
         set_traveling(robot, true);
@@ -144,7 +144,7 @@ void Executor::advance(int robot, double t) {
   ++run.action;
   run.phase = Phase::kIdle;
   run.since = t;
-  physics_.set_resting(robot, true);
+  bodies_.set_resting(robot, true);
   schedule(robot, t);
 }
 
@@ -153,7 +153,7 @@ void Executor::finish(int robot, double t) {
   run.phase = Phase::kDone;
   run.since = t;
   ++run.version;
-  physics_.set_resting(robot, true);
+  bodies_.set_resting(robot, true);
   log(robot, t, t, "finish", {}, -1);
   ++done_;
   last_finish_ = std::max(last_finish_, t);
@@ -166,7 +166,7 @@ void Executor::abandon(int robot, double t) {
   run.since = t;
   run.velocity = {};
   ++run.version;
-  physics_.set_resting(robot, true);
+  bodies_.set_resting(robot, true);
   std::erase(waiting_, robot);
   ++done_;
   last_finish_ = std::max(last_finish_, t);
@@ -177,10 +177,11 @@ void Executor::set_traveling(int robot, bool traveling) {
   const bool present = it != travelers_.end() && *it == robot;
   if (traveling && !present) {
     travelers_.insert(it, robot);
-    physics_.set_resting(robot, false);
+    bodies_.set_resting(robot, false);
+    if (track_departures_) departures_.push_back(robot);
   } else if (!traveling && present) {
     travelers_.erase(it);
-    physics_.set_velocity(robot, {});
+    bodies_.set_velocity(robot, {});
   }
 }
 
@@ -201,10 +202,10 @@ void Executor::start_service(int robot, double t) {
   run.since = t;
   run.until = t + scenario_.service_time;
   run.service_ok = true;
-  physics_.set_resting(robot, true);
+  bodies_.set_resting(robot, true);
   // A delivery's place is each package's own goal: checked per package when it ends.
   if (a.kind != ActionKind::kDeliver) {
-    const Vec2 at = physics_.position(robot);
+    const Vec2 at = bodies_.position(robot);
     const std::optional<Vec2> place = place_of(a.relay);
     if (!place) {
       run.service_ok = false;  // an unknown relay id, reported as such when the action began
@@ -289,7 +290,7 @@ void Executor::do_deposit(int robot, const Action& a, std::vector<int>* moved) {
 
 void Executor::do_deliver(int robot, const Action& a, std::vector<int>* moved) {
   const RobotRun& run = runs_[robot];
-  const Vec2 at = physics_.position(robot);
+  const Vec2 at = bodies_.position(robot);
   for (int k : a.packages) {
     if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
     if (custody_.state(k).holder == Holder::kDelivered) {
@@ -360,7 +361,7 @@ void Executor::check_statements(int robot, const Action& a, double t) {
   run.stated_end = std::max(run.stated_end, a.t_end);
   const double stated = a.t_end - a.t_start;
   if (a.kind == ActionKind::kTravel) {
-    const double d = distance(physics_.position(robot), a.to);
+    const double d = distance(bodies_.position(robot), a.to);
     const double need = std::max(0.0, d - travel_slack()) / scenario_.speed;
     if (stated < need - tol) {
       violation(robot, t, "too-fast",
@@ -407,7 +408,7 @@ void Executor::start_wait(int robot, double t) {
   RobotRun& run = runs_[robot];
   run.phase = Phase::kWait;
   run.since = t;
-  physics_.set_resting(robot, true);
+  bodies_.set_resting(robot, true);
   waiting_.push_back(robot);
   schedule_wait_release(robot);
 }
@@ -439,7 +440,7 @@ void Executor::log(int robot, double t, double t_start, const std::string& kind,
   e.packages = std::move(packages);
   e.relay = relay;
   if (robot >= 0) {
-    e.pos = physics_.position(robot);
+    e.pos = bodies_.position(robot);
     e.action = runs_[robot].action;
   }
   recorder_.add_event(std::move(e));
@@ -455,7 +456,7 @@ void Executor::violation(int robot, double t, const std::string& name, const std
   e.packages = std::move(packages);
   e.relay = relay;
   if (robot >= 0) {
-    e.pos = physics_.position(robot);
+    e.pos = bodies_.position(robot);
     e.action = runs_[robot].action;
   }
   e.violation = name;

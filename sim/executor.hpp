@@ -8,13 +8,14 @@
 #include <optional>
 #include <queue>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
 #include "sim/config.hpp"
 #include "sim/custody.hpp"
-#include "sim/physics.hpp"
+#include "sim/bodies.hpp"
 #include "sim/recorder.hpp"
 
 namespace relayfleet::sim {
@@ -45,7 +46,7 @@ class Executor {
  public:
   /// All references must outlive the executor. Timelines are matched to robots by their
   /// `robot` field; a timeline naming no robot of the scenario is a violation and is skipped.
-  Executor(const Scenario& scenario, const Plan& plan, const SimConfig& config, Physics& physics,
+  Executor(const Scenario& scenario, const Plan& plan, const SimConfig& config, Bodies& bodies,
            Recorder& recorder);
 
   /// Processes every action start, service end and wait release due at or before `horizon`
@@ -56,6 +57,10 @@ class Executor {
 
   /// Robots currently travelling, in increasing index.
   const std::vector<int>& travelers() const { return travelers_; }
+  /// From now on, every robot that starts travelling is also listed for take_departures().
+  void track_departures() { track_departures_ = true; }
+  /// The robots that started travelling since the last call, in the order they did.
+  std::vector<int> take_departures() { return std::exchange(departures_, {}); }
   RobotRun& run(int robot) { return runs_[robot]; }
   const Action& action_of(int robot) const;
   /// The robot's current action, nullptr when it has none (no timeline, past its last action).
@@ -130,13 +135,15 @@ class Executor {
   const Scenario& scenario_;
   const Plan& plan_;
   const SimConfig& config_;
-  Physics& physics_;
+  Bodies& bodies_;
   Recorder& recorder_;
   Custody custody_;
   std::vector<const Timeline*> timelines_;  // by robot, nullptr = no actions
   std::vector<RobotRun> runs_;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> queue_;
   std::vector<int> travelers_;
+  bool track_departures_ = false;
+  std::vector<int> departures_;
   std::vector<int> waiting_;
   int done_ = 0;
   double last_finish_ = 0.0;

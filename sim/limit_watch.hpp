@@ -33,6 +33,13 @@ class LimitWatch {
   /// excursion). *excess: m outside the zone.
   bool leaves_zone(int robot, Vec2 p, double* excess);
 
+  /// For a robot moving in a straight line from `from` towards `to` (m) and stopping after
+  /// `length` m (<= |to - from|): how far along it first gets more than the tolerance outside
+  /// its zone after having been within it, or a negative value when it never does (no zone, it
+  /// stays inside, or it is outside all along). Zones are convex, so a straight line leaves a
+  /// zone at most once. *end_excess: m outside the zone where the line stops.
+  double zone_exit_along(int robot, Vec2 from, Vec2 to, double length, double* end_excess) const;
+
   /// The message of a "battery_exhausted" violation: robot, range, where and when it stopped,
   /// during which action (`travel`, nullptr when unknown) and what stays on board.
   std::string exhausted_message(int robot, Vec2 at, double t, int action, const Action* travel,
@@ -40,6 +47,10 @@ class LimitWatch {
   /// The message of a "zone" violation for a robot found `excess` m outside its zone at p, t.
   std::string zone_message(int robot, Vec2 at, double t, double excess, int action,
                            const Action* current, const std::vector<int>& load) const;
+  /// The message of a "zone" violation for a robot crossing its zone's edge (plus the
+  /// tolerance) at p, t, on a leg that ends `excess` m outside.
+  std::string zone_crossing_message(int robot, Vec2 at, double t, double excess, int action,
+                                    const Action* current, const std::vector<int>& load) const;
 
  private:
   const Scenario& scenario_;

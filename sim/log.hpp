@@ -54,6 +54,16 @@ struct SimSummary {
   std::vector<double> range_use;   // per robot, odometry / range (empty without ranges)
 };
 
+/// Takes a log's events and pose samples while the simulation runs, in the log's order: by time,
+/// and at equal times events before poses. sim/io's LogFileWriter writes them to a file as they
+/// come, so a long mission's poses never accumulate in memory.
+class LogSink {
+ public:
+  virtual ~LogSink() = default;
+  virtual void event(const SimEvent& event) = 0;
+  virtual void poses(const PoseSample& poses) = 0;
+};
+
 struct SimLog {
   std::string method;  // the plan's method
   int robots = 0;
@@ -62,7 +72,8 @@ struct SimLog {
   std::uint64_t plan_hash = 0;
   SimConfig config;
   std::vector<SimEvent> events;   // in time order
-  std::vector<PoseSample> poses;  // in time order, at trajectory_rate and at every event
+  std::vector<PoseSample> poses;  // in time order, at trajectory_rate and at every event; empty
+                                  // when they went to a LogSink
   SimSummary summary;
 };
 

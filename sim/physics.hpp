@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/core/vec2.hpp"
+#include "sim/bodies.hpp"
 
 namespace relayfleet::sim {
 
@@ -18,26 +19,26 @@ struct PhysicsOptions {
 
 /// A zero-gravity world with one dynamic circle per robot inside a static boundary loop.
 /// Robots are driven by velocity; the positions Box2D computes are the simulation's truth.
-class Physics {
+class Physics : public Bodies {
  public:
   /// `workspace`: convex polygon (either orientation), m. The wall is pushed outwards by the
   /// robot radius so that robot centres, which the planner treats as points, can reach every
   /// point of the workspace including its boundary. `starts`: one position per robot, m.
   Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& starts,
           const PhysicsOptions& options);
-  ~Physics();
+  ~Physics() override;
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
   int robots() const;
   /// Commanded velocity, m/s, applied from the next step on. A non-zero velocity wakes the body.
-  void set_velocity(int robot, Vec2 velocity);
+  void set_velocity(int robot, Vec2 velocity) override;
   /// Centre of the robot, m.
-  Vec2 position(int robot) const;
+  Vec2 position(int robot) const override;
   /// A resting robot holds still and sleeps, so Box2D does no work for it. With robot
   /// collisions on it is also made heavy, so that a robot pushing into it stops instead of
   /// shoving it off its service place.
-  void set_resting(int robot, bool resting);
+  void set_resting(int robot, bool resting) override;
   bool resting(int robot) const;
   /// Advances the world by dt seconds (one fixed step).
   void step(double dt);

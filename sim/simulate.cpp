@@ -8,23 +8,14 @@
 #include "sim/motion.hpp"
 #include "sim/physics.hpp"
 #include "sim/recorder.hpp"
+#include "sim/run_parts.hpp"
+#include "sim/event_run.hpp"
 
 namespace relayfleet::sim {
 namespace {
 
 constexpr double kProgress = 0.01;     // m closer to the waypoint that counts as progress
 constexpr double kBlockedTime = 1.0;   // s without progress that ends a blocked travel
-constexpr double kLimitSlack = 600.0;  // s added to the time limit
-
-/// The plan's last planned time (s): the end of its last action.
-double planned_end(const Plan& plan) {
-  double end = plan.predicted.makespan;
-  for (double f : plan.predicted.robot_finish) end = std::max(end, f);
-  for (const Timeline& tl : plan.timelines) {
-    if (!tl.actions.empty()) end = std::max(end, tl.actions.back().t_end);
-  }
-  return end;
-}
 
 PhysicsOptions physics_options(const SimConfig& config) {
   PhysicsOptions o;
@@ -33,15 +24,16 @@ PhysicsOptions physics_options(const SimConfig& config) {
   return o;
 }
 
-/// One simulation run: the world, the executor and the bookkeeping between steps.
+/// One simulation run stepped at a fixed dt: the Box2D world, the executor and the bookkeeping
+/// between steps.
 class Run {
  public:
-  Run(const Scenario& scenario, const Plan& plan, const SimConfig& config)
+  Run(const Scenario& scenario, const Plan& plan, const SimConfig& config, LogSink* sink)
       : scenario_(scenario),
         plan_(plan),
         config_(config),
         physics_(scenario.workspace, scenario.robots, physics_options(config)),
-        recorder_(scenario.fleet_size(), config.trajectory_rate),
+        recorder_(scenario.fleet_size(), config.trajectory_rate, sink),
         executor_(scenario, plan, config, physics_, recorder_),
         watch_(scenario, config.arrival_tolerance),
         limits_{scenario.speed, config.max_acceleration},
@@ -87,8 +79,10 @@ class Run {
 };
 
 SimLog Run::execute() {
-  const double limit = config_.time_limit_factor * planned_end(plan_) + kLimitSlack;
+  const double limit = time_limit(plan_, config_);
   while (true) {
+    // Whatever is still to come happens after the start of the last step.
+    recorder_.flush(now_ - config_.dt);
     const double horizon = now_ + config_.dt;
     executor_.settle(horizon);
     if (executor_.all_done()) return finish(executor_.last_finish());
@@ -188,7 +182,8 @@ void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   // over hundreds of legs that bias reorders relay hand-overs. With an acceleration limit or
   // collisions the robot may not land exactly, so the tolerance decides.
   bool arrived = remaining <= config_.arrival_tolerance && (plan.lands || !exact_control_);
-  double t = arrived && plan.lands ? std::min(plan.land_time, t1) : t1;
+  // Not before the step began: a robot held back (a wall, a capped step) lands late.
+  double t = arrived && plan.lands ? std::clamp(plan.land_time, t1 - config_.dt, t1) : t1;
   if (!arrived && config_.collisions) {
     // Crowded places: close enough to serve and stuck for a while counts as arrived.
     if (remaining < run.best_remaining - kProgress) {
@@ -237,46 +232,23 @@ void Run::jump(double t_next) {
 }
 
 SimLog Run::finish(double t_end) {
-  executor_.report_undelivered(t_end);
   freeze_moved();
-  recorder_.emit({t_end, &pos_after_, t_end, &pos_after_, &executor_.custody().loads()}, true);
-
-  SimLog log;
-  log.method = plan_.method;
-  log.robots = scenario_.fleet_size();
-  log.packages = scenario_.packages();
-  log.config = config_;
-  log.events = recorder_.take_events();
-  log.poses = recorder_.take_poses();
-  SimSummary& s = log.summary;
-  s.method = plan_.method;
-  s.robot_distance = odometry_;
-  for (double d : odometry_) s.fleet_distance += d;
-  s.makespan = executor_.makespan();
-  s.delivered = executor_.delivered();
-  s.packages = scenario_.packages();
-  s.violations = executor_.violations();
-  s.violation_kinds = executor_.violation_kinds();
-  s.sim_seconds = t_end;
-  s.steps = steps_;
-  if (scenario_.has_limits()) {
-    s.limits = true;
-    s.late = executor_.late();
-    s.undelivered = s.packages - s.delivered;
-    if (watch_.has_ranges()) {
-      for (int r = 0; r < scenario_.fleet_size(); ++r) {
-        s.range_use.push_back(odometry_[r] / scenario_.range_of(r));
-      }
-    }
-  }
-  return log;
+  return finish_log(scenario_, plan_, config_, executor_, recorder_, watch_,
+                    {t_end, &pos_after_, &odometry_, steps_});
 }
 
 }  // namespace
 
-SimLog simulate(const Scenario& scenario, const Plan& plan, const SimConfig& config) {
+bool steps_by_events(const Scenario& scenario, const Plan& plan, const SimConfig& config) {
+  return !config.fixed_steps && !config.collisions && config.max_acceleration <= 0.0 &&
+         travels_clear_of_walls(scenario, plan);
+}
+
+SimLog simulate(const Scenario& scenario, const Plan& plan, const SimConfig& config,
+                LogSink* sink) {
   assert(config.dt > 0.0 && config.trajectory_rate > 0.0);
-  Run run(scenario, plan, config);
+  if (steps_by_events(scenario, plan, config)) return simulate_events(scenario, plan, config, sink);
+  Run run(scenario, plan, config, sink);
   return run.execute();
 }
 

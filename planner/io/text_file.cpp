@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 #include "planner/io/json_doc.hpp"
 #include "planner/io/yaml_doc.hpp"
@@ -21,7 +22,7 @@ namespace {
 }
 
 // Writes all of `content`, retrying short writes and interrupted calls; false with errno set.
-bool write_all(int fd, const std::string& content) {
+bool write_all(int fd, std::string_view content) {
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -116,7 +117,9 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
-void write_file(const std::string& path, const std::string& content) {
+namespace {
+
+void create_parent(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) {
     std::error_code ec;
@@ -125,7 +128,59 @@ void write_file(const std::string& path, const std::string& content) {
       throw InputError({path, 0, 0, ""}, "cannot create folder " + parent.string() + ": " + ec.message());
     }
   }
+}
+
+constexpr std::size_t kWriteBuffer = 1 << 20;  // bytes gathered before each write
+
+}  // namespace
+
+void write_file(const std::string& path, const std::string& content) {
+  create_parent(path);
   write_file_atomic(path, content);
+}
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  create_parent(path_);
+  fd_ = create_temporary(path_, &temp_path_);
+  if (fd_ < 0) fail_io(path_, "cannot write file", errno);
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd_, st.st_mode & 07777);
+  buffer_.reserve(kWriteBuffer);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(temp_path_.c_str());
+  }
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  buffer_.append(bytes);
+  if (buffer_.size() >= kWriteBuffer) drain();
+}
+
+void AtomicFileWriter::drain() {
+  if (!write_all(fd_, buffer_)) fail(errno);
+  buffer_.clear();
+}
+
+void AtomicFileWriter::fail(int error) {
+  ::close(fd_);
+  fd_ = -1;
+  ::unlink(temp_path_.c_str());
+  fail_io(path_, "cannot write file", error);
+}
+
+void AtomicFileWriter::commit() {
+  drain();
+  if (::fsync(fd_) != 0) fail(errno);
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0 || ::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp_path_.c_str());
+    fail_io(path_, "cannot write file", error);
+  }
 }
 
 Document load_json_file(const std::string& path, FileLimit limit) {

@@ -2,6 +2,7 @@
 // Whole-file reads and atomic writes, and the load helpers that read and parse a document.
 
 #include <string>
+#include <string_view>
 
 #include "planner/io/doc.hpp"
 #include "planner/io/input_limits.hpp"
@@ -24,6 +25,32 @@ void write_file_atomic(const std::string& path, const std::string& content);
 
 /// write_file_atomic, creating the parent folders first when needed.
 void write_file(const std::string& path, const std::string& content);
+
+/// A file written piece by piece and then put in place at once: the pieces go to a temporary file
+/// next to `path` (buffered), commit() flushes it to disk and renames it over `path`; a writer
+/// destroyed uncommitted removes the temporary, so `path` never holds a partial file. Failures
+/// throw InputError{file = path} "cannot write file: <reason>" (the temporary removed).
+class AtomicFileWriter {
+ public:
+  /// Creates the parent folders when needed and opens the temporary file.
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view bytes);
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  void drain();
+  [[noreturn]] void fail(int error);
+
+  std::string path_;
+  std::string temp_path_;
+  int fd_ = -1;
+  std::string buffer_;
+};
 
 /// read_text_file + parse_json.
 Document load_json_file(const std::string& path, FileLimit limit = kAnyFileLimit);

@@ -26,6 +26,7 @@ std::vector<std::string> sim_config_keys() {
   std::vector<std::string> keys;
   for (const SimNumberKey& k : sim_number_keys()) keys.emplace_back(k.key);
   keys.emplace_back("collisions");
+  keys.emplace_back("fixed_steps");
   return keys;
 }
 
@@ -33,6 +34,7 @@ SimConfig sim_config_from(const relayfleet::io::Fields& f) {
   SimConfig c;
   for (const SimNumberKey& k : sim_number_keys()) f.read(k.key, &(c.*k.member), k.range);
   f.read("collisions", &c.collisions);
+  f.read("fixed_steps", &c.fixed_steps);
   return c;
 }
 
@@ -40,6 +42,7 @@ SimConfig logged_sim_config_from(const relayfleet::io::Fields& f) {
   SimConfig c;
   for (const SimNumberKey& k : sim_number_keys()) c.*k.member = f.number(k.key, k.range);
   c.collisions = f.boolean("collisions");
+  f.read("fixed_steps", &c.fixed_steps);  // written only when on
   return c;
 }
 

@@ -35,6 +35,8 @@ Json config_json(const SimConfig& c) {
     j[k.key] = c.*k.member;
     if (std::string(k.key) == "max_acceleration") j["collisions"] = c.collisions;
   }
+  // Only when on, so that the logs of the default event-driven runs keep their header.
+  if (c.fixed_steps) j["fixed_steps"] = true;
   return j;
 }
 
@@ -194,7 +196,9 @@ bool read_body_line(const Document& doc, SimLog* log) {
 
 }  // namespace
 
-std::string log_to_jsonl(const SimLog& log) {
+namespace {
+
+std::string header_line(const SimLog& log) {
   Json header;
   header["format"] = kLogFormat;
   header["version"] = kSimLogVersion;
@@ -204,9 +208,22 @@ std::string log_to_jsonl(const SimLog& log) {
   header["scenario_hash"] = log.scenario_hash;
   header["plan_hash"] = log.plan_hash;
   header["config"] = config_json(log.config);
-  std::string out = rio::to_json_line(header) + "\n";
+  return rio::to_json_line(header) + "\n";
+}
+
+std::string summary_line(const SimSummary& s) {
+  Json summary;
+  summary["type"] = "summary";
+  add_summary(s, &summary);
+  return rio::to_json_line(summary) + "\n";
+}
+
+}  // namespace
+
+std::string log_to_jsonl(const SimLog& log) {
+  std::string out = header_line(log);
   // Merge events and poses by time; at equal times events come first, as a pose sample at an
-  // event's time shows the state after it.
+  // event's time shows the state after it (the order the simulator hands them to a sink).
   std::size_t e = 0;
   std::size_t p = 0;
   while (e < log.events.size() || p < log.poses.size()) {
@@ -215,11 +232,33 @@ std::string log_to_jsonl(const SimLog& log) {
     out += rio::to_json_line(take_event ? event_json(log.events[e++]) : poses_json(log.poses[p++]));
     out += "\n";
   }
-  Json summary;
-  summary["type"] = "summary";
-  add_summary(log.summary, &summary);
-  out += rio::to_json_line(summary) + "\n";
+  out += summary_line(log.summary);
   return out;
+}
+
+struct LogFileWriter::Impl {
+  explicit Impl(const std::string& path) : file(path) {}
+  rio::AtomicFileWriter file;
+};
+
+LogFileWriter::LogFileWriter(const std::string& path, const SimLog& header)
+    : impl_(std::make_unique<Impl>(path)) {
+  impl_->file.write(header_line(header));
+}
+
+LogFileWriter::~LogFileWriter() = default;
+
+void LogFileWriter::event(const SimEvent& event) {
+  impl_->file.write(rio::to_json_line(event_json(event)) + "\n");
+}
+
+void LogFileWriter::poses(const PoseSample& poses) {
+  impl_->file.write(rio::to_json_line(poses_json(poses)) + "\n");
+}
+
+void LogFileWriter::finish(const SimSummary& summary) {
+  impl_->file.write(summary_line(summary));
+  impl_->file.commit();
 }
 
 namespace {
@@ -319,6 +358,15 @@ SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan) {
   log.scenario_hash = scenario_hash(scenario);
   log.plan_hash = plan_hash(plan);
   return log;
+}
+
+SimLog log_header(const Scenario& scenario, const Plan& plan, const SimConfig& config) {
+  SimLog log;
+  log.method = plan.method;
+  log.robots = scenario.fleet_size();
+  log.packages = scenario.packages();
+  log.config = config;
+  return stamped(std::move(log), scenario, plan);
 }
 
 }  // namespace relayfleet::sim::io

@@ -12,6 +12,7 @@
 // Numbers are written in nlohmann's shortest round-trip form, so equal logs give equal bytes.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "planner/core/plan.hpp"
@@ -34,6 +35,25 @@ SimLog load_log_file(const std::string& path);
 /// Writes atomically (the file is either the old or the new one, never partial).
 void save_log_file(const std::string& path, const SimLog& log);
 
+/// Writes a log file while the simulation runs: pass it to simulate() as the sink. The header
+/// (from `header`'s method, robots, packages, hashes and config) goes first, then every event
+/// and pose sample as it comes, then the summary at finish(), which puts the file in place: the
+/// bytes are those of log_to_jsonl for the same log, and until finish() `path` is untouched (an
+/// unfinished writer removes its temporary file). Throws InputError{file = path} when the file
+/// cannot be written.
+class LogFileWriter : public LogSink {
+ public:
+  LogFileWriter(const std::string& path, const SimLog& header);
+  ~LogFileWriter() override;
+  void event(const SimEvent& event) override;
+  void poses(const PoseSample& poses) override;
+  void finish(const SimSummary& summary);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The summary as a pretty JSON document ending in '\n'.
 std::string summary_to_json(const SimSummary& summary);
 SimSummary summary_from_doc(const relayfleet::io::Document& doc);
@@ -49,5 +69,8 @@ std::uint64_t scenario_hash(const Scenario& scenario);
 std::uint64_t plan_hash(const Plan& plan);
 /// The log with its scenario and plan hashes filled in.
 SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan);
+/// A log with only what its header line holds: the plan's method, the fleet and package counts,
+/// the hashes and `config` (for LogFileWriter).
+SimLog log_header(const Scenario& scenario, const Plan& plan, const SimConfig& config);
 
 }  // namespace relayfleet::sim::io

@@ -217,28 +217,39 @@ TEST_CASE("sim limits: a deadline met exactly passes, one missed by a little is 
 }
 
 TEST_CASE("sim limits: leaving the zone is one violation per excursion", "[sim][limits]") {
-  for (int detours : {0, 1, 2}) {
-    INFO(detours << " detour(s)");
-    const testing::LimitCase c = testing::zone_detour(detours);
-    REQUIRE(find_scenario_problems(c.scenario).empty());
-    const auto v = check::validate_plan(c.scenario, c.plan);
-    CHECK(v.size() == static_cast<std::size_t>(detours));
-    for (const auto& x : v) CHECK(x.kind == "zone");
-    const sim::SimLog log = sim::simulate(c.scenario, c.plan, {});
-    INFO(violations_text(log));
-    const auto out = violations_of(log, "zone");
-    REQUIRE(out.size() == static_cast<std::size_t>(detours));
-    CHECK(log.summary.violations == detours);
-    CHECK(log.summary.delivered == 1);  // a zone breach does not stop the robot
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      CHECK(out[i]->robot == 0);
-      CHECK(out[i]->action == 2 + 2 * static_cast<int>(i));  // the travel to (60, 20)
-      CHECK(out[i]->packages == std::vector<int>{0});
-      // Seen on the first step beyond the tolerance.
-      CHECK(out[i]->pos.x > 50.01);
-      CHECK(out[i]->pos.x < 50.01 + 1.5 * 0.05 + 1e-6);
+  for (const bool fixed_steps : {false, true}) {
+    for (int detours : {0, 1, 2}) {
+      INFO(detours << " detour(s), " << (fixed_steps ? "fixed steps" : "event to event"));
+      const testing::LimitCase c = testing::zone_detour(detours);
+      REQUIRE(find_scenario_problems(c.scenario).empty());
+      const auto v = check::validate_plan(c.scenario, c.plan);
+      CHECK(v.size() == static_cast<std::size_t>(detours));
+      for (const auto& x : v) CHECK(x.kind == "zone");
+      sim::SimConfig config;
+      config.fixed_steps = fixed_steps;
+      const sim::SimLog log = sim::simulate(c.scenario, c.plan, config);
+      INFO(violations_text(log));
+      const auto out = violations_of(log, "zone");
+      REQUIRE(out.size() == static_cast<std::size_t>(detours));
+      CHECK(log.summary.violations == detours);
+      CHECK(log.summary.delivered == 1);  // a zone breach does not stop the robot
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        CHECK(out[i]->robot == 0);
+        CHECK(out[i]->action == 2 + 2 * static_cast<int>(i));  // the travel to (60, 20)
+        CHECK(out[i]->packages == std::vector<int>{0});
+        if (fixed_steps) {
+          // Seen on the first step beyond the tolerance.
+          CHECK(out[i]->pos.x > 50.01);
+          CHECK(out[i]->pos.x < 50.01 + 1.5 * 0.05 + 1e-6);
+        } else {
+          // Where the straight leg crosses the zone's edge plus the tolerance, at that instant.
+          CHECK(out[i]->pos.x == Approx(50.01).margin(1e-9));
+          CHECK(out[i]->pos.y == Approx(20.0).margin(1e-9));
+          CHECK_THAT(out[i]->message, Catch::Contains("crosses the zone's edge"));
+        }
+      }
+      CHECK(sim::check_run(c.plan, log.summary).passed == (detours == 0));
     }
-    CHECK(sim::check_run(c.plan, log.summary).passed == (detours == 0));
   }
 }
 

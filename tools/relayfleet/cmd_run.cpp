@@ -38,9 +38,10 @@ study::RunJobHooks progress_hooks(bool render) {
   };
   h.finished = [tty, render](const study::MethodOutcome& o, const std::string& dir) {
     if (!render || !tty) {
+      const long long steps = o.run.log.summary.steps;
       std::cerr << " " << fixed(o.run.plan.planner_seconds, 3) << " s, simulated "
-                << o.run.log.summary.steps << " steps" << (render ? ", replay " + dir + "/replay.mp4" : "")
-                << "\n";
+                << (steps > 0 ? "in " + std::to_string(steps) + " steps" : std::string("event to event"))
+                << (render ? ", replay " + dir + "/replay.mp4" : "") << "\n";
       return;
     }
     std::cerr << "\r" << o.label << ": planned in " << fixed(o.run.plan.planner_seconds, 3)

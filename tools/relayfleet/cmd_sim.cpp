@@ -35,17 +35,20 @@ int sim_command(const SimArgs& a) {
                          " timelines, the scenario " + std::to_string(s.fleet_size()) + " robots");
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::SimLog log = sim::io::stamped(sim::simulate(s, plan, a.config), s, plan);
+  // Poses go to the file as they are taken: a long mission's never pile up in memory.
+  sim::io::LogFileWriter writer(a.log, sim::io::log_header(s, plan, a.config));
+  const sim::SimLog log = sim::simulate(s, plan, a.config, &writer);
+  writer.finish(log.summary);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file(a.log, sim::io::log_to_jsonl(log));
   if (!a.summary.empty()) io::write_file(a.summary, sim::io::summary_to_json(log.summary));
   const auto& sum = log.summary;
   std::cerr << "sim " << plan.method << ": fleet distance " << fixed(sum.fleet_distance, 1)
             << " m (planned " << fixed(plan.predicted.fleet_distance, 1) << "), makespan "
             << fixed(sum.makespan, 1) << " s, " << sum.delivered << "/" << sum.packages
-            << " delivered, " << sum.violations << " violations; " << sum.steps << " steps in "
-            << fixed(wall, 2) << " s (" << fixed(wall > 0 ? sum.sim_seconds / wall : 0.0, 0)
-            << "x real time)\n";
+            << " delivered, " << sum.violations << " violations; "
+            << (sum.steps > 0 ? std::to_string(sum.steps) + " steps" : std::string("event-driven"))
+            << " in " << fixed(wall, 2) << " s ("
+            << fixed(wall > 0 ? sum.sim_seconds / wall : 0.0, 0) << "x real time)\n";
   return sum.violations == 0 ? kExitOk : kExitCheckFailed;
 }
 

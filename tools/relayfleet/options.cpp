@@ -61,6 +61,8 @@ void add_sim_options(CLI::App* sub, sim::SimConfig* config) {
     sub->add_option(flag_of(k.key), config->*k.member, k.doc)->check(range_check(k.range));
   }
   sub->add_flag("--collisions", config->collisions, "robots collide with each other");
+  sub->add_flag("--fixed-steps", config->fixed_steps,
+                "step Box2D every --dt even where no contact is possible (default: event to event)");
 }
 
 void add_render_options(CLI::App* sub, render::RenderOptions* options) {

@@ -220,7 +220,9 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   summary.runs = runs.size();
   summary.skipped = runs.size() - todo;
 
-  const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check};
+  // Rows need only the summary: pose samples are not kept, so memory stays flat however long
+  // the missions.
+  const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check, false};
   BatchControl no_control;
   BatchControl& control = hooks.control ? *hooks.control : no_control;
   std::atomic<std::size_t> next{0};

@@ -25,6 +25,13 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   return plan;
 }
 
+/// Takes a log's lines and keeps none of them: a batch needs only the summary.
+class DropLines : public sim::LogSink {
+ public:
+  void event(const sim::SimEvent& /*event*/) override {}
+  void poses(const sim::PoseSample& /*poses*/) override {}
+};
+
 }  // namespace
 
 Trial make_trial(std::string world, int index, Scenario scenario) {
@@ -44,7 +51,10 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;
-    r.log = sim::io::stamped(sim::simulate(scenario, r.plan, options.sim), scenario, r.plan);
+    DropLines drop;
+    r.log = sim::io::stamped(
+        sim::simulate(scenario, r.plan, options.sim, options.keep_poses ? nullptr : &drop),
+        scenario, r.plan);
     r.check = sim::check_run(r.plan, r.log.summary, options.check);
   }
   return r;

@@ -20,6 +20,7 @@ struct PipelineOptions {
   bool simulate = false;
   sim::SimConfig sim;
   sim::CheckTolerances check;  // plan-vs-sim tolerances
+  bool keep_poses = true;      // false: the log's pose samples are dropped as they are taken
 };
 
 /// A scenario and what every method shares about it, computed once per trial.
@@ -38,7 +39,8 @@ struct PipelineResult {
   Plan plan;
   std::vector<check::Violation> plan_violations;
   bool simulated = false;
-  sim::SimLog log;         // when simulated; stamped with the scenario and plan hashes
+  sim::SimLog log;         // when simulated; stamped with the scenario and plan hashes; no
+                           // poses unless PipelineOptions::keep_poses
   sim::CheckReport check;  // when simulated
 
   /// Valid, and (when simulated) the check passed.
