@@ -9,6 +9,7 @@ add_library(relayfleet_sim STATIC
   limit_watch.cpp
   simulate.cpp
   event_run.cpp
+  neighbours.cpp
   run_parts.cpp
   check.cpp
 )

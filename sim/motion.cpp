@@ -71,10 +71,12 @@ TravelStep plan_travel_step(Vec2 p, Vec2 to, Vec2 previous_velocity, double t0, 
   return out;
 }
 
-Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining,
+double avoidance_reach(double radius) { return kLookAhead * radius; }
+
+Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining, const std::vector<int>& nearby,
                   const std::vector<Vec2>& positions, const std::vector<Vec2>& velocities,
                   double radius) {
-  const double speed = norm(desired);
+  const double speed = std::sqrt(dot(desired, desired));
   if (speed < 1e-9 || remaining < kFinalApproach * radius) return desired;
   const Vec2 u = (1.0 / speed) * desired;
   const Vec2 right{u.y, -u.x};
@@ -82,8 +84,8 @@ Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining,
   const double clear = kClearance * radius;
   double steer = 0.0;
   double slow = 1.0;
-  for (std::size_t j = 0; j < positions.size(); ++j) {
-    if (static_cast<int>(j) == self) continue;
+  for (const int j : nearby) {
+    if (j == self) continue;
     const Vec2 rel = positions[j] - p;
     const double d2 = dot(rel, rel);
     if (d2 > look * look) continue;
@@ -97,13 +99,14 @@ Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining,
     const double side = lateral > 0.5 * clear ? -1.0 : 1.0;
     steer += side * closeness * (1.0 - std::abs(lateral) / clear) * kMaxSteer;
     const bool oncoming = dot(velocities[j], u) < -0.05 * speed;
-    if (oncoming && self > static_cast<int>(j)) {
+    if (oncoming && self > j) {
       slow = std::min(slow, kMinYield + (1.0 - kMinYield) * (1.0 - closeness));
     }
   }
+  if (steer == 0.0 && slow == 1.0) return desired;  // nobody in the way
   steer = std::clamp(steer, -kMaxSteer, kMaxSteer);
   const Vec2 turned = u + steer * right;
-  return (speed * slow / norm(turned)) * turned;
+  return (speed * slow / std::sqrt(dot(turned, turned))) * turned;
 }
 
 }  // namespace relayfleet::sim

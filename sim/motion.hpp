@@ -55,11 +55,16 @@ TravelStep plan_travel_step(Vec2 p, Vec2 to, Vec2 previous_velocity, double t0, 
                             double dt, const TravelLimits& limits);
 
 /// Local avoidance for solid robots: steers `desired` (m/s) of robot `self` at `p` to the
-/// right of robots ahead within a few radii, and slows it when it meets a lower-indexed robot
-/// head on (the higher index yields). `remaining` (m) is the distance to its waypoint: robots
-/// beyond it are not in the way. `positions` and `velocities` (m, m/s) are every robot's.
-Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining,
+/// right of robots ahead within avoidance_reach(radius), and slows it when it meets a
+/// lower-indexed robot head on (the higher index yields). `remaining` (m) is the distance to its
+/// waypoint: robots beyond it are not in the way. `nearby`: the robots that may be within reach,
+/// in increasing index (others are ignored; `self` may be among them); `positions` and
+/// `velocities` (m, m/s) are every robot's.
+Vec2 avoid_robots(int self, Vec2 p, Vec2 desired, double remaining, const std::vector<int>& nearby,
                   const std::vector<Vec2>& positions, const std::vector<Vec2>& velocities,
                   double radius);
+
+/// m: how far avoid_robots looks for robots of the given radius (m).
+double avoidance_reach(double radius);
 
 }  // namespace relayfleet::sim

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <chrono>
 #include <cstdint>
 
 namespace relayfleet::sim {
@@ -59,6 +60,9 @@ struct Physics::Impl {
   std::vector<char> resting;
   PhysicsOptions options;
   float normal_mass = 0.0f;
+  double step_seconds = 0.0;  // s of wall-clock time inside b2World::Step
+  std::vector<char> awake_before;  // per robot, scratch for awake_in_step
+  std::vector<int> awake;          // see awake_in_step()
 };
 
 Physics::Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& starts,
@@ -150,16 +154,32 @@ void Physics::set_resting(int robot, bool resting) {
 bool Physics::resting(int robot) const { return impl_->resting[robot] != 0; }
 
 void Physics::step(double dt) {
+  const std::size_t n = impl_->bodies.size();
   if (impl_->options.robot_collisions) {
-    // A robot woken by a contact must not keep the velocity the contact gave it.
-    for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
-      if (impl_->resting[i] != 0 && impl_->bodies[i]->IsAwake()) {
-        impl_->bodies[i]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    impl_->awake_before.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool awake = impl_->bodies[i]->IsAwake();
+      impl_->awake_before[i] = awake ? 1 : 0;
+      // A robot woken by a contact must not keep the velocity the contact gave it.
+      if (impl_->resting[i] != 0 && awake) impl_->bodies[i]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  impl_->world.Step(static_cast<float>(dt), impl_->options.velocity_iterations,
+                    impl_->options.position_iterations);
+  impl_->step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (impl_->options.robot_collisions) {
+    impl_->awake.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (impl_->awake_before[i] != 0 || impl_->bodies[i]->IsAwake()) {
+        impl_->awake.push_back(static_cast<int>(i));
       }
     }
   }
-  impl_->world.Step(static_cast<float>(dt), impl_->options.velocity_iterations,
-                    impl_->options.position_iterations);
 }
+
+const std::vector<int>& Physics::awake_in_step() const { return impl_->awake; }
+
+double Physics::step_seconds() const { return impl_->step_seconds; }
 
 }  // namespace relayfleet::sim

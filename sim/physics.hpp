@@ -42,6 +42,12 @@ class Physics : public Bodies {
   bool resting(int robot) const;
   /// Advances the world by dt seconds (one fixed step).
   void step(double dt);
+  /// With robot collisions: the robots whose bodies were awake at the start or at the end of
+  /// the last step, in increasing index; nobody else moved (a sleeping body holds still, and
+  /// one woken by a contact stays awake to the step's end). Empty without robot collisions.
+  const std::vector<int>& awake_in_step() const;
+  /// Wall-clock seconds spent in Box2D's b2World::Step so far (for benchmarks).
+  double step_seconds() const;
 
  private:
   struct Impl;

@@ -6,6 +6,7 @@
 #include "sim/executor.hpp"
 #include "sim/limit_watch.hpp"
 #include "sim/motion.hpp"
+#include "sim/neighbours.hpp"
 #include "sim/physics.hpp"
 #include "sim/recorder.hpp"
 #include "sim/run_parts.hpp"
@@ -40,12 +41,14 @@ class Run {
         exact_control_(config.max_acceleration <= 0.0 && !config.collisions),
         odometry_(static_cast<std::size_t>(scenario.fleet_size()), 0.0),
         commanded_(static_cast<std::size_t>(scenario.fleet_size())),
-        drains_(static_cast<std::size_t>(scenario.fleet_size()), 0) {
+        drains_(static_cast<std::size_t>(scenario.fleet_size()), 0),
+        grid_(avoidance_reach(config.robot_radius)) {
     for (int r = 0; r < scenario.fleet_size(); ++r) pos_after_.push_back(physics_.position(r));
     pos_before_ = pos_after_;
   }
 
   SimLog execute();
+  double box2d_seconds() const { return physics_.step_seconds(); }
 
  private:
   void step(double t0, double t1);
@@ -74,6 +77,8 @@ class Run {
   std::vector<char> drains_;       // per robot: the current step uses up its range
   std::vector<int> travelers_;     // scratch: the travellers of the current step
   std::vector<TravelStep> plans_;  // scratch, one per traveller of the current step
+  NeighbourGrid grid_;             // with collisions: where every robot is at the step's start
+  std::vector<int> nearby_;        // scratch: the robots near the one being commanded
   double now_ = 0.0;
   long long steps_ = 0;
 };
@@ -116,13 +121,14 @@ void Run::step(double t0, double t1) {
   // Copied: arrivals below change the executor's list.
   travelers_ = executor_.travelers();
   const std::vector<int>& travelers = travelers_;
+  if (config_.collisions) grid_.rebuild(pos_after_);
   plans_.resize(travelers.size());
   for (std::size_t i = 0; i < travelers.size(); ++i) command(travelers[i], t0, &plans_[i]);
   physics_.step(config_.dt);
 
   if (config_.collisions) {
-    // Solid robots push each other, resting ones included.
-    for (int r = 0; r < scenario_.fleet_size(); ++r) moved_.push_back(r);
+    // Solid robots push each other, resting ones included: any awake body may have moved.
+    moved_ = physics_.awake_in_step();
   } else {
     moved_.assign(travelers.begin(), travelers.end());
   }
@@ -161,7 +167,8 @@ void Run::command(int robot, double t0, TravelStep* plan) {
   }
   Vec2 v = plan->velocity;
   if (config_.collisions) {
-    v = avoid_robots(robot, p, v, fast_distance(p, a.to), pos_after_, commanded_,
+    grid_.near(p, &nearby_);
+    v = avoid_robots(robot, p, v, fast_distance(p, a.to), nearby_, pos_after_, commanded_,
                      config_.robot_radius);
     if (!(v == plan->velocity)) plan->lands = false;
   }
@@ -245,11 +252,16 @@ bool steps_by_events(const Scenario& scenario, const Plan& plan, const SimConfig
 }
 
 SimLog simulate(const Scenario& scenario, const Plan& plan, const SimConfig& config,
-                LogSink* sink) {
+                LogSink* sink, SimTiming* timing) {
   assert(config.dt > 0.0 && config.trajectory_rate > 0.0);
-  if (steps_by_events(scenario, plan, config)) return simulate_events(scenario, plan, config, sink);
+  if (steps_by_events(scenario, plan, config)) {
+    if (timing != nullptr) *timing = {};
+    return simulate_events(scenario, plan, config, sink);
+  }
   Run run(scenario, plan, config, sink);
-  return run.execute();
+  SimLog log = run.execute();
+  if (timing != nullptr) *timing = {run.box2d_seconds(), log.summary.steps};
+  return log;
 }
 
 }  // namespace relayfleet::sim

@@ -28,8 +28,14 @@ namespace relayfleet::sim {
 /// bit. The log's hashes are left 0 for the caller to fill.
 /// Preconditions: find_scenario_problems(scenario) is empty, config.dt > 0,
 /// config.trajectory_rate > 0.
+/// Where a run's wall-clock time went, for benchmarks (never part of a log).
+struct SimTiming {
+  double box2d_seconds = 0.0;  // s inside Box2D's b2World::Step (0 for event-driven runs)
+  long long box2d_steps = 0;
+};
+
 SimLog simulate(const Scenario& scenario, const Plan& plan, const SimConfig& config,
-                LogSink* sink = nullptr);
+                LogSink* sink = nullptr, SimTiming* timing = nullptr);
 
 /// True when simulate() advances `plan` event to event rather than stepping Box2D.
 bool steps_by_events(const Scenario& scenario, const Plan& plan, const SimConfig& config);

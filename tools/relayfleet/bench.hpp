@@ -16,10 +16,12 @@ double peak_rss_mb();
 /// Resets the peak resident memory counter (Linux >= 4.0; a no-op elsewhere).
 void reset_peak_rss();
 
-/// Simulator speed (steps/s, sim s per wall s, robot-s per wall s) and peak memory for 20, 100
-/// and 500 robots on large-distribution plans (hungarian-batched, vcst-rcp) and on a fleet that
-/// never stops moving; `quick`: 20 and 100 robots.
-void bench_sim(bool quick);
+/// Simulator speed (simulated seconds per wall second) and peak memory for 20, 100, 500 and 1000
+/// robots (`quick`: 20 and 100; `robots`, when given, instead) on large-distribution plans
+/// (hungarian-batched, vcst-rcp) and on a fleet that never stops moving, with robot-robot
+/// contacts off (event to event) and on (Box2D stepped at dt), beside the time Box2D's own Step
+/// takes for the same bodies. Every case runs in a child process, so its peak memory is its own.
+void bench_sim(bool quick, const std::vector<int>& robots);
 
 /// Renderer frames/s, drawing alone and drawing + H.264 encoding, at 1280x720 and 1920x1080 on a
 /// simulated vcst-rcp run of medium-balanced seed 1; `quick`: 60 frames instead of 300.

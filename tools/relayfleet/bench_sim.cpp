@@ -1,7 +1,16 @@
-// relayfleet bench sim: how fast the simulator runs plans of growing fleets.
+// relayfleet bench sim: how fast the simulator runs plans of growing fleets, with robot-robot
+// contacts off and on, beside the cost of Box2D's own Step for the same bodies, and how much memory
+// each run needs (every case in a child process of its own).
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -21,10 +30,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kMovingSeconds = 1000.0;   // s of sim time of the all-moving run
-constexpr double kLaneLength = 1000.0;      // m, each robot's lane in the all-moving run
-constexpr int kTargetRobots = 100;          // the fleet size the target is stated for
-constexpr double kTargetRealTime = 5000.0;  // sim s per wall s wanted at kTargetRobots
+constexpr double kMovingSeconds = 1000.0;    // s of sim time of the all-moving run
+constexpr double kLaneLength = 1000.0;       // m, each robot's lane in the all-moving run
+constexpr double kSteppedHorizon = 3000.0;   // s of a plan simulated with Box2D stepped at dt
+constexpr double kTargetMovingOff = 10000.0; // x real time, 100 robots all moving, contacts off
+constexpr double kTargetLargeOff = 1000.0;   // x real time, 1,000 robots all moving, contacts off
+constexpr double kTargetStepRatio = 1.2;     // sim wall / Box2D Step wall, 100 robots, contacts on
+constexpr double kTargetRssMb = 300.0;       // MB, 500 robots on the 64,000 s relay plan
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -72,73 +84,190 @@ std::pair<Scenario, Plan> moving_case(int robots) {
   return {std::move(s), std::move(plan)};
 }
 
-// One table row: plans (unless `method` is all-moving) and simulates, timing both; peak memory
-// covers scenario, plan and simulation.
-std::vector<std::string> measure(int robots, const std::string& method, double* x_real) {
-  reset_peak_rss();
-  auto t0 = Clock::now();
+// The plan's actions that begin before `horizon` (s): stepping Box2D through a whole relay
+// mission of 1,000 robots would take most of an hour, and its speed per simulated second shows
+// in the first part already. Packages left on board show as undelivered.
+Plan cut_at(Plan plan, double horizon) {
+  for (Timeline& tl : plan.timelines) {
+    std::erase_if(tl.actions, [horizon](const Action& a) { return a.t_start >= horizon; });
+  }
+  return plan;
+}
+
+// Takes the log's lines and keeps none, as a batch does: the poses are sampled all the same.
+class DropLines : public sim::LogSink {
+ public:
+  void event(const sim::SimEvent& /*event*/) override {}
+  void poses(const sim::PoseSample& /*poses*/) override {}
+};
+
+struct Case {
+  int robots = 0;
+  std::string plan;  // a method, or "all-moving"
+  bool collisions = false;
+};
+
+struct Timed {
+  sim::SimSummary summary;
+  double wall = 0.0;  // s
+  sim::SimTiming timing;
+};
+
+Timed timed_run(const Scenario& s, const Plan& plan, const sim::SimConfig& config) {
+  DropLines drop;
+  Timed t;
+  const auto t0 = Clock::now();
+  t.summary = sim::simulate(s, plan, config, &drop, &t.timing).summary;
+  t.wall = seconds_since(t0);
+  return t;
+}
+
+std::string target_of(const Case& c, double x_real, double ratio, double rss) {
+  const auto mark = [](const std::string& what, bool met) {
+    return what + ": " + (met ? "met" : "missed");
+  };
+  if (c.plan == "all-moving" && c.robots == 100 && !c.collisions) {
+    return mark(">= " + fixed(kTargetMovingOff, 0) + "x", x_real >= kTargetMovingOff);
+  }
+  if (c.plan == "all-moving" && c.robots == 1000 && !c.collisions) {
+    return mark(">= " + fixed(kTargetLargeOff, 0) + "x", x_real >= kTargetLargeOff);
+  }
+  if (c.plan == "all-moving" && c.robots == 100 && c.collisions) {
+    return mark("<= " + fixed(kTargetStepRatio, 1) + " Step", ratio <= kTargetStepRatio);
+  }
+  if (c.plan == "vcst-rcp" && c.robots == 500 && !c.collisions) {
+    return mark("<= " + fixed(kTargetRssMb, 0) + " MB", rss <= kTargetRssMb);
+  }
+  return "-";
+}
+
+// One table row, measured in the calling process: plans (unless all-moving), simulates with the
+// log's lines dropped as they come, and times Box2D's Step for the same bodies (the run itself
+// with contacts on, a run stepped at dt otherwise).
+std::vector<std::string> measure(const Case& c) {
   Scenario s;
   Plan plan;
-  if (method == "all-moving") {
-    std::tie(s, plan) = moving_case(robots);
+  const auto t0 = Clock::now();
+  if (c.plan == "all-moving") {
+    std::tie(s, plan) = moving_case(c.robots);
   } else {
-    s = distribution_scenario(robots);
-    plan = plan_with(method, s);
+    s = distribution_scenario(c.robots);
+    plan = plan_with(c.plan, s);
   }
   const double plan_wall = seconds_since(t0);
-  t0 = Clock::now();
-  const sim::SimLog log = sim::simulate(s, plan, sim::SimConfig{});
-  const double wall = seconds_since(t0);
-  const sim::SimSummary& sum = log.summary;
-  *x_real = sum.sim_seconds / wall;
-  std::string target = "-";
-  if (robots == kTargetRobots) {
-    target =
-        ">= " + fixed(kTargetRealTime, 0) + "x: " + (*x_real >= kTargetRealTime ? "met" : "missed");
+  sim::SimConfig config;
+  config.collisions = c.collisions;
+  // Stepped runs of long relay missions: their first kSteppedHorizon seconds.
+  const bool cut = plan.predicted.makespan > kSteppedHorizon;
+  const Plan stepped_plan = cut ? cut_at(plan, kSteppedHorizon) : plan;
+  reset_peak_rss();
+  const Timed run = timed_run(s, c.collisions ? stepped_plan : plan, config);
+  const double rss = peak_rss_mb();
+  Timed box2d = run;
+  if (!c.collisions) {
+    sim::SimConfig fixed_steps = config;
+    fixed_steps.fixed_steps = true;
+    box2d = timed_run(s, stepped_plan, fixed_steps);
   }
-  std::cerr << "  " << robots << " robots " << method << ": plan " << fixed(plan_wall, 2)
-            << " s, sim " << fixed(wall, 2) << " s (" << fixed(*x_real, 0) << "x real time)\n";
-  return {std::to_string(robots),
-          method,
+  const double x_real = run.summary.sim_seconds / run.wall;
+  const double box2d_x_real = box2d.summary.sim_seconds / box2d.timing.box2d_seconds;
+  // With contacts on: wall time of the run over the time Box2D's Step took in it.
+  const double ratio = c.collisions ? run.wall / run.timing.box2d_seconds : 0.0;
+  std::cerr << "  " << c.robots << " robots " << c.plan << (c.collisions ? " solid" : "")
+            << ": plan " << fixed(plan_wall, 2) << " s, sim " << fixed(run.wall, 3) << " s ("
+            << fixed(x_real, 0) << "x real time)\n";
+  return {std::to_string(c.robots),
+          c.plan,
+          c.collisions ? "on" : "off",
           std::to_string(s.packages()),
           fixed(plan_wall, 2),
-          fixed(wall, 3),
-          std::to_string(sum.steps),
-          fixed(sum.sim_seconds, 1),
-          fixed(static_cast<double>(sum.steps) / wall, 0),
-          fixed(*x_real, 0),
-          fixed(robots * sum.sim_seconds / wall, 0),
-          std::to_string(sum.violations),
-          fixed(peak_rss_mb(), 1),
-          target};
+          fixed(run.summary.sim_seconds, 0) + (c.collisions && cut ? "*" : ""),
+          fixed(run.wall, 3),
+          fixed(x_real, 0),
+          std::to_string(run.summary.steps),
+          fixed(box2d.timing.box2d_seconds, 3),
+          fixed(box2d_x_real, 0) + (cut ? "*" : ""),
+          c.collisions ? fixed(ratio, 2) : "-",
+          fixed(rss, 1),
+          target_of(c, x_real, ratio, rss)};
+}
+
+// Runs measure(c) in a child process, so that its peak memory is its own; the row comes back
+// through a pipe, one cell per line.
+std::vector<std::string> measure_in_child(const Case& c) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::close(fds[0]);
+    int status = 0;
+    std::string text;
+    try {
+      for (const std::string& cell : measure(c)) text += cell + "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "  " << c.robots << " robots " << c.plan << ": " << e.what() << "\n";
+      status = 1;
+    }
+    for (std::size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fds[1], text.data() + done, text.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    std::cerr.flush();
+    ::_exit(status);
+  }
+  ::close(fds[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n = 0;
+  while ((n = ::read(fds[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::vector<std::string> row;
+  std::istringstream lines(text);
+  for (std::string cell; std::getline(lines, cell);) row.push_back(cell);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || row.empty()) {
+    row = {std::to_string(c.robots), c.plan, c.collisions ? "on" : "off", "failed"};
+  }
+  return row;
 }
 
 }  // namespace
 
-void bench_sim(bool quick) {
-  std::vector<int> fleets = {20, 100, 500};
-  if (quick) fleets.resize(2);
-  const std::vector<std::string> cases = {"hungarian-batched", "vcst-rcp", "all-moving"};
-  std::vector<std::vector<std::string>> rows = {
-      {"robots", "plan", "goals", "plan_wall_s", "sim_wall_s", "steps", "sim_s", "steps_per_s",
-       "x_real_time", "robot_s_per_s", "violations", "peak_rss_mb", "target"}};
-  std::string at_target;
-  for (int robots : fleets) {
-    for (const std::string& c : cases) {
-      double x_real = 0.0;
-      rows.push_back(measure(robots, c, &x_real));
-      if (robots == kTargetRobots) at_target += " " + c + " " + fixed(x_real, 0) + "x;";
+void bench_sim(bool quick, const std::vector<int>& robots) {
+  std::vector<int> fleets = quick ? std::vector<int>{20, 100} : std::vector<int>{20, 100, 500, 1000};
+  if (!robots.empty()) fleets = robots;
+  std::vector<Case> cases;
+  for (const bool collisions : {false, true}) {
+    for (int robots : fleets) {
+      for (const std::string plan : {"hungarian-batched", "vcst-rcp", "all-moving"}) {
+        cases.push_back({robots, plan, collisions});
+      }
     }
   }
+  std::vector<std::vector<std::string>> rows = {
+      {"robots", "plan", "contacts", "goals", "plan_wall_s", "sim_s", "sim_wall_s", "x_real_time",
+       "box2d_steps", "box2d_step_s", "box2d_x_real", "wall_per_step", "peak_rss_mb", "target"}};
+  for (const Case& c : cases) rows.push_back(measure_in_child(c));
   std::cout << format_table(rows);
-  std::cout << "dt " << fixed(sim::SimConfig{}.dt, 3) << " s, collisions off; large-distribution"
-            << " seed 1 (7.5 goals per robot); all-moving: every robot travelling for "
-            << fixed(kMovingSeconds, 0) << " s\n";
-  if (!at_target.empty()) {
-    at_target.pop_back();
-    std::cout << "target: " << kTargetRobots << " robots >= " << fixed(kTargetRealTime, 0)
-              << "x real time; measured:" << at_target << "\n";
-  }
+  std::cout
+      << "dt " << fixed(sim::SimConfig{}.dt, 3) << " s; large-distribution seed 1 (7.5 goals per"
+      << " robot); all-moving: every robot travelling for " << fixed(kMovingSeconds, 0)
+      << " s. Contacts off: event to event (box2d_*: the same plan with Box2D stepped at dt, its "
+         "Step time alone). Contacts on: Box2D stepped at dt; box2d_step_s is the time inside "
+         "its Step in the same run, wall_per_step = sim_wall_s / box2d_step_s. * = the first "
+      << fixed(kSteppedHorizon, 0)
+      << " s of the plan. Log lines are sampled and dropped (as in a batch); peak_rss_mb is the "
+         "simulation's peak in a process of its own.\n";
+  std::cout << "targets: 100 robots all moving, contacts off >= " << fixed(kTargetMovingOff, 0)
+            << "x, on <= " << fixed(kTargetStepRatio, 1)
+            << "x Box2D's Step; 1000 robots all moving, contacts off >= "
+            << fixed(kTargetLargeOff, 0) << "x; 500 robots vcst-rcp (64,000 s) <= "
+            << fixed(kTargetRssMb, 0) << " MB\n";
 }
 
 }  // namespace relayfleet::cli

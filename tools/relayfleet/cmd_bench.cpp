@@ -84,7 +84,8 @@ void bench_planner(const std::vector<std::string>& only, bool quick) {
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::string>> owner = {
-      {"--method", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"}};
+      {"--method", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"},
+      {"--robots", "sim"}};
   for (const auto& [option, only_for] : owner) {
     if (what != only_for && sub.count(option) > 0) {
       throw InputError({"command line", 0, 0, option}, "applies to 'bench " + only_for + "' only");
@@ -97,6 +98,7 @@ struct BenchArgs {
   std::vector<std::string> methods;
   std::vector<double> seconds;
   std::vector<long long> iterations;
+  std::vector<int> robots;
   std::string data;  // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
   bool quick = false;
 };
@@ -124,7 +126,7 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
   std::cerr << "bench " << a.what << " (" << std::thread::hardware_concurrency()
             << " cores; planner, simulator and CVRP solver use one)\n";
   if (a.what == "sim") {
-    bench_sim(a.quick);
+    bench_sim(a.quick, a.robots);
   } else if (a.what == "render") {
     bench_render(a.quick);
   } else if (a.what == "cvrp") {
@@ -150,6 +152,9 @@ Command add_bench_command(CLI::App& app) {
                   "cvrp: instead of a time limit, stop after K iterations without improvement, "
                   "as the cvrp method's `iterations` (repeatable)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--robots", a->robots,
+                  "sim: only these fleet sizes (repeatable; default 20, 100, 500 and 1000)")
+      ->check(CLI::Range(1, 10000));
   sub->add_option("--data", a->data,
                   "cvrp: directory of CVRPLIB .vrp files and bks.csv (default: the bundled X "
                   "instances)");
