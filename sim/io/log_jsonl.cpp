@@ -1,6 +1,8 @@
 #include "sim/io/log_jsonl.hpp"
 
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -58,13 +60,34 @@ Json event_json(const SimEvent& e) {
   return j;
 }
 
-Json poses_json(const PoseSample& p) {
-  Json j;
-  j["type"] = "poses";
-  j["t"] = p.t;
-  j["pos"] = rio::points_json(p.pos);
-  j["load"] = p.load;
-  return j;
+// A number as nlohmann's serializer writes it (shortest round trip, "1.0" for whole numbers).
+void append_number(double x, std::string* out) {
+  if (!std::isfinite(x)) throw std::logic_error("JSON cannot hold the number in a pose sample");
+  char buf[64];
+  char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, x);
+  out->append(buf, static_cast<std::size_t>(end - buf));
+}
+
+/// One "poses" line, '\n' included: {"type":"poses","t","pos","load"} as nlohmann writes it
+/// compactly, without building the JSON tree (a fleet's sample is thousands of numbers, written
+/// twice a second).
+void append_poses_line(const PoseSample& p, std::string* out) {
+  out->append("{\"type\":\"poses\",\"t\":");
+  append_number(p.t, out);
+  out->append(",\"pos\":[");
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    out->append(i == 0 ? "[" : ",[");
+    append_number(p.pos[i].x, out);
+    out->push_back(',');
+    append_number(p.pos[i].y, out);
+    out->push_back(']');
+  }
+  out->append("],\"load\":[");
+  for (std::size_t i = 0; i < p.load.size(); ++i) {
+    if (i > 0) out->push_back(',');
+    out->append(std::to_string(p.load[i]));
+  }
+  out->append("]}\n");
 }
 
 /// The summary keys, in file order, after whatever the caller put first.
@@ -229,8 +252,11 @@ std::string log_to_jsonl(const SimLog& log) {
   while (e < log.events.size() || p < log.poses.size()) {
     const bool take_event =
         p == log.poses.size() || (e < log.events.size() && log.events[e].t <= log.poses[p].t);
-    out += rio::to_json_line(take_event ? event_json(log.events[e++]) : poses_json(log.poses[p++]));
-    out += "\n";
+    if (take_event) {
+      out += rio::to_json_line(event_json(log.events[e++])) + "\n";
+    } else {
+      append_poses_line(log.poses[p++], &out);
+    }
   }
   out += summary_line(log.summary);
   return out;
@@ -239,6 +265,7 @@ std::string log_to_jsonl(const SimLog& log) {
 struct LogFileWriter::Impl {
   explicit Impl(const std::string& path) : file(path) {}
   rio::AtomicFileWriter file;
+  std::string line;  // scratch
 };
 
 LogFileWriter::LogFileWriter(const std::string& path, const SimLog& header)
@@ -253,7 +280,9 @@ void LogFileWriter::event(const SimEvent& event) {
 }
 
 void LogFileWriter::poses(const PoseSample& poses) {
-  impl_->file.write(rio::to_json_line(poses_json(poses)) + "\n");
+  impl_->line.clear();
+  append_poses_line(poses, &impl_->line);
+  impl_->file.write(impl_->line);
 }
 
 void LogFileWriter::finish(const SimSummary& summary) {

@@ -1,5 +1,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include "planner/baselines/hungarian.hpp"
@@ -160,5 +164,45 @@ TEST_CASE("sim: the summary reader refuses a newer version", "[sim][io]") {
     CHECK(e.where().file == "summary.json");
     CHECK(e.where().line == 3);
     CHECK(e.where().key == "version");
+  }
+}
+
+TEST_CASE("sim log: pose lines have the bytes nlohmann's serializer would give them", "[sim][io]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coord(-2e3, 2e3);
+  sim::SimLog log;
+  log.robots = 4;
+  for (int k = 0; k < 200; ++k) {
+    sim::PoseSample p;
+    p.t = k == 0 ? 0.0 : k * 0.5 + (k % 3 == 0 ? 1e-9 : 0.0);
+    for (int r = 0; r < 4; ++r) {
+      // Whole numbers, tiny and huge magnitudes, negative zero and plain ones.
+      const double x = r == 0 ? std::round(coord(rng)) : r == 1 ? coord(rng) * 1e-7 : coord(rng);
+      const double y = r == 2 ? -0.0 : r == 3 ? coord(rng) * 3e3 : coord(rng);
+      p.pos.push_back({x, y});
+      p.load.push_back((k + r) % 5);
+    }
+    log.poses.push_back(p);
+  }
+  const std::string text = sim::io::log_to_jsonl(log);
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);  // header
+  for (const sim::PoseSample& p : log.poses) {
+    REQUIRE(std::getline(lines, line));
+    nlohmann::ordered_json j;
+    j["type"] = "poses";
+    j["t"] = p.t;
+    j["pos"] = nlohmann::ordered_json::array();
+    for (const Vec2& q : p.pos) j["pos"].push_back(nlohmann::ordered_json::array({q.x, q.y}));
+    j["load"] = p.load;
+    CHECK(line == j.dump());
+  }
+  // And they read back to the same values.
+  const sim::SimLog back = sim::io::log_from_jsonl(text, "log.jsonl");
+  REQUIRE(back.poses.size() == log.poses.size());
+  for (std::size_t k = 0; k < log.poses.size(); ++k) {
+    CHECK(back.poses[k].t == log.poses[k].t);
+    for (int r = 0; r < 4; ++r) CHECK(back.poses[k].pos[r] == log.poses[k].pos[r]);
   }
 }
