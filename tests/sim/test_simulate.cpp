@@ -183,10 +183,12 @@ TEST_CASE("sim: time jumps skip steps while nobody travels", "[sim]") {
   Scenario s = three_goals(3);
   s.service_time = 100.0;
   const Plan plan = collect_and_deliver(s, {{0, 1, 2}}, {0, 1, 2});
-  const sim::SimConfig config;
+  sim::SimConfig config;
+  config.fixed_steps = true;  // event to event takes no steps at all
   const sim::SimLog log = sim::simulate(s, plan, config);
   REQUIRE(log.summary.violations == 0);
   const double travel_time = plan.predicted.fleet_distance / s.speed;
+  CHECK(log.summary.steps > 0);
   CHECK(static_cast<double>(log.summary.steps) < travel_time / config.dt + 10);
   CHECK(log.summary.sim_seconds > 400.0);
   // Trajectory samples still cover the services at the trajectory rate.
@@ -419,13 +421,10 @@ TEST_CASE("sim: solid robots finish a sampled plan", "[sim]") {
 }
 
 TEST_CASE("sim: every method's plans simulate cleanly across the worlds", "[sim][slow]") {
-  // 7 worlds x 15 seeds = 105 scenarios per method. The step is 0.25 s (0.375 m per step at
-  // 1.5 m/s) to keep the file within its time budget: travel tracks the ideal leg and services
-  // and waits end at exact event times, so the agreement does not depend on the step (the
-  // default 0.05 s gives the same worst differences, measured with the scratch benchmark).
+  // 7 worlds x 15 seeds = 105 scenarios per method, simulated event to event (the default; the
+  // stepping tests compare it with fixed Box2D steps).
   const auto scenarios = testing::sampled_scenarios(15, 1);
-  sim::SimConfig config;
-  config.dt = 0.25;
+  const sim::SimConfig config;
   for (const std::string& name : methods::method_names()) {
     const methods::MethodInfo* m = methods::find_method(name);
     REQUIRE(m != nullptr);
