@@ -24,9 +24,7 @@ trials: 100
 seed: 1
 simulate: true
 sim:
-  dt: 0.5              # s; travel tracks the ideal leg and services end at exact times, so the
-                       # plan-vs-sim agreement does not depend on the step (docs/simulator.md)
-  trajectory_rate: 0.05  # Hz; no replays are written, so few pose samples are kept
+  dt: 0.05             # s, the default; plans run event to event (docs/simulator.md, "Stepping")
 check:
   tol_distance: 0.01
 replays: none
