@@ -43,6 +43,7 @@ add_executable(relayfleet_tests
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_batch_faults.cpp
+  tools/test_sim_cli.cpp
   tools/test_study_config.cpp
   tools/test_limits_worlds.cpp
   tools/test_cli.cpp
@@ -51,6 +52,7 @@ add_executable(relayfleet_tests
   tools/test_report.cpp
   tools/test_determinism.cpp
   support/limit_cases.cpp
+  support/process.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp

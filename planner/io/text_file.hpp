@@ -41,6 +41,8 @@ class AtomicFileWriter {
   void write(std::string_view bytes);
   void commit();
   const std::string& path() const { return path_; }
+  /// Where the bytes go until commit().
+  const std::string& temp_path() const { return temp_path_; }
 
  private:
   void drain();

@@ -285,6 +285,8 @@ void LogFileWriter::poses(const PoseSample& poses) {
   impl_->file.write(impl_->line);
 }
 
+const std::string& LogFileWriter::temp_path() const { return impl_->file.temp_path(); }
+
 void LogFileWriter::finish(const SimSummary& summary) {
   impl_->file.write(summary_line(summary));
   impl_->file.commit();

@@ -48,6 +48,8 @@ class LogFileWriter : public LogSink {
   void event(const SimEvent& event) override;
   void poses(const PoseSample& poses) override;
   void finish(const SimSummary& summary);
+  /// The temporary file the lines go to until finish().
+  const std::string& temp_path() const;
 
  private:
   struct Impl;

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/process.hpp"
 #include "tests/support/scenarios.hpp"
 #include "tools/study/batch.hpp"
 #include "tools/study/config.hpp"
@@ -29,7 +30,10 @@ namespace study = relayfleet::study;
 namespace {
 
 using relayfleet::testing::read_file;
+using relayfleet::testing::spawn;
 using relayfleet::testing::temp_path;
+using relayfleet::testing::wait_exit;
+using relayfleet::testing::wait_until;
 
 const std::string kBin = RELAYFLEET_BINARY;
 const std::string kQuick = "configs/quick.yaml";  // 40 runs, relative to the source folder
@@ -44,42 +48,9 @@ std::vector<std::string> quick_args(const std::string& out) {
   return {kBin, "batch", kQuick, "-o", out, "--threads", "2"};
 }
 
-// Starts `argv` in the source folder with stderr into `err`; `in_child` runs after the fork.
-pid_t spawn(const std::vector<std::string>& argv, const std::string& err,
-            const std::function<void()>& in_child = {}) {
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    if (::chdir(RELAYFLEET_SOURCE_DIR) != 0) ::_exit(126);
-    if (in_child) in_child();
-    std::FILE* f = std::freopen(err.c_str(), "w", stderr);
-    if (f == nullptr) ::_exit(126);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// Exit code of the child, 128 + N when signal N killed it.
-int wait_exit(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 int lines_of(const std::string& path) {
   const std::string text = read_file(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// Polls until `done` holds (at most a minute: a safety net, not a speed target).
-void wait_until(const std::function<bool()>& done) {
-  for (int i = 0; i < 12000 && !done(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  REQUIRE(done());
 }
 
 // results.csv without planner_seconds, the one wall-clock column.

@@ -1,7 +1,11 @@
 // relayfleet sim SCENARIO plan.json -o log.jsonl [--summary summary.json]
 // relayfleet check plan.json summary.json [--tol-distance 0.01] [--tol-makespan 0.01]
 
+#include <unistd.h>
+
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -17,6 +21,53 @@
 namespace relayfleet::cli {
 
 namespace {
+
+// The log being written, removed by the handler below when SIGINT or SIGTERM stops the run.
+char g_partial_log[4096];
+
+extern "C" void remove_partial_log(int sig) {
+  if (g_partial_log[0] != '\0') ::unlink(g_partial_log);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+/// While alive, SIGINT and SIGTERM (unless ignored) remove the file watch() names before they
+/// end the process: an interrupted simulation leaves no partial log behind. The two signals are
+/// held from construction until watch(), so none can come between the file's creation and its
+/// registration.
+class RemoveOnSignal {
+ public:
+  RemoveOnSignal() {
+    g_partial_log[0] = '\0';
+    sigset_t set;
+    ::sigemptyset(&set);
+    for (std::size_t i = 0; i < 2; ++i) {
+      struct sigaction act {};
+      act.sa_handler = remove_partial_log;
+      ::sigemptyset(&act.sa_mask);
+      ::sigaction(kSignals[i], nullptr, &old_[i]);
+      if (old_[i].sa_handler != SIG_IGN) ::sigaction(kSignals[i], &act, nullptr);
+      ::sigaddset(&set, kSignals[i]);
+    }
+    ::sigprocmask(SIG_BLOCK, &set, &old_mask_);
+  }
+  ~RemoveOnSignal() {
+    for (std::size_t i = 0; i < 2; ++i) ::sigaction(kSignals[i], &old_[i], nullptr);
+    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+  }
+  RemoveOnSignal(const RemoveOnSignal&) = delete;
+  RemoveOnSignal& operator=(const RemoveOnSignal&) = delete;
+
+  void watch(const std::string& temp) {
+    std::snprintf(g_partial_log, sizeof g_partial_log, "%s", temp.c_str());
+    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+  }
+
+ private:
+  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
+  struct sigaction old_[2] {};
+  sigset_t old_mask_{};
+};
 
 struct SimArgs {
   ScenarioArg scenario;
@@ -36,9 +87,14 @@ int sim_command(const SimArgs& a) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   // Poses go to the file as they are taken: a long mission's never pile up in memory.
-  sim::io::LogFileWriter writer(a.log, sim::io::log_header(s, plan, a.config));
-  const sim::SimLog log = sim::simulate(s, plan, a.config, &writer);
-  writer.finish(log.summary);
+  sim::SimLog log;
+  {
+    RemoveOnSignal guard;
+    sim::io::LogFileWriter writer(a.log, sim::io::log_header(s, plan, a.config));
+    guard.watch(writer.temp_path());
+    log = sim::simulate(s, plan, a.config, &writer);
+    writer.finish(log.summary);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.summary.empty()) io::write_file(a.summary, sim::io::summary_to_json(log.summary));
   const auto& sum = log.summary;
