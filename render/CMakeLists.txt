@@ -8,6 +8,8 @@ add_library(relayfleet_render STATIC
   handoffs.cpp
   hud_compact.cpp
   osmesa_context.cpp
+  tessellate.cpp
+  text_painter.cpp
   draw.cpp
   video.cpp
   replay.cpp

@@ -2,13 +2,18 @@
 // Stage two of rendering (docs/design.md §6): draws a Scene (scene.hpp) off-screen with OpenGL 3.3 core
 // on OSMesa, orthographic and top-down, then writes its text with OpenCV's Hershey fonts.
 //
-// Geometry is tessellated on the CPU into one triangle list per frame: lines of any width
-// become quads with mitred joins (core profile has no wide lines), discs become fans, convex
-// polygons fans. Text is drawn after the read-back with cv::putText (anti-aliased), the
-// simplest robust option: no font files, no glyph atlas.
+// Geometry is tessellated on the CPU into one triangle list per frame (tessellate.hpp): lines
+// of any width become quads with mitred joins (core profile has no wide lines), discs become
+// squares the fragment shader rounds, convex polygons fans. Anti-aliasing is the shader's
+// analytic coverage by default, or multisampling (docs/renderer.md). Text is drawn after the
+// read-back (text_painter.hpp): no font files, no glyph atlas.
+//
+// For videos, draw_next() overlaps the frames: while llvmpipe's threads rasterise one frame,
+// the previous one is read back and gets its text, and the caller builds the next scene.
 
 #include <memory>
 
+#include "render/osmesa_context.hpp"
 #include "render/scene.hpp"
 #include "render/video.hpp"
 
@@ -20,19 +25,28 @@ Vec2 world_to_pixel(const Scene& scene, int height, Vec2 world);
 
 class SceneRenderer {
  public:
-  /// A width x height renderer; msaa_samples > 1 anti-aliases with a multisample framebuffer
-  /// (4 is a good default), 0 or 1 turns anti-aliasing off. Throws RenderError.
-  SceneRenderer(int width, int height, int msaa_samples);
+  /// A width x height renderer. msaa_samples > 1 anti-aliases with a multisample framebuffer
+  /// and exact outlines; 0 or 1 with the fragment shader's analytic coverage (the default,
+  /// several times cheaper on llvmpipe). Throws RenderError.
+  SceneRenderer(int width, int height, int msaa_samples, Readback readback = Readback::kPixels);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   /// Draws `scene` into `frame` (resized to width x height RGB). Layers in order, text last.
+  /// Precondition: no frame of draw_next is pending (throws std::logic_error otherwise).
   void draw(const Scene& scene, Image* frame);
+
+  /// Queues `scene` and, when an earlier one is pending, completes that one into `previous`
+  /// and returns true: its pixels are read back and its text drawn while `scene` is being
+  /// rasterised. The pixels equal draw()'s. Call finish() after the last scene.
+  bool draw_next(const Scene& scene, Image* previous);
+  /// Completes the pending frame into `frame`; false when none is pending.
+  bool finish(Image* frame);
 
   int width() const;
   int height() const;
-  int samples() const;  // effective MSAA samples, 0 = none
+  int samples() const;  // effective MSAA samples, 0 = none (analytic anti-aliasing)
 
  private:
   struct Impl;

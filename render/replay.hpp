@@ -28,7 +28,7 @@ struct RenderOptions {
   double playback_speed = 0.0;  // sim s per video s; 0 = auto: max(1, run length / 40 s)
   double trail_seconds = 0.0;   // s of sim time behind each robot; 0 = auto: 3 s of video
   double hold_seconds = 2.0;    // s of video the final frame is held
-  int msaa = 4;                 // multisample anti-aliasing samples; 0 or 1 = off
+  int msaa = 0;                 // multisample anti-aliasing samples; 0 or 1 = analytic coverage
   std::string frames_dir;       // when set, every frame is also written there as PNG
 };
 

@@ -32,6 +32,7 @@ add_executable(relayfleet_tests
   render/test_scene.cpp
   render/test_scene_limits.cpp
   render/test_handoffs.cpp
+  render/test_draw_pipeline.cpp
   render/io/test_options_io.cpp
   sim/test_check.cpp
   sim/test_limit_watch.cpp
