@@ -11,6 +11,7 @@ add_library(relayfleet_render STATIC
   tessellate.cpp
   text_painter.cpp
   draw.cpp
+  subprocess.cpp
   video.cpp
   replay.cpp
 )

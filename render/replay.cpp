@@ -174,19 +174,27 @@ void render_replay(const Scenario& scenario, const Plan& plan, const sim::SimLog
   scene_options.footer = speed_label(speed);
   if (!options.frames_dir.empty()) std::filesystem::create_directories(options.frames_dir);
   SceneRenderer renderer(options.width, options.height, options.msaa);
-  VideoWriter video(mp4_path, options.width, options.height, options.fps);
+  VideoWriter video(mp4_path, options.width, options.height, options.fps, options.encoder);
   Image frame;
-  for (int f = 0; f < total; ++f) {
-    const double t = std::min(f * speed / options.fps, duration);
-    renderer.draw(build_scene(scenario, plan, log, cache, t, scene_options), &frame);
-    video.write(frame);
+  int done = 0;
+  auto deliver = [&] {  // the frame completed last goes to the PNG folder and the encoder
     if (!options.frames_dir.empty()) {
       char name[32];
-      std::snprintf(name, sizeof name, "frame_%06d.png", f);
+      std::snprintf(name, sizeof name, "frame_%06d.png", done);
       write_png((std::filesystem::path(options.frames_dir) / name).string(), frame);
     }
-    if (progress) progress(f + 1, total);
+    video.submit(&frame);
+    ++done;
+    if (progress) progress(done, total);
+  };
+  // Frame f is built while frame f - 1 is rasterised; f - 1 comes back from draw_next.
+  for (int f = 0; f < total; ++f) {
+    const double t = std::min(f * speed / options.fps, duration);
+    if (renderer.draw_next(build_scene(scenario, plan, log, cache, t, scene_options), &frame)) {
+      deliver();
+    }
   }
+  if (renderer.finish(&frame)) deliver();
   video.finish();
 }
 

@@ -30,6 +30,7 @@ struct RenderOptions {
   double hold_seconds = 2.0;    // s of video the final frame is held
   int msaa = 0;                 // multisample anti-aliasing samples; 0 or 1 = analytic coverage
   std::string frames_dir;       // when set, every frame is also written there as PNG
+  EncoderSettings encoder{};    // x264 settings of the MP4 (video.hpp)
 };
 
 /// Called after every frame: frame counts from 1 to total.

@@ -1,12 +1,9 @@
 #include "render/video.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -17,8 +14,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <system_error>
 
 #include "planner/core/error.hpp"
+#include "render/subprocess.hpp"
 
 namespace relayfleet::render {
 
@@ -54,120 +53,26 @@ void commit(const std::string& temp, const std::string& path) {
   }
 }
 
-// An unlinked temporary file: a child's stderr goes there without a pipe that could fill up.
-int open_log_file() {
-  std::string tmpl = (fs::temp_directory_path() / "relayfleet-ffmpeg-XXXXXX").string();
-  const int fd = ::mkostemp(tmpl.data(), O_CLOEXEC);
-  if (fd < 0) throw RenderError(std::string("cannot create a temporary file: ") + strerror(errno));
-  ::unlink(tmpl.c_str());
-  return fd;
-}
-
-std::string read_log(int fd) {
-  std::string text;
-  if (fd < 0 || ::lseek(fd, 0, SEEK_SET) < 0) return text;
-  char buf[4096];
-  ssize_t n = 0;
-  while ((n = ::read(fd, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  return text.size() > 2000 ? text.substr(text.size() - 2000) : text;
-}
-
-// Starts argv[0] from PATH with the given descriptors as its stdin/stdout/stderr (-1 = inherit).
-pid_t spawn(const std::vector<std::string>& argv, int in_fd, int out_fd, int err_fd) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (in_fd >= 0) posix_spawn_file_actions_adddup2(&actions, in_fd, STDIN_FILENO);
-  if (out_fd >= 0) posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO);
-  if (err_fd >= 0) posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
-  std::vector<char*> args;
-  args.reserve(argv.size() + 1);
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    throw RenderError("cannot start '" + argv[0] + "': " + strerror(rc) +
-                      " (is ffmpeg installed?)");
-  }
-  return pid;
-}
-
-// Exit status of the child, -1 when it was killed or could not be waited for.
-int wait_for(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Writes everything or returns false. SIGPIPE is blocked meanwhile so that a dead reader gives
-// EPIPE here instead of killing the whole process; a pending SIGPIPE is consumed.
-bool write_all(int fd, const std::uint8_t* data, std::size_t size) {
-  sigset_t pipe_set;
-  sigset_t old_set;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
-  bool ok = true;
-  while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ok = false;
-      break;
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  if (!ok && errno == EPIPE) {
-    const timespec zero{0, 0};
-    sigtimedwait(&pipe_set, nullptr, &zero);
-  }
-  pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
-  return ok;
-}
-
-// Runs a command and returns its standard output; throws RenderError when it fails.
-std::string run_capture(const std::vector<std::string>& argv) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw RenderError("pipe failed");
-  const int log_fd = open_log_file();
-  pid_t pid = -1;
-  try {
-    pid = spawn(argv, -1, fds[1], log_fd);
-  } catch (...) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    ::close(log_fd);
-    throw;
-  }
-  ::close(fds[1]);
-  std::string out;
-  char buf[4096];
-  ssize_t n = 0;
-  while ((n = ::read(fds[0], buf, sizeof buf)) != 0) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) break;
-    out.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  const int status = wait_for(pid);
-  const std::string log = read_log(log_fd);
-  ::close(log_fd);
-  if (status != 0) throw RenderError(argv[0] + " failed: " + log);
-  return out;
-}
-
 std::string format_fps(double fps) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", fps);
   return buf;
 }
 
+// "... SSIM Mean Y:0.9876543 (19.08db)" in x264's summary; -1 when absent.
+double parse_ssim(const std::string& log) {
+  const std::string tag = "SSIM Mean Y:";
+  const auto at = log.rfind(tag);
+  return at == std::string::npos ? -1.0 : std::strtod(log.c_str() + at + tag.size(), nullptr);
+}
+
 }  // namespace
+
+void rgb_to_yuv420p(const Image& image, std::uint8_t* planes) {
+  const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat yuv(image.height * 3 / 2, image.width, CV_8UC1, planes);
+  cv::cvtColor(rgb, yuv, cv::COLOR_RGB2YUV_I420);
+}
 
 void require_even_size(int width, int height, const std::string& key) {
   if (width > 0 && height > 0 && width % 2 == 0 && height % 2 == 0) return;
@@ -203,10 +108,16 @@ void write_png(const std::string& path, const Image& image) {
   commit(temp, path);
 }
 
-VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
+VideoWriter::VideoWriter(std::string path, int width, int height, double fps,
+                         const EncoderSettings& settings)
     : path_(std::move(path)), width_(width), height_(height) {
   require_even_size(width, height, "size");
   if (!(fps > 0.0)) throw InputError(at_key("fps"), "frames per second must be > 0");
+  if (settings.crf < 0 || settings.crf > 51) throw InputError(at_key("crf"), "must be in 0..51");
+  if (settings.threads < 0) throw InputError(at_key("threads"), "must be >= 0");
+  if (settings.queue_frames < 1) throw InputError(at_key("queue_frames"), "must be >= 1");
+  if (settings.preset.empty()) throw InputError(at_key("preset"), "an x264 preset is needed");
+  queue_frames_ = settings.queue_frames;
   temp_path_ = temp_name(path_, ".mp4");
   log_fd_ = open_log_file();
   int fds[2];
@@ -214,20 +125,26 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
     ::close(log_fd_);
     throw RenderError("pipe failed");
   }
-  const std::vector<std::string> argv = {
-      "ffmpeg",    "-y",
-      "-loglevel", "error",
-      "-f",        "rawvideo",
-      "-pix_fmt",  "rgb24",
-      "-s",        std::to_string(width) + "x" + std::to_string(height),
-      "-r",        format_fps(fps),
-      "-i",        "-",
-      "-c:v",      "libx264",
-      "-preset",   "superfast",
-      "-pix_fmt",  "yuv420p",
-      "-movflags", "+faststart",
-      "-f",        "mp4",
-      temp_path_};
+  // A bigger pipe (1 MiB, the default limit for users) means fewer wake-ups per frame; the
+  // default 64 KiB works too.
+  ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
+  want_ssim_ = settings.ssim;
+  std::vector<std::string> argv = {
+      settings.ffmpeg, "-y",
+      "-nostats",      "-loglevel",
+      settings.ssim ? "info" : "error",
+      "-f",            "rawvideo",
+      "-pix_fmt",      "yuv420p",
+      "-s",            std::to_string(width) + "x" + std::to_string(height),
+      "-r",            format_fps(fps),
+      "-i",            "-",
+      "-c:v",          "libx264",
+      "-preset",       settings.preset,
+      "-crf",          std::to_string(settings.crf)};
+  if (!settings.tune.empty()) argv.insert(argv.end(), {"-tune", settings.tune});
+  if (settings.ssim) argv.insert(argv.end(), {"-x264-params", "ssim=1"});
+  if (settings.threads > 0) argv.insert(argv.end(), {"-threads", std::to_string(settings.threads)});
+  argv.insert(argv.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_path_});
   try {
     pid_ = spawn(argv, fds[0], -1, log_fd_);
   } catch (...) {
@@ -238,6 +155,14 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   }
   ::close(fds[0]);
   pipe_fd_ = fds[1];
+  try {
+    thread_ = std::thread([this] { writer_loop(); });
+  } catch (const std::system_error& e) {
+    abandon();
+    ::close(log_fd_);
+    log_fd_ = -1;
+    throw RenderError(std::string("cannot start the video writer thread: ") + e.what());
+  }
 }
 
 VideoWriter::~VideoWriter() {
@@ -245,13 +170,48 @@ VideoWriter::~VideoWriter() {
   if (log_fd_ >= 0) ::close(log_fd_);
 }
 
-void VideoWriter::abandon() {
+// The writer thread: converts each queued frame to yuv420p (BT.601, limited range, as ffmpeg's
+// own conversion of rgb24) and pipes it to ffmpeg, then recycles the frame's buffer.
+void VideoWriter::writer_loop() {
+  std::vector<std::uint8_t> yuv(static_cast<std::size_t>(width_) * height_ * 3U / 2U);
+  for (;;) {
+    Image frame;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      ready_.wait(lock, [&] { return stop_ || closing_ || !queue_.empty(); });
+      if (stop_ || queue_.empty()) return;
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    std::string error;
+    try {
+      rgb_to_yuv420p(frame, yuv.data());
+      if (!write_all(pipe_fd_, yuv.data(), yuv.size())) error = "ffmpeg stopped reading frames";
+    } catch (const std::exception& e) {
+      error = std::string("cannot convert a frame to yuv420p: ") + e.what();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      free_.push_back(std::move(frame));
+      if (!error.empty()) error_ = error;
+    }
+    room_.notify_all();
+    if (!error.empty()) return;
+  }
+}
+
+void VideoWriter::abandon() noexcept {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  ready_.notify_all();
+  // A writer thread blocked on a full pipe gets EPIPE once ffmpeg is gone.
+  if (pid_ > 0) ::kill(pid_, SIGKILL);
+  if (thread_.joinable()) thread_.join();
   if (pipe_fd_ >= 0) ::close(pipe_fd_);
   pipe_fd_ = -1;
-  if (pid_ > 0) {
-    ::kill(pid_, SIGKILL);
-    wait_for(pid_);
-  }
+  if (pid_ > 0) wait_for(pid_);
   pid_ = -1;
   std::error_code ec;
   fs::remove(temp_path_, ec);
@@ -264,21 +224,64 @@ void VideoWriter::fail(const std::string& what) {
   throw RenderError("video '" + path_ + "': " + what + (log.empty() ? "" : ": " + log));
 }
 
-void VideoWriter::write(const Image& frame) {
+void VideoWriter::check_frame(const Image& frame) {
   if (finished_) throw RenderError("video '" + path_ + "': write after finish");
   if (frame.width != width_ || frame.height != height_ ||
       frame.rgb.size() != static_cast<std::size_t>(width_) * height_ * 3U) {
     fail("frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
          ", expected " + std::to_string(width_) + "x" + std::to_string(height_));
   }
-  if (!write_all(pipe_fd_, frame.rgb.data(), frame.rgb.size())) {
-    fail("ffmpeg stopped reading frames");
+}
+
+Image VideoWriter::take_buffer() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  room_.wait(lock, [&] { return !error_.empty() || !free_.empty() || buffers_ < queue_frames_; });
+  if (!error_.empty()) {
+    const std::string error = error_;
+    lock.unlock();
+    fail(error);
   }
+  if (free_.empty()) {
+    ++buffers_;
+    return Image{width_, height_, std::vector<std::uint8_t>(static_cast<std::size_t>(width_) * height_ * 3U)};
+  }
+  Image buffer = std::move(free_.back());
+  free_.pop_back();
+  return buffer;
+}
+
+void VideoWriter::enqueue(Image frame) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(std::move(frame));
+  }
+  ready_.notify_one();
   ++frames_;
+}
+
+void VideoWriter::write(const Image& frame) {
+  check_frame(frame);
+  Image buffer = take_buffer();
+  std::memcpy(buffer.rgb.data(), frame.rgb.data(), frame.rgb.size());
+  enqueue(std::move(buffer));
+}
+
+void VideoWriter::submit(Image* frame) {
+  check_frame(*frame);
+  Image buffer = take_buffer();
+  std::swap(buffer, *frame);
+  enqueue(std::move(buffer));
 }
 
 void VideoWriter::finish() {
   if (finished_) throw RenderError("video '" + path_ + "': finish called twice");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  ready_.notify_all();
+  thread_.join();
+  if (!error_.empty()) fail(error_);
   ::close(pipe_fd_);
   pipe_fd_ = -1;
   const int status = wait_for(pid_);
@@ -298,6 +301,7 @@ void VideoWriter::finish() {
       << " h264 yuv420p frames of " << width_ << "x" << height_;
     fail(s.str());
   }
+  if (want_ssim_) ssim_ = parse_ssim(read_log(log_fd_, 1 << 16));
   commit(temp_path_, path_);
   finished_ = true;
 }
