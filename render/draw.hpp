@@ -1,6 +1,6 @@
 #pragma once
-// Stage two of rendering (docs/design.md §6): draws a Scene (scene.hpp) off-screen with OpenGL 3.3 core
-// on OSMesa, orthographic and top-down, then writes its text with OpenCV's Hershey fonts.
+// Stage two of rendering (docs/design.md §6): draws a Scene (scene.hpp) off-screen with OpenGL 3.3
+// core on OSMesa, orthographic and top-down, then writes its text with OpenCV's Hershey fonts.
 //
 // Geometry is tessellated on the CPU into one triangle list per frame (tessellate.hpp): lines
 // of any width become quads with mitred joins (core profile has no wide lines), discs become

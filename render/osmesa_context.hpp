@@ -1,7 +1,7 @@
 #pragma once
-// An off-screen OpenGL context (docs/design.md §6) on Mesa's OSMesa (llvmpipe): no display, no window,
-// no environment variable. Frames are drawn into framebuffer objects this object owns and read
-// back with glReadPixels.
+// An off-screen OpenGL context (docs/design.md §6) on Mesa's OSMesa (llvmpipe): no display, no
+// window, no environment variable. Frames are drawn into framebuffer objects this object owns and
+// read back with glReadPixels.
 //
 // Profile: OpenGL 3.3 core. Core rules out the fixed-function pipeline (glBegin, wide lines),
 // so the drawing code is the same as it would be on any modern driver (one vertex buffer and

@@ -49,8 +49,8 @@ void Tessellator::emit(Vec2 p, Rgba c, Vec2 uv, const Coverage& cov) {
   // Picture row 0 at NDC y = -1, which is the first row glReadPixels returns.
   out_.push_back({static_cast<float>(2.0 * p.x / width_ - 1.0),
                   static_cast<float>(2.0 * p.y / height_ - 1.0), c.r, c.g, c.b, c.a,
-                  static_cast<float>(uv.x), static_cast<float>(uv.y), cov.u_lo, cov.u_hi,
-                  cov.v_lo, cov.v_hi});
+                  static_cast<float>(uv.x), static_cast<float>(uv.y), cov.u_lo, cov.u_hi, cov.v_lo,
+                  cov.v_hi});
 }
 
 void Tessellator::solid_triangle(Vec2 a, Vec2 b, Vec2 c, Rgba colour) {
@@ -182,8 +182,8 @@ void Tessellator::disc(Vec2 centre, double radius, double outline, Rgba fill, Rg
 // a and b (mitres, or plain normals at round joins and ends), `half` + `pad` out of the line.
 // With analytic coverage the fragments measure u across the line and v along it; open ends
 // (caps) are padded and cut by v.
-void Tessellator::segment(Vec2 a, Vec2 b, Vec2 a_out, Vec2 b_in, double half, double pad,
-                          Rgba ca, Rgba cb, bool cap_a, bool cap_b) {
+void Tessellator::segment(Vec2 a, Vec2 b, Vec2 a_out, Vec2 b_in, double half, double pad, Rgba ca,
+                          Rgba cb, bool cap_a, bool cap_b) {
   const Vec2 d = normalized(b - a);
   const double length = distance(a, b);
   const Vec2 a_shift = cap_a ? -pad * d : Vec2{0.0, 0.0};
@@ -224,8 +224,8 @@ void Tessellator::polyline(std::vector<Vec2> pts, std::vector<float> alpha, bool
   const double half = 0.5 * width;
   const double pad = analytic_ ? kPad : 0.0;
   const double reach = half + pad;  // how far the geometry goes out of the line
-  std::vector<Vec2> in(n);   // offset where the incoming segment ends
-  std::vector<Vec2> out(n);  // offset where the outgoing segment starts
+  std::vector<Vec2> in(n);          // offset where the incoming segment ends
+  std::vector<Vec2> out(n);         // offset where the outgoing segment starts
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 prev = pts[(i + n - 1) % n];
     const Vec2 next = pts[(i + 1) % n];

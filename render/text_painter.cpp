@@ -28,13 +28,17 @@ void blend(cv::Mat& image, const cv::Mat& mask, cv::Point at, const cv::Vec3b& c
         d[2] = colour[2];
         continue;
       }
-      for (int c = 0; c < 3; ++c) d[c] = static_cast<std::uint8_t>(d[c] + ((colour[c] - d[c]) * a + (colour[c] >= d[c] ? 127 : -127)) / 255);
+      for (int c = 0; c < 3; ++c)
+        d[c] = static_cast<std::uint8_t>(
+            d[c] + ((colour[c] - d[c]) * a + (colour[c] >= d[c] ? 127 : -127)) / 255);
     }
   }
 }
 
 cv::Vec3b to_rgb(Rgba c) {
-  auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0F, 1.0F) * 255.0F)); };
+  auto byte = [](float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0F, 1.0F) * 255.0F));
+  };
   return {byte(c.r), byte(c.g), byte(c.b)};
 }
 

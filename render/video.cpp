@@ -69,7 +69,8 @@ double parse_ssim(const std::string& log) {
 }  // namespace
 
 void rgb_to_yuv420p(const Image& image, std::uint8_t* planes) {
-  const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  const cv::Mat rgb(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.rgb.data()));
   cv::Mat yuv(image.height * 3 / 2, image.width, CV_8UC1, planes);
   cv::cvtColor(rgb, yuv, cv::COLOR_RGB2YUV_I420);
 }
@@ -129,6 +130,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps,
   // default 64 KiB works too.
   ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
   want_ssim_ = settings.ssim;
+  // clang-format off
   std::vector<std::string> argv = {
       settings.ffmpeg, "-y",
       "-nostats",      "-loglevel",
@@ -141,10 +143,12 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps,
       "-c:v",          "libx264",
       "-preset",       settings.preset,
       "-crf",          std::to_string(settings.crf)};
+  // clang-format on
   if (!settings.tune.empty()) argv.insert(argv.end(), {"-tune", settings.tune});
   if (settings.ssim) argv.insert(argv.end(), {"-x264-params", "ssim=1"});
   if (settings.threads > 0) argv.insert(argv.end(), {"-threads", std::to_string(settings.threads)});
-  argv.insert(argv.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_path_});
+  argv.insert(argv.end(),
+              {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_path_});
   try {
     pid_ = spawn(argv, fds[0], -1, log_fd_);
   } catch (...) {
@@ -243,7 +247,8 @@ Image VideoWriter::take_buffer() {
   }
   if (free_.empty()) {
     ++buffers_;
-    return Image{width_, height_, std::vector<std::uint8_t>(static_cast<std::size_t>(width_) * height_ * 3U)};
+    return Image{width_, height_,
+                 std::vector<std::uint8_t>(static_cast<std::size_t>(width_) * height_ * 3U)};
   }
   Image buffer = std::move(free_.back());
   free_.pop_back();

@@ -48,12 +48,12 @@ Scene edge_scene() {
                          .color = kBlack,
                          .layer = kLayerTrails,
                          .space = Space::kScreen});
-  s.polygons.push_back({{frame_units(220, 40), frame_units(260.5, 40), frame_units(260.5, 80),
-                         frame_units(220, 80)},
-                        kBlack,
-                        kLayerDepot,
-                        -1,
-                        Space::kScreen});
+  s.polygons.push_back(
+      {{frame_units(220, 40), frame_units(260.5, 40), frame_units(260.5, 80), frame_units(220, 80)},
+       kBlack,
+       kLayerDepot,
+       -1,
+       Space::kScreen});
   return s;
 }
 
@@ -63,15 +63,25 @@ int red(const Image& image, int x, int y) { return image.pixel(x, y)[0]; }
 // A replay-like scene with text in both spaces, halos, bold and plain.
 Scene text_scene(double t) {
   Scene s = edge_scene();
-  s.texts.push_back({.text = "relayfleet 42", .pos = frame_units(10, 120), .size = 0.06,
+  s.texts.push_back({.text = "relayfleet 42",
+                     .pos = frame_units(10, 120),
+                     .size = 0.06,
                      .color = rgb_hex(0x332288)});
-  s.texts.push_back({.text = "42", .pos = frame_units(60, 60), .size = 0.05,
-                     .color = rgb_hex(0xCC6677), .h_align = HAlign::kCenter,
-                     .v_align = VAlign::kMiddle, .halo = true, .bold = true});
-  s.texts.push_back({.text = "42", .pos = frame_units(150, 150), .size = 0.03,
-                     .color = kBlack, .halo = true});
-  s.texts.push_back({.text = "t = " + std::to_string(t), .pos = frame_units(200, 170),
-                     .size = 0.04, .color = kBlack, .bold = true});
+  s.texts.push_back({.text = "42",
+                     .pos = frame_units(60, 60),
+                     .size = 0.05,
+                     .color = rgb_hex(0xCC6677),
+                     .h_align = HAlign::kCenter,
+                     .v_align = VAlign::kMiddle,
+                     .halo = true,
+                     .bold = true});
+  s.texts.push_back(
+      {.text = "42", .pos = frame_units(150, 150), .size = 0.03, .color = kBlack, .halo = true});
+  s.texts.push_back({.text = "t = " + std::to_string(t),
+                     .pos = frame_units(200, 170),
+                     .size = 0.04,
+                     .color = kBlack,
+                     .bold = true});
   return s;
 }
 

@@ -128,8 +128,7 @@ TEST_CASE("video: frames reach the file complete and in order", "[render][video]
   fs::remove_all(dir);
 }
 
-TEST_CASE("video: ffmpeg dying mid-stream is a RenderError and leaves no file",
-          "[render][video]") {
+TEST_CASE("video: ffmpeg dying mid-stream is a RenderError and leaves no file", "[render][video]") {
   const fs::path dir = temp_dir("dies");
   const fs::path out = dir / "out";
   fs::create_directories(out);
