@@ -1,10 +1,14 @@
-// relayfleet bench render: frames per second of the replay renderer, with and without encoding.
+// relayfleet bench render: frames per second of the replay renderer, with and without encoding,
+// where a frame's CPU time goes, and (without --quick) the x264 settings the default was chosen
+// from (docs/renderer.md).
 
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -27,10 +31,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kFrames = 300;         // frames timed per measurement
-constexpr int kQuickFrames = 60;     // with --quick
-constexpr double kTargetFps = 60.0;  // wanted at 1280x720
-constexpr double kVideoFps = 30.0;   // frame rate written into the MP4 (does not pace encoding)
+constexpr int kFrames = 300;        // frames timed per measurement
+constexpr int kQuickFrames = 60;    // with --quick
+constexpr int kSweepFrames = 300;   // replay frames per encoder setting
+constexpr double kVideoFps = 30.0;  // frame rate written into the MP4 (does not pace encoding)
+
+// Render + encode targets (frames/s) per frame height.
+double target_fps(int height) { return height == 720 ? 120.0 : height == 1080 ? 60.0 : 0.0; }
 
 // One simulated run the renderer reads: Scenario, Plan and SimLog.
 struct Run {
@@ -42,8 +49,8 @@ struct Run {
 // medium-balanced seed 1 (16 robots, 150 goals), planned with vcst-rcp and simulated.
 Run simulated_run() {
   Run run;
-  run.scenario = world::sample_scenario(
-      io::load_world_file(share_path("worlds/medium-balanced.yaml")), 1);
+  run.scenario =
+      world::sample_scenario(io::load_world_file(share_path("worlds/medium-balanced.yaml")), 1);
   const methods::MethodInfo* m = methods::find_method("vcst-rcp");
   run.plan = methods::run_method(*m, run.scenario, methods::default_params(*m));
   run.log = sim::simulate(run.scenario, run.plan, sim::SimConfig{});
@@ -51,8 +58,9 @@ Run simulated_run() {
   return run;
 }
 
-// CPU seconds used so far by this process (all threads, llvmpipe's included) and its finished
-// children (ffmpeg): on a shared machine CPU per frame is steadier than wall time.
+// CPU seconds used so far by this process (all threads, llvmpipe's and the video writer's
+// included) and its finished children (ffmpeg, ffprobe): on a shared machine CPU per frame is
+// steadier than wall time.
 double cpu_seconds() {
   double total = 0.0;
   for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
@@ -64,60 +72,262 @@ double cpu_seconds() {
   return total;
 }
 
-// Frames/s and CPU ms per frame of `frames` frames spread evenly over the run, each built and
-// drawn, and encoded into an MP4 at `mp4` when that is not empty.
-std::pair<double, double> time_frames(const Run& run, const render::SceneCache& cache,
-                                      const render::SceneOptions& options,
-                                      render::SceneRenderer& renderer, int frames,
-                                      const std::string& mp4) {
-  render::Image frame;
-  const double step = cache.end_time / frames;
+struct Timing {
+  double fps = 0.0;
+  double cpu_ms = 0.0;  // per frame
+  double wall_s = 0.0;  // in all
+  double cpu_s = 0.0;   // in all
+};
+
+// Frames/s and CPU ms per frame of `work` doing `frames` frames, less `overhead` (wall and CPU
+// seconds that do not depend on the number of frames).
+Timing timed(int frames, const std::function<void()>& work, const Timing& overhead = {}) {
   const auto t0 = Clock::now();
   const double c0 = cpu_seconds();
-  if (mp4.empty()) {
-    for (int f = 0; f < frames; ++f) {
-      renderer.draw(build_scene(run.scenario, run.plan, run.log, cache, f * step, options), &frame);
-    }
-  } else {
-    render::VideoWriter video(mp4, renderer.width(), renderer.height(), kVideoFps);
-    for (int f = 0; f < frames; ++f) {
-      renderer.draw(build_scene(run.scenario, run.plan, run.log, cache, f * step, options), &frame);
-      video.write(frame);
-    }
-    video.finish();  // waits for ffmpeg, so its CPU time is counted
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  return {frames / wall, (cpu_seconds() - c0) / frames * 1e3};
+  work();
+  Timing t;
+  t.wall_s = std::chrono::duration<double>(Clock::now() - t0).count() - overhead.wall_s;
+  t.cpu_s = cpu_seconds() - c0 - overhead.cpu_s;
+  t.fps = frames / t.wall_s;
+  t.cpu_ms = t.cpu_s / frames * 1e3;
+  return t;
 }
 
-// Two table rows for one frame size: render only, then render + encode.
-std::vector<std::vector<std::string>> measure(const Run& run, const render::SceneCache& cache,
-                                              int width, int height, int frames) {
-  const render::RenderOptions defaults;
+// What one frame size needs: the scene options a replay uses and the times of its frames.
+struct Setup {
   render::SceneOptions options;
-  options.aspect = static_cast<double>(width) / height;
-  // What a replay uses: 3 s of video behind each robot at the automatic playback speed.
-  options.trail_seconds = 3.0 * render::effective_playback_speed(defaults, cache.end_time);
+  double speed = 1.0;  // sim s per video s
+};
+
+Setup setup_for(const render::SceneCache& cache, int width, int height) {
+  const render::RenderOptions defaults;
+  Setup s;
+  s.speed = render::effective_playback_speed(defaults, cache.end_time);
+  s.options.aspect = static_cast<double>(width) / height;
+  s.options.trail_seconds = 3.0 * s.speed;  // 3 s of video behind each robot, as a replay
+  s.options.handoff_seconds = render::kHandoffVideoSeconds * s.speed;
+  return s;
+}
+
+// The replay pipeline of render_replay on the frames at `times`: build_scene, the pipelined
+// renderer and, when `video` is set, the encoder's writer thread.
+void run_frames(const Run& run, const render::SceneCache& cache, const Setup& setup,
+                render::SceneRenderer& renderer, const std::vector<double>& times,
+                render::VideoWriter* video) {
+  render::Image frame;
+  auto deliver = [&] {
+    if (video != nullptr) video->submit(&frame);
+  };
+  for (double t : times) {
+    if (renderer.draw_next(build_scene(run.scenario, run.plan, run.log, cache, t, setup.options),
+                           &frame)) {
+      deliver();
+    }
+  }
+  if (renderer.finish(&frame)) deliver();
+}
+
+std::string temp_mp4(const std::string& tag) {
+  return (std::filesystem::temp_directory_path() /
+          ("relayfleet-bench-" + std::to_string(getpid()) + "-" + tag + ".mp4"))
+      .string();
+}
+
+// What a video costs whatever its length: starting ffmpeg, and ffprobe's check of the finished
+// file (a one-frame video, its frame included).
+Timing video_overhead(int width, int height, const std::string& mp4) {
+  const render::RenderOptions defaults;
+  const render::Image frame{
+      width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3U, 200)};
+  return timed(1, [&] {
+    render::VideoWriter video(mp4, width, height, kVideoFps, defaults.encoder);
+    video.write(frame);
+    video.finish();
+  });
+}
+
+// The times of `frames` replay frames as a replay draws them (one video frame apart) in
+// kWindows stretches spread over the run, so that both the busy and the quiet parts count.
+constexpr int kWindows = 5;
+std::vector<double> replay_times(const render::SceneCache& cache, const Setup& setup, int frames) {
+  std::vector<double> times;
+  for (int w = 0; w < kWindows; ++w) {
+    const int n = frames / kWindows + (w < frames % kWindows ? 1 : 0);
+    const double centre = (w + 0.5) / kWindows * cache.end_time;
+    for (int f = 0; f < n; ++f) times.push_back(centre + (f - n / 2) * setup.speed / kVideoFps);
+  }
+  return times;
+}
+
+// Two table rows for one frame size: render only, then render + encode with the default
+// settings, less the per-video overhead (`overhead`, measured here).
+std::vector<std::vector<std::string>> measure(const Run& run, const render::SceneCache& cache,
+                                              int width, int height, int frames, Timing* overhead) {
+  const Setup setup = setup_for(cache, width, height);
+  const render::RenderOptions defaults;
   render::SceneRenderer renderer(width, height, defaults.msaa);
-  render::Image warm_up;  // the first frame also draws the static layers; not timed
-  renderer.draw(build_scene(run.scenario, run.plan, run.log, cache, 0.0, options), &warm_up);
+  const std::vector<double> times = replay_times(cache, setup, frames);
+  run_frames(run, cache, setup, renderer, {0.0}, nullptr);  // draws the static layers; untimed
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  const std::filesystem::path mp4 =
-      std::filesystem::temp_directory_path() /
-      ("relayfleet-bench-" + std::to_string(getpid()) + "-" + size + ".mp4");
+  const std::string mp4 = temp_mp4(size);
+  *overhead = video_overhead(width, height, mp4);
   std::vector<std::vector<std::string>> rows;
   for (const bool encode : {false, true}) {
-    const auto [fps, cpu_ms] =
-        time_frames(run, cache, options, renderer, frames, encode ? mp4.string() : "");
+    const Timing t = timed(
+        frames,
+        [&] {
+          if (!encode) return run_frames(run, cache, setup, renderer, times, nullptr);
+          render::VideoWriter video(mp4, width, height, kVideoFps, defaults.encoder);
+          run_frames(run, cache, setup, renderer, times, &video);
+          video.finish();  // waits for ffmpeg, so its CPU time is counted
+        },
+        encode ? *overhead : Timing{});
     std::string target = "-";
-    if (height == 720)
-      target = ">= " + fixed(kTargetFps, 0) + ": " + (fps >= kTargetFps ? "met" : "missed");
+    if (encode && target_fps(height) > 0.0) {
+      target = ">= " + fixed(target_fps(height), 0) + ": " +
+               (t.fps >= target_fps(height) ? "met" : "missed");
+    }
     const std::string mode = encode ? "render+encode" : "render";
     rows.push_back({size, mode, std::to_string(renderer.samples()), std::to_string(frames),
-                    fixed(fps, 1), fixed(cpu_ms, 1), target});
-    std::cerr << "  " << size << " " << mode << ": " << fixed(fps, 1) << " frames/s\n";
+                    fixed(t.fps, 1), fixed(t.cpu_ms, 2), target});
+    std::cerr << "  " << size << " " << mode << ": " << fixed(t.fps, 1) << " frames/s\n";
   }
   std::filesystem::remove(mp4);
+  return rows;
+}
+
+// CPU ms per 1280x720 frame of each stage, timed alone on the frames of `measure`.
+std::vector<std::vector<std::string>> breakdown(const Run& run, const render::SceneCache& cache,
+                                                int frames) {
+  const int width = 1280;
+  const int height = 720;
+  const Setup setup = setup_for(cache, width, height);
+  std::vector<render::Scene> scenes;
+  const Timing build = timed(frames, [&] {
+    for (double t : replay_times(cache, setup, frames)) {
+      scenes.push_back(build_scene(run.scenario, run.plan, run.log, cache, t, setup.options));
+    }
+  });
+  std::vector<render::Scene> no_text = scenes;
+  for (render::Scene& s : no_text) s.texts.clear();
+  auto draw_all = [&](render::SceneRenderer& r, const std::vector<render::Scene>& list) {
+    render::Image frame;
+    r.draw(list.front(), &frame);  // the static layers; untimed
+    return timed(frames, [&] {
+      for (const render::Scene& s : list) r.draw(s, &frame);
+    });
+  };
+  render::SceneRenderer analytic(width, height, 0);
+  render::SceneRenderer pbo(width, height, 0, render::Readback::kPixelBuffer);
+  render::SceneRenderer msaa(width, height, 4);
+  const Timing draw_text = draw_all(analytic, scenes);
+  const Timing draw_plain = draw_all(analytic, no_text);
+  const Timing draw_pbo = draw_all(pbo, scenes);
+  const Timing draw_msaa = draw_all(msaa, scenes);
+  render::Image frame;
+  analytic.draw(scenes.back(), &frame);
+  std::vector<std::uint8_t> planes(frame.rgb.size() / 2);
+  const Timing yuv = timed(frames, [&] {
+    for (int f = 0; f < frames; ++f) render::rgb_to_yuv420p(frame, planes.data());
+  });
+  auto row = [](const std::string& stage, const Timing& t) {
+    return std::vector<std::string>{stage, fixed(t.cpu_ms, 2)};
+  };
+  return {{"stage (1280x720, one thread at a time)", "cpu_ms_per_frame"},
+          row("build_scene", build),
+          row("draw, analytic anti-aliasing, no text", draw_plain),
+          row("draw, analytic anti-aliasing, with text", draw_text),
+          row("draw, as above, read back through a PBO", draw_pbo),
+          row("draw, 4x MSAA, with text", draw_msaa),
+          row("RGB to yuv420p (writer thread)", yuv)};
+}
+
+// One x264 setting of the sweep.
+struct Trial {
+  std::string preset, tune;
+  int crf = 23;
+  int threads = 0;  // 0 = x264's choice
+};
+
+// The x264 settings tried for the default: each renders and encodes the same kSweepFrames
+// replay frames (10 s of video) at width x height; a table row per trial, after `rows`.
+void sweep_encoders(const Run& run, const render::SceneCache& cache, int width, int height,
+                    const std::vector<Trial>& trials, std::vector<std::vector<std::string>>* rows) {
+  const Setup setup = setup_for(cache, width, height);
+  const std::vector<double> times = replay_times(cache, setup, kSweepFrames);
+  render::SceneRenderer renderer(width, height, 0);
+  run_frames(run, cache, setup, renderer, {times.front()}, nullptr);
+  const Timing render_only =
+      timed(kSweepFrames, [&] { run_frames(run, cache, setup, renderer, times, nullptr); });
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string mp4 = temp_mp4("sweep");
+  const Timing overhead = video_overhead(width, height, mp4);
+  for (const Trial& trial : trials) {
+    render::EncoderSettings settings;
+    settings.preset = trial.preset;
+    settings.tune = trial.tune;
+    settings.crf = trial.crf;
+    settings.threads = trial.threads;
+    settings.ssim = true;
+    double ssim = -1.0;
+    const Timing t = timed(
+        kSweepFrames,
+        [&] {
+          render::VideoWriter video(mp4, width, height, kVideoFps, settings);
+          run_frames(run, cache, setup, renderer, times, &video);
+          video.finish();
+          ssim = video.ssim();
+        },
+        overhead);
+    const double mb = static_cast<double>(std::filesystem::file_size(mp4)) / 1e6;
+    const double per_minute = mb / (kSweepFrames / kVideoFps) * 60.0;
+    rows->push_back({size, trial.preset, trial.tune.empty() ? "-" : trial.tune,
+                     std::to_string(trial.crf),
+                     trial.threads == 0 ? "auto" : std::to_string(trial.threads), fixed(t.fps, 1),
+                     fixed(t.cpu_ms, 2), fixed(t.cpu_ms - render_only.cpu_ms, 2),
+                     fixed(per_minute, 2), fixed(ssim, 4)});
+    std::cerr << "  " << size << " x264 " << trial.preset << " " << trial.tune << " crf "
+              << trial.crf << ": " << fixed(t.fps, 1) << " frames/s\n";
+  }
+  std::filesystem::remove(mp4);
+  rows->push_back({size, "(render only)", "", "", "", fixed(render_only.fps, 1),
+                   fixed(render_only.cpu_ms, 2), "", "", ""});
+}
+
+std::vector<std::vector<std::string>> encoder_table(const Run& run,
+                                                    const render::SceneCache& cache) {
+  std::vector<std::vector<std::string>> rows = {{"size", "preset", "tune", "crf", "threads", "fps",
+                                                 "cpu_ms_per_frame", "x264_cpu_ms", "MB_per_min",
+                                                 "ssim_y"}};
+  sweep_encoders(run, cache, 1280, 720,
+                 {{"ultrafast", ""},
+                  {"superfast", ""},
+                  {"veryfast", ""},
+                  {"ultrafast", "zerolatency"},
+                  {"superfast", "zerolatency"},
+                  {"veryfast", "zerolatency"},
+                  {"ultrafast", "animation"},
+                  {"superfast", "animation"},
+                  {"veryfast", "animation"},
+                  {"ultrafast", "stillimage"},
+                  {"superfast", "stillimage"},
+                  {"veryfast", "stillimage"},
+                  {"ultrafast", "zerolatency", 18},
+                  {"ultrafast", "zerolatency", 28},
+                  {"veryfast", "", 18},
+                  {"veryfast", "", 28},
+                  {"ultrafast", "zerolatency", 23, 1},
+                  {"ultrafast", "zerolatency", 23, 2},
+                  {"veryfast", "", 23, 1},
+                  {"veryfast", "", 23, 2}},
+                 &rows);
+  sweep_encoders(run, cache, 1920, 1080,
+                 {{"ultrafast", "zerolatency"},
+                  {"ultrafast", "zerolatency", 28},
+                  {"superfast", "zerolatency"},
+                  {"veryfast", ""},
+                  {"veryfast", "zerolatency"}},
+                 &rows);
   return rows;
 }
 
@@ -128,16 +338,42 @@ void bench_render(bool quick) {
   std::cerr << "  planning vcst-rcp on medium-balanced seed 1 and simulating\n";
   const Run run = simulated_run();
   const render::SceneCache cache = render::prepare_scene(run.scenario, run.plan, run.log);
+  const render::RenderOptions defaults;
   std::vector<std::vector<std::string>> rows = {
       {"size", "mode", "msaa", "frames", "fps", "cpu_ms_per_frame", "target_fps"}};
+  std::string overheads;
   for (const auto& [width, height] : std::vector<std::pair<int, int>>{{1280, 720}, {1920, 1080}}) {
-    for (auto& row : measure(run, cache, width, height, frames)) rows.push_back(std::move(row));
+    Timing overhead;
+    for (auto& row : measure(run, cache, width, height, frames, &overhead)) {
+      rows.push_back(std::move(row));
+    }
+    overheads += (overheads.empty() ? "" : ", ") + std::to_string(width) + "x" +
+                 std::to_string(height) + " " + fixed(overhead.wall_s, 2) + " s (" +
+                 fixed(overhead.cpu_s, 2) + " s CPU)";
   }
   std::cout << format_table(rows);
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
   std::cout << "scenario medium-balanced seed 1: " << run.scenario.fleet_size() << " robots, "
             << run.scenario.packages() << " goals, vcst-rcp, " << run.log.poses.size()
-            << " pose samples, " << fixed(cache.end_time, 0) << " s simulated; H.264 via ffmpeg\n"
-            << "target: >= " << fixed(kTargetFps, 0) << " frames/s at 1280x720\n";
+            << " pose samples, " << fixed(cache.end_time, 0) << " s simulated; replay frames "
+            << "(automatic speed, " << fixed(kVideoFps, 0) << " frames/s) in " << kWindows
+            << " stretches spread over the run\nH.264 via ffmpeg: x264 preset "
+            << defaults.encoder.preset
+            << (defaults.encoder.tune.empty() ? "" : " tune " + defaults.encoder.tune) << " crf "
+            << defaults.encoder.crf << "; " << ::sysconf(_SC_NPROCESSORS_ONLN)
+            << " cores, LP_NUM_THREADS " << (lp_threads != nullptr ? lp_threads : "unset")
+            << "\nrender+encode leaves out what a video costs whatever its length (starting "
+            << "ffmpeg, ffprobe's check): " << overheads
+            << "\ntargets (render+encode): >= " << fixed(target_fps(720), 0)
+            << " frames/s at 1280x720, >= " << fixed(target_fps(1080), 0)
+            << " frames/s at 1920x1080\n\n";
+  std::cout << format_table(breakdown(run, cache, frames)) << "\n";
+  if (quick) return;
+  std::cerr << "  x264 settings on " << kSweepFrames << " replay frames\n";
+  std::cout << format_table(encoder_table(run, cache)) << "x264 settings on " << kSweepFrames
+            << " replay frames (10 s of video, chosen "
+            << "as above); x264_cpu_ms = cpu_ms_per_frame minus "
+            << "rendering alone; ssim_y = x264's mean luma SSIM (computing it is included)\n";
 }
 
 }  // namespace relayfleet::cli
