@@ -44,13 +44,13 @@ void require_even_size(int width, int height, const std::string& key);
 
 /// How VideoWriter encodes (docs/renderer.md gives the measurements behind the defaults).
 struct EncoderSettings {
-  std::string preset = "veryfast";  // x264 preset, ultrafast .. placebo
-  std::string tune{};             // x264 tune (animation, stillimage, zerolatency, ...), "" = none
-  int crf = 23;                   // x264 constant rate factor, 0..51: lower = better and bigger
-  int threads = 0;                // x264 threads, 0 = x264's own choice
-  int queue_frames = 3;           // frame buffers between write() and the writer thread, >= 1
-  bool ssim = false;              // x264 measures the luma SSIM (a little slower): ssim()
-  std::string ffmpeg = "ffmpeg";  // the ffmpeg executable (looked up in PATH)
+  std::string preset = "veryfast";   // x264 preset, ultrafast .. placebo
+  std::string tune = "zerolatency";  // x264 tune (animation, stillimage, ...), "" = none
+  int crf = 23;                      // x264 constant rate factor, 0..51: lower = better, bigger
+  int threads = 0;                   // x264 threads, 0 = x264's own choice
+  int queue_frames = 3;              // frame buffers between write() and the writer thread, >= 1
+  bool ssim = false;                 // x264 measures the luma SSIM (a little slower): ssim()
+  std::string ffmpeg = "ffmpeg";     // the ffmpeg executable (looked up in PATH)
 };
 
 /// The yuv420p planes of an RGB image of even size: Y, then U and V at half resolution, BT.601

@@ -299,34 +299,23 @@ std::vector<std::vector<std::string>> encoder_table(const Run& run,
   std::vector<std::vector<std::string>> rows = {{"size", "preset", "tune", "crf", "threads", "fps",
                                                  "cpu_ms_per_frame", "x264_cpu_ms", "MB_per_min",
                                                  "ssim_y"}};
-  sweep_encoders(run, cache, 1280, 720,
-                 {{"ultrafast", ""},
-                  {"superfast", ""},
-                  {"veryfast", ""},
-                  {"ultrafast", "zerolatency"},
-                  {"superfast", "zerolatency"},
-                  {"veryfast", "zerolatency"},
-                  {"ultrafast", "animation"},
-                  {"superfast", "animation"},
-                  {"veryfast", "animation"},
-                  {"ultrafast", "stillimage"},
-                  {"superfast", "stillimage"},
-                  {"veryfast", "stillimage"},
-                  {"ultrafast", "zerolatency", 18},
-                  {"ultrafast", "zerolatency", 28},
-                  {"veryfast", "", 18},
-                  {"veryfast", "", 28},
-                  {"ultrafast", "zerolatency", 23, 1},
-                  {"ultrafast", "zerolatency", 23, 2},
-                  {"veryfast", "", 23, 1},
-                  {"veryfast", "", 23, 2}},
-                 &rows);
+  std::vector<Trial> at_720;
+  for (const char* tune : {"", "zerolatency", "animation", "stillimage"}) {
+    for (const char* preset : {"ultrafast", "superfast", "veryfast"}) {
+      at_720.push_back({preset, tune});
+    }
+  }
+  for (const char* tune : {"zerolatency", ""}) {
+    for (int crf : {18, 28}) at_720.push_back({"veryfast", tune, crf});
+    for (int threads : {1, 2}) at_720.push_back({"veryfast", tune, 23, threads});
+  }
+  sweep_encoders(run, cache, 1280, 720, at_720, &rows);
   sweep_encoders(run, cache, 1920, 1080,
                  {{"ultrafast", "zerolatency"},
-                  {"ultrafast", "zerolatency", 28},
                   {"superfast", "zerolatency"},
                   {"veryfast", ""},
-                  {"veryfast", "zerolatency"}},
+                  {"veryfast", "zerolatency"},
+                  {"veryfast", "zerolatency", 23, 2}},
                  &rows);
   return rows;
 }
