@@ -21,8 +21,12 @@ void reset_peak_rss();
 /// never stops moving; `quick`: 20 and 100 robots.
 void bench_sim(bool quick);
 
-/// Renderer frames/s, drawing alone and drawing + H.264 encoding, at 1280x720 and 1920x1080 on a
-/// simulated vcst-rcp run of medium-balanced seed 1; `quick`: 60 frames instead of 300.
+/// Replay pipeline frames/s and CPU ms per frame, drawing alone and drawing + H.264 encoding
+/// (pipelined renderer, writer thread, ffmpeg), at 1280x720 and 1920x1080 on a simulated
+/// vcst-rcp run of medium-balanced seed 1: 300 replay frames (`quick`: 60) in five stretches
+/// over the run, with the targets (render + encode >= 120 frames/s at 720p, >= 60 at 1080p)
+/// marked met or missed; then the CPU of each stage at 720p and, without `quick`, the x264
+/// settings sweep behind the default (docs/renderer.md).
 void bench_render(bool quick);
 
 /// One run's stopping rule for `bench cvrp`: a time limit (s) or, when `iterations` > 0, the

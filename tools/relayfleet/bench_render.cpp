@@ -249,16 +249,17 @@ struct Trial {
   int threads = 0;  // 0 = x264's choice
 };
 
-// The x264 settings tried for the default: each renders and encodes the same kSweepFrames
-// replay frames (10 s of video) at width x height; a table row per trial, after `rows`.
+// The x264 settings tried for the default: each renders and encodes the same `frames` replay
+// frames at width x height; a table row per trial, after `rows`.
 void sweep_encoders(const Run& run, const render::SceneCache& cache, int width, int height,
-                    const std::vector<Trial>& trials, std::vector<std::vector<std::string>>* rows) {
+                    int frames, const std::vector<Trial>& trials,
+                    std::vector<std::vector<std::string>>* rows) {
   const Setup setup = setup_for(cache, width, height);
-  const std::vector<double> times = replay_times(cache, setup, kSweepFrames);
+  const std::vector<double> times = replay_times(cache, setup, frames);
   render::SceneRenderer renderer(width, height, 0);
   run_frames(run, cache, setup, renderer, {times.front()}, nullptr);
   const Timing render_only =
-      timed(kSweepFrames, [&] { run_frames(run, cache, setup, renderer, times, nullptr); });
+      timed(frames, [&] { run_frames(run, cache, setup, renderer, times, nullptr); });
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string mp4 = temp_mp4("sweep");
   const Timing overhead = video_overhead(width, height, mp4);
@@ -271,7 +272,7 @@ void sweep_encoders(const Run& run, const render::SceneCache& cache, int width, 
     settings.ssim = true;
     double ssim = -1.0;
     const Timing t = timed(
-        kSweepFrames,
+        frames,
         [&] {
           render::VideoWriter video(mp4, width, height, kVideoFps, settings);
           run_frames(run, cache, setup, renderer, times, &video);
@@ -280,9 +281,9 @@ void sweep_encoders(const Run& run, const render::SceneCache& cache, int width, 
         },
         overhead);
     const double mb = static_cast<double>(std::filesystem::file_size(mp4)) / 1e6;
-    const double per_minute = mb / (kSweepFrames / kVideoFps) * 60.0;
-    rows->push_back({size, trial.preset, trial.tune.empty() ? "-" : trial.tune,
-                     std::to_string(trial.crf),
+    const double per_minute = mb / (frames / kVideoFps) * 60.0;
+    rows->push_back({size, std::to_string(frames), trial.preset,
+                     trial.tune.empty() ? "-" : trial.tune, std::to_string(trial.crf),
                      trial.threads == 0 ? "auto" : std::to_string(trial.threads), fixed(t.fps, 1),
                      fixed(t.cpu_ms, 2), fixed(t.cpu_ms - render_only.cpu_ms, 2),
                      fixed(per_minute, 2), fixed(ssim, 4)});
@@ -290,15 +291,15 @@ void sweep_encoders(const Run& run, const render::SceneCache& cache, int width, 
               << trial.crf << ": " << fixed(t.fps, 1) << " frames/s\n";
   }
   std::filesystem::remove(mp4);
-  rows->push_back({size, "(render only)", "", "", "", fixed(render_only.fps, 1),
-                   fixed(render_only.cpu_ms, 2), "", "", ""});
+  rows->push_back({size, std::to_string(frames), "(render only)", "", "", "",
+                   fixed(render_only.fps, 1), fixed(render_only.cpu_ms, 2), "", "", ""});
 }
 
 std::vector<std::vector<std::string>> encoder_table(const Run& run,
                                                     const render::SceneCache& cache) {
-  std::vector<std::vector<std::string>> rows = {{"size", "preset", "tune", "crf", "threads", "fps",
-                                                 "cpu_ms_per_frame", "x264_cpu_ms", "MB_per_min",
-                                                 "ssim_y"}};
+  std::vector<std::vector<std::string>> rows = {{"size", "frames", "preset", "tune", "crf",
+                                                 "threads", "fps", "cpu_ms_per_frame",
+                                                 "x264_cpu_ms", "MB_per_min", "ssim_y"}};
   std::vector<Trial> at_720;
   for (const char* tune : {"", "zerolatency", "animation", "stillimage"}) {
     for (const char* preset : {"ultrafast", "superfast", "veryfast"}) {
@@ -309,14 +310,17 @@ std::vector<std::vector<std::string>> encoder_table(const Run& run,
     for (int crf : {18, 28}) at_720.push_back({"veryfast", tune, crf});
     for (int threads : {1, 2}) at_720.push_back({"veryfast", tune, 23, threads});
   }
-  sweep_encoders(run, cache, 1280, 720, at_720, &rows);
-  sweep_encoders(run, cache, 1920, 1080,
+  sweep_encoders(run, cache, 1280, 720, kSweepFrames, at_720, &rows);
+  sweep_encoders(run, cache, 1920, 1080, kSweepFrames,
                  {{"ultrafast", "zerolatency"},
                   {"superfast", "zerolatency"},
                   {"veryfast", ""},
                   {"veryfast", "zerolatency"},
                   {"veryfast", "zerolatency", 23, 2}},
                  &rows);
+  // The --quick frames: five stretches of 12, where a lookahead pays at every cut.
+  sweep_encoders(run, cache, 1920, 1080, kQuickFrames,
+                 {{"veryfast", ""}, {"veryfast", "zerolatency"}, {"superfast", ""}}, &rows);
   return rows;
 }
 
@@ -358,11 +362,11 @@ void bench_render(bool quick) {
             << " frames/s at 1920x1080\n\n";
   std::cout << format_table(breakdown(run, cache, frames)) << "\n";
   if (quick) return;
-  std::cerr << "  x264 settings on " << kSweepFrames << " replay frames\n";
-  std::cout << format_table(encoder_table(run, cache)) << "x264 settings on " << kSweepFrames
-            << " replay frames (10 s of video, chosen "
-            << "as above); x264_cpu_ms = cpu_ms_per_frame minus "
-            << "rendering alone; ssim_y = x264's mean luma SSIM (computing it is included)\n";
+  std::cerr << "  x264 settings\n";
+  std::cout << format_table(encoder_table(run, cache))
+            << "x264 settings on replay frames chosen as above (300 = 10 s of video); "
+            << "x264_cpu_ms = cpu_ms_per_frame minus rendering alone; ssim_y = x264's mean luma "
+            << "SSIM (computing it is included)\n";
 }
 
 }  // namespace relayfleet::cli
