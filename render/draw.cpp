@@ -220,7 +220,8 @@ bool SceneRenderer::Impl::background_unchanged(const Scene& scene) {
   const std::vector<GlVertex>& v = background.vertices();
   return has_background && c.r == cached_clear.r && c.g == cached_clear.g &&
          c.b == cached_clear.b && v.size() == cached_background.size() &&
-         std::memcmp(v.data(), cached_background.data(), v.size() * sizeof(GlVertex)) == 0;
+         (v.empty() ||
+          std::memcmp(v.data(), cached_background.data(), v.size() * sizeof(GlVertex)) == 0);
 }
 
 // Issues the frame's GL work (tessellate() first) and hands it to the rasteriser.
