@@ -8,7 +8,10 @@ add_library(relayfleet_render STATIC
   handoffs.cpp
   hud_compact.cpp
   osmesa_context.cpp
+  tessellate.cpp
+  text_painter.cpp
   draw.cpp
+  subprocess.cpp
   video.cpp
   replay.cpp
 )
