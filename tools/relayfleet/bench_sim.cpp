@@ -243,9 +243,9 @@ void bench_sim(bool quick, const std::vector<int>& robots) {
   if (!robots.empty()) fleets = robots;
   std::vector<Case> cases;
   for (const bool collisions : {false, true}) {
-    for (int robots : fleets) {
+    for (const int fleet : fleets) {
       for (const std::string plan : {"hungarian-batched", "vcst-rcp", "all-moving"}) {
-        cases.push_back({robots, plan, collisions});
+        cases.push_back({fleet, plan, collisions});
       }
     }
   }

@@ -82,7 +82,7 @@ void add_render_options(CLI::App* sub, render::RenderOptions* options) {
     if (std::string(k.key) == "playback_speed") names += ",--speed";
     sub->add_option(names, options->*k.member, k.doc)->check(range_check(k.range));
   }
-  sub->add_option("--msaa", options->msaa, "multisample anti-aliasing samples (0 or 1 = off)")
+  sub->add_option("--msaa", options->msaa, "multisample anti-aliasing samples, 2-16 (0 or 1: edges smoothed in the shader instead, the default)")
       ->check(CLI::Range(0, 16));
 }
 
