@@ -90,8 +90,8 @@ void check_whole_rows(const std::string& out) {
 }
 
 // Resumes with the same command and expects the uninterrupted table, every run once.
-void check_resume_exact(const std::string& out) {
-  REQUIRE(sh(kBin + " batch " + kQuick + " -o " + out + " --threads 2 2>/dev/null") == 0);
+void check_resume_exact(const std::string& out, const std::string& config = kQuick) {
+  REQUIRE(sh(kBin + " batch " + config + " -o " + out + " --threads 2 2>/dev/null") == 0);
   CHECK(table_of(out) == reference_table());
   CHECK(lines_of(out + "/results.jsonl") == 40);
 }
@@ -125,9 +125,25 @@ TEST_CASE("batch: SIGTERM and SIGINT stop after the runs in progress and print t
   }
 }
 
+// The quick study with 1,000 pose samples per simulated second: the same table (samples only
+// observe), but runs long enough for a second signal to come while one is in progress.
+std::string slow_quick_config() {
+  std::string text = read_file(RELAYFLEET_SOURCE_DIR "/" + kQuick);
+  for (std::size_t at = 0; (at = text.find("../worlds/", at)) != std::string::npos;) {
+    text.replace(at, 3, RELAYFLEET_SOURCE_DIR "/");
+  }
+  const std::size_t at = text.find("  dt: 0.1");
+  REQUIRE(at != std::string::npos);
+  text.insert(text.find('\n', at) + 1, "  trajectory_rate: 1000\n");
+  const std::string path = temp_path("slow-quick.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
 TEST_CASE("batch: a second SIGTERM stops at once, leaving whole rows only", "[batch][slow]") {
+  const std::string config = slow_quick_config();
   const std::string out = temp_path("twice"), err = out + ".err";
-  const pid_t pid = spawn(quick_args(out), err);
+  const pid_t pid = spawn({kBin, "batch", config, "-o", out, "--threads", "2"}, err);
   wait_until([&] { return lines_of(out + "/results.jsonl") >= 2; });
   ::kill(pid, SIGTERM);
   wait_until([&] { return read_file(err).find("SIGTERM received") != std::string::npos; });
@@ -136,7 +152,8 @@ TEST_CASE("batch: a second SIGTERM stops at once, leaving whole rows only", "[ba
   INFO(read_file(err));
   CHECK_THAT(read_file(err), Contains("SIGTERM again: stopped at once"));
   check_whole_rows(out);
-  check_resume_exact(out);
+  // The samples change nothing in the table: it is the quick study's.
+  check_resume_exact(out, config);
 }
 
 TEST_CASE("batch: a stop lets every run in progress finish and journal its row", "[batch][slow]") {
