@@ -141,6 +141,8 @@ TEST_CASE("batch: replays of the first trial when asked, linked from the report"
   CHECK(fs::exists(run + "/replay.mp4"));
   CHECK(fs::exists(run + "/still.png"));
   CHECK(fs::exists(run + "/log.jsonl"));
+  // The replayed run keeps its poses (a batch drops them for every other run).
+  CHECK_THAT(read_file(run + "/log.jsonl"), Contains("{\"type\":\"poses\""));
   REQUIRE(sh(bin() + " report " + dir + "/out -o " + dir + "/report >/dev/null 2>&1") == 0);
   CHECK_THAT(read_file(dir + "/report/report.html"), Contains("replay.mp4"));
 }

@@ -220,8 +220,8 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   summary.runs = runs.size();
   summary.skipped = runs.size() - todo;
 
-  // Rows need only the summary: pose samples are not kept, so memory stays flat however long
-  // the missions.
+  // Rows need only the summary: pose samples are kept for the runs that are replayed only, so
+  // memory stays flat however long the missions.
   const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check, false};
   BatchControl no_control;
   BatchControl& control = hooks.control ? *hooks.control : no_control;
@@ -251,8 +251,11 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
         ~Running() { end(); }
       } running{control};
       const MethodRun& m = c.methods[id.method];
-      const PipelineResult r = run_pipeline(trial, m, options);
-      if (hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0) {
+      const bool replay = hooks.replay && c.replays == ReplayPolicy::kFirstTrial && t == 0;
+      PipelineOptions run_options = options;
+      run_options.keep_poses = replay;  // a replay draws the poses; a row needs none
+      const PipelineResult r = run_pipeline(trial, m, run_options);
+      if (replay) {
         try {
           hooks.replay(trial, r,
                        (std::filesystem::path(out) / "replays" / w.label / m.label).string());
