@@ -64,6 +64,14 @@ class LogSink {
   virtual void poses(const PoseSample& poses) = 0;
 };
 
+/// A sink that keeps none of the lines: for runs that need only the summary (a batch's rows, a
+/// benchmark). The poses are still sampled, so the run costs what it always does.
+class DropLines : public LogSink {
+ public:
+  void event(const SimEvent& /*event*/) override {}
+  void poses(const PoseSample& /*poses*/) override {}
+};
+
 struct SimLog {
   std::string method;  // the plan's method
   int robots = 0;

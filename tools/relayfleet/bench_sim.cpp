@@ -94,13 +94,6 @@ Plan cut_at(Plan plan, double horizon) {
   return plan;
 }
 
-// Takes the log's lines and keeps none, as a batch does: the poses are sampled all the same.
-class DropLines : public sim::LogSink {
- public:
-  void event(const sim::SimEvent& /*event*/) override {}
-  void poses(const sim::PoseSample& /*poses*/) override {}
-};
-
 struct Case {
   int robots = 0;
   std::string plan;  // a method, or "all-moving"
@@ -114,7 +107,7 @@ struct Timed {
 };
 
 Timed timed_run(const Scenario& s, const Plan& plan, const sim::SimConfig& config) {
-  DropLines drop;
+  sim::DropLines drop;
   Timed t;
   const auto t0 = Clock::now();
   t.summary = sim::simulate(s, plan, config, &drop, &t.timing).summary;

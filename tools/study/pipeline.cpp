@@ -25,13 +25,6 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   return plan;
 }
 
-/// Takes a log's lines and keeps none of them: a batch needs only the summary.
-class DropLines : public sim::LogSink {
- public:
-  void event(const sim::SimEvent& /*event*/) override {}
-  void poses(const sim::PoseSample& /*poses*/) override {}
-};
-
 }  // namespace
 
 Trial make_trial(std::string world, int index, Scenario scenario) {
@@ -51,7 +44,7 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;
-    DropLines drop;
+    sim::DropLines drop;
     r.log = sim::io::stamped(
         sim::simulate(scenario, r.plan, options.sim, options.keep_poses ? nullptr : &drop),
         scenario, r.plan);
