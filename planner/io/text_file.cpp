@@ -94,29 +94,6 @@ std::string read_text_file(const std::string& path, FileLimit limit) {
   return content;
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  std::string temp_path;
-  const int fd = create_temporary(path, &temp_path);
-  if (fd < 0) fail_io(path, "cannot write file", errno);
-  // Keep the permissions of a file being replaced; a new file gets 0666 less the umask.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd, st.st_mode & 07777);
-  bool ok = write_all(fd, content) && ::fsync(fd) == 0;
-  int error = errno;
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    error = errno;
-  }
-  if (ok && ::rename(temp_path.c_str(), path.c_str()) != 0) {
-    ok = false;
-    error = errno;
-  }
-  if (!ok) {
-    ::unlink(temp_path.c_str());
-    fail_io(path, "cannot write file", error);
-  }
-}
-
 namespace {
 
 void create_parent(const std::string& path) {
@@ -134,18 +111,25 @@ constexpr std::size_t kWriteBuffer = 1 << 20;  // bytes gathered before each wri
 
 }  // namespace
 
+void write_file_atomic(const std::string& path, const std::string& content) {
+  AtomicFileWriter file(path, /*create_folders=*/false);
+  file.write(content);
+  file.commit();
+}
+
 void write_file(const std::string& path, const std::string& content) {
   create_parent(path);
   write_file_atomic(path, content);
 }
 
-AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
-  create_parent(path_);
+AtomicFileWriter::AtomicFileWriter(std::string path, bool create_folders)
+    : path_(std::move(path)) {
+  if (create_folders) create_parent(path_);
   fd_ = create_temporary(path_, &temp_path_);
   if (fd_ < 0) fail_io(path_, "cannot write file", errno);
+  // Keep the permissions of a file being replaced; a new file gets 0666 less the umask.
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd_, st.st_mode & 07777);
-  buffer_.reserve(kWriteBuffer);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -156,8 +140,13 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::write(std::string_view bytes) {
-  buffer_.append(bytes);
-  if (buffer_.size() >= kWriteBuffer) drain();
+  if (buffer_.size() + bytes.size() < kWriteBuffer) {
+    buffer_.append(bytes);
+    return;
+  }
+  // Large pieces (a whole file at once) go straight to the file, not through the buffer.
+  drain();
+  if (!write_all(fd_, bytes)) fail(errno);
 }
 
 void AtomicFileWriter::drain() {

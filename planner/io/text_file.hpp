@@ -27,13 +27,14 @@ void write_file_atomic(const std::string& path, const std::string& content);
 void write_file(const std::string& path, const std::string& content);
 
 /// A file written piece by piece and then put in place at once: the pieces go to a temporary file
-/// next to `path` (buffered), commit() flushes it to disk and renames it over `path`; a writer
-/// destroyed uncommitted removes the temporary, so `path` never holds a partial file. Failures
-/// throw InputError{file = path} "cannot write file: <reason>" (the temporary removed).
+/// next to `path` (buffered), commit() flushes it to disk and renames it over `path` (a file
+/// replaced keeps its permissions); a writer destroyed uncommitted removes the temporary, so
+/// `path` never holds a partial file. Failures throw InputError{file = path} "cannot write
+/// file: <reason>" (the temporary removed). write_file_atomic is one write and a commit.
 class AtomicFileWriter {
  public:
-  /// Creates the parent folders when needed and opens the temporary file.
-  explicit AtomicFileWriter(std::string path);
+  /// Opens the temporary file, creating the parent folders first when `create_folders`.
+  explicit AtomicFileWriter(std::string path, bool create_folders = true);
   ~AtomicFileWriter();
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
