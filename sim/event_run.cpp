@@ -161,7 +161,7 @@ void EventRun::begin_leg(int robot) {
   motion_.push({leg.begin + leg.stop / speed, robot, MotionKind::kEnd, leg.version});
   leg.end_excess = 0.0;
   if (watch_.has_zones()) {
-    const double s = watch_.zone_exit_along(robot, leg.from, leg.to, leg.stop, &leg.end_excess);
+    const double s = watch_.zone_exit_along(robot, leg.from, leg.dir, leg.stop, &leg.end_excess);
     if (s >= 0.0) motion_.push({leg.begin + s / speed, robot, MotionKind::kZoneExit, leg.version});
   }
 }
@@ -189,12 +189,7 @@ void EventRun::end_leg(int robot, double t) {
     return;
   }
   // Out of range short of the waypoint: the robot stops where it is.
-  const std::vector<int> load = executor_.custody().carried(robot);
-  executor_.violation(robot, t, "battery_exhausted",
-                      watch_.exhausted_message(robot, at, t, executor_.run(robot).action,
-                                               executor_.current_action(robot), load),
-                      load);
-  executor_.abandon(robot, t);
+  stop_out_of_range(executor_, watch_, robot, at, t);
 }
 
 void EventRun::zone_exit(int robot, double t) {

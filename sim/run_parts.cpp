@@ -66,6 +66,15 @@ SimLog finish_log(const Scenario& scenario, const Plan& plan, const SimConfig& c
   return log;
 }
 
+void stop_out_of_range(Executor& executor, const LimitWatch& watch, int robot, Vec2 at, double t) {
+  const std::vector<int> load = executor.custody().carried(robot);
+  executor.violation(robot, t, "battery_exhausted",
+                     watch.exhausted_message(robot, at, t, executor.run(robot).action,
+                                             executor.current_action(robot), load),
+                     load);
+  executor.abandon(robot, t);
+}
+
 bool travels_clear_of_walls(const Scenario& scenario, const Plan& plan) {
   const std::vector<Vec2> workspace = geometry::counter_clockwise(scenario.workspace);
   const double margin = kWallClearance;

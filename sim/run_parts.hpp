@@ -32,6 +32,10 @@ SimLog finish_log(const Scenario& scenario, const Plan& plan, const SimConfig& c
                   Executor& executor, Recorder& recorder, const LimitWatch& watch,
                   const RunEnd& end);
 
+/// Robot `robot` used up its range at `at` (m), time t (s): a "battery_exhausted" violation
+/// with what it carries (which stays on board), and it stops for good (Executor::abandon).
+void stop_out_of_range(Executor& executor, const LimitWatch& watch, int robot, Vec2 at, double t);
+
 /// True when every travel of the plan ends where a robot can be without touching the workspace
 /// wall (its robot radius inside the boundary, or less): then no leg meets a wall, as the
 /// workspace is convex.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "sim/event_run.hpp"
 #include "sim/executor.hpp"
 #include "sim/limit_watch.hpp"
 #include "sim/motion.hpp"
@@ -10,7 +11,6 @@
 #include "sim/physics.hpp"
 #include "sim/recorder.hpp"
 #include "sim/run_parts.hpp"
-#include "sim/event_run.hpp"
 
 namespace relayfleet::sim {
 namespace {
@@ -221,14 +221,8 @@ void Run::check_zones(double t1) {
 }
 
 void Run::exhaust(int robot, double t) {
-  const std::vector<int> load = executor_.custody().carried(robot);
-  executor_.violation(
-      robot, t, "battery_exhausted",
-      watch_.exhausted_message(robot, pos_after_[robot], t, executor_.run(robot).action,
-                               executor_.current_action(robot), load),
-      load);
   commanded_[robot] = {};
-  executor_.abandon(robot, t);
+  stop_out_of_range(executor_, watch_, robot, pos_after_[robot], t);
 }
 
 void Run::jump(double t_next) {
