@@ -62,14 +62,12 @@ bool LimitWatch::leaves_zone(int robot, Vec2 p, double* excess) {
   return left;
 }
 
-double LimitWatch::zone_exit_along(int robot, Vec2 from, Vec2 to, double length,
+double LimitWatch::zone_exit_along(int robot, Vec2 from, Vec2 dir, double length,
                                    double* end_excess) const {
   *end_excess = 0.0;
   const int zone = scenario_.zone_of_robot(robot);
   if (zone < 0 || length <= 0.0) return -1.0;
   const std::vector<Vec2>& poly = scenario_.zones[zone].polygon;
-  const double full = fast_distance(to, from);
-  const Vec2 u = full > 0.0 ? (1.0 / full) * (to - from) : Vec2{};
   // Outside an edge by g(s) = g0 + slope * s at s m along the line (zone_excess is the largest
   // of these, so the stretch within the tolerance is the interval where every one is).
   double lo = 0.0;
@@ -80,7 +78,7 @@ double LimitWatch::zone_exit_along(int robot, Vec2 from, Vec2 to, double length,
     const double len = distance(a, b);
     if (len <= 0.0) continue;
     const double g0 = -cross(b - a, from - a) / len;
-    const double slope = -cross(b - a, u) / len;
+    const double slope = -cross(b - a, dir) / len;
     if (slope > 0.0) {
       hi = std::min(hi, (tolerance_ - g0) / slope);
     } else if (slope < 0.0) {
@@ -89,7 +87,7 @@ double LimitWatch::zone_exit_along(int robot, Vec2 from, Vec2 to, double length,
       hi = -1.0;
     }
   }
-  *end_excess = limits::zone_excess(scenario_.zones[zone], from + length * u);
+  *end_excess = limits::zone_excess(scenario_.zones[zone], from + length * dir);
   if (lo > hi || hi >= length) return -1.0;  // outside all along, or inside to the end
   return std::max(hi, 0.0);
 }
@@ -103,26 +101,26 @@ std::string LimitWatch::exhausted_message(int robot, Vec2 at, double t, int acti
          "; its remaining actions are abandoned, " + load_text(load);
 }
 
-std::string LimitWatch::zone_message(int robot, Vec2 at, double t, double excess, int action,
-                                     const Action* current, const std::vector<int>& load) const {
+std::string LimitWatch::zone_left_text(int robot, double t, int action,
+                                       const Action* current) const {
   return "robot " + std::to_string(robot) + " left its zone " +
          std::to_string(scenario_.zone_of_robot(robot)) + " at t = " + format_number(t) + " s" +
-         action_text(action, current) + ": at " + point_text(at) + ", " + metres(excess) +
-         " m outside (tolerance " + metres(tolerance_) + " m), " + load_text(load);
+         action_text(action, current);
 }
 
-}  // namespace relayfleet::sim
-
-namespace relayfleet::sim {
+std::string LimitWatch::zone_message(int robot, Vec2 at, double t, double excess, int action,
+                                     const Action* current, const std::vector<int>& load) const {
+  return zone_left_text(robot, t, action, current) + ": at " + point_text(at) + ", " +
+         metres(excess) + " m outside (tolerance " + metres(tolerance_) + " m), " + load_text(load);
+}
 
 std::string LimitWatch::zone_crossing_message(int robot, Vec2 at, double t, double excess,
                                               int action, const Action* current,
                                               const std::vector<int>& load) const {
-  return "robot " + std::to_string(robot) + " left its zone " +
-         std::to_string(scenario_.zone_of_robot(robot)) + " at t = " + format_number(t) + " s" +
-         action_text(action, current) + ": it crosses the zone's edge (plus the tolerance of " +
-         metres(tolerance_) + " m) at " + point_text(at) + " on a leg that ends " +
-         metres(excess) + " m outside, " + load_text(load);
+  return zone_left_text(robot, t, action, current) +
+         ": it crosses the zone's edge (plus the tolerance of " + metres(tolerance_) + " m) at " +
+         point_text(at) + " on a leg that ends " + metres(excess) + " m outside, " +
+         load_text(load);
 }
 
 }  // namespace relayfleet::sim

@@ -33,12 +33,12 @@ class LimitWatch {
   /// excursion). *excess: m outside the zone.
   bool leaves_zone(int robot, Vec2 p, double* excess);
 
-  /// For a robot moving in a straight line from `from` towards `to` (m) and stopping after
-  /// `length` m (<= |to - from|): how far along it first gets more than the tolerance outside
-  /// its zone after having been within it, or a negative value when it never does (no zone, it
+  /// For a robot moving in a straight line from `from` (m) along the unit vector `dir` and
+  /// stopping after `length` m: how far along it first gets more than the tolerance outside its
+  /// zone after having been within it, or a negative value when it never does (no zone, it
   /// stays inside, or it is outside all along). Zones are convex, so a straight line leaves a
   /// zone at most once. *end_excess: m outside the zone where the line stops.
-  double zone_exit_along(int robot, Vec2 from, Vec2 to, double length, double* end_excess) const;
+  double zone_exit_along(int robot, Vec2 from, Vec2 dir, double length, double* end_excess) const;
 
   /// The message of a "battery_exhausted" violation: robot, range, where and when it stopped,
   /// during which action (`travel`, nullptr when unknown) and what stays on board.
@@ -53,6 +53,9 @@ class LimitWatch {
                                     const Action* current, const std::vector<int>& load) const;
 
  private:
+  /// "robot R left its zone Z at t = T s during action ...", the start of both zone messages.
+  std::string zone_left_text(int robot, double t, int action, const Action* current) const;
+
   const Scenario& scenario_;
   double tolerance_;           // m
   std::vector<char> outside_;  // per robot: out of its zone at the last check
