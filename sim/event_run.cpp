@@ -39,7 +39,6 @@ struct LegState {
   double begin = 0.0;     // s
   double length = 0.0;    // m, |to - from|
   double stop = 0.0;      // m along the leg where the robot stops (<= length)
-  double odometry = 0.0;  // m on the robot's odometer at `begin`
   double end_excess = 0.0;  // m outside its zone where the leg stops
   int version = 0;        // bumps with every leg, to drop stale queue entries
   bool active = false;
@@ -79,6 +78,8 @@ class EventRun {
 
  private:
   void begin_leg(int robot);
+  /// m of the leg covered by time t (s), at most where it stops.
+  double covered(const LegState& leg, double t) const;
   Vec2 position_at(int robot, double t) const;
   void sample(double t);
   void end_leg(int robot, double t);
@@ -94,7 +95,7 @@ class EventRun {
   Executor executor_;
   LimitWatch watch_;
   std::vector<LegState> legs_;
-  std::vector<double> odometry_;  // m per robot, up to the start of its current leg
+  std::vector<double> odometry_;  // m per robot, up to the start of its current leg (if any)
   std::vector<Vec2> positions_;   // m, scratch: every robot at a sample time
   std::priority_queue<MotionEvent, std::vector<MotionEvent>, std::greater<MotionEvent>> motion_;
   double now_ = 0.0;
@@ -151,9 +152,8 @@ void EventRun::begin_leg(int robot) {
   leg.begin = run.since;
   leg.length = distance(leg.from, leg.to);
   leg.dir = leg.length > 0.0 ? (1.0 / leg.length) * (leg.to - leg.from) : Vec2{};
-  leg.odometry = odometry_[robot];
   // The battery: a robot stops where its range runs out.
-  const double left = std::max(0.0, watch_.range_left(robot, leg.odometry));
+  const double left = std::max(0.0, watch_.range_left(robot, odometry_[robot]));
   leg.stop = std::min(leg.length, left);
   leg.active = true;
   ++leg.version;
@@ -166,10 +166,14 @@ void EventRun::begin_leg(int robot) {
   }
 }
 
+double EventRun::covered(const LegState& leg, double t) const {
+  return std::clamp(scenario_.speed * (t - leg.begin), 0.0, leg.stop);
+}
+
 Vec2 EventRun::position_at(int robot, double t) const {
   const LegState& leg = legs_[robot];
   if (!leg.active) return bodies_.position(robot);
-  const double s = std::clamp(scenario_.speed * (t - leg.begin), 0.0, leg.stop);
+  const double s = covered(leg, t);
   return s >= leg.length ? leg.to : leg.from + s * leg.dir;
 }
 
@@ -182,7 +186,7 @@ void EventRun::end_leg(int robot, double t) {
   LegState& leg = legs_[robot];
   const Vec2 at = leg.stop >= leg.length ? leg.to : leg.from + leg.stop * leg.dir;
   bodies_.place(robot, at);
-  odometry_[robot] = leg.odometry + leg.stop;
+  odometry_[robot] += leg.stop;
   leg.active = false;
   if (leg.length - leg.stop <= config_.arrival_tolerance) {
     executor_.arrive(robot, t);
@@ -209,7 +213,7 @@ void EventRun::sync_all(double t) {
     LegState& leg = legs_[r];
     if (!leg.active) continue;
     const Vec2 at = position_at(r, t);
-    odometry_[r] = leg.odometry + std::clamp(scenario_.speed * (t - leg.begin), 0.0, leg.stop);
+    odometry_[r] += covered(leg, t);
     bodies_.place(r, at);
     leg.active = false;
     ++leg.version;
