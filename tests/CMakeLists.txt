@@ -28,6 +28,7 @@ add_executable(relayfleet_tests
   planner/schedule/test_retime.cpp
   planner/relay/test_relay.cpp
   planner/cvrp/test_cvrp.cpp
+  planner/cvrp/test_decompose.cpp
   render/test_render_gl.cpp
   render/test_scene.cpp
   render/test_scene_limits.cpp

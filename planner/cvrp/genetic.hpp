@@ -20,9 +20,12 @@ struct GeneticOutcome {
 };
 
 /// Runs the search on `instance` (n >= 2) until a stopping criterion of `params` holds; `start`
-/// is when solve_cvrp began (for the time limit and progress reports only).
+/// is when the time limit began (for the time limit and progress reports only). With `seed`
+/// (capacity-feasible routes covering every customer once), the search starts from those routes
+/// as well and records them as its first best, so the result never costs more than they do.
 GeneticOutcome run_genetic(const Instance& instance, const CvrpParams& params,
-                           std::chrono::steady_clock::time_point start);
+                           std::chrono::steady_clock::time_point start,
+                           const std::vector<std::vector<int>>* seed = nullptr);
 
 /// Ordered crossover (OX): child keeps a[start..end] (cyclic) in place and fills the other
 /// positions with the remaining customers in b's order, starting after end.

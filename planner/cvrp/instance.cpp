@@ -70,8 +70,9 @@ void fill_matrix(const CvrpProblem& problem, Instance* instance) {
 void fill_neighbours(int granular_size, Instance* instance) {
   const int n = instance->n;
   const int k = std::min(granular_size, n - 1);
-  std::vector<std::vector<char>> linked(n + 1);
-  for (int c = 1; c <= n; ++c) linked[c].assign(n + 1, 0);
+  // linked[c]: c's k nearest and every customer that has c among its k nearest (O(n * k)
+  // memory; a flag matrix would be (n + 1)^2).
+  std::vector<std::vector<int>> linked(n + 1);
   std::vector<std::pair<double, int>> order;
   for (int c = 1; c <= n; ++c) {
     order.clear();
@@ -80,16 +81,16 @@ void fill_neighbours(int granular_size, Instance* instance) {
     }
     std::partial_sort(order.begin(), order.begin() + k, order.end());
     for (int i = 0; i < k; ++i) {
-      linked[c][order[i].second] = 1;
-      linked[order[i].second][c] = 1;
+      linked[c].push_back(order[i].second);
+      linked[order[i].second].push_back(c);
     }
   }
   instance->neighbours.assign(n + 1, {});
   for (int c = 1; c <= n; ++c) {
+    std::sort(linked[c].begin(), linked[c].end());
+    linked[c].erase(std::unique(linked[c].begin(), linked[c].end()), linked[c].end());
     order.clear();
-    for (int o = 1; o <= n; ++o) {
-      if (linked[c][o]) order.emplace_back(instance->d(c, o), o);
-    }
+    for (int o : linked[c]) order.emplace_back(instance->d(c, o), o);
     std::sort(order.begin(), order.end());
     for (const auto& [unused, o] : order) instance->neighbours[c].push_back(o);
   }
@@ -110,6 +111,8 @@ void fill_polar_angles(const CvrpProblem& problem, Instance* instance) {
 }
 
 }  // namespace
+
+void check_problem_sizes(const CvrpProblem& problem) { check_sizes(problem); }
 
 Instance build_instance(const CvrpProblem& problem, int granular_size) {
   check_sizes(problem);

@@ -33,4 +33,8 @@ struct Instance {
 /// symmetric). Throws std::invalid_argument on a malformed problem (see solve_cvrp).
 Instance build_instance(const CvrpProblem& problem, int granular_size);
 
+/// The checks of build_instance that need no distance matrix: sizes, demands, capacity. Throws
+/// std::invalid_argument like build_instance.
+void check_problem_sizes(const CvrpProblem& problem);
+
 }  // namespace relayfleet::cvrp

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "planner/cvrp/decompose.hpp"
 #include "planner/cvrp/genetic.hpp"
 #include "planner/cvrp/instance.hpp"
 
@@ -35,6 +37,31 @@ void check_params(const CvrpParams& params) {
   require(params.repair_probability >= 0.0 && params.repair_probability <= 1.0,
           "repair_probability must be in [0, 1]");
   require(params.split_load_factor >= 1.0, "split_load_factor must be >= 1");
+  require(params.decomposition_threshold >= 0 && params.region_size >= 2 &&
+              params.region_iterations >= 1 && params.decomposition_stale_rounds >= 1,
+          "decomposition_threshold must be >= 0, region_size >= 2, region_iterations and "
+          "decomposition_stale_rounds >= 1");
+}
+
+// Large instances: no (n + 1)^2 matrix; a sweep start improved region by region.
+CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
+                       std::chrono::steady_clock::time_point start) {
+  check_problem_sizes(problem);
+  CvrpResult result;
+  for (int c = 1; c <= problem.num_customers; ++c) {
+    if (problem.demand[c] > problem.capacity) {
+      result.status = CvrpStatus::kInfeasible;
+      return result;
+    }
+  }
+  DecompositionOutcome outcome = solve_by_regions(problem, sweep_routes(problem), params, start);
+  result.solution.routes = std::move(outcome.routes);
+  result.iterations = outcome.iterations;
+  result.restarts = outcome.rounds;
+  if (outcome.timed_out) result.status = CvrpStatus::kTimeLimit;
+  result.solution.cost = solution_cost(problem, result.solution);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 }  // namespace
@@ -42,6 +69,7 @@ void check_params(const CvrpParams& params) {
 CvrpResult solve_cvrp(const CvrpProblem& problem, const CvrpParams& params) {
   const auto start = std::chrono::steady_clock::now();
   check_params(params);
+  if (use_decomposition(problem, params)) return solve_large(problem, params, start);
   const Instance instance = build_instance(problem, params.granular_size);
   CvrpResult result;
   if (instance.max_demand > instance.capacity) {

@@ -64,6 +64,18 @@ struct CvrpParams {
   // Split decodes routes up to this multiple of the capacity (excess is penalised, not barred).
   double split_load_factor = 1.5;
 
+  // Large instances (planner/cvrp/decompose.hpp): with more than `decomposition_threshold`
+  // customers and known coordinates, the search starts from a sweep and improves one region of
+  // about `region_size` customers at a time (routes grouped by the polar angle of their
+  // barycentres, the grouping shifted every round), each region by this same genetic search
+  // for `region_iterations` iterations, seeded with its current routes. Without a time limit
+  // it stops after `decomposition_stale_rounds` rounds in a row without improvement, or when
+  // max_iterations region iterations are spent. 0 = never decompose.
+  int decomposition_threshold = 600;
+  int region_size = 250;
+  long long region_iterations = 1000;
+  int decomposition_stale_rounds = 4;
+
   // Progress reporting (never printed by the solver): called on every improvement of the best
   // feasible solution and every `progress_interval` iterations. Must not throw.
   std::function<void(const CvrpProgress&)> on_progress;
@@ -81,7 +93,7 @@ struct CvrpResult {
   CvrpStatus status = CvrpStatus::kOk;
   CvrpSolution solution;     // best feasible solution found (empty when infeasible)
   long long iterations = 0;  // genetic iterations done
-  int restarts = 0;          // population restarts
+  int restarts = 0;          // population restarts (decomposition: rounds over the regions)
   double seconds = 0.0;      // wall clock (s); informative only
 };
 

@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "planner/core/error.hpp"
+#include "planner/core/vec2.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/io/cvrplib.hpp"
 #include "planner/io/text_file.hpp"
@@ -28,6 +30,10 @@ constexpr double kTargetLargeGap = 3.0;  // %, wanted gap of each large instance
 constexpr double kQuickSeconds = 2.0;    // s, time limit with --quick
 constexpr std::uint64_t kSeed = 1;       // the solver's seed for every run
 const std::vector<std::string> kLargeInstances = {"X-n502-k39", "X-n1001-k43"};
+const std::string kGeneratedPrefix = "generated:";  // --data generated:N
+// Reference costs of the generated instances: the best this solver found (seed 1, a 600 s time
+// limit, `bench cvrp --data generated:N --seconds 600`); 0 = none yet (gap shown as 0).
+const std::map<int, double> kGeneratedBest = {};
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> fields;
@@ -78,8 +84,58 @@ struct Instance {
   double bks = 0.0;  // best-known cost
 };
 
-// Every .vrp file of `dir` with at most `max_customers` customers, smallest first.
+// A uniform random instance: customers and depot (centre) in a 1000 x 1000 square, demands
+// 1..100, capacity 1000 (about 18 customers a route), EUC_2D rounded distances as CVRPLIB's X
+// set. Its reference cost is the best this solver found (kGeneratedBest), not a published one.
+Instance generated_instance(int customers) {
+  Instance in;
+  in.name = "G-n" + std::to_string(customers);
+  cvrp::CvrpProblem& p = in.data.problem;
+  p.num_customers = customers;
+  p.capacity = 1000;
+  std::mt19937_64 rng(20261212);
+  std::uniform_int_distribution<int> coordinate(0, 1000), demand(1, 100);
+  p.coordinates.push_back(Vec2{500.0, 500.0});
+  p.demand.push_back(0);
+  for (int c = 1; c <= customers; ++c) {
+    const double x = coordinate(rng), y = coordinate(rng);
+    p.coordinates.push_back(Vec2{x, y});
+    p.demand.push_back(demand(rng));
+  }
+  p.distance_fn = [points = p.coordinates](int i, int j) {
+    return io::cvrplib_euc_2d(points[i], points[j]);
+  };
+  const auto it = kGeneratedBest.find(customers);
+  in.bks = it == kGeneratedBest.end() ? 0.0 : it->second;
+  return in;
+}
+
+// Every .vrp file of `dir` with at most `max_customers` customers, smallest first; `dir` may
+// also be one .vrp file (its best-known cost read from bks.csv beside it) or "generated:N".
 std::vector<Instance> read_instances(const std::string& dir, int max_customers) {
+  if (dir.rfind(kGeneratedPrefix, 0) == 0) {
+    const std::string count = dir.substr(kGeneratedPrefix.size());
+    char* end = nullptr;
+    const long customers = std::strtol(count.c_str(), &end, 10);
+    if (end == count.c_str() || *end != '\0' || customers < 2 || customers > 100000) {
+      throw InputError({dir, 0, 0, "--data"},
+                       "expected generated:N with N customers in 2..100000, not '" + dir + "'");
+    }
+    return {generated_instance(static_cast<int>(customers))};
+  }
+  if (std::filesystem::path(dir).extension() == ".vrp" && std::filesystem::is_regular_file(dir)) {
+    const std::filesystem::path file(dir);
+    const std::string bks_path = (file.parent_path() / "bks.csv").string();
+    const std::map<std::string, double> bks = read_bks(bks_path);
+    Instance in;
+    in.name = file.stem().string();
+    in.data = io::read_cvrplib_instance(dir);
+    const auto it = bks.find(in.name);
+    if (it == bks.end())
+      throw InputError({bks_path, 0, 0, in.name}, "no best-known cost for this instance");
+    in.bks = it->second;
+    return {std::move(in)};
+  }
   if (!std::filesystem::is_directory(dir)) {
     throw InputError({dir, 0, 0, "--data"},
                      "expected a directory of CVRPLIB .vrp files and bks.csv");
@@ -129,7 +185,8 @@ double solve_and_report(const Instance& in, const CvrpBudget& budget,
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool valid = result.status != cvrp::CvrpStatus::kInfeasible &&
                      cvrp::validate_solution(in.data.problem, result.solution).empty();
-  const double gap = 100.0 * (result.solution.cost - in.bks) / in.bks;
+  const double gap =
+      in.bks > 0.0 ? 100.0 * (result.solution.cost - in.bks) / in.bks : 0.0;
   rows->push_back({in.name, std::to_string(in.data.problem.num_customers), budget_label(budget),
                    fixed(result.solution.cost, 0), fixed(in.bks, 0), fixed(gap, 3),
                    std::to_string(result.iterations), fixed(wall, 2), valid ? "ok" : "INVALID"});
