@@ -181,8 +181,18 @@ DecompositionOutcome solve_by_regions(const CvrpProblem& problem, Routes initial
       }
       region_params.seed = params.seed + 7919ULL * static_cast<unsigned long long>(round) +
                            static_cast<unsigned long long>(g) + 1;
+      // Under a time limit, a region gets at most an even share of what is left for the rest of
+      // this round and one more round, so a round never ends with regions untouched.
+      Clock::time_point region_start = start;
+      if (params.time_limit_seconds > 0.0) {
+        const double left = params.time_limit_seconds -
+                            std::chrono::duration<double>(Clock::now() - start).count();
+        const std::size_t shares = 2 * regions.size() - g;
+        region_start = Clock::now();
+        region_params.time_limit_seconds = std::max(1e-3, left / static_cast<double>(shares));
+      }
       long long spent = 0;
-      Routes improved = improve_region(problem, region, region_params, start, &spent);
+      Routes improved = improve_region(problem, region, region_params, region_start, &spent);
       outcome.iterations += spent;
       merged.insert(merged.end(), improved.begin(), improved.end());
     }

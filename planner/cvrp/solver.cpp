@@ -43,6 +43,10 @@ void check_params(const CvrpParams& params) {
           "decomposition_stale_rounds >= 1");
 }
 
+// Above this many customers the whole-instance start is skipped: its (n + 1)^2 matrix would be
+// over 70 MB and a generation takes seconds.
+constexpr int kGlobalStartLimit = 3000;
+
 // Large instances: no (n + 1)^2 matrix; a sweep start improved region by region.
 CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
                        std::chrono::steady_clock::time_point start) {
@@ -54,7 +58,23 @@ CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
       return result;
     }
   }
-  DecompositionOutcome outcome = solve_by_regions(problem, sweep_routes(problem), params, start);
+  Routes initial;
+  long long global_iterations = 0;
+  if (params.time_limit_seconds > 0.0 && params.global_share > 0.0 &&
+      problem.num_customers <= kGlobalStartLimit) {
+    // The whole-instance search for a share of the time gives the regions a better start.
+    CvrpParams global = params;
+    global.time_limit_seconds = params.global_share * params.time_limit_seconds;
+    global.on_progress = nullptr;
+    const Instance instance = build_instance(problem, params.granular_size);
+    const GeneticOutcome outcome = run_genetic(instance, global, start);
+    initial = outcome.best.routes;
+    global_iterations = outcome.iterations;
+  } else {
+    initial = sweep_routes(problem);
+  }
+  DecompositionOutcome outcome = solve_by_regions(problem, std::move(initial), params, start);
+  outcome.iterations += global_iterations;
   result.solution.routes = std::move(outcome.routes);
   result.iterations = outcome.iterations;
   result.restarts = outcome.rounds;

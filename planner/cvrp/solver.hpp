@@ -75,6 +75,9 @@ struct CvrpParams {
   int region_size = 250;
   long long region_iterations = 1000;
   int decomposition_stale_rounds = 4;
+  // Under a time limit, up to 3,000 customers: this share of it goes to the whole-instance
+  // search first, whose best solution is the regions' start (instead of the sweep).
+  double global_share = 0.0;
 
   // Progress reporting (never printed by the solver): called on every improvement of the best
   // feasible solution and every `progress_interval` iterations. Must not throw.

@@ -166,6 +166,19 @@ TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged 
   CHECK(c.solution.cost < cost_of(problem, relayfleet::cvrp::sweep_routes(problem)));
 }
 
+TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays valid",
+          "[cvrp]") {
+  const CvrpProblem problem = random_problem(23, 620, 30, 200);
+  CvrpParams params;
+  params.seed = 3;
+  params.time_limit_seconds = 1.0;
+  params.global_share = 0.3;
+  params.region_iterations = 30;
+  const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, params);
+  CHECK(result.status == CvrpStatus::kTimeLimit);
+  CHECK(validate_solution(problem, result.solution).empty());
+}
+
 TEST_CASE("cvrp decomposition: only large instances with coordinates take it", "[cvrp]") {
   CvrpParams params;
   CvrpProblem problem = random_problem(1, params.decomposition_threshold, 30, 200);
