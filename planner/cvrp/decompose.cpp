@@ -79,7 +79,8 @@ std::vector<std::vector<int>> group_routes(const CvrpProblem& problem, const Rou
   for (int r = 0; r < count; ++r) {
     Vec2 sum;
     for (int c : routes[r]) sum = sum + problem.coordinates[c];
-    const Vec2 centre = (1.0 / static_cast<double>(std::max<std::size_t>(1, routes[r].size()))) * sum;
+    const Vec2 centre =
+        (1.0 / static_cast<double>(std::max<std::size_t>(1, routes[r].size()))) * sum;
     order.emplace_back(angle_of(problem, centre), r);
   }
   std::sort(order.begin(), order.end());
@@ -138,7 +139,8 @@ Routes improve_region(const CvrpProblem& problem, const Routes& region, const Cv
     for (int c : route) global.push_back(ids[c]);
   }
   // The seed is the search's first best, so this holds; kept as a guard on the merge.
-  if (!outcome.found || routes_cost(problem, result) > routes_cost(problem, region) + kImprovement) {
+  if (!outcome.found ||
+      routes_cost(problem, result) > routes_cost(problem, region) + kImprovement) {
     return region;
   }
   return result;
@@ -165,8 +167,8 @@ DecompositionOutcome solve_by_regions(const CvrpProblem& problem, Routes initial
     // Routes per region, then a shift of a third of that per round: borders move each round and
     // come back every three rounds (with other random seeds).
     const int count = static_cast<int>(outcome.routes.size());
-    const int per_region =
-        std::max(1, static_cast<int>(std::lround(static_cast<double>(params.region_size) * count / n)));
+    const int per_region = std::max(
+        1, static_cast<int>(std::lround(static_cast<double>(params.region_size) * count / n)));
     const int offset = round * std::max(1, (per_region + 2) / 3);
     const std::vector<std::vector<int>> regions =
         group_routes(problem, outcome.routes, params.region_size, offset);
@@ -185,8 +187,8 @@ DecompositionOutcome solve_by_regions(const CvrpProblem& problem, Routes initial
       // this round and one more round, so a round never ends with regions untouched.
       Clock::time_point region_start = start;
       if (params.time_limit_seconds > 0.0) {
-        const double left = params.time_limit_seconds -
-                            std::chrono::duration<double>(Clock::now() - start).count();
+        const double left =
+            params.time_limit_seconds - std::chrono::duration<double>(Clock::now() - start).count();
         const std::size_t shares = 2 * regions.size() - g;
         region_start = Clock::now();
         region_params.time_limit_seconds = std::max(1e-3, left / static_cast<double>(shares));

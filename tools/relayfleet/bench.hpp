@@ -39,7 +39,9 @@ struct CvrpBudget {
 };
 
 /// CVRP solver cost, gap to the best-known solution and wall time for every instance in
-/// `data_dir` (its .vrp files, best-known costs in bks.csv) under each budget (empty = 10 s and
+/// `data_dir` (its .vrp files, best-known costs in bks.csv; or one .vrp file with bks.csv beside
+/// it; or "generated:N", a uniform instance of N customers whose reference is the best this
+/// solver found in 600 s) under each budget (empty = 10 s and
 /// 60 s, or 2 s with `quick`); `quick` also keeps only instances of up to 200 customers. Then the
 /// mean gap of those small instances per budget and the gaps of X-n502-k39 and X-n1001-k43 at the
 /// largest budget, beside their targets (docs/cvrp.md). Throws InputError for a missing or bad

@@ -32,8 +32,9 @@ constexpr std::uint64_t kSeed = 1;       // the solver's seed for every run
 const std::vector<std::string> kLargeInstances = {"X-n502-k39", "X-n1001-k43"};
 const std::string kGeneratedPrefix = "generated:";  // --data generated:N
 // Reference costs of the generated instances: the best this solver found (seed 1, a 600 s time
-// limit, `bench cvrp --data generated:N --seconds 600`); 0 = none yet (gap shown as 0).
-const std::map<int, double> kGeneratedBest = {};
+// limit, `bench cvrp --data generated:N --seconds 600`, under load on 2 shared cores); a size
+// without one shows a gap of 0.
+const std::map<int, double> kGeneratedBest = {{10000, 443473.0}};
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> fields;
@@ -185,8 +186,7 @@ double solve_and_report(const Instance& in, const CvrpBudget& budget,
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool valid = result.status != cvrp::CvrpStatus::kInfeasible &&
                      cvrp::validate_solution(in.data.problem, result.solution).empty();
-  const double gap =
-      in.bks > 0.0 ? 100.0 * (result.solution.cost - in.bks) / in.bks : 0.0;
+  const double gap = in.bks > 0.0 ? 100.0 * (result.solution.cost - in.bks) / in.bks : 0.0;
   rows->push_back({in.name, std::to_string(in.data.problem.num_customers), budget_label(budget),
                    fixed(result.solution.cost, 0), fixed(in.bks, 0), fixed(gap, 3),
                    std::to_string(result.iterations), fixed(wall, 2), valid ? "ok" : "INVALID"});

@@ -70,8 +70,7 @@ TEST_CASE("cvrp decomposition: the sweep start is feasible and covers every cust
   CHECK(routes.size() >= 900 * 15 / 200);  // at least the demand bound (mean demand 15.5)
 }
 
-TEST_CASE("cvrp decomposition: regions hold every route exactly once, for every offset",
-          "[cvrp]") {
+TEST_CASE("cvrp decomposition: regions hold every route exactly once, for every offset", "[cvrp]") {
   const CvrpProblem problem = random_problem(5, 800, 30, 200);
   const Routes routes = relayfleet::cvrp::sweep_routes(problem);
   for (int offset : {0, 1, 3, 7, 100}) {
@@ -131,11 +130,11 @@ TEST_CASE("cvrp decomposition: improving a region never worsens it and keeps its
   Routes region;
   for (int r : regions[0]) region.push_back(routes[r]);
   long long iterations = 0;
-  const Routes once = relayfleet::cvrp::improve_region(problem, region, params,
-                                                       std::chrono::steady_clock::now(), &iterations);
+  const Routes once = relayfleet::cvrp::improve_region(
+      problem, region, params, std::chrono::steady_clock::now(), &iterations);
   params.seed = 5;
-  const Routes twice = relayfleet::cvrp::improve_region(problem, once, params,
-                                                        std::chrono::steady_clock::now(), &iterations);
+  const Routes twice = relayfleet::cvrp::improve_region(
+      problem, once, params, std::chrono::steady_clock::now(), &iterations);
   CHECK(cost_of(problem, twice) <= cost_of(problem, once));
 }
 
@@ -166,8 +165,7 @@ TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged 
   CHECK(c.solution.cost < cost_of(problem, relayfleet::cvrp::sweep_routes(problem)));
 }
 
-TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays valid",
-          "[cvrp]") {
+TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays valid", "[cvrp]") {
   const CvrpProblem problem = random_problem(23, 620, 30, 200);
   CvrpParams params;
   params.seed = 3;
