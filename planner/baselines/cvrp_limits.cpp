@@ -61,12 +61,21 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
   std::vector<Trip> trips;
   Schedule all;
   all.trips_of.assign(s.fleet_size(), {});
-  for (const Group& g : group_by_zone(s, why, ret)) {
+  const std::vector<Group> groups = group_by_zone(s, why, ret);
+  int solves_left = static_cast<int>(
+      std::count_if(groups.begin(), groups.end(), [](const Group& g) { return !g.packages.empty(); }));
+  // The groups' solves share the call's time: each gets an even share of what is left.
+  SearchClock call_clock(p.time_limit);
+  for (const Group& g : groups) {
     if (g.packages.empty()) continue;
     std::vector<Vec2> goals;
     for (int k : g.packages) goals.push_back(s.goals[k]);
     const Scenario sub = part_scenario(s, s.depot, g.robots, std::move(goals), true, s.deadline);
-    std::vector<Trip> own = solve_trips(sub, p);
+    CvrpMethodParams gp = p;
+    gp.time_limit = call_clock.limited() ? call_clock.share(solves_left) : 0.0;
+    gp.time_limit = solve_time_limit(gp, solves_left);  // and within the method's clock
+    --solves_left;
+    std::vector<Trip> own = solve_trips(sub, gp);
     bool met = true;
     Schedule sch = assign_trips(sub, own, p, target, &met);
     for (int k : repair_schedule(sub, ret, &own, &sch)) unserved.push_back(g.packages[k]);

@@ -49,6 +49,12 @@ Scenario part_scenario(const Scenario& s, Vec2 depot, const std::vector<int>& ro
   return sub;
 }
 
+double solve_time_limit(const CvrpMethodParams& p, int solves) {
+  if (p.clock == nullptr || !p.clock->limited()) return p.time_limit;
+  const double share = p.clock->share(solves);
+  return p.time_limit > 0.0 ? std::min(p.time_limit, share) : share;
+}
+
 std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
                                            const std::vector<int>& demand, int capacity,
                                            const CvrpMethodParams& p) {
@@ -65,8 +71,15 @@ std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& 
   cp.seed = p.seed;
   cp.max_iterations_without_improvement = p.iterations;
   cp.restart_after = p.iterations;
-  cp.time_limit_seconds = p.time_limit;
+  cp.time_limit_seconds = solve_time_limit(p, 1);
+  if (p.clock != nullptr && p.clock->reporting()) {
+    SearchClock* clock = p.clock;
+    cp.on_progress = [clock](const cvrp::CvrpProgress& progress) {
+      clock->report("route solver", progress.best_cost);
+    };
+  }
   const cvrp::CvrpResult r = cvrp::solve_cvrp(prob, cp);
+  if (r.status == cvrp::CvrpStatus::kTimeLimit && p.clock != nullptr) p.clock->note_stopped_by_time();
   std::vector<std::vector<int>> routes;
   if (r.status == cvrp::CvrpStatus::kInfeasible || !cvrp::validate_solution(prob, r.solution).empty()) {
     return routes;

@@ -6,6 +6,7 @@
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/core/search_clock.hpp"
 
 namespace relayfleet::baselines {
 
@@ -20,7 +21,12 @@ struct CvrpMethodParams {
   double max_makespan = 0.0;           // s, 0 = none; more robots are used until it is met
   std::uint64_t seed = 1;              // route solver seed
   long long iterations = 5000;         // solver iterations without improvement (deterministic)
-  double time_limit = 0.0;             // s of solver wall time, 0 = none (then deterministic)
+  // s of route-solver wall time for this call (plan_cvrp: all its solves together; solve_routes:
+  // the one solve); 0 = what the clock has left, none without a clock or a limit on it.
+  double time_limit = 0.0;
+  // The method's budget (docs/method.md "Budgets"): no solve outlasts it, each hears of the
+  // best cost as it goes and notes on it when the time stopped it. Null = no clock.
+  SearchClock* clock = nullptr;
 };
 
 /// Multi-trip capacitated routing from the depot. Status is kInfeasible when max_makespan cannot

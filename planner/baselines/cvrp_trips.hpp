@@ -32,6 +32,10 @@ Trip make_trip(const Scenario& scenario, std::vector<int> packages);
 Scenario part_scenario(const Scenario& scenario, Vec2 depot, const std::vector<int>& robots,
                        std::vector<Vec2> goals, bool with_ranges, double deadline);
 
+/// The time limit of a route solve: params.time_limit, but no more than an even share of what the
+/// clock has left when `solves` (>= 1) solves, this one included, are still to come; 0 = none.
+double solve_time_limit(const CvrpMethodParams& params, int solves);
+
 /// Closed routes from `depot` through `points` (point i demands demand[i] packages, each at most
 /// `capacity`) by the route solver, each a list of point indices; empty when the solver ends
 /// without a feasible solution (a small iteration budget can, with many points on one spot).

@@ -57,6 +57,12 @@ enum class PlanStatus { kOk, kInfeasible, kTimeout };
 const char* to_string(PlanStatus status);
 bool parse_plan_status(const std::string& name, PlanStatus* status);
 
+/// What a method was allowed and why it stopped (docs/method.md "Budgets").
+struct PlanBudget {
+  double time_limit = 0.0;  // s of planning wall time the method had, 0 = none
+  std::string stopped;      // "converged", "time_limit" or "complete" (no search); "" = unknown
+};
+
 struct Plan {
   std::string method;
   ParamList params;                 // resolved parameters, in declaration order
@@ -69,7 +75,9 @@ struct Plan {
   std::vector<Vec2> generators;     // Voronoi generators of the cells, m (relay methods only)
   std::vector<int> cell_robot;      // robot serving the cell of generator c (relay methods only)
   Predictions predicted;
-  double planner_seconds = 0.0;     // s, wall clock; the only field that varies between runs
+  PlanBudget budget;
+  double planner_seconds = 0.0;     // s, wall clock; with budget.stopped "time_limit" the plan
+                                    // itself depends on machine speed too
 };
 
 }  // namespace relayfleet

@@ -1,6 +1,7 @@
 #include "planner/io/method_params.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "planner/io/fields.hpp"
 
@@ -18,6 +19,17 @@ ParamValue read_value(const methods::ParamSpec& spec, const Document& doc, const
                         static_cast<long long>(std::min(spec.max, kLimit)));
     }
     case methods::ParamType::kDouble:
+      if (!spec.choices.empty() && node.kind == DocKind::kString) {
+        // A word the parameter takes beside numbers (e.g. "auto"), or a number written as text.
+        if (std::find(spec.choices.begin(), spec.choices.end(), node.text) != spec.choices.end()) {
+          return node.text;
+        }
+        char* end = nullptr;
+        std::strtod(node.text.c_str(), &end);
+        if (node.text.empty() || *end != '\0') {
+          fail(doc, node, path, *methods::check_param_value(spec, ParamValue(std::string(node.text))));
+        }
+      }
       return as_double(doc, node, path, spec.min, spec.max);
     case methods::ParamType::kChoice:
       if (node.kind == DocKind::kObject || node.kind == DocKind::kArray) {

@@ -90,6 +90,9 @@ std::string plan_to_json(const Plan& plan) {
   j["status"] = to_string(plan.status);
   if (!plan.reason.empty()) j["reason"] = plan.reason;
   if (!plan.unserved.empty()) j["unserved"] = plan.unserved;
+  if (!plan.budget.stopped.empty()) {
+    j["budget"] = {{"time_limit", plan.budget.time_limit}, {"stopped", plan.budget.stopped}};
+  }
   j["planner_seconds"] = plan.planner_seconds;
   j["predicted"] = predictions_json(plan.predicted);
   j["relays"] = points_json(plan.relays);
@@ -113,7 +116,7 @@ std::string plan_to_json(const Plan& plan) {
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
   const Fields f(doc, doc.root, "",
-                 {"format", "version", "method", "params", "status", "reason", "unserved", "planner_seconds", "predicted",
+                 {"format", "version", "method", "params", "status", "reason", "unserved", "budget", "planner_seconds", "predicted",
                   "relays", "trunk", "generators", "cell_robot", "timelines"});
   Plan plan;
   plan.method = as_string(doc, f.required("method"), "method");
@@ -128,6 +131,17 @@ Plan plan_from_doc(const Document& doc) {
   }
   f.read("reason", &plan.reason);
   if (f.optional("unserved") != nullptr) plan.unserved = f.integers("unserved");
+  if (const DocNode* b = f.optional("budget")) {
+    const Fields bf(doc, *b, "budget", {"time_limit", "stopped"});
+    plan.budget.time_limit =
+        as_double(doc, bf.required("time_limit"), bf.path_of("time_limit"), 0.0, 1e9);
+    const DocNode& stopped = bf.required("stopped");
+    plan.budget.stopped = as_string(doc, stopped, bf.path_of("stopped"));
+    if (plan.budget.stopped != "converged" && plan.budget.stopped != "time_limit" &&
+        plan.budget.stopped != "complete") {
+      fail(doc, stopped, bf.path_of("stopped"), "expected converged, time_limit or complete");
+    }
+  }
   if (const DocNode* t = f.optional("planner_seconds")) {
     plan.planner_seconds = as_double(doc, *t, "planner_seconds");
   }

@@ -30,6 +30,12 @@ ParamSpec double_param(std::string name, double default_value, double min, doubl
   return {std::move(name), ParamType::kDouble, default_value, std::move(doc), {}, min, max};
 }
 
+ParamSpec double_or_word_param(std::string name, ParamValue default_value, double min, double max,
+                               std::vector<std::string> words, std::string doc) {
+  return {std::move(name), ParamType::kDouble, std::move(default_value), std::move(doc),
+          std::move(words), min, max};
+}
+
 ParamSpec choice_param(std::string name, std::string default_value,
                        std::vector<std::string> choices, std::string doc) {
   return {std::move(name), ParamType::kChoice, std::move(default_value), std::move(doc),
@@ -51,9 +57,16 @@ std::optional<std::string> check_param_value(const ParamSpec& spec, const ParamV
       return std::nullopt;
     }
     case ParamType::kDouble: {
+      const std::string* word = std::get_if<std::string>(&value);
+      if (word != nullptr &&
+          std::find(spec.choices.begin(), spec.choices.end(), *word) != spec.choices.end()) {
+        return std::nullopt;
+      }
       const double* d = std::get_if<double>(&value);
       if (d == nullptr || !std::isfinite(*d) || *d < spec.min || *d > spec.max) {
-        return "expected a number" + range_text(spec) + got;
+        std::string words;
+        for (const auto& c : spec.choices) words += " or " + c;
+        return "expected a number" + range_text(spec) + words + got;
       }
       return std::nullopt;
     }
@@ -86,6 +99,11 @@ long long ParamValues::get_int(const std::string& key) const {
 }
 
 double ParamValues::get_double(const std::string& key) const { return std::get<double>(raw(key)); }
+
+bool ParamValues::is_word(const std::string& key, const std::string& word) const {
+  const std::string* s = std::get_if<std::string>(&raw(key));
+  return s != nullptr && *s == word;
+}
 
 const std::string& ParamValues::get_string(const std::string& key) const {
   return std::get<std::string>(raw(key));

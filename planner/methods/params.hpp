@@ -19,7 +19,7 @@ struct ParamSpec {
   ParamType type = ParamType::kDouble;
   ParamValue default_value;          // of the declared type (kChoice: a std::string)
   std::string doc;                   // one line with units
-  std::vector<std::string> choices;  // kChoice only
+  std::vector<std::string> choices;  // kChoice: the words; kDouble: words taken beside numbers
   double min = -std::numeric_limits<double>::infinity();  // inclusive, kInt/kDouble
   double max = std::numeric_limits<double>::infinity();   // inclusive, kInt/kDouble
 };
@@ -29,6 +29,9 @@ ParamSpec int_param(std::string name, long long default_value, double min, doubl
                     std::string doc);
 ParamSpec double_param(std::string name, double default_value, double min, double max,
                        std::string doc);
+/// A number or one of `words` (e.g. a time limit that is "auto" or seconds).
+ParamSpec double_or_word_param(std::string name, ParamValue default_value, double min, double max,
+                               std::vector<std::string> words, std::string doc);
 ParamSpec choice_param(std::string name, std::string default_value,
                        std::vector<std::string> choices, std::string doc);
 
@@ -45,6 +48,8 @@ class ParamValues {
   long long get_int(const std::string& key) const;
   double get_double(const std::string& key) const;
   const std::string& get_string(const std::string& key) const;
+  /// True when `key` holds the word `word` (a double_or_word_param given a word).
+  bool is_word(const std::string& key, const std::string& word) const;
   const ParamList& list() const { return values_; }
 
  private:

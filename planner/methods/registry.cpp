@@ -14,6 +14,16 @@
 namespace relayfleet::methods {
 namespace {
 
+constexpr const char* kTimeLimit = "time_limit";
+constexpr const char* kAuto = "auto";
+
+ParamSpec time_limit_param() {
+  return double_or_word_param(kTimeLimit, std::string(kAuto), 0.0, 1e6, {kAuto},
+                              "s of planning wall time for the whole method; auto = 5 s + 1 s per "
+                              "400 goals, at most 50 s; 0 = none (with a limit that stops the "
+                              "search, results depend on machine speed)");
+}
+
 ParamSpec return_param() {
   return bool_param("return", false, "after its last delivery each robot drives back to the depot");
 }
@@ -77,27 +87,26 @@ MethodInfo cvrp_method() {
                    "limit)"),
       int_param("seed", 1, 0, 9007199254740992.0, "route solver seed"),
       int_param("iterations", 5000, 1, 1e9,
-                "route solver: stop after this many iterations without improvement "
-                "(deterministic)"),
-      double_param("time_limit", 0.0, 0.0, 1e6,
-                   "s of route-solver wall time, 0 = none (with a limit, results depend on "
-                   "machine speed)"),
+                "route solver: stop after this many iterations without improvement; given "
+                "without time_limit, no time limit applies (deterministic)"),
+      time_limit_param(),
   };
   return {"cvrp", "multi-trip capacitated routing from the depot (hybrid genetic search), trips assigned to robots",
-          std::move(p), [](const Scenario& s, const ParamValues& v) {
+          std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
             baselines::CvrpMethodParams c;
             c.return_to_depot = v.get_bool("return");
             c.fleet = v.get_string("fleet") == "all" ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
             c.max_makespan = v.get_double("max_makespan");
             c.seed = static_cast<std::uint64_t>(v.get_int("seed"));
             c.iterations = v.get_int("iterations");
-            c.time_limit = v.get_double("time_limit");
+            c.clock = &clock;
             return baselines::plan_cvrp(s, c);
           }};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
-  return {name, summary, vcst_param_specs(variant), [variant](const Scenario& s, const ParamValues& v) {
+  return {name, summary, vcst_param_specs(variant),
+          [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
           }};
 }
@@ -108,10 +117,9 @@ MethodInfo relay_method() {
                 "seed of the route solver and of the GMM, as cvrp's and vcst-rcp's seed"),
       int_param("iterations", 100, 1, 1e9,
                 "route solver: stop after this many iterations without improvement, in every "
-                "routing solve (cvrp's iterations; deterministic)"),
-      double_param("time_limit", 0.0, 0.0, 1e6,
-                   "s; when > 0, the route solver's wall time per solve and the search's total "
-                   "(results then depend on machine speed)"),
+                "routing solve (cvrp's iterations); given without time_limit, no time limit "
+                "applies (deterministic)"),
+      time_limit_param(),
       int_param("balance_rounds", 8, 1, 1000,
                 "without zones but with ranges: rounds that reweight the robots' virtual zones "
                 "until every robot is within its range"),
@@ -119,13 +127,12 @@ MethodInfo relay_method() {
   return {"relay",
           "handoffs wherever they help under zones, range and deadline; never worse than cvrp "
           "or vcst-rcp",
-          std::move(p), [](const Scenario& s, const ParamValues& v) {
+          std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
             relay::RelayParams r;
             r.seed = static_cast<std::uint64_t>(v.get_int("seed"));
             r.iterations = v.get_int("iterations");
-            r.time_limit = v.get_double("time_limit");
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
-            return relay::plan_relay(s, r);
+            return relay::plan_relay(s, r, clock);
           }};
 }
 
@@ -134,13 +141,13 @@ std::vector<MethodInfo> make_methods() {
   m.push_back({"hungarian",
                "direct delivery, one package per trip, optimal assignment rounds",
                {return_param()},
-               [](const Scenario& s, const ParamValues& v) {
+               [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
                }});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
-               [](const Scenario& s, const ParamValues& v) {
+               [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
                }});
   m.push_back(cvrp_method());
@@ -202,6 +209,15 @@ ParamValues resolve_params(const MethodInfo& method, const ParamList& given,
     }
     resolved[index].second = value;
   }
+  // An iteration budget without a time limit is a deterministic run.
+  const auto given_key = [&given](const char* key) {
+    return std::any_of(given.begin(), given.end(), [key](const auto& kv) { return kv.first == key; });
+  };
+  if (given_key("iterations") && !given_key(kTimeLimit)) {
+    for (auto& [key, value] : resolved) {
+      if (key == kTimeLimit) value = 0.0;
+    }
+  }
   return ParamValues(std::move(resolved));
 }
 
@@ -228,15 +244,31 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key) {
   return nullptr;
 }
 
-Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params) {
+double auto_time_limit(const Scenario& scenario) {
+  return std::min(50.0, 5.0 + static_cast<double>(scenario.packages()) / 400.0);
+}
+
+double time_limit_of(const MethodInfo& method, const Scenario& scenario, const ParamValues& params) {
+  if (find_param(method, kTimeLimit) == nullptr) return 0.0;
+  if (params.is_word(kTimeLimit, kAuto)) return auto_time_limit(scenario);
+  return params.get_double(kTimeLimit);
+}
+
+Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params,
+                SearchClock::Callback on_progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  Plan plan = method.solve(scenario, params);
+  SearchClock clock(time_limit_of(method, scenario, params), std::move(on_progress));
+  Plan plan = method.solve(scenario, params, clock);
   // The last word on the limits: a plan that breaks one is cut down to what it serves within
   // them and is infeasible, so the simulator executes every plan as predicted.
   limits::trim_to_limits(scenario, &plan);
   const auto t1 = std::chrono::steady_clock::now();
   plan.method = method.name;
   plan.params = params.list();
+  plan.budget.time_limit = clock.time_limit();
+  plan.budget.stopped = find_param(method, kTimeLimit) == nullptr ? "complete"
+                        : clock.stopped_by_time()                 ? "time_limit"
+                                                                  : "converged";
   plan.planner_seconds = std::chrono::duration<double>(t1 - t0).count();
   return plan;
 }

@@ -7,6 +7,7 @@
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/core/search_clock.hpp"
 #include "planner/methods/params.hpp"
 
 namespace relayfleet::methods {
@@ -14,8 +15,9 @@ namespace relayfleet::methods {
 struct MethodInfo {
   std::string name;     // e.g. "hungarian-batched"
   std::string summary;  // one line
-  std::vector<ParamSpec> params;
-  std::function<Plan(const Scenario&, const ParamValues&)> solve;
+  std::vector<ParamSpec> params;  // a method that searches declares `time_limit` (docs/method.md)
+  // Draws every solve's time limit from the clock and notes when one stopped on time.
+  std::function<Plan(const Scenario&, const ParamValues&, SearchClock&)> solve;
 };
 
 /// All methods, in the order they are reported.
@@ -33,7 +35,9 @@ struct ParamProblem {
 };
 
 /// Checks the given typed values against the method's declared parameters (the last value
-/// given for a key wins) and fills in defaults. Problems are returned, nothing is thrown.
+/// given for a key wins) and fills in defaults. An `iterations` budget given without a
+/// `time_limit` turns the time limit off (0): the run is then deterministic. Problems are
+/// returned, nothing is thrown.
 ParamValues resolve_params(const MethodInfo& method, const ParamList& given,
                            std::vector<ParamProblem>* problems);
 /// Every parameter at its default.
@@ -43,9 +47,19 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key);
 /// "method cvrp has no parameter 'x' (did you mean 'y'?); it takes: ..." for an error message.
 std::string unknown_param_message(const MethodInfo& method, const std::string& key);
 
-/// Solves the scenario, stamping method name, resolved parameters and planner_seconds. A plan
-/// that breaks an operating limit is cut to what it serves within them (limits::trim_to_limits)
-/// and is never ok. Precondition: find_scenario_problems(scenario) is empty.
-Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params);
+/// The time limit `time_limit: auto` gives on this scenario (docs/method.md "Budgets"): 5 s plus
+/// 1 s per 400 goals, at most 50 s.
+double auto_time_limit(const Scenario& scenario);
+
+/// The method's time limit on this scenario in s: its `time_limit` parameter, `auto` resolved;
+/// 0 = none, and always 0 for a method without a search (no `time_limit` parameter).
+double time_limit_of(const MethodInfo& method, const Scenario& scenario, const ParamValues& params);
+
+/// Solves the scenario, stamping method name, resolved parameters, budget and planner_seconds.
+/// A plan that breaks an operating limit is cut to what it serves within them
+/// (limits::trim_to_limits) and is never ok. `on_progress`, when given, hears the search's best
+/// cost as it goes. Precondition: find_scenario_problems(scenario) is empty.
+Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params,
+                SearchClock::Callback on_progress = {});
 
 }  // namespace relayfleet::methods

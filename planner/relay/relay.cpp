@@ -1,7 +1,7 @@
 #include "planner/relay/relay.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <iterator>
 #include <tuple>
 #include <utility>
 
@@ -44,22 +44,27 @@ constexpr double kBalanceHandoffWeight = 1.5;
 
 class Search {
  public:
-  Search(const Scenario& s, const RelayParams& p) : s_(s), p_(p), t0_(std::chrono::steady_clock::now()) {}
+  Search(const Scenario& s, const RelayParams& p, SearchClock& clock) : s_(s), p_(p), clock_(clock) {}
 
   Plan run() {
     baselines::CvrpMethodParams cp;
     cp.seed = p_.seed;
     cp.iterations = p_.iterations;
-    cp.time_limit = p_.time_limit;
+    cp.clock = &clock_;
+    // Without limits the cvrp plan is the one to beat and gets nearly all the time; with them
+    // the zone-tree plans get the larger part (docs/relay.md "Budget").
+    if (clock_.limited()) cp.time_limit = clock_.remaining() * (s_.has_limits() ? 0.4 : 0.9);
     offer(baselines::plan_cvrp(s_, cp));
     vcst::VcstParams vp;
     vp.seed = p_.seed;
     offer(vcst::plan_vcst(s_, vcst::Variant::kRcp, vp));
     if (s_.has_zones()) {
+      int left = static_cast<int>(std::size(kZoneTreeVariants));
       for (const auto& [weight, side] : kZoneTreeVariants) {
         if (out_of_time()) break;
         TreeOptions o = options(weight);
         o.side_entries = side;
+        o.time_limit = clock_.share(left--);
         offer(plan_zone_tree(s_, s_.zones, o));
       }
     } else if (!s_.range.empty() || s_.deadline < kUnlimited) {
@@ -73,7 +78,7 @@ class Search {
     TreeOptions o;
     o.seed = p_.seed;
     o.iterations = p_.iterations;
-    o.time_limit = p_.time_limit;
+    o.clock = &clock_;
     o.fleet_all = s_.deadline < kUnlimited;
     o.handoff_weight = handoff_weight;
     return o;
@@ -173,11 +178,11 @@ class Search {
     if (!out_of_time()) offer(plan_zone_tree(s_, power_zones(s_, groups, best.w), options(kBalanceHandoffWeight)));
   }
 
-  bool out_of_time() const {
-    if (p_.time_limit <= 0.0) return false;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    return elapsed >= p_.time_limit;
+  // True when the time is up; what is skipped then makes the plan one stopped by time.
+  bool out_of_time() {
+    if (!clock_.expired()) return false;
+    clock_.note_stopped_by_time();
+    return true;
   }
 
   // Keeps the best of the plan, the plan with rescue chains when it leaves packages out, and
@@ -204,7 +209,7 @@ class Search {
 
   const Scenario& s_;
   RelayParams p_;
-  std::chrono::steady_clock::time_point t0_;
+  SearchClock& clock_;
   Plan best_;
   Rank best_rank_;
   bool have_ = false;
@@ -212,8 +217,8 @@ class Search {
 
 }  // namespace
 
-Plan plan_relay(const Scenario& s, const RelayParams& p) {
-  Plan plan = Search(s, p).run();
+Plan plan_relay(const Scenario& s, const RelayParams& p, SearchClock& clock) {
+  Plan plan = Search(s, p, clock).run();
   plan.method.clear();
   plan.params.clear();
   return plan;

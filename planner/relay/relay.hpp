@@ -8,17 +8,18 @@
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/core/search_clock.hpp"
 
 namespace relayfleet::relay {
 
 struct RelayParams {
   std::uint64_t seed = 1;      // route solver and GMM seed, as cvrp's and vcst-rcp's `seed`
   long long iterations = 100;  // route solver iterations without improvement, as cvrp's
-  double time_limit = 0.0;     // s of wall time for the whole search, 0 = none (deterministic)
   int balance_rounds = 8;      // range balancing rounds of the virtual zones (docs/relay.md)
 };
 
-/// Plans the scenario. Precondition: find_scenario_problems(scenario) is empty.
-Plan plan_relay(const Scenario& scenario, const RelayParams& params);
+/// Plans the scenario within the clock's time limit (docs/relay.md "Budget"). Precondition:
+/// find_scenario_problems(scenario) is empty.
+Plan plan_relay(const Scenario& scenario, const RelayParams& params, SearchClock& clock);
 
 }  // namespace relayfleet::relay

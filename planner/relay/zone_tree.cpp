@@ -137,7 +137,10 @@ class ZoneTreePlanner {
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return comps_[a].depth > comps_[b].depth; });
-    for (int c : order) route_component(c);
+    // The components share the tree's time: each gets an even share of what is left.
+    const SearchClock tree_clock(o_.time_limit);
+    int left = static_cast<int>(order.size());
+    for (int c : order) route_component(c, tree_clock, left--);
     for (int r = 0; r < s_.fleet_size(); ++r) emit_robot(r);
     return finish();
   }
@@ -181,7 +184,7 @@ class ZoneTreePlanner {
     }
   }
 
-  void route_component(int c) {
+  void route_component(int c, const SearchClock& tree_clock, int components_left) {
     const Component& comp = comps_[c];
     const int z = comp.zone;
     std::vector<Stop> stops;
@@ -207,7 +210,9 @@ class ZoneTreePlanner {
     baselines::CvrpMethodParams cp;
     cp.seed = o_.seed;
     cp.iterations = o_.iterations;
-    cp.time_limit = o_.time_limit;
+    cp.clock = o_.clock;
+    cp.time_limit = tree_clock.limited() ? tree_clock.share(components_left) : 0.0;
+    cp.time_limit = baselines::solve_time_limit(cp, components_left);
     cp.fleet = o_.fleet_all ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
     auto routes = baselines::solve_routes(comp.anchor, points, demand, s_.capacity, cp);
     if (routes.empty()) routes = sweep_routes(comp.anchor, stops);

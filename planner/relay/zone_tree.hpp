@@ -9,13 +9,17 @@
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/core/search_clock.hpp"
 
 namespace relayfleet::relay {
 
 struct TreeOptions {
   std::uint64_t seed = 1;      // route solver seed
   long long iterations = 100;  // route solver iterations without improvement, per zone
-  double time_limit = 0.0;     // s of route-solver wall time per zone, 0 = none
+  // s of route-solver wall time for the whole tree, shared evenly by the zones still to route;
+  // 0 = what the clock has left (none without a clock or a limit on it).
+  double time_limit = 0.0;
+  SearchClock* clock = nullptr;  // the method's budget (docs/method.md "Budgets"), or null
   bool fleet_all = false;      // each zone gives every one of its robots a trip (shorter makespan)
   // < 0: one handoff point per tree edge, where the parent's path meets the shared edge.
   // >= 0: each child trip picks its own point on the shared edge, minimising its closed tour

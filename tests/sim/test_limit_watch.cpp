@@ -294,7 +294,8 @@ TEST_CASE("sim limits: plans within the limits and plans cut to them run clean, 
       const Scenario s = world::sample_scenario(w, seed);
       REQUIRE(s.has_limits());
       // The method's own plan, before run_method cuts it to the limits: its breaches must show.
-      const Plan plan = m->solve(s, methods::default_params(*m));
+      SearchClock clock;
+      const Plan plan = m->solve(s, methods::default_params(*m), clock);
       const auto limit_v = limit_violations(s, plan);
       std::set<std::string> expected;
       for (const auto& v : limit_v) {

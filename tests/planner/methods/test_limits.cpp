@@ -105,7 +105,8 @@ TEST_CASE("limits: every method's plan is ok within the limits or infeasible wit
         CHECK_FALSE(p.reason.empty());
         if (!c.within) {
           // A relay method's plan was cut before its breaches, which the reason names first.
-          const auto breaches = limits::find_limit_breaches(s, c.method->solve(s, c.params));
+          SearchClock clock(methods::time_limit_of(*c.method, s, c.params));
+          const auto breaches = limits::find_limit_breaches(s, c.method->solve(s, c.params, clock));
           REQUIRE_FALSE(breaches.empty());
           CHECK_THAT(p.reason, Catch::StartsWith(limits::breach_summary(breaches)) &&
                                    Contains("packages unserved"));
@@ -125,7 +126,8 @@ TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it i
   const methods::MethodInfo careless{"careless",
                                      "straight to the goal, whatever the limits",
                                      {},
-                                     [](const Scenario& sc, const methods::ParamValues&) {
+                                     [](const Scenario& sc, const methods::ParamValues&,
+                                        SearchClock&) {
                                        schedule::TimelineBuilder b(0, sc.robots[0], sc.speed,
                                                                    sc.service_time);
                                        b.service(ActionKind::kPickup, {0});
@@ -140,7 +142,8 @@ TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it i
   CHECK(free.status == PlanStatus::kOk);
   CHECK(free.reason.empty());
   s.range = {50};
-  const Plan raw = careless.solve(s, methods::default_params(careless));
+  SearchClock clock;
+  const Plan raw = careless.solve(s, methods::default_params(careless), clock);
   const Plan p = methods::run_method(careless, s, methods::default_params(careless));
   CHECK(p.status == PlanStatus::kInfeasible);
   const std::string summary = limits::breach_summary(limits::find_limit_breaches(s, raw));
