@@ -12,6 +12,7 @@ methods:
   - vcst-rcp
   - cvrp
   - {method: cvrp, label: cvrp-all, params: {fleet: all}}
-  # relay at its default budget (100 route-solver iterations without improvement per solve)
+  # relay at its default budget (100 route-solver iterations without improvement per solve, all
+  # within the default time limit: auto)
   - relay
 render: {width: 1280, height: 720}

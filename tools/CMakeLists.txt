@@ -21,6 +21,7 @@ add_library(relayfleet_cli STATIC
   relayfleet/resources.cpp
   relayfleet/options.cpp
   relayfleet/scenario_arg.cpp
+  relayfleet/plan_progress.cpp
   relayfleet/cmd_sample.cpp
   relayfleet/cmd_plan.cpp
   relayfleet/cmd_bound.cpp

@@ -43,8 +43,12 @@ ParamValue read_value(const methods::ParamSpec& spec, const Document& doc, const
 }  // namespace
 
 methods::ParamValues read_method_params(const methods::MethodInfo& method, const Document& doc,
-                                        const DocNode* node, const std::string& path) {
+                                        const DocNode* node, const std::string& path,
+                                        const ParamList& shared) {
   ParamList given;
+  for (const auto& [key, value] : shared) {
+    if (methods::find_param(method, key) != nullptr) given.emplace_back(key, value);
+  }
   if (node != nullptr) {
     const Fields f = Fields::any_keys(doc, *node, path);
     for (const auto& [key, value] : node->members) {
@@ -59,6 +63,13 @@ methods::ParamValues read_method_params(const methods::MethodInfo& method, const
   methods::ParamValues values = methods::resolve_params(method, given, &problems);
   if (!problems.empty()) fail(doc, node != nullptr ? *node : doc.root, path, problems.front().message);
   return values;
+}
+
+ParamValue read_time_limit(const Document& doc, const DocNode& node, const std::string& path) {
+  const methods::ParamSpec& spec = methods::time_limit_spec();
+  ParamValue v = read_value(spec, doc, node, path);
+  if (auto why = methods::check_param_value(spec, v)) fail(doc, node, path, *why);
+  return v;
 }
 
 Document assignments_document(const std::vector<std::string>& assignments,

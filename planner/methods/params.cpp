@@ -100,6 +100,14 @@ long long ParamValues::get_int(const std::string& key) const {
 
 double ParamValues::get_double(const std::string& key) const { return std::get<double>(raw(key)); }
 
+ParamValues ParamValues::with(const std::string& key, const ParamValue& value) const {
+  ParamValues copy = *this;
+  for (auto& [k, v] : copy.values_) {
+    if (k == key) v = value;
+  }
+  return copy;
+}
+
 bool ParamValues::is_word(const std::string& key, const std::string& word) const {
   const std::string* s = std::get_if<std::string>(&raw(key));
   return s != nullptr && *s == word;

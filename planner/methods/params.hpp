@@ -51,6 +51,9 @@ class ParamValues {
   /// True when `key` holds the word `word` (a double_or_word_param given a word).
   bool is_word(const std::string& key, const std::string& word) const;
   const ParamList& list() const { return values_; }
+  /// These values with `key` set to `value` (already checked against its spec); unchanged when
+  /// the method has no parameter `key`.
+  ParamValues with(const std::string& key, const ParamValue& value) const;
 
  private:
   const ParamValue& raw(const std::string& key) const;

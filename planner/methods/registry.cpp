@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kTimeLimit = "time_limit";
 constexpr const char* kAuto = "auto";
 
-ParamSpec time_limit_param() {
+ParamSpec make_time_limit_param() {
   return double_or_word_param(kTimeLimit, std::string(kAuto), 0.0, 1e6, {kAuto},
                               "s of planning wall time for the whole method; auto = 5 s + 1 s per "
                               "400 goals, at most 50 s; 0 = none (with a limit that stops the "
@@ -89,7 +89,7 @@ MethodInfo cvrp_method() {
       int_param("iterations", 5000, 1, 1e9,
                 "route solver: stop after this many iterations without improvement; given "
                 "without time_limit, no time limit applies (deterministic)"),
-      time_limit_param(),
+      time_limit_spec(),
   };
   return {"cvrp", "multi-trip capacitated routing from the depot (hybrid genetic search), trips assigned to robots",
           std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
@@ -119,7 +119,7 @@ MethodInfo relay_method() {
                 "route solver: stop after this many iterations without improvement, in every "
                 "routing solve (cvrp's iterations); given without time_limit, no time limit "
                 "applies (deterministic)"),
-      time_limit_param(),
+      time_limit_spec(),
       int_param("balance_rounds", 8, 1, 1000,
                 "without zones but with ranges: rounds that reweight the robots' virtual zones "
                 "until every robot is within its range"),
@@ -242,6 +242,11 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key) {
     if (spec.name == key) return &spec;
   }
   return nullptr;
+}
+
+const ParamSpec& time_limit_spec() {
+  static const ParamSpec kSpec = make_time_limit_param();
+  return kSpec;
 }
 
 double auto_time_limit(const Scenario& scenario) {

@@ -47,6 +47,10 @@ const ParamSpec* find_param(const MethodInfo& method, const std::string& key);
 /// "method cvrp has no parameter 'x' (did you mean 'y'?); it takes: ..." for an error message.
 std::string unknown_param_message(const MethodInfo& method, const std::string& key);
 
+/// The `time_limit` parameter every searching method declares: a number of seconds in
+/// [0, 1e6] (0 = none) or the word "auto".
+const ParamSpec& time_limit_spec();
+
 /// The time limit `time_limit: auto` gives on this scenario (docs/method.md "Budgets"): 5 s plus
 /// 1 s per 400 goals, at most 50 s.
 double auto_time_limit(const Scenario& scenario);

@@ -7,6 +7,7 @@
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "tools/relayfleet/commands.hpp"
+#include "tools/relayfleet/plan_progress.hpp"
 #include "tools/study/scenario_source.hpp"
 #include "tools/study/text.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
@@ -20,19 +21,24 @@ struct PlanArgs {
   std::string method;
   std::vector<std::string> sets;
   std::string out;
+  std::string time_limit;  // "" = the method's own
 };
 
 int plan_command(const PlanArgs& a) {
   methods::ParamValues params;
   const auto& method = method_from_args(a.method, a.sets, &params);
+  if (!a.time_limit.empty()) params = params.with("time_limit", time_limit_arg(a.time_limit));
   const Scenario s = load_scenario_arg(a.scenario);
   study::require_servable_source(s, a.scenario.path);
-  const Plan plan = methods::run_method(method, s, params);
+  PlanProgress progress(method.name + ": planning", PlanProgress::terminal());
+  const Plan plan = methods::run_method(method, s, params, progress.callback());
+  if (progress.reset()) std::cerr << "\r";
   io::write_file(a.out, io::plan_to_json(plan));
   std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "
             << fixed(plan.predicted.fleet_distance, 1) << " m, makespan "
             << fixed(plan.predicted.makespan, 1) << " s, planned in "
-            << fixed(plan.planner_seconds, 3) << " s -> " << a.out << "\n";
+            << fixed(plan.planner_seconds, 3) << " s" << budget_text(plan.budget) << " -> "
+            << a.out << "\n";
   return plan.status == PlanStatus::kOk ? kExitOk : kExitCheckFailed;
 }
 
@@ -47,6 +53,7 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("-m,--method", a->method, "one of: " + names)->required();
   sub->add_option("--set", a->sets, "method parameter key=value (repeatable; see docs/method.md)");
   sub->add_option("-o,--output", a->out, "plan JSON to write")->required();
+  add_time_limit_option(sub, &a->time_limit);
   return {sub, [a] { return plan_command(*a); }};
 }
 

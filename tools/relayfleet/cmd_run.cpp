@@ -6,8 +6,11 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "tools/relayfleet/commands.hpp"
+#include "tools/relayfleet/plan_progress.hpp"
+#include "tools/relayfleet/scenario_arg.hpp"
 #include "tools/study/config.hpp"
 #include "tools/study/run_job.hpp"
 
@@ -18,6 +21,7 @@ struct RunArgs {
   std::string config;
   std::string out;
   bool no_render = false;
+  std::string time_limit;  // "" = the config's
 };
 
 // Progress on stderr: one line per method, the frame count redrawn in place on a terminal.
@@ -31,27 +35,39 @@ study::RunJobHooks progress_hooks(bool render) {
               << s.capacity << "; lower bound " << fixed(t.bounds.lower_bound, 1) << " m\n";
   };
   h.planning = [](const std::string& label) { std::cerr << label << ": planning" << std::flush; };
+  // One progress line per method, redrawn in place on a terminal while a long plan searches.
+  auto line = std::make_shared<std::unique_ptr<PlanProgress>>();
+  h.progress = [tty, line](const std::string& label) {
+    *line = std::make_unique<PlanProgress>(label + ": planning", tty);
+    return (*line)->callback();
+  };
   h.rendering = [tty](const std::string& label, int frame, int total) {
     if (tty && (frame % 30 == 0 || frame == total)) {
       std::cerr << "\r" << label << ": rendering frame " << frame << "/" << total << std::flush;
     }
   };
-  h.finished = [tty, render](const study::MethodOutcome& o, const std::string& dir) {
+  h.finished = [tty, render, line](const study::MethodOutcome& o, const std::string& dir) {
+    if (*line) (*line)->reset();
+    const std::string budget = budget_text(o.run.plan.budget);
     if (!render || !tty) {
       const long long steps = o.run.log.summary.steps;
-      std::cerr << " " << fixed(o.run.plan.planner_seconds, 3) << " s, simulated "
+      std::cerr << " " << fixed(o.run.plan.planner_seconds, 3) << " s" << budget << ", simulated "
                 << (steps > 0 ? "in " + std::to_string(steps) + " steps" : std::string("event to event"))
                 << (render ? ", replay " + dir + "/replay.mp4" : "") << "\n";
       return;
     }
     std::cerr << "\r" << o.label << ": planned in " << fixed(o.run.plan.planner_seconds, 3)
-              << " s, replay " << dir << "/replay.mp4\n";
+              << " s" << budget << ", replay " << dir << "/replay.mp4\n";
   };
   return h;
 }
 
 int run_command(const RunArgs& a) {
-  const study::RunConfig config = study::load_run_config(a.config);
+  study::RunConfig config = study::load_run_config(a.config);
+  if (!a.time_limit.empty()) {
+    const ParamValue limit = time_limit_arg(a.time_limit);
+    for (study::MethodRun& m : config.methods) m.params = m.params.with("time_limit", limit);
+  }
   const std::string out = a.out.empty() ? config.output : a.out;
   const bool render = !a.no_render && config.sections.render.enabled;
   const study::RunJobResult job = study::run_job(config, out, render, progress_hooks(render));
@@ -76,6 +92,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("CONFIG", a->config, "run configuration YAML (see configs/default.yaml)")->required();
   sub->add_option("-o,--output", a->out, "output folder (default: the config's 'output')");
   sub->add_flag("--no-render", a->no_render, "skip the replays and stills");
+  add_time_limit_option(sub, &a->time_limit);
   return {sub, [a] { return run_command(*a); }};
 }
 

@@ -28,4 +28,16 @@ const methods::MethodInfo& method_from_args(const std::string& name,
   return *m;
 }
 
+ParamValue time_limit_arg(const std::string& text) {
+  const io::Document doc = io::assignments_document({"time_limit=" + text}, "command line");
+  return io::read_time_limit(doc, doc.root.members.front().second, "--time-limit");
+}
+
+void add_time_limit_option(CLI::App* sub, std::string* value) {
+  sub->add_option("--time-limit", *value,
+                  "planning time limit of every method that searches (cvrp, relay): seconds, "
+                  "auto (5 s + 1 s per 400 goals, at most 50 s) or 0 for none; overrides the "
+                  "config's and the methods' time_limit");
+}
+
 }  // namespace relayfleet::cli

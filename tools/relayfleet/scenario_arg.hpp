@@ -31,4 +31,12 @@ const methods::MethodInfo& method_from_args(const std::string& name,
                                             const std::vector<std::string>& sets,
                                             methods::ParamValues* params);
 
+/// The --time-limit value: seconds >= 0 or "auto", as a config's `time_limit`; InputError
+/// otherwise.
+ParamValue time_limit_arg(const std::string& text);
+
+/// The --time-limit flag of plan and run: "auto", seconds, or 0 for none, for every method
+/// that searches (it wins over the config's and the method's own time_limit).
+void add_time_limit_option(CLI::App* sub, std::string* value);
+
 }  // namespace relayfleet::cli

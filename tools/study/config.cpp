@@ -46,20 +46,23 @@ const methods::MethodInfo& method_named(const io::Document& doc, const io::DocNo
   io::fail(doc, n, path, methods::unknown_method_message(name));
 }
 
-// A method name, or a mapping {method, label, params}.
-MethodRun method_entry(const io::Document& doc, const io::DocNode& node, const std::string& path) {
+// A method name, or a mapping {method, label, params}; `shared` holds the file's top-level
+// time_limit, which a method's own params override.
+MethodRun method_entry(const io::Document& doc, const io::DocNode& node, const std::string& path,
+                       const ParamList& shared) {
   MethodRun run;
   if (node.kind != io::DocKind::kObject) {
     run.method = &method_named(doc, node, path);
     run.label = run.method->name;
-    run.params = methods::default_params(*run.method);
+    run.params = io::read_method_params(*run.method, doc, nullptr, path, shared);
     return run;
   }
   const io::Fields f(doc, node, path, {"method", "label", "params"});
   run.method = &method_named(doc, f.required("method"), f.path_of("method"));
   run.label = run.method->name;
   f.read("label", &run.label);
-  run.params = io::read_method_params(*run.method, doc, f.optional("params"), f.path_of("params"));
+  run.params =
+      io::read_method_params(*run.method, doc, f.optional("params"), f.path_of("params"), shared);
   return run;
 }
 
@@ -68,10 +71,14 @@ std::vector<MethodRun> method_entries(const io::Fields& f) {
   if (list.kind != io::DocKind::kArray || list.items.empty()) {
     io::fail(f.doc(), list, f.path_of("methods"), "expected a non-empty list of methods");
   }
+  ParamList shared;
+  if (const io::DocNode* t = f.optional("time_limit")) {
+    shared.emplace_back("time_limit", io::read_time_limit(f.doc(), *t, f.path_of("time_limit")));
+  }
   std::vector<MethodRun> runs;
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const std::string path = io::index_key(f.path_of("methods"), i);
-    MethodRun run = method_entry(f.doc(), list.items[i], path);
+    MethodRun run = method_entry(f.doc(), list.items[i], path, shared);
     require_unique_label(f.doc(), list.items[i], path, runs, run.label, "method", "/\\ ");
     runs.push_back(std::move(run));
   }
@@ -138,8 +145,8 @@ world::World with_limits(world::World world, const LimitOverrides& limits) {
 
 RunConfig run_config_from_doc(const io::Document& doc) {
   const io::Fields f(doc, doc.root, "",
-                     {"world", "scenario", "seed", "output", "methods", "sim", "check", "render",
-                      "zones", "range", "deadline"});
+                     {"world", "scenario", "seed", "output", "methods", "time_limit", "sim",
+                      "check", "render", "zones", "range", "deadline"});
   RunConfig c;
   c.file = doc.file;
   const io::DocNode* world = f.optional("world");
@@ -172,8 +179,8 @@ RunConfig load_run_config(const std::string& path) {
 
 BatchConfig batch_config_from_doc(const io::Document& doc) {
   const io::Fields f(doc, doc.root, "",
-                     {"name", "worlds", "methods", "trials", "seed", "simulate", "sim", "check",
-                      "replays", "render"});
+                     {"name", "worlds", "methods", "time_limit", "trials", "seed", "simulate",
+                      "sim", "check", "replays", "render"});
   BatchConfig c;
   c.file = doc.file;
   c.name = std::filesystem::path(doc.file).stem().string();

@@ -39,7 +39,7 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   const Scenario& scenario = trial.scenario;
   PipelineResult r;
   r.plan = trial.zone_problems.empty()
-               ? methods::run_method(*method.method, scenario, method.params)
+               ? methods::run_method(*method.method, scenario, method.params, options.on_progress)
                : unplannable(scenario, method, trial.zone_problems);
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {

@@ -21,6 +21,7 @@ struct PipelineOptions {
   sim::SimConfig sim;
   sim::CheckTolerances check;  // plan-vs-sim tolerances
   bool keep_poses = true;      // false: the log's pose samples are dropped as they are taken
+  SearchClock::Callback on_progress;  // hears the planner's search, if set
 };
 
 /// A scenario and what every method shares about it, computed once per trial.

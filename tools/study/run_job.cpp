@@ -89,7 +89,9 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   const PipelineOptions pipeline{true, config.sections.sim, config.sections.check};
   for (const MethodRun& m : config.methods) {
     if (hooks.planning) hooks.planning(m.label);
-    MethodOutcome o{m.label, run_pipeline(job.trial, m, pipeline)};
+    PipelineOptions options_of_method = pipeline;
+    if (hooks.progress) options_of_method.on_progress = hooks.progress(m.label);
+    MethodOutcome o{m.label, run_pipeline(job.trial, m, options_of_method)};
     const render::ProgressFn progress = [&](int frame, int total) {
       if (hooks.rendering) hooks.rendering(m.label, frame, total);
     };

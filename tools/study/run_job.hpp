@@ -22,6 +22,8 @@ struct RunJobHooks {
   std::function<void(const std::string& label)> planning;          // before each method
   std::function<void(const MethodOutcome&, const std::string& dir)> finished;  // files written
   std::function<void(const std::string& label, int frame, int total)> rendering;
+  // The planner's progress callback for a method, if any (called before it plans).
+  std::function<SearchClock::Callback(const std::string& label)> progress;
 };
 
 struct RunJobResult {
