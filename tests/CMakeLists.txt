@@ -18,6 +18,7 @@ add_executable(relayfleet_tests
   planner/baselines/test_direct_limits.cpp
   planner/check/test_validator.cpp
   planner/methods/test_limits.cpp
+  planner/methods/test_budget.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp

@@ -322,3 +322,25 @@ TEST_CASE("bad limit inputs exit 2 with file, line, column and key, and write no
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Contains("did you mean 'deadline'"));
 }
+
+TEST_CASE("plan --time-limit bounds every searching method and the plan records it", "[e2e][budget]") {
+  const std::string scenario = relayfleet::testing::temp_path("tl.json");
+  REQUIRE(run_relayfleet("sample worlds/medium-balanced.yaml --seed 2 -o " + scenario).exit_code == 0);
+  const std::string plan = relayfleet::testing::temp_path("tl-plan.json");
+  const Result r = run_relayfleet("plan " + scenario + " -m cvrp --time-limit 0.25 -o " + plan);
+  REQUIRE(r.exit_code == 0);
+  const std::string text = read_file(plan);
+  CHECK_THAT(text, Contains(R"("iterations":5000,"time_limit":0.25})"));  // the parameter
+  CHECK_THAT(text, Contains(R"("budget": {"time_limit":0.25,"stopped":"time_limit"})"));
+  CHECK_THAT(r.err, Contains("stopped at its 0.25 s time limit"));
+  // Not a terminal: no progress line.
+  CHECK_FALSE(Contains("route solver").match(r.err));
+  // A method without a search takes the flag and has nothing to stop.
+  const Result h = run_relayfleet("plan " + scenario + " -m hungarian --time-limit 0.25 -o " + plan);
+  REQUIRE(h.exit_code == 0);
+  CHECK_THAT(read_file(plan), Contains(R"("budget": {"time_limit":0.0,"stopped":"complete"})"));
+  const Result bad = run_relayfleet("plan " + scenario + " -m cvrp --time-limit soon -o " + plan);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("'--time-limit'"));
+  CHECK_THAT(bad.err, Contains("or auto, got soon"));
+}

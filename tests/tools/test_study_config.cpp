@@ -52,6 +52,29 @@ TEST_CASE("bad run configs name line, column and key", "[study][config]") {
   fails_with("world: w.yaml\nseed: -3\nmethods: [hungarian]\n", "'seed'");
 }
 
+TEST_CASE("a config's time_limit applies to every method that searches, below their own",
+          "[study][config][budget]") {
+  const auto c = read(
+      "world: w.yaml\ntime_limit: 12\nmethods:\n  - hungarian\n  - cvrp\n"
+      "  - {method: cvrp, label: own, params: {time_limit: 3}}\n"
+      "  - {method: relay, params: {iterations: 40}}\n");
+  REQUIRE(c.methods.size() == 4);
+  CHECK(methods::find_param(*c.methods[0].method, "time_limit") == nullptr);
+  CHECK(c.methods[1].params.get_double("time_limit") == 12.0);
+  CHECK(c.methods[2].params.get_double("time_limit") == 3.0);
+  // An iteration budget next to the file's time limit keeps the limit.
+  CHECK(c.methods[3].params.get_double("time_limit") == 12.0);
+  CHECK(c.methods[3].params.get_int("iterations") == 40);
+  // Without the key: auto, unless an iteration budget is given.
+  const auto d = read("world: w.yaml\nmethods:\n  - cvrp\n  - {method: relay, params: {iterations: 40}}\n");
+  CHECK(d.methods[0].params.is_word("time_limit", "auto"));
+  CHECK(d.methods[1].params.get_double("time_limit") == 0.0);
+  CHECK(read("world: w.yaml\ntime_limit: auto\nmethods: [cvrp]\n").methods[0].params.is_word("time_limit", "auto"));
+  fails_with("world: w.yaml\ntime_limit: soon\nmethods: [cvrp]\n", ":2:13: 'time_limit': expected a number");
+  fails_with("world: w.yaml\ntime_limit: -1\nmethods: [cvrp]\n", "'time_limit'");
+  fails_with("world: w.yaml\nmethods:\n  - {method: cvrp, params: {time_limit: soon}}\n", "or auto");
+}
+
 namespace {
 
 const std::string kWorlds = std::string(RELAYFLEET_SOURCE_DIR) + "/worlds/";

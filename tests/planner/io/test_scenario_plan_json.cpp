@@ -140,6 +140,27 @@ TEST_CASE("plan JSON round-trips exactly", "[io][json]") {
   }
 }
 
+TEST_CASE("plan JSON: the budget round-trips and a bad one is refused", "[io][json][budget]") {
+  Plan p = baselines::plan_hungarian_batched(testing::sampled_scenarios(1).front(), {});
+  p.budget = {7.5, "time_limit"};
+  const std::string text = io::plan_to_json(p);
+  CHECK_THAT(text, Contains(R"("budget": {"time_limit":7.5,"stopped":"time_limit"})"));
+  const Plan back = io::plan_from_doc(io::parse_json(text, "p.json"));
+  CHECK(back.budget.time_limit == 7.5);
+  CHECK(back.budget.stopped == "time_limit");
+  // Without a budget (a plan written elsewhere) the key is absent and reads back empty.
+  p.budget = {};
+  CHECK_FALSE(Contains("budget").match(io::plan_to_json(p)));
+  CHECK(io::plan_from_doc(io::parse_json(io::plan_to_json(p), "p.json")).budget.stopped.empty());
+  try {
+    io::plan_from_doc(io::parse_json(replace(text, R"("stopped":"time_limit")", R"("stopped":"soon")"), "p.json"));
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("budget.stopped"));
+    CHECK_THAT(e.what(), Contains("expected converged, time_limit or complete"));
+  }
+}
+
 TEST_CASE("bad plan JSON is refused with its location", "[io][json]") {
   const std::string good = R"({"format": "relayfleet-plan", "version": 1, "method": "x",
     "predicted": {"fleet_distance": 0, "makespan": 0, "packages_per_km": 0, "handoffs": 0,
