@@ -20,6 +20,7 @@
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/resources.hpp"
+#include "tools/relayfleet/scenario_arg.hpp"
 #include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
@@ -57,23 +58,38 @@ Scenario bench_scenario(int goals, int robots, std::uint64_t seed) {
   return s;
 }
 
-void bench_planner(const std::vector<std::string>& only, bool quick) {
+// Every method at its default budget (or at `time_limit` when given) on uniform scenarios of
+// each size; `goals` keeps only the sizes with that many goals.
+void bench_planner(const std::vector<std::string>& only, const std::vector<int>& goals,
+                   const std::string& time_limit, bool quick) {
   std::vector<std::pair<int, int>> sizes = {{200, 20}, {1000, 50}, {5000, 200}, {20000, 500}};
   if (quick) sizes.resize(2);
+  if (!goals.empty()) {
+    std::erase_if(sizes, [&](const auto& size) {
+      return std::find(goals.begin(), goals.end(), size.first) == goals.end();
+    });
+    if (sizes.empty()) {
+      throw InputError({"command line", 0, 0, "--goals"},
+                       "expected one of 200, 1000, 5000 or 20000 goals");
+    }
+  }
   std::vector<std::vector<std::string>> rows = {
-      {"goals", "robots", "method", "wall_ms", "peak_rss_mb", "fleet_distance_km", "handoffs"}};
+      {"goals", "robots", "method", "wall_ms", "time_limit_s", "stopped", "peak_rss_mb",
+       "fleet_distance_km", "handoffs"}};
   for (const auto& [n, m] : sizes) {
     const Scenario s = bench_scenario(n, m, 1);
     for (const auto& method : methods::all_methods()) {
       if (!only.empty() && std::find(only.begin(), only.end(), method.name) == only.end()) continue;
-      const auto params = methods::default_params(method);
+      auto params = methods::default_params(method);
+      if (!time_limit.empty()) params = params.with("time_limit", time_limit_arg(time_limit));
       reset_peak_rss();
       const auto t0 = std::chrono::steady_clock::now();
       const Plan plan = methods::run_method(method, s, params);
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       rows.push_back({std::to_string(n), std::to_string(m), method.name, fixed(ms, 1),
-                      fixed(peak_rss_mb(), 1), fixed(plan.predicted.fleet_distance / 1000.0, 2),
+                      plan.budget.time_limit > 0.0 ? fixed(plan.budget.time_limit, 1) : "-",
+                      plan.budget.stopped, fixed(peak_rss_mb(), 1), fixed(plan.predicted.fleet_distance / 1000.0, 2),
                       std::to_string(plan.predicted.handoffs)});
       std::cerr << "  " << n << " x " << m << " " << method.name << ": " << fixed(ms, 1) << " ms\n";
     }
@@ -84,7 +100,7 @@ void bench_planner(const std::vector<std::string>& only, bool quick) {
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::string>> owner = {
-      {"--method", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"},
+      {"--method", "planner"}, {"--goals", "planner"}, {"--time-limit", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"},
       {"--robots", "sim"}};
   for (const auto& [option, only_for] : owner) {
     if (what != only_for && sub.count(option) > 0) {
@@ -96,6 +112,8 @@ void check_options_apply(const std::string& what, const CLI::App& sub) {
 struct BenchArgs {
   std::string what = "planner";
   std::vector<std::string> methods;
+  std::vector<int> goals;
+  std::string time_limit;
   std::vector<double> seconds;
   std::vector<long long> iterations;
   std::vector<int> robots;
@@ -132,7 +150,7 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
   } else if (a.what == "cvrp") {
     bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick);
   } else {
-    bench_planner(a.methods, a.quick);
+    bench_planner(a.methods, a.goals, a.time_limit, a.quick);
   }
   return kExitOk;
 }
@@ -145,6 +163,12 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("WHAT", a->what, "what to measure: planner, sim, render or cvrp")
       ->check(CLI::IsMember({"planner", "sim", "render", "cvrp"}));
   sub->add_option("--method", a->methods, "planner: only these methods (repeatable)");
+  sub->add_option("--goals", a->goals,
+                  "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "
+                  "repeatable)");
+  sub->add_option("--time-limit", a->time_limit,
+                  "planner: time limit of the methods that search instead of their default "
+                  "(seconds, auto, or 0 for none)");
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber & finite_non_negative());

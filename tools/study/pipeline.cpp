@@ -83,6 +83,7 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.lower_bound = lb.lower_bound;
   row.gap = lb.lower_bound > 0.0 ? (p.fleet_distance - lb.lower_bound) / lb.lower_bound : 0.0;
   row.planner_seconds = r.plan.planner_seconds;
+  row.stopped = r.plan.budget.stopped;
   row.plan_violations = static_cast<int>(r.plan_violations.size());
   row.violations = row.plan_violations;
   row.simulated = r.simulated;

@@ -35,6 +35,7 @@ io::Json row_json(const ResultRow& r) {
   j["lower_bound"] = r.lower_bound;
   j["gap"] = r.gap;
   j["planner_seconds"] = r.planner_seconds;
+  j["stopped"] = r.stopped;
   j["plan_violations"] = r.plan_violations;
   j["simulated"] = r.simulated;
   j["sim_fleet_distance"] = r.sim_fleet_distance;
@@ -68,6 +69,7 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.lower_bound = f.number("lower_bound");
   r.gap = f.number("gap");
   r.planner_seconds = f.number("planner_seconds");
+  f.read("stopped", &r.stopped);  // absent in journals written before budgets were recorded
   r.plan_violations = integer("plan_violations");
   r.simulated = f.boolean("simulated");
   r.sim_fleet_distance = f.number("sim_fleet_distance");
@@ -99,7 +101,7 @@ const std::vector<std::string>& result_columns() {
   static const std::vector<std::string> kColumns = {
       "world", "trial", "seed", "method", "method_name", "packages", "robots", "status",
       "fleet_distance", "makespan", "packages_per_km", "handoffs", "lower_bound", "gap",
-      "planner_seconds", "plan_violations", "simulated", "sim_fleet_distance", "sim_makespan",
+      "planner_seconds", "stopped", "plan_violations", "simulated", "sim_fleet_distance", "sim_makespan",
       "check", "violations", "delivered", "unserved", "range_use", "reason"};
   return kColumns;
 }

@@ -26,7 +26,9 @@ struct ResultRow {
   int handoffs = 0;
   double lower_bound = 0.0;       // m
   double gap = 0.0;               // (fleet_distance - lower_bound) / lower_bound
-  double planner_seconds = 0.0;   // s, wall clock (the only column that differs between runs)
+  double planner_seconds = 0.0;   // s, wall clock (the only column that differs between runs,
+                                  // but for rows whose search `stopped` on its time limit)
+  std::string stopped;            // how the planner's budget ended (Plan::budget.stopped)
   int plan_violations = 0;        // static validator
   bool simulated = false;
   double sim_fleet_distance = 0.0;  // m, odometry (simulated runs)
