@@ -99,12 +99,33 @@ std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
   return trips;
 }
 
-namespace {
+// A robot's cost for a last trip is its distance to the depot minus the trip's saving:
+// separable, so the best total takes the robots nearest the depot and the trips with the largest
+// savings, as many pairs as lower the total (and at least `used`), whichever robot gets which of
+// the chosen trips. Here the nearest robot gets the largest saving; ties by robot and trip index.
+std::vector<int> choose_last_trips_sorted(const Scenario& s, const std::vector<Trip>& trips,
+                                          bool ret, int used) {
+  const int m = s.fleet_size(), k = static_cast<int>(trips.size());
+  std::vector<int> robots(m), order(k);
+  std::iota(robots.begin(), robots.end(), 0);
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<double> start(m);
+  for (int r = 0; r < m; ++r) start[r] = distance(s.robots[r], s.depot);
+  std::stable_sort(robots.begin(), robots.end(), [&](int a, int b) { return start[a] < start[b]; });
+  const auto saving = [&](int t) { return ret ? 0.0 : trips[t].saving; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return saving(a) > saving(b); });
+  std::vector<int> last(m, -1);
+  const int pairs = std::min(m, k);
+  for (int i = 0; i < pairs; ++i) {
+    // At least max(used, 1) robots go, and more while a pair lowers the total.
+    if (i >= std::max(used, 1) && start[robots[i]] - saving(order[i]) >= 0.0) break;
+    last[robots[i]] = order[i];
+  }
+  return last;
+}
 
-// Robot m -> its last trip, -1 for an unused robot; exactly `used` robots when used > 0,
-// otherwise as many as minimise distance (at least one).
-std::vector<int> choose_last_trips(const Scenario& s, const std::vector<Trip>& trips, bool ret,
-                                   int used) {
+std::vector<int> choose_last_trips_by_assignment(const Scenario& s, const std::vector<Trip>& trips,
+                                                 bool ret, int used) {
   const int m = s.fleet_size(), k = static_cast<int>(trips.size());
   // Columns: trips, then "unused" dummies (cost 0). Fewer dummies force more robots in.
   const int dummies = used > 0 ? m - used : m;
@@ -134,6 +155,19 @@ std::vector<int> choose_last_trips(const Scenario& s, const std::vector<Trip>& t
     last[best_r] = best_t;
   }
   return last;
+}
+
+namespace {
+
+// Above this many matrix entries (robots x (trips + robots)) the last trips are chosen by
+// sorting instead of by the assignment solver: 500 robots and 5,000 trips took it 3.9 s.
+constexpr double kSortedChoiceEntries = 1e6;
+
+std::vector<int> choose_last_trips(const Scenario& s, const std::vector<Trip>& trips, bool ret,
+                                   int used) {
+  const double entries = static_cast<double>(s.fleet_size()) * (trips.size() + s.fleet_size());
+  return entries > kSortedChoiceEntries ? choose_last_trips_sorted(s, trips, ret, used)
+                                        : choose_last_trips_by_assignment(s, trips, ret, used);
 }
 
 // Distance-neutral: the middle trips go, longest first, to the robot that finishes earliest.

@@ -24,7 +24,7 @@ struct CvrpMethodParams {
   // s of route-solver wall time for this call (plan_cvrp: all its solves together; solve_routes:
   // the one solve); 0 = what the clock has left, none without a clock or a limit on it.
   double time_limit = 0.0;
-  // The method's budget (docs/method.md "Budgets"): no solve outlasts it, each hears of the
+  // The method's budget (docs/budgets.md): no solve outlasts it, each hears of the
   // best cost as it goes and notes on it when the time stopped it. Null = no clock.
   SearchClock* clock = nullptr;
 };

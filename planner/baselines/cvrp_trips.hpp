@@ -47,6 +47,14 @@ std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& 
 /// Precondition: at least one goal.
 std::vector<Trip> solve_trips(const Scenario& scenario, const CvrpMethodParams& params);
 
+/// Robot -> its last trip (-1 = unused): as many robots as minimise the fleet distance, but at
+/// least `used` (and at least one). By the assignment solver, and by sorting (the
+/// same total: the costs are separable), which assign_trips uses for large fleets.
+std::vector<int> choose_last_trips_by_assignment(const Scenario& scenario,
+                                                 const std::vector<Trip>& trips, bool ret, int used);
+std::vector<int> choose_last_trips_sorted(const Scenario& scenario, const std::vector<Trip>& trips,
+                                          bool ret, int used);
+
 /// Trips to robots: the distance-optimal last trips (every robot with fleet=all), the other trips
 /// balanced over the robots used; while the makespan exceeds `max_makespan` (s, 0 = none) one
 /// robot more. *met is false when even every robot cannot meet it (the last schedule tried is

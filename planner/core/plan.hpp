@@ -57,7 +57,7 @@ enum class PlanStatus { kOk, kInfeasible, kTimeout };
 const char* to_string(PlanStatus status);
 bool parse_plan_status(const std::string& name, PlanStatus* status);
 
-/// What a method was allowed and why it stopped (docs/method.md "Budgets").
+/// What a method was allowed and why it stopped (docs/budgets.md).
 struct PlanBudget {
   double time_limit = 0.0;  // s of planning wall time the method had, 0 = none
   std::string stopped;      // "converged", "time_limit" or "complete" (no search); "" = unknown

@@ -1,5 +1,5 @@
 #pragma once
-// The planning budget of one method run (docs/method.md "Budgets"): a wall-clock limit shared by
+// The planning budget of one method run (docs/budgets.md): a wall-clock limit shared by
 // every solve the method makes, the best cost reported as the search goes, and whether the limit
 // stopped it. A method draws its solves' limits from one clock, so that a method which solves
 // many sub-problems keeps to the limit as a whole.

@@ -51,7 +51,7 @@ std::string unknown_param_message(const MethodInfo& method, const std::string& k
 /// [0, 1e6] (0 = none) or the word "auto".
 const ParamSpec& time_limit_spec();
 
-/// The time limit `time_limit: auto` gives on this scenario (docs/method.md "Budgets"): 5 s plus
+/// The time limit `time_limit: auto` gives on this scenario (docs/budgets.md): 5 s plus
 /// 1 s per 400 goals, at most 50 s.
 double auto_time_limit(const Scenario& scenario);
 

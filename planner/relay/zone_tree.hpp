@@ -19,7 +19,7 @@ struct TreeOptions {
   // s of route-solver wall time for the whole tree, shared evenly by the zones still to route;
   // 0 = what the clock has left (none without a clock or a limit on it).
   double time_limit = 0.0;
-  SearchClock* clock = nullptr;  // the method's budget (docs/method.md "Budgets"), or null
+  SearchClock* clock = nullptr;  // the method's budget (docs/budgets.md), or null
   bool fleet_all = false;      // each zone gives every one of its robots a trip (shorter makespan)
   // < 0: one handoff point per tree edge, where the parent's path meets the shared edge.
   // >= 0: each child trip picks its own point on the shared edge, minimising its closed tour

@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "planner/baselines/cvrp_method.hpp"
+#include "planner/baselines/cvrp_trips.hpp"
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/check/validator.hpp"
 #include "tests/support/scenarios.hpp"
@@ -95,4 +98,44 @@ TEST_CASE("cvrp method: the same seed and budget give the same plan", "[cvrp]") 
   const Plan b = baselines::plan_cvrp(s, quick());
   CHECK(a.predicted.fleet_distance == b.predicted.fleet_distance);
   CHECK(a.predicted.makespan == b.predicted.makespan);
+}
+
+TEST_CASE("cvrp method: last trips by sorting cost what the assignment solver's cost",
+          "[cvrp][budget]") {
+  // Random trips and robots, with and without return, free and forced fleet sizes: the two
+  // choices use as many robots and reach the same total (robot to depot minus the saving).
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Scenario s = testing::sampled_scenarios(1, seed)[seed % 7];
+    std::vector<baselines::Trip> trips;
+    for (int k = 0; k + 2 < s.packages(); k += 3) trips.push_back(baselines::make_trip(s, {k, k + 1, k + 2}));
+    for (bool ret : {false, true}) {
+      for (int used : {0, 1, 3, static_cast<int>(std::min<std::size_t>(trips.size(), s.robots.size()))}) {
+        INFO("seed " << seed << " ret " << ret << " used " << used);
+        const auto total = [&](const std::vector<int>& last, int* count) {
+          double sum = 0.0;
+          *count = 0;
+          for (int r = 0; r < s.fleet_size(); ++r) {
+            if (last[r] < 0) continue;
+            ++*count;
+            sum += distance(s.robots[r], s.depot) - (ret ? 0.0 : trips[last[r]].saving);
+          }
+          return sum;
+        };
+        const auto a = baselines::choose_last_trips_by_assignment(s, trips, ret, used);
+        const auto b = baselines::choose_last_trips_sorted(s, trips, ret, used);
+        int ca = 0, cb = 0;
+        const double ta = total(a, &ca), tb = total(b, &cb);
+        CHECK(tb == Approx(ta).margin(1e-6));
+        CHECK(cb == ca);
+        CHECK(cb >= 1);
+        CHECK(cb >= used);
+        std::vector<int> seen;
+        for (int t : b) {
+          if (t >= 0) seen.push_back(t);
+        }
+        std::sort(seen.begin(), seen.end());
+        CHECK(std::adjacent_find(seen.begin(), seen.end()) == seen.end());  // each trip once
+      }
+    }
+  }
 }

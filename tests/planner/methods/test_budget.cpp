@@ -1,4 +1,4 @@
-// Method budgets (docs/method.md "Budgets"): the time limit every searching method takes, the
+// Method budgets (docs/budgets.md): the time limit every searching method takes, the
 // clock its solves share, and what a plan records of how its search ended.
 
 #include <catch2/catch.hpp>
