@@ -30,7 +30,8 @@ int plan_command(const PlanArgs& a) {
   if (!a.time_limit.empty()) params = params.with("time_limit", time_limit_arg(a.time_limit));
   const Scenario s = load_scenario_arg(a.scenario);
   study::require_servable_source(s, a.scenario.path);
-  PlanProgress progress(method.name + ": planning", PlanProgress::terminal());
+  PlanProgress progress(method.name + ": planning", methods::time_limit_of(method, s, params),
+                        PlanProgress::terminal());
   const Plan plan = methods::run_method(method, s, params, progress.callback());
   if (progress.reset()) std::cerr << "\r";
   io::write_file(a.out, io::plan_to_json(plan));

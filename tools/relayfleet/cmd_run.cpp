@@ -37,9 +37,12 @@ study::RunJobHooks progress_hooks(bool render) {
   h.planning = [](const std::string& label) { std::cerr << label << ": planning" << std::flush; };
   // One progress line per method, redrawn in place on a terminal while a long plan searches.
   auto line = std::make_shared<std::unique_ptr<PlanProgress>>();
-  h.progress = [tty, line](const std::string& label) {
-    *line = std::make_unique<PlanProgress>(label + ": planning", tty);
+  h.progress = [tty, line](const std::string& label, double time_limit) {
+    *line = std::make_unique<PlanProgress>(label + ": planning", time_limit, tty);
     return (*line)->callback();
+  };
+  h.planned = [line](const std::string&) {
+    if (*line) (*line)->reset();  // the line is the bare label again, for what follows on it
   };
   h.rendering = [tty](const std::string& label, int frame, int total) {
     if (tty && (frame % 30 == 0 || frame == total)) {
@@ -47,7 +50,6 @@ study::RunJobHooks progress_hooks(bool render) {
     }
   };
   h.finished = [tty, render, line](const study::MethodOutcome& o, const std::string& dir) {
-    if (*line) (*line)->reset();
     const std::string budget = budget_text(o.run.plan.budget);
     if (!render || !tty) {
       const long long steps = o.run.log.summary.steps;

@@ -13,35 +13,56 @@ namespace {
 
 using study::fixed;
 
-constexpr double kQuietSeconds = 2.0;     // plans quicker than this show nothing
-constexpr double kRedrawSeconds = 0.25;   // at most 4 redraws a second
+constexpr double kQuietSeconds = 2.0;                             // quicker plans show nothing
+constexpr std::chrono::milliseconds kRedraw{250};                 // four redraws a second
 constexpr const char* kClearLine = "\r\033[K";
 
 }  // namespace
 
-PlanProgress::PlanProgress(std::string label, bool enabled)
-    : label_(std::move(label)), enabled_(enabled) {}
+PlanProgress::PlanProgress(std::string label, double time_limit, bool enabled)
+    : label_(std::move(label)), time_limit_(time_limit), start_(std::chrono::steady_clock::now()) {
+  if (enabled) drawer_ = std::thread([this] { run(); });
+}
+
+PlanProgress::~PlanProgress() { stop(); }
 
 bool PlanProgress::terminal() { return ::isatty(STDERR_FILENO) != 0; }
 
 SearchClock::Callback PlanProgress::callback() {
-  if (!enabled_) return {};
-  return [this](const SearchProgress& p) { draw(p); };
+  if (!drawer_.joinable()) return {};
+  return [this](const SearchProgress& p) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = p;
+  };
 }
 
-void PlanProgress::draw(const SearchProgress& p) {
-  if (p.elapsed < kQuietSeconds) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (drawn_ && std::chrono::duration<double>(now - last_).count() < kRedrawSeconds) return;
-  last_ = now;
-  drawn_ = true;
-  std::cerr << kClearLine << progress_text(label_, p) << std::flush;
+void PlanProgress::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!wake_.wait_for(lock, kRedraw, [this] { return stopping_; })) {
+    SearchProgress p = latest_;
+    p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    p.limit = time_limit_;
+    if (p.elapsed < kQuietSeconds) continue;
+    drawn_ = true;
+    std::cerr << kClearLine << progress_text(label_, p) << std::flush;
+  }
+}
+
+void PlanProgress::stop() {
+  if (!drawer_.joinable()) return;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  drawer_.join();
 }
 
 bool PlanProgress::reset() {
-  if (!drawn_) return false;
+  stop();
+  if (!drawn_ || reset_) return false;
+  reset_ = true;
   std::cerr << kClearLine << label_ << std::flush;
-  drawn_ = false;
   return true;
 }
 
@@ -55,7 +76,8 @@ std::string budget_text(const PlanBudget& b) {
 }
 
 std::string progress_text(const std::string& label, const SearchProgress& p) {
-  std::string text = label + " (" + p.stage + ")";
+  std::string text = label;
+  if (!p.stage.empty()) text += " (" + p.stage + ")";
   if (p.best_cost > 0.0) text += ", best " + fixed(p.best_cost, 1) + " m";
   text += ", " + fixed(p.elapsed, 1) + " s";
   if (p.limit > 0.0) text += ", " + fixed(std::max(0.0, p.limit - p.elapsed), 1) + " s left";

@@ -1,10 +1,14 @@
 #pragma once
-// Planning progress on a terminal: once a plan has taken about 2 s, one line on stderr redrawn
-// in place (at most 4 times a second) with the best cost so far, the time elapsed and, under a
-// time limit, the time left. Silent when stderr is not a terminal.
+// Planning progress on a terminal: once a plan has taken 2 s, one line on stderr redrawn in place
+// four times a second with the time elapsed, the best cost the search has reported so far and,
+// under a time limit, the time left. Methods without a search show the time alone. Silent when
+// stderr is not a terminal.
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "planner/core/plan.hpp"
 #include "planner/core/search_clock.hpp"
@@ -13,25 +17,38 @@ namespace relayfleet::cli {
 
 class PlanProgress {
  public:
-  /// `label` opens the line ("cvrp: planning"); `enabled` false draws nothing.
-  PlanProgress(std::string label, bool enabled);
+  /// `label` opens the line ("cvrp: planning"); `time_limit` is the method's (s, 0 = none);
+  /// `enabled` false draws nothing. The clock starts now.
+  PlanProgress(std::string label, double time_limit, bool enabled);
+  ~PlanProgress();
+  PlanProgress(const PlanProgress&) = delete;
+  PlanProgress& operator=(const PlanProgress&) = delete;
+
   /// True when stderr is a terminal.
   static bool terminal();
 
-  /// A callback for run_method that draws this line. The object must outlive its use.
+  /// A callback for run_method that records the search's reports. The object must outlive it.
   SearchClock::Callback callback();
 
-  /// When the line was drawn, puts it back to the bare label, so what follows on that line
-  /// reads as if no progress had been shown. Returns whether anything was drawn.
+  /// Stops drawing and, when the line was drawn, puts it back to the bare label, so what
+  /// follows on that line reads as if no progress had been shown. Returns whether anything was
+  /// drawn.
   bool reset();
 
  private:
-  void draw(const SearchProgress& progress);
+  void run();
+  void stop();  // ends the drawing thread, printing nothing
 
-  std::string label_;
-  bool enabled_ = false;
+  const std::string label_;
+  const double time_limit_;
+  const std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  SearchProgress latest_;  // the last report (stage "" before the first)
+  bool stopping_ = false;
   bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_;
+  bool reset_ = false;
+  std::thread drawer_;
 };
 
 /// How the plan's budget ended, for a message: ", stopped at its 7.5 s time limit",
@@ -39,8 +56,8 @@ class PlanProgress {
 /// without a search.
 std::string budget_text(const PlanBudget& budget);
 
-/// The progress line's text: "LABEL, best 1234.5 m, 12.3 s, 37.7 s left" (no cost before the
-/// first, no "left" without a time limit).
+/// The progress line's text: "LABEL (route solver), best 1234.5 m, 12.3 s, 37.7 s left"; no
+/// stage and no cost before the first report, no "left" without a time limit.
 std::string progress_text(const std::string& label, const SearchProgress& progress);
 
 }  // namespace relayfleet::cli

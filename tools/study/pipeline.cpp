@@ -41,6 +41,7 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   r.plan = trial.zone_problems.empty()
                ? methods::run_method(*method.method, scenario, method.params, options.on_progress)
                : unplannable(scenario, method, trial.zone_problems);
+  if (options.on_planned) options.on_planned();
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
     r.simulated = true;

@@ -2,6 +2,7 @@
 // One run of one method on one scenario: plan, validate, and optionally simulate and check
 // (docs/design.md §2). Shared by `run` and `batch` so both report the same numbers.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct PipelineOptions {
   sim::CheckTolerances check;  // plan-vs-sim tolerances
   bool keep_poses = true;      // false: the log's pose samples are dropped as they are taken
   SearchClock::Callback on_progress;  // hears the planner's search, if set
+  std::function<void()> on_planned;   // called once the plan is made, if set
 };
 
 /// A scenario and what every method shares about it, computed once per trial.

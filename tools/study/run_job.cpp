@@ -90,7 +90,11 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   for (const MethodRun& m : config.methods) {
     if (hooks.planning) hooks.planning(m.label);
     PipelineOptions options_of_method = pipeline;
-    if (hooks.progress) options_of_method.on_progress = hooks.progress(m.label);
+    if (hooks.progress) {
+      options_of_method.on_progress =
+          hooks.progress(m.label, methods::time_limit_of(*m.method, s, m.params));
+    }
+    if (hooks.planned) options_of_method.on_planned = [&] { hooks.planned(m.label); };
     MethodOutcome o{m.label, run_pipeline(job.trial, m, options_of_method)};
     const render::ProgressFn progress = [&](int frame, int total) {
       if (hooks.rendering) hooks.rendering(m.label, frame, total);

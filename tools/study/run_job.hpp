@@ -22,8 +22,10 @@ struct RunJobHooks {
   std::function<void(const std::string& label)> planning;          // before each method
   std::function<void(const MethodOutcome&, const std::string& dir)> finished;  // files written
   std::function<void(const std::string& label, int frame, int total)> rendering;
-  // The planner's progress callback for a method, if any (called before it plans).
-  std::function<SearchClock::Callback(const std::string& label)> progress;
+  // The planner's progress callback for a method, if any (called before it plans, with the
+  // method's time limit in s, 0 = none).
+  std::function<SearchClock::Callback(const std::string& label, double time_limit)> progress;
+  std::function<void(const std::string& label)> planned;  // the plan is made, before simulating
 };
 
 struct RunJobResult {
