@@ -344,3 +344,22 @@ TEST_CASE("plan --time-limit bounds every searching method and the plan records 
   CHECK_THAT(bad.err, Contains("'--time-limit'"));
   CHECK_THAT(bad.err, Contains("or auto, got soon"));
 }
+
+TEST_CASE("plan shows its progress on a terminal once it has taken 2 s", "[e2e][budget]") {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) {
+    WARN("no `script` to give the plan a terminal: not checked");
+    return;
+  }
+  const std::string scenario = relayfleet::testing::temp_path("tty.json");
+  // 1,000 goals: far from converged after 2 s on any machine.
+  REQUIRE(run_relayfleet("sample worlds/scale/fulfilment-1000.yaml --seed 3 -o " + scenario).exit_code == 0);
+  const std::string plan = relayfleet::testing::temp_path("tty-plan.json");
+  // `script` runs the command with a terminal as its stdout and stderr.
+  const Result r = run_relayfleet("--version >/dev/null && script -qec \"'" + std::string(RELAYFLEET_BINARY) +
+                                  "' plan " + scenario + " -m cvrp --time-limit 3 -o " + plan + "\" /dev/null");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("cvrp: planning (route solver), best "));
+  CHECK_THAT(r.out, Contains(" s left"));
+  CHECK_THAT(r.out, Contains("\r\033[K"));  // redrawn in place
+  CHECK_THAT(r.out, Contains("stopped at its 3 s time limit"));
+}
