@@ -37,10 +37,14 @@ add_library(relayfleet_planner STATIC
   cvrp/genetic.cpp
   cvrp/individual.cpp
   cvrp/instance.cpp
+  cvrp/large_start.cpp
+  cvrp/local_moves.cpp
   cvrp/local_search.cpp
   cvrp/moves.cpp
   cvrp/population.cpp
   cvrp/problem.cpp
+  cvrp/route_set.cpp
+  cvrp/ruin_recreate.cpp
   cvrp/solver.cpp
   cvrp/swap_star.cpp
   baselines/cvrp_method.cpp

@@ -8,6 +8,7 @@
 #include "planner/cvrp/decompose.hpp"
 #include "planner/cvrp/genetic.hpp"
 #include "planner/cvrp/instance.hpp"
+#include "planner/cvrp/ruin_recreate.hpp"
 
 namespace relayfleet::cvrp {
 namespace {
@@ -41,13 +42,22 @@ void check_params(const CvrpParams& params) {
               params.region_iterations >= 1 && params.decomposition_stale_rounds >= 1,
           "decomposition_threshold must be >= 0, region_size >= 2, region_iterations and "
           "decomposition_stale_rounds >= 1");
+  require(params.large_neighbours >= 1 && params.large_granular >= 1 &&
+              params.ruin_customers >= 1.0 && params.ruin_string_length >= 1 &&
+              params.anneal_iterations_per_customer >= 1,
+          "large_neighbours, large_granular, ruin_customers, ruin_string_length and "
+          "anneal_iterations_per_customer must be >= 1");
+  require(params.blink_rate >= 0.0 && params.blink_rate < 1.0, "blink_rate must be in [0, 1)");
+  require(params.temperature_start >= 0.0 && params.temperature_end >= 0.0,
+          "temperature_start and temperature_end must be >= 0");
 }
 
 // Above this many customers the whole-instance start is skipped: its (n + 1)^2 matrix would be
 // over 70 MB and a generation takes seconds.
 constexpr int kGlobalStartLimit = 3000;
 
-// Large instances: no (n + 1)^2 matrix; a sweep start improved region by region.
+// Large instances: no (n + 1)^2 matrix; ruin and recreate, or a sweep start improved region by
+// region.
 CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
                        std::chrono::steady_clock::time_point start) {
   check_problem_sizes(problem);
@@ -57,6 +67,16 @@ CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
       result.status = CvrpStatus::kInfeasible;
       return result;
     }
+  }
+  if (params.large_method == LargeMethod::kRuinRecreate) {
+    RuinRecreateOutcome outcome = solve_ruin_recreate(problem, params, start);
+    result.solution.routes = std::move(outcome.routes);
+    result.iterations = outcome.iterations;
+    if (outcome.timed_out) result.status = CvrpStatus::kTimeLimit;
+    result.solution.cost = solution_cost(problem, result.solution);
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
   }
   Routes initial;
   long long global_iterations = 0;

@@ -21,10 +21,17 @@ struct CvrpProgress {
   int feasible_population = 0;                   // sizes of the two subpopulations
   int infeasible_population = 0;
   double elapsed_seconds = 0.0;  // wall clock since the start of solve_cvrp
+  double temperature = 0.0;      // ruin and recreate: the annealing temperature (m)
 };
 
 /// Search settings. Defaults follow HGS-CVRP's published ones except where noted. With a time
 /// limit of 0 the result depends only on the problem and these values (bit-identical runs).
+/// The large-instance search (docs/cvrp.md, "Large instances").
+enum class LargeMethod {
+  kRuinRecreate,  // savings start, ruin and recreate with local search, simulated annealing
+  kRegions,       // sweep start, regions improved by the genetic search (decompose.hpp)
+};
+
 struct CvrpParams {
   std::uint64_t seed = 1;  // seeds the one std::mt19937_64 the search draws from
 
@@ -64,8 +71,29 @@ struct CvrpParams {
   // Split decodes routes up to this multiple of the capacity (excess is penalised, not barred).
   double split_load_factor = 1.5;
 
-  // Large instances (planner/cvrp/decompose.hpp): with more than `decomposition_threshold`
-  // customers and known coordinates, the search starts from a sweep and improves one region of
+  // Large instances: with more than `decomposition_threshold` customers and known coordinates
+  // (0 = never), solve_cvrp takes the large-instance path, by default the ruin-and-recreate
+  // search below (LargeMethod::kRuinRecreate); smaller instances keep the genetic search above.
+  LargeMethod large_method = LargeMethod::kRuinRecreate;
+
+  // Ruin and recreate (planner/cvrp/ruin_recreate.hpp). One iteration = one ruin, recreate,
+  // local search on the touched customers and acceptance test. max_iterations counts these;
+  // max_iterations_without_improvement stops after that many in a row without improving the
+  // best. The temperature falls geometrically from `temperature_start` to `temperature_end`
+  // (both times the start's mean edge length) over the time limit, or over max_iterations, or
+  // without either over `anneal_iterations_per_customer` * n iterations (then stays at the end
+  // value until max_iterations_without_improvement stops the search).
+  int large_neighbours = 30;         // neighbour list length: ruin, recreate, savings start
+  int large_granular = 20;           // neighbours each local-search move is tried with
+  double ruin_customers = 10.0;      // customers removed per iteration, on average (SISR's c)
+  int ruin_string_length = 10;       // longest string removed from one route (SISR's L_max)
+  double blink_rate = 0.01;          // chance each insertion place is skipped (SISR's beta)
+  double temperature_start = 0.1;    // times the start's mean edge length (m)
+  double temperature_end = 0.001;    // times the start's mean edge length (m)
+  long long anneal_iterations_per_customer = 100;
+
+  // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep
+  // and improves one region of
   // about `region_size` customers at a time (routes grouped by the polar angle of their
   // barycentres, the grouping shifted every round), each region by this same genetic search
   // for `region_iterations` iterations, seeded with its current routes. Without a time limit

@@ -145,6 +145,7 @@ TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged 
   params.seed = 2;
   params.max_iterations = 400;  // region iterations in total
   params.region_iterations = 50;
+  params.large_method = relayfleet::cvrp::LargeMethod::kRegions;
   REQUIRE(relayfleet::cvrp::use_decomposition(problem, params));
   const CvrpResult a = relayfleet::cvrp::solve_cvrp(problem, params);
   const CvrpResult b = relayfleet::cvrp::solve_cvrp(problem, params);
@@ -171,6 +172,7 @@ TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays v
   params.seed = 3;
   params.time_limit_seconds = 1.0;
   params.global_share = 0.3;
+  params.large_method = relayfleet::cvrp::LargeMethod::kRegions;
   params.region_iterations = 30;
   const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, params);
   CHECK(result.status == CvrpStatus::kTimeLimit);
