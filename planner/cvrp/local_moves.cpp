@@ -28,8 +28,12 @@ Route slice(const Route& route, int from, int to) {
 
 }  // namespace
 
-LocalMoves::LocalMoves(const std::vector<std::vector<int>>& neighbours, int granular)
-    : neighbours_(&neighbours), granular_(granular), queued_(neighbours.size(), 0) {}
+LocalMoves::LocalMoves(const std::vector<std::vector<int>>& neighbours,
+                       const std::vector<std::vector<double>>& distances, int granular)
+    : neighbours_(&neighbours),
+      distances_(&distances),
+      granular_(granular),
+      queued_(neighbours.size(), 0) {}
 
 void LocalMoves::activate(int c) {
   if (c <= 0 || queued_[c]) return;
@@ -63,12 +67,26 @@ long long LocalMoves::run(RouteSet& s, bool timed,
 
 bool LocalMoves::improve(RouteSet& s, int u) {
   const std::vector<int>& candidates = (*neighbours_)[u];
+  const std::vector<double>& distances = (*distances_)[u];
   const int count = std::min<int>(granular_, static_cast<int>(candidates.size()));
+  // The chains starting at u and what taking each out saves, shared by every v.
+  const std::vector<int>& route = s.route(s.route_of(u));
+  const int first = s.pos_of(u), pp = s.prev(u);
+  chains_ = std::min<int>(kMaxChain, static_cast<int>(route.size()) - first);
+  for (int k = 0; k < chains_; ++k) {
+    const int e = route[first + k];
+    chain_end_[k] = e;
+    chain_next_[k] = s.next(e);
+    chain_removal_[k] = s.d_prev(u) + s.d_next(e) - s.d(pp, chain_next_[k]);
+    chain_load_[k] = s.load_through(e) - s.load_through(u) + s.demand(u);
+  }
   for (int i = 0; i < count; ++i) {
     const int v = candidates[i];
     if (s.route_of(v) < 0) continue;
-    if (try_chain(s, u, v) || try_swap(s, u, v)) return true;
-    if (s.route_of(u) == s.route_of(v) ? try_two_opt(s, u, v) : try_two_opt_star(s, u, v)) {
+    const double uv = distances[i];
+    if (try_chain(s, u, v, uv) || try_swap(s, u, v)) return true;
+    if (s.route_of(u) == s.route_of(v) ? try_two_opt(s, u, v, uv)
+                                       : try_two_opt_star(s, u, v, uv)) {
       return true;
     }
   }
@@ -76,33 +94,42 @@ bool LocalMoves::improve(RouteSet& s, int u) {
 }
 
 // Relocates the chain route[pos(u) .. pos(u) + len) between a and b, the edge before or after v.
-bool LocalMoves::try_chain(RouteSet& s, int u, int v) {
+bool LocalMoves::try_chain(RouteSet& s, int u, int v, double uv) {
   const int ra = s.route_of(u), rb = s.route_of(v);
-  const Route& route_a = s.route(ra);
   const int first = s.pos_of(u);
   const int pp = s.prev(u);
   const auto in_chain = [&](int c, int len) {
     return c > 0 && s.route_of(c) == ra && s.pos_of(c) >= first && s.pos_of(c) < first + len;
   };
-  for (int len = 1; len <= kMaxChain && first + len <= static_cast<int>(route_a.size()); ++len) {
-    const int e = route_a[first + len - 1];
+  for (int len = 1; len <= chains_; ++len) {
+    const int e = chain_end_[len - 1];
     if (e == v) break;
-    const long long chain_load = s.load_through(e) - s.load_through(u) + s.demand(u);
-    if (ra != rb && s.load(rb) + chain_load > s.capacity()) break;
-    const int nn = s.next(e);
-    const double removal = s.d(pp, u) + s.d(e, nn) - s.d(pp, nn);
+    if (ra != rb && s.load(rb) + chain_load_[len - 1] > s.capacity()) break;
+    const int nn = chain_next_[len - 1];
+    const double removal = chain_removal_[len - 1];
     for (int side = 0; side < 2; ++side) {
       const int a = side == 0 ? v : s.prev(v);
       const int b = side == 0 ? s.next(v) : v;
       if (in_chain(a, len) || in_chain(b, len)) continue;
-      const double base = -s.d(a, b) - removal;
-      const double forward = base + s.d(a, u) + s.d(e, b);
-      const double backward = len > 1 ? base + s.d(a, e) + s.d(u, b) : forward;
+      const double base = -(side == 0 ? s.d_next(v) : s.d_prev(v)) - removal;
+      // u next to v (forward after v, backward before v) costs uv; each other edge is >= 0.
+      double forward = 1e300, backward = 1e300;
+      if (side == 0) {
+        if (base + uv < -kImprovement) forward = base + uv + s.d(e, b);
+        if (len > 1 && base < -kImprovement) backward = base + s.d(a, e) + s.d(u, b);
+      } else {
+        if (len == 1) {
+          if (base + uv < -kImprovement) forward = base + s.d(a, u) + uv;
+        } else {
+          if (base < -kImprovement) forward = base + s.d(a, u) + s.d(e, b);
+          if (base + uv < -kImprovement) backward = base + s.d(a, e) + uv;
+        }
+      }
       const double delta = std::min(forward, backward);
       if (delta > -kImprovement) continue;
-      Route chain = slice(route_a, first, first + len);
+      Route chain = slice(s.route(ra), first, first + len);
       if (backward < forward) std::reverse(chain.begin(), chain.end());
-      Route rest = route_a;
+      Route rest = s.route(ra);
       rest.erase(rest.begin() + first, rest.begin() + first + len);
       Route target = ra == rb ? rest : s.route(rb);
       const int at = b == 0 ? static_cast<int>(target.size())
@@ -126,8 +153,8 @@ bool LocalMoves::try_swap(RouteSet& s, int u, int v) {
                    s.load(rb) - s.demand(v) + s.demand(u) > s.capacity())) {
     return false;
   }
-  const double delta = s.d(pu, v) + s.d(v, nu) + s.d(pv, u) + s.d(u, nv) - s.d(pu, u) -
-                       s.d(u, nu) - s.d(pv, v) - s.d(v, nv);
+  const double removed = s.d_prev(u) + s.d_next(u) + s.d_prev(v) + s.d_next(v);
+  const double delta = s.d(pu, v) + s.d(v, nu) + s.d(pv, u) + s.d(u, nv) - removed;
   if (delta > -kImprovement) return false;
   const int iu = s.pos_of(u), iv = s.pos_of(v);
   if (ra == rb) {
@@ -145,14 +172,16 @@ bool LocalMoves::try_swap(RouteSet& s, int u, int v) {
 }
 
 // Within one route: reverse the part between u and v so that u and v become adjacent.
-bool LocalMoves::try_two_opt(RouteSet& s, int u, int v) {
+bool LocalMoves::try_two_opt(RouteSet& s, int u, int v, double uv) {
   const int r = s.route_of(u);
   const int iu = s.pos_of(u), iv = s.pos_of(v);
   if (iu + 1 == iv || iv + 1 == iu) return false;
   const int x = s.next(u), y = s.next(v), pu = s.prev(u), pv = s.prev(v);
   // After: edges (u, v), (x, y); before: edges (pu, pv), (u, v).
-  const double after = s.d(u, v) + s.d(x, y) - s.d(u, x) - s.d(v, y);
-  const double before = s.d(u, v) + s.d(pu, pv) - s.d(pu, u) - s.d(pv, v);
+  const double after_base = uv - s.d_next(u) - s.d_next(v);
+  const double before_base = uv - s.d_prev(u) - s.d_prev(v);
+  const double after = after_base < -kImprovement ? after_base + s.d(x, y) : 1e300;
+  const double before = before_base < -kImprovement ? before_base + s.d(pu, pv) : 1e300;
   if (std::min(after, before) > -kImprovement) return false;
   Route route = s.route(r);
   const int lo = std::min(iu, iv), hi = std::max(iu, iv);
@@ -168,29 +197,24 @@ bool LocalMoves::try_two_opt(RouteSet& s, int u, int v) {
 
 // Between two routes: exchange their tails (or a head and a reversed head) so that u and v
 // become adjacent.
-bool LocalMoves::try_two_opt_star(RouteSet& s, int u, int v) {
+bool LocalMoves::try_two_opt_star(RouteSet& s, int u, int v, double uv) {
   const int ra = s.route_of(u), rb = s.route_of(v);
   const long long cap = s.capacity();
   const long long la = s.load(ra), lb = s.load(rb);
   const long long cu = s.load_through(u), cv = s.load_through(v);
   const long long qu = s.demand(u), qv = s.demand(v);
   const int x = s.next(u), y = s.next(v), pu = s.prev(u), pv = s.prev(v);
-  const double uv = s.d(u, v);
-  // 0: A[..u] B[v..] / B[..pv] A[x..]; 1: A[..pu] B[y..] / B[..v] A[u..];
-  // 2: A[..u] rev B[..v] / rev A[x..] B[y..]; 3: A[..pu] rev B[..pv] / rev A[u..] B[v..].
+  // Each kind removes two cached edges and adds (u, v) and one more edge (>= 0).
+  const double pu_u = s.d_prev(u), u_x = s.d_next(u), pv_v = s.d_prev(v), v_y = s.d_next(v);
+  const auto gain = [&](bool fits, double removed, int i, int j) {
+    return fits && uv - removed < -kImprovement ? uv - removed + s.d(i, j) : 0.0;
+  };
   double delta[4];
-  delta[0] = cu + (lb - cv + qv) <= cap && (cv - qv) + (la - cu) <= cap
-                 ? uv + s.d(pv, x) - s.d(u, x) - s.d(pv, v)
-                 : 0.0;
-  delta[1] = (cu - qu) + (lb - cv) <= cap && cv + (la - cu + qu) <= cap
-                 ? uv + s.d(pu, y) - s.d(pu, u) - s.d(v, y)
-                 : 0.0;
-  delta[2] = cu + cv <= cap && (la - cu) + (lb - cv) <= cap
-                 ? uv + s.d(x, y) - s.d(u, x) - s.d(v, y)
-                 : 0.0;
-  delta[3] = (cu - qu) + (cv - qv) <= cap && (la - cu + qu) + (lb - cv + qv) <= cap
-                 ? uv + s.d(pu, pv) - s.d(pu, u) - s.d(pv, v)
-                 : 0.0;
+  delta[0] = gain(cu + (lb - cv + qv) <= cap && (cv - qv) + (la - cu) <= cap, u_x + pv_v, pv, x);
+  delta[1] = gain((cu - qu) + (lb - cv) <= cap && cv + (la - cu + qu) <= cap, pu_u + v_y, pu, y);
+  delta[2] = gain(cu + cv <= cap && (la - cu) + (lb - cv) <= cap, u_x + v_y, x, y);
+  delta[3] = gain((cu - qu) + (cv - qv) <= cap && (la - cu + qu) + (lb - cv + qv) <= cap,
+                  pu_u + pv_v, pu, pv);
   const int best = static_cast<int>(std::min_element(delta, delta + 4) - delta);
   if (delta[best] > -kImprovement) return false;
   const Route& a = s.route(ra);

@@ -15,8 +15,10 @@ namespace relayfleet::cvrp {
 
 class LocalMoves {
  public:
-  /// `neighbours[c]`: c's candidates, nearest first; the first `granular` are tried.
-  LocalMoves(const std::vector<std::vector<int>>& neighbours, int granular);
+  /// `neighbours[c]`: c's candidates, nearest first, and `distances[c]` the distances to them;
+  /// the first `granular` are tried.
+  LocalMoves(const std::vector<std::vector<int>>& neighbours,
+             const std::vector<std::vector<double>>& distances, int granular);
 
   /// Marks c for the next run (routed customers only are searched).
   void activate(int c);
@@ -26,14 +28,21 @@ class LocalMoves {
 
  private:
   bool improve(RouteSet& s, int u);
-  bool try_chain(RouteSet& s, int u, int v);
+  bool try_chain(RouteSet& s, int u, int v, double uv);
   bool try_swap(RouteSet& s, int u, int v);
-  bool try_two_opt(RouteSet& s, int u, int v);
-  bool try_two_opt_star(RouteSet& s, int u, int v);
+  bool try_two_opt(RouteSet& s, int u, int v, double uv);
+  bool try_two_opt_star(RouteSet& s, int u, int v, double uv);
   void touch(RouteSet& s, int c);
 
   const std::vector<std::vector<int>>* neighbours_;
+  const std::vector<std::vector<double>>* distances_;
   int granular_;
+  // The chains starting at the customer being improved: per length - 1, the last customer, the
+  // one after it, the cost saved by taking the chain out and its load; `chains_` of them.
+  int chains_ = 0;
+  int chain_end_[3] = {}, chain_next_[3] = {};
+  double chain_removal_[3] = {};
+  long long chain_load_[3] = {};
   std::vector<int> queue_;
   std::size_t head_ = 0;
   std::vector<char> queued_;

@@ -12,12 +12,14 @@ RouteSet::RouteSet(const CvrpProblem& problem, const std::vector<std::vector<int
       route_of_(problem.num_customers + 1, -1),
       pos_of_(problem.num_customers + 1, -1),
       cum_(problem.num_customers + 1, 0),
+      depot_d_(problem.num_customers + 1, 0.0),
+      in_d_(problem.num_customers + 1, 0.0),
       journal_mark_(routes.size(), 0),
       best_(routes),
       is_dirty_(routes.size(), 0) {
+  for (int c = 1; c <= problem.num_customers; ++c) depot_d_[c] = problem.distance(0, c);
   for (int r = 0; r < route_count(); ++r) {
-    index_route(r);
-    route_cost_[r] = route_length(routes_[r]);
+    route_cost_[r] = index_route(r);
     cost_ += route_cost_[r];
     if (routes_[r].empty()) free_.push_back(r);
   }
@@ -25,15 +27,10 @@ RouteSet::RouteSet(const CvrpProblem& problem, const std::vector<std::vector<int
   best_cost_ = cost_;
 }
 
-double RouteSet::route_length(const std::vector<int>& route) const {
-  if (route.empty()) return 0.0;
-  double length = d(0, route.front()) + d(route.back(), 0);
-  for (std::size_t k = 1; k < route.size(); ++k) length += d(route[k - 1], route[k]);
-  return length;
-}
-
-void RouteSet::index_route(int r) {
+double RouteSet::index_route(int r) {
   long long load = 0;
+  double length = 0.0;
+  int prev = 0;
   const std::vector<int>& route = routes_[r];
   for (std::size_t k = 0; k < route.size(); ++k) {
     const int c = route[k];
@@ -41,8 +38,12 @@ void RouteSet::index_route(int r) {
     route_of_[c] = r;
     pos_of_[c] = static_cast<int>(k);
     cum_[c] = load;
+    in_d_[c] = d(prev, c);
+    length += in_d_[c];
+    prev = c;
   }
   load_[r] = load;
+  return route.empty() ? 0.0 : length + depot_d_[prev];
 }
 
 void RouteSet::set_route(int r, std::vector<int> customers) {
@@ -55,8 +56,7 @@ void RouteSet::set_route(int r, std::vector<int> customers) {
     if (route_of_[c] == r) route_of_[c] = -1;
   }
   routes_[r] = std::move(customers);
-  index_route(r);
-  const double length = route_length(routes_[r]);
+  const double length = index_route(r);
   cost_ += length - route_cost_[r];
   route_cost_[r] = length;
   if (routes_[r].empty()) free_.push_back(r);

@@ -19,7 +19,19 @@ class RouteSet {
   /// unrouted); empty routes are allowed. The best solution starts as these routes.
   RouteSet(const CvrpProblem& problem, const std::vector<std::vector<int>>& routes);
 
-  double d(int i, int j) const { return i == j ? 0.0 : problem_->distance(i, j); }
+  /// Distance (m); the depot's are cached.
+  double d(int i, int j) const {
+    if (i == j) return 0.0;
+    if (i == 0) return depot_d_[j];
+    if (j == 0) return depot_d_[i];
+    return problem_->distance(i, j);
+  }
+  /// Cached lengths of the edges into and out of routed customer c.
+  double d_prev(int c) const { return in_d_[c]; }
+  double d_next(int c) const {
+    const int n = next(c);
+    return n == 0 ? depot_d_[c] : in_d_[n];
+  }
   int demand(int c) const { return problem_->demand[c]; }
   int capacity() const { return problem_->capacity; }
 
@@ -64,8 +76,8 @@ class RouteSet {
     std::vector<int> customers;
     double cost;
   };
-  double route_length(const std::vector<int>& route) const;
-  void index_route(int r);
+  // Indexes route r's customers (route, position, loads, edge lengths); returns its length.
+  double index_route(int r);
 
   const CvrpProblem* problem_;
   std::vector<std::vector<int>> routes_;
@@ -73,6 +85,8 @@ class RouteSet {
   std::vector<long long> load_;
   std::vector<int> route_of_, pos_of_;
   std::vector<long long> cum_;
+  std::vector<double> depot_d_;  // per node: distance to the depot
+  std::vector<double> in_d_;     // per customer: length of the edge into it
   std::vector<int> free_;  // candidates for empty_route (checked when taken)
   double cost_ = 0.0;
   double iteration_cost_ = 0.0;  // cost_ when the current iteration began

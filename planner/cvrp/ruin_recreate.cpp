@@ -149,7 +149,11 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
       nearest_customers(problem, params.large_neighbours);
   RouteSet s(problem, savings_routes(problem, neighbours));
   outcome.start_cost = s.cost();
-  LocalMoves moves(neighbours, params.large_granular);
+  std::vector<std::vector<double>> distances(n + 1);
+  for (int c = 1; c <= n; ++c) {
+    for (int o : neighbours[c]) distances[c].push_back(problem.distance(c, o));
+  }
+  LocalMoves moves(neighbours, distances, params.large_granular);
   for (int c = 1; c <= n; ++c) moves.activate(c);
   moves.run(s, timed, deadline);
   s.commit();

@@ -88,8 +88,8 @@ struct CvrpParams {
   double ruin_customers = 10.0;      // customers removed per iteration, on average (SISR's c)
   int ruin_string_length = 10;       // longest string removed from one route (SISR's L_max)
   double blink_rate = 0.01;          // chance each insertion place is skipped (SISR's beta)
-  double temperature_start = 0.1;    // times the start's mean edge length (m)
-  double temperature_end = 0.001;    // times the start's mean edge length (m)
+  double temperature_start = 1.0;    // times the start's mean edge length (m)
+  double temperature_end = 0.01;     // times the start's mean edge length (m)
   long long anneal_iterations_per_customer = 100;
 
   // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep
