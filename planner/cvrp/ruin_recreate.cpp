@@ -179,13 +179,15 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
       break;
     }
     if (params.max_iterations > 0 && it >= params.max_iterations) break;
-    if (params.max_iterations_without_improvement > 0 &&
-        stale >= params.max_iterations_without_improvement) {
-      break;
-    }
     double fraction = timed ? elapsed / params.time_limit_seconds : 0.0;
     if (!timed || params.max_iterations > 0) {
       fraction = std::max(fraction, static_cast<double>(it) / static_cast<double>(horizon));
+    }
+    // Iterations without improvement only end the search once the temperature is at its end
+    // value: while it is high the current solution is meant to wander above the best.
+    if (params.max_iterations_without_improvement > 0 && fraction >= 1.0 &&
+        stale >= params.max_iterations_without_improvement) {
+      break;
     }
     const double temperature =
         t_start > 0.0 ? t_start * std::pow(t_end / t_start, std::min(1.0, fraction)) : 0.0;
@@ -196,7 +198,7 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
     // Accept when the candidate beats the current cost by more than the temperature times an
     // exponential draw: always when it is better, the worse the less likely.
     const double threshold = current - temperature * std::log(1.0 - rng.unit());
-    ++stale;
+    if (fraction >= 1.0) ++stale;
     if (candidate < threshold) {
       s.commit();
       current = candidate;

@@ -77,12 +77,12 @@ struct CvrpParams {
   LargeMethod large_method = LargeMethod::kRuinRecreate;
 
   // Ruin and recreate (planner/cvrp/ruin_recreate.hpp). One iteration = one ruin, recreate,
-  // local search on the touched customers and acceptance test. max_iterations counts these;
-  // max_iterations_without_improvement stops after that many in a row without improving the
-  // best. The temperature falls geometrically from `temperature_start` to `temperature_end`
-  // (both times the start's mean edge length) over the time limit, or over max_iterations, or
-  // without either over `anneal_iterations_per_customer` * n iterations (then stays at the end
-  // value until max_iterations_without_improvement stops the search).
+  // local search on the touched customers and acceptance test; max_iterations counts these.
+  // The temperature falls geometrically from `temperature_start` to `temperature_end` (both
+  // times the start's mean edge length) over the time limit, or over max_iterations, or without
+  // either over `anneal_iterations_per_customer` * n iterations, and then stays at the end value
+  // until max_iterations_without_improvement iterations in a row, counted from then on, have not
+  // improved the best (so that criterion only acts without a time limit and max_iterations).
   int large_neighbours = 30;         // neighbour list length: ruin, recreate, savings start
   int large_granular = 20;           // neighbours each local-search move is tried with
   double ruin_customers = 10.0;      // customers removed per iteration, on average (SISR's c)
@@ -90,7 +90,7 @@ struct CvrpParams {
   double blink_rate = 0.01;          // chance each insertion place is skipped (SISR's beta)
   double temperature_start = 1.0;    // times the start's mean edge length (m)
   double temperature_end = 0.01;     // times the start's mean edge length (m)
-  long long anneal_iterations_per_customer = 100;
+  long long anneal_iterations_per_customer = 20;
 
   // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep
   // and improves one region of
