@@ -165,7 +165,7 @@ constexpr double kSortedChoiceEntries = 1e6;
 
 std::vector<int> choose_last_trips(const Scenario& s, const std::vector<Trip>& trips, bool ret,
                                    int used) {
-  const double entries = static_cast<double>(s.fleet_size()) * (trips.size() + s.fleet_size());
+  const double entries = static_cast<double>(s.fleet_size()) * static_cast<double>(trips.size() + s.robots.size());
   return entries > kSortedChoiceEntries ? choose_last_trips_sorted(s, trips, ret, used)
                                         : choose_last_trips_by_assignment(s, trips, ret, used);
 }
