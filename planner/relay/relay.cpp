@@ -52,7 +52,7 @@ class Search {
     cp.iterations = p_.iterations;
     cp.clock = &clock_;
     // Without limits the cvrp plan is the one to beat and gets nearly all the time; with them
-    // the zone-tree plans get the larger part (docs/relay.md "Budget").
+    // the zone-tree plans get the larger part (docs/budgets.md).
     if (clock_.limited()) cp.time_limit = clock_.remaining() * (s_.has_limits() ? 0.4 : 0.9);
     offer(baselines::plan_cvrp(s_, cp));
     vcst::VcstParams vp;

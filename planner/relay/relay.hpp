@@ -18,7 +18,7 @@ struct RelayParams {
   int balance_rounds = 8;      // range balancing rounds of the virtual zones (docs/relay.md)
 };
 
-/// Plans the scenario within the clock's time limit (docs/relay.md "Budget"). Precondition:
+/// Plans the scenario within the clock's time limit (docs/budgets.md). Precondition:
 /// find_scenario_problems(scenario) is empty.
 Plan plan_relay(const Scenario& scenario, const RelayParams& params, SearchClock& clock);
 
