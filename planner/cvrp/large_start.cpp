@@ -105,9 +105,8 @@ std::vector<std::vector<int>> savings_routes(const CvrpProblem& problem,
   for (int i = 1; i <= n; ++i) {
     for (int j : neighbours[i]) {
       if (i < j) {
-        savings.emplace_back(problem.distance(0, i) + problem.distance(0, j) -
-                                 problem.distance(i, j),
-                             i, j);
+        savings.emplace_back(
+            problem.distance(0, i) + problem.distance(0, j) - problem.distance(i, j), i, j);
       }
     }
   }

@@ -48,8 +48,7 @@ void LocalMoves::touch(RouteSet& s, int c) {
   activate(s.next(c));
 }
 
-long long LocalMoves::run(RouteSet& s, bool timed,
-                          std::chrono::steady_clock::time_point deadline) {
+long long LocalMoves::run(RouteSet& s, bool timed, std::chrono::steady_clock::time_point deadline) {
   long long moves = 0;
   int pops = 0;
   while (head_ < queue_.size()) {
@@ -85,8 +84,7 @@ bool LocalMoves::improve(RouteSet& s, int u) {
     if (s.route_of(v) < 0) continue;
     const double uv = distances[i];
     if (try_chain(s, u, v, uv) || try_swap(s, u, v)) return true;
-    if (s.route_of(u) == s.route_of(v) ? try_two_opt(s, u, v, uv)
-                                       : try_two_opt_star(s, u, v, uv)) {
+    if (s.route_of(u) == s.route_of(v) ? try_two_opt(s, u, v, uv) : try_two_opt_star(s, u, v, uv)) {
       return true;
     }
   }
@@ -132,9 +130,9 @@ bool LocalMoves::try_chain(RouteSet& s, int u, int v, double uv) {
       Route rest = s.route(ra);
       rest.erase(rest.begin() + first, rest.begin() + first + len);
       Route target = ra == rb ? rest : s.route(rb);
-      const int at = b == 0 ? static_cast<int>(target.size())
-                            : static_cast<int>(std::find(target.begin(), target.end(), b) -
-                                               target.begin());
+      const int at =
+          b == 0 ? static_cast<int>(target.size())
+                 : static_cast<int>(std::find(target.begin(), target.end(), b) - target.begin());
       target.insert(target.begin() + at, chain.begin(), chain.end());
       if (ra != rb) s.set_route(ra, std::move(rest));
       s.set_route(rb, std::move(target));

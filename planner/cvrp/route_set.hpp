@@ -87,7 +87,7 @@ class RouteSet {
   std::vector<long long> cum_;
   std::vector<double> depot_d_;  // per node: distance to the depot
   std::vector<double> in_d_;     // per customer: length of the edge into it
-  std::vector<int> free_;  // candidates for empty_route (checked when taken)
+  std::vector<int> free_;        // candidates for empty_route (checked when taken)
   double cost_ = 0.0;
   double iteration_cost_ = 0.0;  // cost_ when the current iteration began
   // The journal of the current iteration.

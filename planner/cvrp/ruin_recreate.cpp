@@ -14,9 +14,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kImprovement = 1e-6;         // m; a smaller gain does not count as improving
-constexpr double kProgressSeconds = 0.25;     // s between on_progress calls
-constexpr int kRouteLengthRefresh = 1000;     // iterations between average route length updates
+constexpr double kImprovement = 1e-6;      // m; a smaller gain does not count as improving
+constexpr double kProgressSeconds = 0.25;  // s between on_progress calls
+constexpr int kRouteLengthRefresh = 1000;  // iterations between average route length updates
 
 // One iteration's ruin and recreate, with its scratch space kept between iterations.
 class RuinRecreate {

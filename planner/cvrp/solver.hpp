@@ -83,13 +83,14 @@ struct CvrpParams {
   // either over `anneal_iterations_per_customer` * n iterations, and then stays at the end value
   // until max_iterations_without_improvement iterations in a row, counted from then on, have not
   // improved the best (so that criterion only acts without a time limit and max_iterations).
-  int large_neighbours = 30;         // neighbour list length: ruin, recreate, savings start
-  int large_granular = 20;           // neighbours each local-search move is tried with
-  double ruin_customers = 10.0;      // customers removed per iteration, on average (SISR's c)
-  int ruin_string_length = 10;       // longest string removed from one route (SISR's L_max)
-  double blink_rate = 0.01;          // chance each insertion place is skipped (SISR's beta)
-  double temperature_start = 1.0;    // times the start's mean edge length (m)
-  double temperature_end = 0.01;     // times the start's mean edge length (m)
+  int large_neighbours = 30;       // neighbour list length: ruin, recreate, savings start
+  int large_granular = 20;         // neighbours each local-search move is tried with
+  double ruin_customers = 10.0;    // customers removed per iteration, on average (SISR's c)
+  int ruin_string_length = 10;     // longest string removed from one route (SISR's L_max)
+  double blink_rate = 0.01;        // chance each insertion place is skipped (SISR's beta)
+  double temperature_start = 1.0;  // times the start's mean edge length (m)
+  double temperature_end = 0.01;   // times the start's mean edge length (m)
+  // The schedule's length without a time limit or max_iterations, per customer.
   long long anneal_iterations_per_customer = 20;
 
   // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep

@@ -26,7 +26,7 @@ namespace {
 
 constexpr int kSmallCustomers = 200;     // instances up to this size make the mean gap
 constexpr double kTargetSmallGap = 1.0;  // %, wanted mean gap of the small instances
-constexpr double kTargetLargeGap = 3.0;  // %, wanted gap of each large instance below
+constexpr double kTargetLargeGap = 1.0;  // %, wanted gap of each large instance below
 constexpr double kQuickSeconds = 2.0;    // s, time limit with --quick
 constexpr std::uint64_t kSeed = 1;       // the solver's seed for every run
 const std::vector<std::string> kLargeInstances = {"X-n502-k39", "X-n1001-k43"};

@@ -74,8 +74,7 @@ CvrpParams iteration_params(long long iterations) {
 
 }  // namespace
 
-TEST_CASE("cvrp ruin and recreate: grid neighbour lists equal the brute-force nearest",
-          "[cvrp]") {
+TEST_CASE("cvrp ruin and recreate: grid neighbour lists equal the brute-force nearest", "[cvrp]") {
   // Clustered and spread points, exact distances (ties by id on both sides).
   for (const int n : {2, 40, 700}) {
     INFO("n " << n);
@@ -99,8 +98,8 @@ TEST_CASE("cvrp ruin and recreate: grid neighbour lists equal the brute-force ne
 TEST_CASE("cvrp ruin and recreate: the savings start covers every customer once within capacity",
           "[cvrp]") {
   const CvrpProblem problem = random_problem(3, 900, 30, 200);
-  const Routes routes = relayfleet::cvrp::savings_routes(
-      problem, relayfleet::cvrp::nearest_customers(problem, 30));
+  const Routes routes =
+      relayfleet::cvrp::savings_routes(problem, relayfleet::cvrp::nearest_customers(problem, 30));
   CHECK(check_routes(problem, routes).empty());
   // Far better than one route per customer.
   double singles = 0.0;
@@ -119,8 +118,8 @@ TEST_CASE("cvrp ruin and recreate: a reverted iteration restores the routes exac
   s.set_route(2, {8});
   CHECK(s.route_of(3) == 1);
   CHECK(s.pos_of(4) == 4);
-  CHECK(s.load(1) == problem.demand[5] + problem.demand[3] + problem.demand[6] +
-                         problem.demand[7] + problem.demand[4]);
+  CHECK(s.load(1) == problem.demand[5] + problem.demand[3] + problem.demand[6] + problem.demand[7] +
+                         problem.demand[4]);
   s.revert();
   for (int r = 0; r < 3; ++r) CHECK(s.route(r) == start[r]);
   CHECK(s.route(3).empty());
@@ -164,9 +163,10 @@ TEST_CASE("cvrp ruin and recreate: the local search only improves and keeps rout
   CHECK(cost_of(problem, after) < 0.5 * cost_of(problem, start));
 }
 
-TEST_CASE("cvrp ruin and recreate: large instances are valid, deterministic, no worse than "
-          "their start",
-          "[cvrp]") {
+TEST_CASE(
+    "cvrp ruin and recreate: large instances are valid, deterministic, no worse than "
+    "their start",
+    "[cvrp]") {
   const CvrpProblem problem = random_problem(17, 800, 30, 200);
   const CvrpParams params = iteration_params(3000);
   REQUIRE(params.large_method == relayfleet::cvrp::LargeMethod::kRuinRecreate);
