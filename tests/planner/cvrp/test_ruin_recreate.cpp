@@ -227,3 +227,21 @@ TEST_CASE("cvrp ruin and recreate: a demand over the capacity is infeasible", "[
   CHECK(result.status == CvrpStatus::kInfeasible);
   CHECK(result.solution.routes.empty());
 }
+
+TEST_CASE("cvrp ruin and recreate: customers sharing a few positions are solved", "[cvrp]") {
+  // 700 customers on 5 points (the depot's among them): zero distances and a degenerate grid.
+  CvrpProblem problem = random_problem(31, 700, 30, 200);
+  const std::vector<Vec2> spots = {{500, 500}, {100, 100}, {900, 100}, {100, 900}, {900, 900}};
+  for (int c = 1; c <= problem.num_customers; ++c) problem.coordinates[c] = spots[c % 5];
+  problem.distance_fn = [points = problem.coordinates](int i, int j) {
+    return relayfleet::io::cvrplib_euc_2d(points[i], points[j]);
+  };
+  const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, iteration_params(500));
+  CHECK(result.status == CvrpStatus::kOk);
+  CHECK(validate_solution(problem, result.solution).empty());
+  const auto lists = relayfleet::cvrp::nearest_customers(problem, 10);
+  for (int c : {1, 2, 699}) {
+    REQUIRE(lists[c].size() == 10);
+    for (int o : lists[c]) CHECK(problem.distance(c, o) == 0.0);  // its own spot holds 140
+  }
+}
