@@ -18,6 +18,15 @@ RouteSet::RouteSet(const CvrpProblem& problem, const std::vector<std::vector<int
       best_(routes),
       is_dirty_(routes.size(), 0) {
   for (int c = 1; c <= problem.num_customers; ++c) depot_d_[c] = problem.distance(0, c);
+  nodes_ = problem.num_customers + 1;
+  if (problem.num_customers <= kMatrixCustomers) {
+    matrix_.resize(static_cast<std::size_t>(nodes_) * nodes_);
+    for (int i = 0; i < nodes_; ++i) {
+      for (int j = 0; j < nodes_; ++j) {
+        matrix_[static_cast<std::size_t>(i) * nodes_ + j] = i == j ? 0.0 : problem.distance(i, j);
+      }
+    }
+  }
   for (int r = 0; r < route_count(); ++r) {
     route_cost_[r] = index_route(r);
     cost_ += route_cost_[r];

@@ -19,13 +19,17 @@ class RouteSet {
   /// unrouted); empty routes are allowed. The best solution starts as these routes.
   RouteSet(const CvrpProblem& problem, const std::vector<std::vector<int>>& routes);
 
-  /// Distance (m); the depot's are cached.
+  /// Distance (m); the depot's are cached, and all of them up to kMatrixCustomers customers.
   double d(int i, int j) const {
     if (i == j) return 0.0;
     if (i == 0) return depot_d_[j];
     if (j == 0) return depot_d_[i];
+    if (!matrix_.empty()) return matrix_[static_cast<std::size_t>(i) * nodes_ + j];
     return problem_->distance(i, j);
   }
+  /// Up to this many customers the distances are copied into a matrix ((n + 1)^2 doubles, 32 MB
+  /// at the limit), which only makes them faster to read: the values are the problem's.
+  static constexpr int kMatrixCustomers = 2000;
   /// Cached lengths of the edges into and out of routed customer c.
   double d_prev(int c) const { return in_d_[c]; }
   double d_next(int c) const {
@@ -86,6 +90,8 @@ class RouteSet {
   std::vector<int> route_of_, pos_of_;
   std::vector<long long> cum_;
   std::vector<double> depot_d_;  // per node: distance to the depot
+  std::vector<double> matrix_;   // (n + 1)^2 row-major distances, or empty
+  int nodes_ = 0;                // n + 1
   std::vector<double> in_d_;     // per customer: length of the edge into it
   std::vector<int> free_;        // candidates for empty_route (checked when taken)
   double cost_ = 0.0;
