@@ -135,6 +135,43 @@ double average_route_length(const RouteSet& s) {
   return used == 0 ? 1.0 : static_cast<double>(customers) / used;
 }
 
+// The annealing schedule: the share of the budget spent, and the temperature at a share.
+struct Schedule {
+  double t_start = 0.0, t_end = 0.0;  // m
+  long long horizon = 1;              // iterations, without a time limit or with max_iterations
+  bool timed = false, counted = false;
+  double time_limit = 0.0;  // s
+
+  Schedule(const CvrpParams& params, int n, double mean_edge)
+      : t_start(params.temperature_start * mean_edge),
+        t_end(std::min(t_start, params.temperature_end * mean_edge)),
+        horizon(params.max_iterations > 0
+                    ? params.max_iterations
+                    : std::max<long long>(1, params.anneal_iterations_per_customer * n)),
+        timed(params.time_limit_seconds > 0.0),
+        counted(!timed || params.max_iterations > 0),
+        time_limit(params.time_limit_seconds) {}
+
+  double fraction(long long iteration, double elapsed) const {
+    const double by_time = timed ? elapsed / time_limit : 0.0;
+    return counted ? std::max(by_time, static_cast<double>(iteration) / horizon) : by_time;
+  }
+  double temperature(double fraction) const {
+    return t_start > 0.0 ? t_start * std::pow(t_end / t_start, std::min(1.0, fraction)) : 0.0;
+  }
+};
+
+void report(const CvrpParams& params, long long iterations, long long stale, double best,
+            double temperature, double elapsed) {
+  CvrpProgress progress;
+  progress.iteration = iterations;
+  progress.iterations_without_improvement = stale;
+  progress.best_cost = best;
+  progress.temperature = temperature;
+  progress.elapsed_seconds = elapsed;
+  params.on_progress(progress);
+}
+
 }  // namespace
 
 RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpParams& params,
@@ -145,10 +182,10 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
   const Clock::time_point deadline =
       start + std::chrono::duration_cast<Clock::duration>(
                   std::chrono::duration<double>(params.time_limit_seconds));
+  // The start: savings on the neighbour lists, then the local search on every customer.
   const std::vector<std::vector<int>> neighbours =
       nearest_customers(problem, params.large_neighbours);
   RouteSet s(problem, savings_routes(problem, neighbours));
-  outcome.start_cost = s.cost();
   std::vector<std::vector<double>> distances(n + 1);
   for (int c = 1; c <= n; ++c) {
     for (int o : neighbours[c]) distances[c].push_back(problem.distance(c, o));
@@ -161,15 +198,10 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
 
   Rng rng(params.seed);
   RuinRecreate step(params, neighbours);
-  const double mean_edge = s.cost() / std::max(1.0, n + average_route_length(s));
-  const double t_start = params.temperature_start * mean_edge;
-  const double t_end = std::min(t_start, params.temperature_end * mean_edge);
-  const long long horizon = params.max_iterations > 0
-                                ? params.max_iterations
-                                : std::max<long long>(1, params.anneal_iterations_per_customer * n);
+  const Schedule schedule(params, n, s.cost() / std::max(1.0, n + average_route_length(s)));
   double current = s.cost();
   double average_route = average_route_length(s);
-  long long stale = 0;
+  long long stale = 0;  // iterations without improvement since the schedule ended
   Clock::time_point last_progress = start;
   for (long long it = 0;; ++it) {
     const Clock::time_point now = Clock::now();
@@ -179,18 +211,14 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
       break;
     }
     if (params.max_iterations > 0 && it >= params.max_iterations) break;
-    double fraction = timed ? elapsed / params.time_limit_seconds : 0.0;
-    if (!timed || params.max_iterations > 0) {
-      fraction = std::max(fraction, static_cast<double>(it) / static_cast<double>(horizon));
-    }
+    const double fraction = schedule.fraction(it, elapsed);
     // Iterations without improvement only end the search once the temperature is at its end
     // value: while it is high the current solution is meant to wander above the best.
     if (params.max_iterations_without_improvement > 0 && fraction >= 1.0 &&
         stale >= params.max_iterations_without_improvement) {
       break;
     }
-    const double temperature =
-        t_start > 0.0 ? t_start * std::pow(t_end / t_start, std::min(1.0, fraction)) : 0.0;
+    const double temperature = schedule.temperature(fraction);
     if (it % kRouteLengthRefresh == 0) average_route = average_route_length(s);
     step.apply(s, 1 + rng.below(n), average_route, rng, moves);
     moves.run(s, timed, deadline);
@@ -213,23 +241,13 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
     if (params.on_progress &&
         std::chrono::duration<double>(now - last_progress).count() >= kProgressSeconds) {
       last_progress = now;
-      CvrpProgress progress;
-      progress.iteration = outcome.iterations;
-      progress.iterations_without_improvement = stale;
-      progress.best_cost = s.best_cost();
-      progress.temperature = temperature;
-      progress.elapsed_seconds = elapsed;
-      params.on_progress(progress);
+      report(params, outcome.iterations, stale, s.best_cost(), temperature, elapsed);
     }
   }
   outcome.routes = s.best_routes();
   if (params.on_progress) {
-    CvrpProgress progress;
-    progress.iteration = outcome.iterations;
-    progress.iterations_without_improvement = stale;
-    progress.best_cost = s.best_cost();
-    progress.elapsed_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    params.on_progress(progress);
+    report(params, outcome.iterations, stale, s.best_cost(), 0.0,
+           std::chrono::duration<double>(Clock::now() - start).count());
   }
   return outcome;
 }

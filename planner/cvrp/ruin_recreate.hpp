@@ -20,7 +20,6 @@ namespace relayfleet::cvrp {
 struct RuinRecreateOutcome {
   std::vector<std::vector<int>> routes;  // the best solution found
   long long iterations = 0;              // ruin-and-recreate iterations done
-  double start_cost = 0.0;               // the savings start's cost, before any local search (m)
   bool timed_out = false;
 };
 
