@@ -3,6 +3,8 @@
 // Vidal's HGS-CVRP — giant-tour chromosomes decoded by Split, ordered crossover, granular local
 // search (relocate, swap, 2-opt, 2-opt*, Or-opt) with SWAP*, penalised capacity infeasibility
 // with an adaptive penalty, and a population managed for cost and diversity, with restarts.
+// Large instances with coordinates take a ruin-and-recreate search instead (ruin_recreate.hpp,
+// docs/cvrp.md "Large instances").
 
 #include <cstdint>
 #include <functional>
