@@ -154,7 +154,7 @@ struct Schedule {
 
   double fraction(long long iteration, double elapsed) const {
     const double by_time = timed ? elapsed / time_limit : 0.0;
-    return counted ? std::max(by_time, static_cast<double>(iteration) / horizon) : by_time;
+    return counted ? std::max(by_time, static_cast<double>(iteration) / static_cast<double>(horizon)) : by_time;
   }
   double temperature(double fraction) const {
     return t_start > 0.0 ? t_start * std::pow(t_end / t_start, std::min(1.0, fraction)) : 0.0;
