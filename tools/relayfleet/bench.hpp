@@ -44,8 +44,10 @@ struct CvrpBudget {
 /// solver found in 600 s) under each budget (empty = 10 s and
 /// 60 s, or 2 s with `quick`); `quick` also keeps only instances of up to 200 customers. Then the
 /// mean gap of those small instances per budget and the gaps of X-n502-k39 and X-n1001-k43 at the
-/// largest budget, beside their targets (docs/cvrp.md). Throws InputError for a missing or bad
-/// file.
-void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick);
+/// largest budget, beside their targets (docs/cvrp.md). `with_generated` adds the generated
+/// 10,000-customer instance at the largest budget (the default run). Throws InputError for a
+/// missing or bad file.
+void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick,
+                bool with_generated);
 
 }  // namespace relayfleet::cli

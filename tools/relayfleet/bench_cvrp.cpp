@@ -35,6 +35,7 @@ const std::string kGeneratedPrefix = "generated:";  // --data generated:N
 // `bench cvrp --data generated:N --seconds 600`, the ruin-and-recreate large path, under load on
 // 2 shared cores); a size without one shows a gap of 0.
 const std::map<int, double> kGeneratedBest = {{10000, 434518.0}};
+constexpr int kGeneratedDefault = 10000;  // customers of the generated instance of the default run
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> fields;
@@ -202,7 +203,8 @@ std::string verdict(double gap, double target) {
 
 }  // namespace
 
-void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick) {
+void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick,
+                bool with_generated) {
   std::vector<CvrpBudget> runs = budgets;
   if (runs.empty()) {
     runs = quick ? std::vector<CvrpBudget>{{kQuickSeconds, 0}}
@@ -235,6 +237,13 @@ void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_
                              " with <= " + std::to_string(kSmallCustomers) + " customers",
                          budget_label(*run), fixed(mean, 3), verdict(mean, kTargetSmallGap)});
     }
+  }
+  if (with_generated) {
+    // The generated instance at the largest budget only; its reference is not a published one.
+    const Instance generated = generated_instance(kGeneratedDefault);
+    last_gaps[generated.name] = solve_and_report(generated, *largest, &rows);
+    summary.push_back({generated.name + " vs this code's best in 600 s", budget_label(*largest),
+                       fixed(last_gaps[generated.name], 3), "(no published best known)"});
   }
   for (const std::string& name : kLargeInstances) {
     const auto it = last_gaps.find(name);

@@ -148,7 +148,8 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
   } else if (a.what == "render") {
     bench_render(a.quick);
   } else if (a.what == "cvrp") {
-    bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick);
+    bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick,
+               a.data.empty() && !a.quick);
   } else {
     bench_planner(a.methods, a.goals, a.time_limit, a.quick);
   }
