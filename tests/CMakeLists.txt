@@ -58,6 +58,7 @@ add_executable(relayfleet_tests
   tools/test_determinism.cpp
   support/limit_cases.cpp
   support/process.cpp
+  support/cvrp_problems.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp

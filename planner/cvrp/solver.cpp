@@ -52,6 +52,21 @@ void check_params(const CvrpParams& params) {
           "temperature_start and temperature_end must be >= 0");
 }
 
+// The result of a search that ended with `routes`: the cost recomputed from the problem's own
+// distances, in route order, so it is exactly what validate_solution and any caller compute.
+CvrpResult finish(const CvrpProblem& problem, std::vector<std::vector<int>> routes,
+                  long long iterations, int restarts, bool timed_out,
+                  std::chrono::steady_clock::time_point start) {
+  CvrpResult result;
+  result.solution.routes = std::move(routes);
+  result.iterations = iterations;
+  result.restarts = restarts;
+  if (timed_out) result.status = CvrpStatus::kTimeLimit;
+  result.solution.cost = solution_cost(problem, result.solution);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
 // Above this many customers the whole-instance start is skipped: its (n + 1)^2 matrix would be
 // over 70 MB and a generation takes seconds.
 constexpr int kGlobalStartLimit = 3000;
@@ -70,13 +85,8 @@ CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
   }
   if (params.large_method == LargeMethod::kRuinRecreate) {
     RuinRecreateOutcome outcome = solve_ruin_recreate(problem, params, start);
-    result.solution.routes = std::move(outcome.routes);
-    result.iterations = outcome.iterations;
-    if (outcome.timed_out) result.status = CvrpStatus::kTimeLimit;
-    result.solution.cost = solution_cost(problem, result.solution);
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
+    return finish(problem, std::move(outcome.routes), outcome.iterations, 0, outcome.timed_out,
+                  start);
   }
   Routes initial;
   long long global_iterations = 0;
@@ -94,14 +104,8 @@ CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
     initial = sweep_routes(problem);
   }
   DecompositionOutcome outcome = solve_by_regions(problem, std::move(initial), params, start);
-  outcome.iterations += global_iterations;
-  result.solution.routes = std::move(outcome.routes);
-  result.iterations = outcome.iterations;
-  result.restarts = outcome.rounds;
-  if (outcome.timed_out) result.status = CvrpStatus::kTimeLimit;
-  result.solution.cost = solution_cost(problem, result.solution);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return finish(problem, std::move(outcome.routes), outcome.iterations + global_iterations,
+                outcome.rounds, outcome.timed_out, start);
 }
 
 }  // namespace
@@ -111,25 +115,17 @@ CvrpResult solve_cvrp(const CvrpProblem& problem, const CvrpParams& params) {
   check_params(params);
   if (use_decomposition(problem, params)) return solve_large(problem, params, start);
   const Instance instance = build_instance(problem, params.granular_size);
-  CvrpResult result;
   if (instance.max_demand > instance.capacity) {
+    CvrpResult result;
     result.status = CvrpStatus::kInfeasible;
     return result;
   }
-  if (instance.n == 1) {
-    result.solution.routes = {{1}};
-  } else if (instance.n >= 2) {
-    const GeneticOutcome outcome = run_genetic(instance, params, start);
-    result.solution.routes = outcome.best.routes;
-    result.iterations = outcome.iterations;
-    result.restarts = outcome.restarts;
-    if (outcome.timed_out) result.status = CvrpStatus::kTimeLimit;
+  if (instance.n < 2) {
+    return finish(problem, instance.n == 1 ? Routes{{1}} : Routes{}, 0, 0, false, start);
   }
-  // Recomputed from the problem's own distances, in route order, so the cost is exactly what
-  // validate_solution and any caller will compute.
-  result.solution.cost = solution_cost(problem, result.solution);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  const GeneticOutcome outcome = run_genetic(instance, params, start);
+  return finish(problem, outcome.best.routes, outcome.iterations, outcome.restarts,
+                outcome.timed_out, start);
 }
 
 }  // namespace relayfleet::cvrp

@@ -10,6 +10,7 @@
 #include "planner/cvrp/problem.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/io/cvrplib.hpp"
+#include "tests/support/cvrp_problems.hpp"
 
 using relayfleet::Vec2;
 using relayfleet::cvrp::CvrpParams;
@@ -22,6 +23,10 @@ using relayfleet::cvrp::validate_solution;
 
 namespace {
 
+using relayfleet::testing::cvrp_route_problems;
+using relayfleet::testing::cvrp_routes_cost;
+using relayfleet::testing::random_cvrp_problem;
+
 std::string cvrplib_file(const std::string& name) {
   const std::string path = RELAYFLEET_SOURCE_DIR "/tests/data/cvrplib/" + name;
   INFO("CVRPLIB data file missing: " << path << " (see tests/data/cvrplib/README.md)");
@@ -29,49 +34,18 @@ std::string cvrplib_file(const std::string& name) {
   return path;
 }
 
-// Uniform customers around a central depot, demands 1..max_demand, rounded Euclidean distances.
-CvrpProblem random_problem(std::uint64_t seed, int n, int max_demand, int capacity) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> coordinate(0, 1000), demand(1, max_demand);
-  CvrpProblem p;
-  p.num_customers = n;
-  p.capacity = capacity;
-  p.coordinates.push_back(Vec2{500.0, 500.0});
-  p.demand.push_back(0);
-  for (int c = 1; c <= n; ++c) {
-    const double x = coordinate(rng), y = coordinate(rng);
-    p.coordinates.push_back(Vec2{x, y});
-    p.demand.push_back(demand(rng));
-  }
-  p.distance_fn = [points = p.coordinates](int i, int j) {
-    return relayfleet::io::cvrplib_euc_2d(points[i], points[j]);
-  };
-  return p;
-}
-
-// Violations of `routes` as a solution of `problem` (coverage, capacity), empty when valid.
-std::vector<std::string> check_routes(const CvrpProblem& problem, const Routes& routes) {
-  CvrpSolution solution{routes, 0.0};
-  solution.cost = relayfleet::cvrp::solution_cost(problem, solution);
-  return validate_solution(problem, solution);
-}
-
-double cost_of(const CvrpProblem& problem, const Routes& routes) {
-  return relayfleet::cvrp::solution_cost(problem, CvrpSolution{routes, 0.0});
-}
-
 }  // namespace
 
 TEST_CASE("cvrp decomposition: the sweep start is feasible and covers every customer once",
           "[cvrp]") {
-  const CvrpProblem problem = random_problem(3, 900, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(3, 900, 30, 200);
   const Routes routes = relayfleet::cvrp::sweep_routes(problem);
-  CHECK(check_routes(problem, routes).empty());
+  CHECK(cvrp_route_problems(problem, routes).empty());
   CHECK(routes.size() >= 900 * 15 / 200);  // at least the demand bound (mean demand 15.5)
 }
 
 TEST_CASE("cvrp decomposition: regions hold every route exactly once, for every offset", "[cvrp]") {
-  const CvrpProblem problem = random_problem(5, 800, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(5, 800, 30, 200);
   const Routes routes = relayfleet::cvrp::sweep_routes(problem);
   for (int offset : {0, 1, 3, 7, 100}) {
     INFO("offset " << offset);
@@ -91,7 +65,7 @@ TEST_CASE("cvrp decomposition: regions hold every route exactly once, for every 
 
 TEST_CASE("cvrp decomposition: improving a region never worsens it and keeps its customers",
           "[cvrp]") {
-  const CvrpProblem problem = random_problem(9, 700, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(9, 700, 30, 200);
   const Routes routes = relayfleet::cvrp::sweep_routes(problem);
   const auto regions = relayfleet::cvrp::group_routes(problem, routes, 100, 0);
   REQUIRE(regions.size() >= 3);
@@ -111,8 +85,8 @@ TEST_CASE("cvrp decomposition: improving a region never worsens it and keeps its
     const Routes improved = relayfleet::cvrp::improve_region(
         problem, region, params, std::chrono::steady_clock::now(), &iterations);
     CHECK(iterations == 60);
-    CHECK(cost_of(problem, improved) <= cost_of(problem, region));
-    some_better = some_better || cost_of(problem, improved) < cost_of(problem, region);
+    CHECK(cvrp_routes_cost(problem, improved) <= cvrp_routes_cost(problem, region));
+    some_better = some_better || cvrp_routes_cost(problem, improved) < cvrp_routes_cost(problem, region);
     std::vector<int> after;
     for (const auto& route : improved) {
       CHECK(!route.empty());
@@ -135,12 +109,12 @@ TEST_CASE("cvrp decomposition: improving a region never worsens it and keeps its
   params.seed = 5;
   const Routes twice = relayfleet::cvrp::improve_region(
       problem, once, params, std::chrono::steady_clock::now(), &iterations);
-  CHECK(cost_of(problem, twice) <= cost_of(problem, once));
+  CHECK(cvrp_routes_cost(problem, twice) <= cvrp_routes_cost(problem, once));
 }
 
 TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged solutions",
           "[cvrp]") {
-  const CvrpProblem problem = random_problem(17, 650, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(17, 650, 30, 200);
   CvrpParams params;
   params.seed = 2;
   params.max_iterations = 400;  // region iterations in total
@@ -154,7 +128,7 @@ TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged 
   CHECK(a.solution.routes == b.solution.routes);
   CHECK(a.iterations >= 400);
   CHECK(a.restarts >= 2);  // rounds: region borders moved at least once
-  CHECK(a.solution.cost < cost_of(problem, relayfleet::cvrp::sweep_routes(problem)));
+  CHECK(a.solution.cost < cvrp_routes_cost(problem, relayfleet::cvrp::sweep_routes(problem)));
   // Without a time limit or total it stops after rounds without improvement.
   params.max_iterations = 0;
   params.max_iterations_without_improvement = 1;  // only region solves' own budgets apply
@@ -163,11 +137,11 @@ TEST_CASE("cvrp decomposition: large instances give valid, deterministic merged 
   const CvrpResult c = relayfleet::cvrp::solve_cvrp(problem, params);
   CHECK(c.status == CvrpStatus::kOk);
   CHECK(validate_solution(problem, c.solution).empty());
-  CHECK(c.solution.cost < cost_of(problem, relayfleet::cvrp::sweep_routes(problem)));
+  CHECK(c.solution.cost < cvrp_routes_cost(problem, relayfleet::cvrp::sweep_routes(problem)));
 }
 
 TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays valid", "[cvrp]") {
-  const CvrpProblem problem = random_problem(23, 620, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(23, 620, 30, 200);
   CvrpParams params;
   params.seed = 3;
   params.time_limit_seconds = 1.0;
@@ -181,14 +155,14 @@ TEST_CASE("cvrp decomposition: a whole-instance start under a time limit stays v
 
 TEST_CASE("cvrp decomposition: only large instances with coordinates take it", "[cvrp]") {
   CvrpParams params;
-  CvrpProblem problem = random_problem(1, params.decomposition_threshold, 30, 200);
+  CvrpProblem problem = random_cvrp_problem(1, params.decomposition_threshold, 30, 200);
   CHECK_FALSE(relayfleet::cvrp::use_decomposition(problem, params));
-  problem = random_problem(1, params.decomposition_threshold + 1, 30, 200);
+  problem = random_cvrp_problem(1, params.decomposition_threshold + 1, 30, 200);
   CHECK(relayfleet::cvrp::use_decomposition(problem, params));
   problem.coordinates.clear();
   CHECK_FALSE(relayfleet::cvrp::use_decomposition(problem, params));
   params.decomposition_threshold = 0;
-  problem = random_problem(1, 5000, 30, 200);
+  problem = random_cvrp_problem(1, 5000, 30, 200);
   CHECK_FALSE(relayfleet::cvrp::use_decomposition(problem, params));
 }
 

@@ -12,6 +12,7 @@
 #include "planner/cvrp/route_set.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/io/cvrplib.hpp"
+#include "tests/support/cvrp_problems.hpp"
 
 using relayfleet::Vec2;
 using relayfleet::cvrp::CvrpParams;
@@ -26,43 +27,9 @@ using Routes = std::vector<std::vector<int>>;
 
 namespace {
 
-// Uniform customers around a central depot, demands 1..max_demand; rounded Euclidean distances,
-// or exact ones with `exact`.
-CvrpProblem random_problem(std::uint64_t seed, int n, int max_demand, int capacity,
-                           bool exact = false) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> coordinate(0, 1000), demand(1, max_demand);
-  CvrpProblem p;
-  p.num_customers = n;
-  p.capacity = capacity;
-  p.coordinates.push_back(Vec2{500.0, 500.0});
-  p.demand.push_back(0);
-  for (int c = 1; c <= n; ++c) {
-    const double x = coordinate(rng), y = coordinate(rng);
-    p.coordinates.push_back(Vec2{x, y});
-    p.demand.push_back(demand(rng));
-  }
-  if (exact) {
-    p.distance_fn = [points = p.coordinates](int i, int j) {
-      return std::hypot(points[i].x - points[j].x, points[i].y - points[j].y);
-    };
-  } else {
-    p.distance_fn = [points = p.coordinates](int i, int j) {
-      return relayfleet::io::cvrplib_euc_2d(points[i], points[j]);
-    };
-  }
-  return p;
-}
-
-std::vector<std::string> check_routes(const CvrpProblem& problem, const Routes& routes) {
-  CvrpSolution solution{routes, 0.0};
-  solution.cost = relayfleet::cvrp::solution_cost(problem, solution);
-  return validate_solution(problem, solution);
-}
-
-double cost_of(const CvrpProblem& problem, const Routes& routes) {
-  return relayfleet::cvrp::solution_cost(problem, CvrpSolution{routes, 0.0});
-}
+using relayfleet::testing::cvrp_route_problems;
+using relayfleet::testing::cvrp_routes_cost;
+using relayfleet::testing::random_cvrp_problem;
 
 CvrpParams iteration_params(long long iterations) {
   CvrpParams params;
@@ -78,7 +45,7 @@ TEST_CASE("cvrp ruin and recreate: grid neighbour lists equal the brute-force ne
   // Clustered and spread points, exact distances (ties by id on both sides).
   for (const int n : {2, 40, 700}) {
     INFO("n " << n);
-    const CvrpProblem problem = random_problem(11 + n, n, 10, 100, true);
+    const CvrpProblem problem = random_cvrp_problem(11 + n, n, 10, 100, true);
     const int k = 12;
     const auto lists = relayfleet::cvrp::nearest_customers(problem, k);
     REQUIRE(lists.size() == static_cast<std::size_t>(n) + 1);
@@ -97,18 +64,18 @@ TEST_CASE("cvrp ruin and recreate: grid neighbour lists equal the brute-force ne
 
 TEST_CASE("cvrp ruin and recreate: the savings start covers every customer once within capacity",
           "[cvrp]") {
-  const CvrpProblem problem = random_problem(3, 900, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(3, 900, 30, 200);
   const Routes routes =
       relayfleet::cvrp::savings_routes(problem, relayfleet::cvrp::nearest_customers(problem, 30));
-  CHECK(check_routes(problem, routes).empty());
+  CHECK(cvrp_route_problems(problem, routes).empty());
   // Far better than one route per customer.
   double singles = 0.0;
   for (int c = 1; c <= problem.num_customers; ++c) singles += 2.0 * problem.distance(0, c);
-  CHECK(cost_of(problem, routes) < 0.5 * singles);
+  CHECK(cvrp_routes_cost(problem, routes) < 0.5 * singles);
 }
 
 TEST_CASE("cvrp ruin and recreate: a reverted iteration restores the routes exactly", "[cvrp]") {
-  const CvrpProblem problem = random_problem(5, 50, 10, 60);
+  const CvrpProblem problem = random_cvrp_problem(5, 50, 10, 60);
   const Routes start = {{1, 2, 3, 4}, {5, 6, 7}, {8, 9}};
   RouteSet s(problem, start);
   const double cost = s.cost();
@@ -136,12 +103,12 @@ TEST_CASE("cvrp ruin and recreate: a reverted iteration restores the routes exac
   CHECK(s.best_routes() == start);
   s.save_best();
   CHECK(s.best_routes() == Routes{{4, 3, 2, 1}, {5, 6, 7}, {8, 9}});
-  CHECK(s.best_cost() == Approx(cost_of(problem, s.best_routes())));
+  CHECK(s.best_cost() == Approx(cvrp_routes_cost(problem, s.best_routes())));
 }
 
 TEST_CASE("cvrp ruin and recreate: the local search only improves and keeps routes feasible",
           "[cvrp]") {
-  const CvrpProblem problem = random_problem(9, 400, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(9, 400, 30, 200);
   // One route per customer in id order is a poor, feasible start.
   Routes start;
   for (int c = 1; c <= problem.num_customers; ++c) start.push_back({c});
@@ -158,16 +125,16 @@ TEST_CASE("cvrp ruin and recreate: the local search only improves and keeps rout
   s.save_best();
   const Routes after = s.best_routes();
   CHECK(applied > 0);
-  CHECK(check_routes(problem, after).empty());
-  CHECK(s.cost() == Approx(cost_of(problem, after)));
-  CHECK(cost_of(problem, after) < 0.5 * cost_of(problem, start));
+  CHECK(cvrp_route_problems(problem, after).empty());
+  CHECK(s.cost() == Approx(cvrp_routes_cost(problem, after)));
+  CHECK(cvrp_routes_cost(problem, after) < 0.5 * cvrp_routes_cost(problem, start));
 }
 
 TEST_CASE(
     "cvrp ruin and recreate: large instances are valid, deterministic, no worse than "
     "their start",
     "[cvrp]") {
-  const CvrpProblem problem = random_problem(17, 800, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(17, 800, 30, 200);
   const CvrpParams params = iteration_params(3000);
   REQUIRE(params.large_method == relayfleet::cvrp::LargeMethod::kRuinRecreate);
   const CvrpResult a = relayfleet::cvrp::solve_cvrp(problem, params);
@@ -179,7 +146,7 @@ TEST_CASE(
   CHECK(a.solution.cost == b.solution.cost);
   const Routes start = relayfleet::cvrp::savings_routes(
       problem, relayfleet::cvrp::nearest_customers(problem, params.large_neighbours));
-  CHECK(a.solution.cost < cost_of(problem, start));
+  CHECK(a.solution.cost < cvrp_routes_cost(problem, start));
   // Another seed searches differently.
   CvrpParams other = params;
   other.seed = 8;
@@ -187,7 +154,7 @@ TEST_CASE(
 }
 
 TEST_CASE("cvrp ruin and recreate: iterations without improvement stop the search", "[cvrp]") {
-  const CvrpProblem problem = random_problem(21, 650, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(21, 650, 30, 200);
   CvrpParams params;
   params.seed = 3;
   params.max_iterations_without_improvement = 200;
@@ -210,7 +177,7 @@ TEST_CASE("cvrp ruin and recreate: iterations without improvement stop the searc
 }
 
 TEST_CASE("cvrp ruin and recreate: a time limit ends it with the time-limit status", "[cvrp]") {
-  const CvrpProblem problem = random_problem(23, 700, 30, 200);
+  const CvrpProblem problem = random_cvrp_problem(23, 700, 30, 200);
   CvrpParams params;
   params.seed = 4;
   params.time_limit_seconds = 0.05;
@@ -221,7 +188,7 @@ TEST_CASE("cvrp ruin and recreate: a time limit ends it with the time-limit stat
 }
 
 TEST_CASE("cvrp ruin and recreate: a demand over the capacity is infeasible", "[cvrp]") {
-  CvrpProblem problem = random_problem(29, 700, 30, 200);
+  CvrpProblem problem = random_cvrp_problem(29, 700, 30, 200);
   problem.demand[350] = 201;
   const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, iteration_params(10));
   CHECK(result.status == CvrpStatus::kInfeasible);
@@ -230,7 +197,7 @@ TEST_CASE("cvrp ruin and recreate: a demand over the capacity is infeasible", "[
 
 TEST_CASE("cvrp ruin and recreate: customers sharing a few positions are solved", "[cvrp]") {
   // 700 customers on 5 points (the depot's among them): zero distances and a degenerate grid.
-  CvrpProblem problem = random_problem(31, 700, 30, 200);
+  CvrpProblem problem = random_cvrp_problem(31, 700, 30, 200);
   const std::vector<Vec2> spots = {{500, 500}, {100, 100}, {900, 100}, {100, 900}, {900, 900}};
   for (int c = 1; c <= problem.num_customers; ++c) problem.coordinates[c] = spots[c % 5];
   problem.distance_fn = [points = problem.coordinates](int i, int j) {
