@@ -91,7 +91,9 @@ MethodInfo cvrp_method() {
                 "without time_limit, no time limit applies (deterministic)"),
       time_limit_spec(),
   };
-  return {"cvrp", "multi-trip capacitated routing from the depot (hybrid genetic search), trips assigned to robots",
+  return {"cvrp",
+          "multi-trip capacitated routing from the depot (hybrid genetic search; ruin and "
+          "recreate above 600 goals), trips assigned to robots",
           std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
             baselines::CvrpMethodParams c;
             c.return_to_depot = v.get_bool("return");
