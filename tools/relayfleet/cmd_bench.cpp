@@ -181,8 +181,9 @@ Command add_bench_command(CLI::App& app) {
                   "sim: only these fleet sizes (repeatable; default 20, 100, 500 and 1000)")
       ->check(CLI::Range(1, 10000));
   sub->add_option("--data", a->data,
-                  "cvrp: directory of CVRPLIB .vrp files and bks.csv (default: the bundled X "
-                  "instances)");
+                  "cvrp: directory of CVRPLIB .vrp files and bks.csv, one .vrp file (bks.csv "
+                  "beside it), or generated:N (N uniform customers; default: the bundled X "
+                  "instances and generated:10000 at the largest budget)");
   sub->add_flag("--quick", a->quick,
                 "smaller runs: planner the two smallest sizes, sim 20 and 100 robots, render 60 "
                 "frames, cvrp instances up to 200 customers (at 2 s unless a budget is given)");
