@@ -11,6 +11,7 @@
 #include "planner/io/cvrplib.hpp"
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/options.hpp"
+#include "tools/relayfleet/plan_progress.hpp"
 
 namespace relayfleet::cli {
 
@@ -34,7 +35,15 @@ int cvrplib_command(const CvrplibArgs& a) {
   p.time_limit_seconds = a.time_limit;
   p.max_iterations_without_improvement = a.iterations;
   p.restart_after = a.iterations > 0 ? a.iterations : p.restart_after;
+  // On a terminal, a solve longer than 2 s shows its progress on stderr (stdout is the JSON).
+  PlanProgress progress(inst.name + ": solving", a.time_limit, PlanProgress::terminal(), "");
+  if (const SearchClock::Callback report = progress.callback()) {
+    p.on_progress = [report](const cvrp::CvrpProgress& c) {
+      report({"route solver", c.best_cost, c.elapsed_seconds, 0.0});
+    };
+  }
   const cvrp::CvrpResult r = cvrp::solve_cvrp(inst.problem, p);
+  if (progress.reset()) std::cerr << "\n";
   const auto problems = cvrp::validate_solution(inst.problem, r.solution);
   if (!problems.empty()) {
     std::cerr << "internal error: the solver's solution is invalid:\n";

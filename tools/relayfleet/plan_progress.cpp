@@ -19,8 +19,11 @@ constexpr const char* kClearLine = "\r\033[K";
 
 }  // namespace
 
-PlanProgress::PlanProgress(std::string label, double time_limit, bool enabled)
-    : label_(std::move(label)), time_limit_(time_limit), start_(std::chrono::steady_clock::now()) {
+PlanProgress::PlanProgress(std::string label, double time_limit, bool enabled, std::string unit)
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      time_limit_(time_limit),
+      start_(std::chrono::steady_clock::now()) {
   if (enabled) drawer_ = std::thread([this] { run(); });
 }
 
@@ -44,7 +47,7 @@ void PlanProgress::run() {
     p.limit = time_limit_;
     if (p.elapsed < kQuietSeconds) continue;
     drawn_ = true;
-    std::cerr << kClearLine << progress_text(label_, p) << std::flush;
+    std::cerr << kClearLine << progress_text(label_, p, unit_) << std::flush;
   }
 }
 
@@ -75,10 +78,11 @@ std::string budget_text(const PlanBudget& b) {
   return "";
 }
 
-std::string progress_text(const std::string& label, const SearchProgress& p) {
+std::string progress_text(const std::string& label, const SearchProgress& p,
+                          const std::string& unit) {
   std::string text = label;
   if (!p.stage.empty()) text += " (" + p.stage + ")";
-  if (p.best_cost > 0.0) text += ", best " + fixed(p.best_cost, 1) + " m";
+  if (p.best_cost > 0.0) text += ", best " + fixed(p.best_cost, 1) + unit;
   text += ", " + fixed(p.elapsed, 1) + " s";
   if (p.limit > 0.0) text += ", " + fixed(std::max(0.0, p.limit - p.elapsed), 1) + " s left";
   return text;

@@ -18,8 +18,9 @@ namespace relayfleet::cli {
 class PlanProgress {
  public:
   /// `label` opens the line ("cvrp: planning"); `time_limit` is the method's (s, 0 = none);
-  /// `enabled` false draws nothing. The clock starts now.
-  PlanProgress(std::string label, double time_limit, bool enabled);
+  /// `enabled` false draws nothing; `unit` follows the cost ("" for CVRPLIB's unitless costs).
+  /// The clock starts now.
+  PlanProgress(std::string label, double time_limit, bool enabled, std::string unit = " m");
   ~PlanProgress();
   PlanProgress(const PlanProgress&) = delete;
   PlanProgress& operator=(const PlanProgress&) = delete;
@@ -40,6 +41,7 @@ class PlanProgress {
   void stop();  // ends the drawing thread, printing nothing
 
   const std::string label_;
+  const std::string unit_;
   const double time_limit_;
   const std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
@@ -58,6 +60,7 @@ std::string budget_text(const PlanBudget& budget);
 
 /// The progress line's text: "LABEL (route solver), best 1234.5 m, 12.3 s, 37.7 s left"; no
 /// stage and no cost before the first report, no "left" without a time limit.
-std::string progress_text(const std::string& label, const SearchProgress& progress);
+std::string progress_text(const std::string& label, const SearchProgress& progress,
+                          const std::string& unit = " m");
 
 }  // namespace relayfleet::cli
