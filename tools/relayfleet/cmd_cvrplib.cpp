@@ -43,7 +43,9 @@ int cvrplib_command(const CvrplibArgs& a) {
     };
   }
   const cvrp::CvrpResult r = cvrp::solve_cvrp(inst.problem, p);
-  if (progress.reset()) std::cerr << "\n";
+  if (progress.reset()) {
+    std::cerr << ": " << fixed(r.seconds, 1) << " s, cost " << fixed(r.solution.cost, 0) << "\n";
+  }
   const auto problems = cvrp::validate_solution(inst.problem, r.solution);
   if (!problems.empty()) {
     std::cerr << "internal error: the solver's solution is invalid:\n";
