@@ -125,6 +125,9 @@ bool Search::educate(Individual* individual) {
 
 void Search::build_initial_population() {
   // One savings solution gives a good feasible start; the rest are random giant tours (HGS).
+  // It is the first best, so that a time limit reached during its education (the penalised
+  // local search may leave it infeasible) still returns a feasible solution.
+  record_best(savings_);
   Individual individual = savings_;
   educate(&individual);
   if (seed_ != nullptr) {

@@ -188,3 +188,23 @@ TEST_CASE("cvrp decomposition: the small-instance path is unchanged", "[cvrp][go
     CHECK(result.iterations == iterations);
   }
 }
+
+TEST_CASE("cvrp solver: a time limit too short for any search still returns a valid solution",
+          "[cvrp]") {
+  // The genetic search (300 customers), the ruin and recreate path and the regions path with a
+  // whole-instance start (700 customers): each returns its feasible start at the least.
+  for (const int n : {300, 700}) {
+    for (const auto method : {relayfleet::cvrp::LargeMethod::kRuinRecreate,
+                              relayfleet::cvrp::LargeMethod::kRegions}) {
+      INFO(n << " customers, large method " << static_cast<int>(method));
+      const CvrpProblem problem = random_cvrp_problem(29, n, 30, 200);
+      CvrpParams params;
+      params.time_limit_seconds = 1e-9;
+      params.large_method = method;
+      params.global_share = 0.5;
+      const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, params);
+      CHECK(result.status == CvrpStatus::kTimeLimit);
+      CHECK(validate_solution(problem, result.solution).empty());
+    }
+  }
+}
