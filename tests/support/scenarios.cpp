@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <stdexcept>
+#include <cstdlib>
 #include <unistd.h>
 
 #include "planner/io/world_yaml.hpp"
@@ -85,10 +87,16 @@ std::vector<std::pair<std::string, Scenario>> hand_cases() {
 }
 
 std::string temp_path(const std::string& name) {
+  // One fresh folder per test process, made by mkdtemp: a pid alone is reused within one run of
+  // the suite (thousands of processes, pid_max 32768), and an old folder of the same name would
+  // hand a test another test's files.
+  static const std::filesystem::path root = [] {
+    std::string pattern = (std::filesystem::temp_directory_path() / "relayfleet-test-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
+    return std::filesystem::path(pattern);
+  }();
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("relayfleet-test-" + std::to_string(::getpid()) + "-" +
-                    std::to_string(counter++));
+  const auto dir = root / std::to_string(counter++);
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
