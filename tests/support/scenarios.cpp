@@ -93,6 +93,13 @@ std::string temp_path(const std::string& name) {
   static const std::filesystem::path root = [] {
     std::string pattern = (std::filesystem::temp_directory_path() / "relayfleet-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
+    // mkdtemp makes it 0700; tests that run a command as another user (setpriv) must reach
+    // below it, as they did when every folder was made with the usual 0755.
+    std::filesystem::permissions(pattern, std::filesystem::perms::owner_all |
+                                              std::filesystem::perms::group_read |
+                                              std::filesystem::perms::group_exec |
+                                              std::filesystem::perms::others_read |
+                                              std::filesystem::perms::others_exec);
     return std::filesystem::path(pattern);
   }();
   static std::atomic<int> counter{0};
