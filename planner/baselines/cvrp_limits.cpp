@@ -72,8 +72,7 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
     for (int k : g.packages) goals.push_back(s.goals[k]);
     const Scenario sub = part_scenario(s, s.depot, g.robots, std::move(goals), true, s.deadline);
     CvrpMethodParams gp = p;
-    gp.time_limit = call_clock.limited() ? call_clock.share(solves_left) : 0.0;
-    gp.time_limit = solve_time_limit(gp, solves_left);  // and within the method's clock
+    gp.time_limit = shared_solve_time_limit(call_clock, p, solves_left);
     --solves_left;
     std::vector<Trip> own = solve_trips(sub, gp);
     bool met = true;

@@ -55,6 +55,12 @@ double solve_time_limit(const CvrpMethodParams& p, int solves) {
   return p.time_limit > 0.0 ? std::min(p.time_limit, share) : share;
 }
 
+double shared_solve_time_limit(const SearchClock& call, const CvrpMethodParams& p, int solves) {
+  CvrpMethodParams share = p;
+  share.time_limit = call.limited() ? call.share(solves) : 0.0;
+  return solve_time_limit(share, solves);
+}
+
 std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
                                            const std::vector<int>& demand, int capacity,
                                            const CvrpMethodParams& p) {

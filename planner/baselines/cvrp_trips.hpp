@@ -36,6 +36,11 @@ Scenario part_scenario(const Scenario& scenario, Vec2 depot, const std::vector<i
 /// clock has left when `solves` (>= 1) solves, this one included, are still to come; 0 = none.
 double solve_time_limit(const CvrpMethodParams& params, int solves);
 
+/// The time limit of the next of `solves` (>= 1) solves that share one call's limit: an even
+/// share of what `call` has left (none without a limit on it), within the method's clock as
+/// solve_time_limit has it.
+double shared_solve_time_limit(const SearchClock& call, const CvrpMethodParams& params, int solves);
+
 /// Closed routes from `depot` through `points` (point i demands demand[i] packages, each at most
 /// `capacity`) by the route solver, each a list of point indices; empty when the solver ends
 /// without a feasible solution (a small iteration budget can, with many points on one spot).

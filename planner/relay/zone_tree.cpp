@@ -211,8 +211,7 @@ class ZoneTreePlanner {
     cp.seed = o_.seed;
     cp.iterations = o_.iterations;
     cp.clock = o_.clock;
-    cp.time_limit = tree_clock.limited() ? tree_clock.share(components_left) : 0.0;
-    cp.time_limit = baselines::solve_time_limit(cp, components_left);
+    cp.time_limit = baselines::shared_solve_time_limit(tree_clock, cp, components_left);
     cp.fleet = o_.fleet_all ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
     auto routes = baselines::solve_routes(comp.anchor, points, demand, s_.capacity, cp);
     if (routes.empty()) routes = sweep_routes(comp.anchor, stops);

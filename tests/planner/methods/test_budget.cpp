@@ -145,6 +145,15 @@ TEST_CASE("budget: solves share the clock and never outlast it", "[budget][metho
   CHECK(baselines::solve_time_limit(p, 4) <= 250.0);
   p.clock = nullptr;
   CHECK(baselines::solve_time_limit(p, 4) == 900.0);
+  // Solves sharing one call's limit: an even share of the call's, within the method's clock.
+  const SearchClock call(100.0);
+  p.time_limit = 0.0;
+  CHECK(baselines::shared_solve_time_limit(call, p, 4) <= 25.0);
+  CHECK(baselines::shared_solve_time_limit(call, p, 4) > 24.0);
+  CHECK(baselines::shared_solve_time_limit(SearchClock(), p, 4) == 0.0);  // no limit anywhere
+  p.clock = &clock;
+  CHECK(baselines::shared_solve_time_limit(SearchClock(), p, 4) <= 250.0);
+  CHECK(baselines::shared_solve_time_limit(SearchClock(), p, 4) > 249.0);
 
   CHECK_FALSE(clock.stopped_by_time());
   clock.note_stopped_by_time();
