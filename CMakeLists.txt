@@ -21,6 +21,12 @@ endif()
 # Assertions stay on in every build: they guard invariants, and they are cheap.
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
+# CI builds with RELAYFLEET_WERROR (tools/build.sh with WERROR=1): a warning fails the build.
+option(RELAYFLEET_WERROR "Treat compiler warnings as errors" OFF)
+if(RELAYFLEET_WERROR)
+  add_compile_options(-Werror)
+endif()
+
 option(RELAYFLEET_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 # The sanitizer build and the fuzz build (docs/reliability.md): tools/test.sh --sanitize and

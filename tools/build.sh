@@ -2,16 +2,22 @@
 # Configure and build relayfleet into build/ (Release unless BUILD_TYPE says otherwise).
 # tools/build.sh --sanitize builds instead into build-sanitize/ with clang: AddressSanitizer +
 # UndefinedBehaviorSanitizer at -O1 -g, and the libFuzzer targets (docs/reliability.md).
+# WERROR=1 turns every compiler warning into an error (CI builds both compilers that way).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+options=()
+if command -v ccache >/dev/null; then
+  # Paths below the source root are hashed relative to it, so two checkouts share the cache.
+  export CCACHE_BASEDIR=$PWD
+  options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+options+=(-DRELAYFLEET_WERROR="$([[ ${WERROR:-0} == 1 ]] && echo ON || echo OFF)")
 if [[ ${1:-} == --sanitize ]]; then
   cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DRELAYFLEET_FUZZ=ON "${launcher[@]}" >/dev/null
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DRELAYFLEET_FUZZ=ON "${options[@]}" >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
   exit
 fi
 build_type=${BUILD_TYPE:-Release}
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${options[@]}" >/dev/null
 cmake --build build -j "$(nproc)"
