@@ -15,12 +15,16 @@ enum class CvrpFleet {
   kAll,          // fleet=all: give every robot a trip (while trips last), for a shorter makespan
 };
 
+/// The route solver's default stopping criterion: iterations without improvement. cvrp and relay
+/// share it, so that relay's cvrp candidate at its defaults is cvrp at its own (docs/relay.md).
+inline constexpr long long kDefaultCvrpIterations = 5000;
+
 struct CvrpMethodParams {
   bool return_to_depot = false;        // every robot's last trip returns to the depot too
   CvrpFleet fleet = CvrpFleet::kMinDistance;
   double max_makespan = 0.0;           // s, 0 = none; more robots are used until it is met
   std::uint64_t seed = 1;              // route solver seed
-  long long iterations = 5000;         // solver iterations without improvement (deterministic)
+  long long iterations = kDefaultCvrpIterations;  // solver iterations without improvement
   // s of route-solver wall time for this call (plan_cvrp: all its solves together; solve_routes:
   // the one solve); 0 = what the clock has left, none without a clock or a limit on it.
   double time_limit = 0.0;

@@ -86,7 +86,7 @@ MethodInfo cvrp_method() {
                    "s; when > 0, more robots are used until the makespan is at most this (0 = no "
                    "limit)"),
       int_param("seed", 1, 0, 9007199254740992.0, "route solver seed"),
-      int_param("iterations", 5000, 1, 1e9,
+      int_param("iterations", baselines::kDefaultCvrpIterations, 1, 1e9,
                 "route solver: stop after this many iterations without improvement; given "
                 "without time_limit, no time limit applies (deterministic)"),
       time_limit_spec(),
@@ -117,7 +117,7 @@ MethodInfo relay_method() {
   std::vector<ParamSpec> p = {
       int_param("seed", 1, 0, 9007199254740992.0,
                 "seed of the route solver and of the GMM, as cvrp's and vcst-rcp's seed"),
-      int_param("iterations", 100, 1, 1e9,
+      int_param("iterations", baselines::kDefaultCvrpIterations, 1, 1e9,
                 "route solver: stop after this many iterations without improvement, in every "
                 "routing solve (cvrp's iterations); given without time_limit, no time limit "
                 "applies (deterministic)"),

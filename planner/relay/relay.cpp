@@ -51,9 +51,10 @@ class Search {
     cp.seed = p_.seed;
     cp.iterations = p_.iterations;
     cp.clock = &clock_;
-    // Without limits the cvrp plan is the one to beat and gets nearly all the time; with them
-    // the zone-tree plans get the larger part (docs/budgets.md).
-    if (clock_.limited()) cp.time_limit = clock_.remaining() * (s_.has_limits() ? 0.4 : 0.9);
+    // Without limits the cvrp plan is the one to beat: it is cvrp's own search with the whole
+    // time limit, so relay at its defaults is never longer than cvrp at its own. With limits the
+    // zone-tree plans get the larger part (docs/budgets.md).
+    if (clock_.limited() && s_.has_limits()) cp.time_limit = clock_.remaining() * 0.4;
     offer(baselines::plan_cvrp(s_, cp));
     vcst::VcstParams vp;
     vp.seed = p_.seed;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "planner/baselines/cvrp_method.hpp"
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
 #include "planner/core/search_clock.hpp"
@@ -14,7 +15,8 @@ namespace relayfleet::relay {
 
 struct RelayParams {
   std::uint64_t seed = 1;      // route solver and GMM seed, as cvrp's and vcst-rcp's `seed`
-  long long iterations = 100;  // route solver iterations without improvement, as cvrp's
+  // Route solver iterations without improvement in every routing solve; cvrp's default.
+  long long iterations = baselines::kDefaultCvrpIterations;
   int balance_rounds = 8;      // range balancing rounds of the virtual zones (docs/relay.md)
 };
 

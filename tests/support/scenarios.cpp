@@ -38,14 +38,22 @@ bool has_limits(const world::World& w) {
          w.deadline < kUnlimited;
 }
 
-// The shipped worlds with (or without) operating limits, sorted by name.
-std::vector<std::string> shipped_worlds(bool limited) {
+// The world files of a folder, sorted by name.
+std::vector<std::string> yaml_files(const std::string& folder) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(RELAYFLEET_SOURCE_DIR "/worlds")) {
-    if (e.path().extension() != ".yaml") continue;
-    if (has_limits(io::load_world_file(e.path().string())) == limited) files.push_back(e.path().string());
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The shipped worlds of worlds/ with (or without) operating limits, sorted by name.
+std::vector<std::string> shipped_worlds(bool limited) {
+  std::vector<std::string> files;
+  for (const auto& f : yaml_files(RELAYFLEET_SOURCE_DIR "/worlds")) {
+    if (has_limits(io::load_world_file(f)) == limited) files.push_back(f);
+  }
   return files;
 }
 
@@ -54,6 +62,8 @@ std::vector<std::string> shipped_worlds(bool limited) {
 std::vector<std::string> world_files() { return shipped_worlds(false); }
 
 std::vector<std::string> limit_world_files() { return shipped_worlds(true); }
+
+std::vector<std::string> scale_world_files() { return yaml_files(RELAYFLEET_SOURCE_DIR "/worlds/scale"); }
 
 std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed) {
   std::vector<Scenario> out;

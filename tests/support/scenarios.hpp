@@ -22,6 +22,8 @@ std::vector<std::string> world_files();
 
 /// The shipped world files with operating limits (zones, range or deadline), sorted by name.
 std::vector<std::string> limit_world_files();
+/// The large worlds of worlds/scale/, kept out of world_files() and limit_world_files().
+std::vector<std::string> scale_world_files();
 
 /// `per_world` scenarios of every world of world_files(), seeds first_seed, first_seed + 1, ...
 std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed = 1);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/check/validator.hpp"
@@ -141,6 +142,63 @@ TEST_CASE("relay: zones force handoffs on the shared edge, and relay plans them"
   CHECK(log.summary.violations == 0);
   CHECK(log.summary.undelivered == 0);
   CHECK(sim::check_run(relay, log.summary).passed);
+}
+
+// The defaults promise (README, docs/relay.md): relay at its defaults is never longer than cvrp
+// or vcst-rcp at theirs. It rests on two facts, each tested without depending on the machine's
+// speed: relay's defaults are cvrp's for every parameter they share (and without limits relay
+// hands its cvrp candidate the whole time limit), and with the same budget relay's plan without
+// limits is cvrp's or vcst-rcp's, whichever is shorter.
+TEST_CASE("relay: its defaults are cvrp's for every parameter the two share", "[relay]") {
+  const methods::MethodInfo& relay = *methods::find_method("relay");
+  const methods::MethodInfo& cvrp = *methods::find_method("cvrp");
+  int shared = 0;
+  for (const auto& spec : relay.params) {
+    const methods::ParamSpec* other = methods::find_param(cvrp, spec.name);
+    if (other == nullptr) continue;
+    INFO(spec.name);
+    CHECK(spec.default_value == other->default_value);
+    ++shared;
+  }
+  CHECK(shared == 3);  // seed, iterations, time_limit
+}
+
+bool same_timelines(const Plan& a, const Plan& b) {
+  if (a.timelines.size() != b.timelines.size()) return false;
+  for (std::size_t r = 0; r < a.timelines.size(); ++r) {
+    const auto& x = a.timelines[r].actions;
+    const auto& y = b.timelines[r].actions;
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i].kind != y[i].kind || !(x[i].to == y[i].to) || x[i].t_end != y[i].t_end) return false;
+    }
+  }
+  return a.predicted.fleet_distance == b.predicted.fleet_distance;
+}
+
+TEST_CASE("relay: without limits, cvrp's plan or vcst-rcp's, whichever is shorter (every world, 3 seeds)",
+          "[relay][slow]") {
+  std::vector<std::string> files = testing::world_files();
+  for (const auto& f : testing::scale_world_files()) {
+    if (!world::sample_scenario(io::load_world_file(f), 1).has_limits()) files.push_back(f);
+  }
+  REQUIRE(files.size() >= 8);
+  for (const std::string& file : files) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Scenario s = sample(file, seed, false);
+      REQUIRE_FALSE(s.has_limits());
+      const Plan cvrp = run("cvrp", s, 50);
+      const Plan rcp = run("vcst-rcp", s, 50);
+      const Plan relay = run("relay", s, 50);
+      INFO(s.world << " seed " << seed << ": cvrp " << cvrp.predicted.fleet_distance << " m, vcst-rcp "
+                   << rcp.predicted.fleet_distance << " m, relay " << relay.predicted.fleet_distance << " m");
+      const bool rcp_shorter = std::tie(rcp.predicted.fleet_distance, rcp.predicted.makespan) <
+                               std::tie(cvrp.predicted.fleet_distance, cvrp.predicted.makespan);
+      CHECK(same_timelines(relay, rcp_shorter ? rcp : cvrp));
+      CHECK(relay.predicted.fleet_distance <= cvrp.predicted.fleet_distance);
+      CHECK(relay.predicted.fleet_distance <= rcp.predicted.fleet_distance);
+    }
+  }
 }
 
 TEST_CASE("relay: same seed and budget, the same plan", "[relay]") {
