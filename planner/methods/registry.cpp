@@ -103,14 +103,14 @@ MethodInfo cvrp_method() {
             c.iterations = v.get_int("iterations");
             c.clock = &clock;
             return baselines::plan_cvrp(s, c);
-          }};
+          }, "docs/cvrp.md"};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
   return {name, summary, vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }};
+          }, "docs/method.md"};
 }
 
 MethodInfo relay_method() {
@@ -135,7 +135,7 @@ MethodInfo relay_method() {
             r.iterations = v.get_int("iterations");
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
             return relay::plan_relay(s, r, clock);
-          }};
+          }, "docs/relay.md"};
 }
 
 std::vector<MethodInfo> make_methods() {
@@ -145,13 +145,13 @@ std::vector<MethodInfo> make_methods() {
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
-               }});
+               }, "docs/baselines.md"});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
-               }});
+               }, "docs/baselines.md"});
   m.push_back(cvrp_method());
   m.push_back(vcst_method("vcst-geo", "Voronoi relays at the geometric min-max point, Steiner trunk",
                           vcst::Variant::kGeo));

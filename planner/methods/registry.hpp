@@ -18,6 +18,7 @@ struct MethodInfo {
   std::vector<ParamSpec> params;  // a method that searches declares `time_limit` (docs/method.md)
   // Draws every solve's time limit from the clock and notes when one stopped on time.
   std::function<Plan(const Scenario&, const ParamValues&, SearchClock&)> solve;
+  std::string page;  // the docs page of its parameters, e.g. "docs/cvrp.md"
 };
 
 /// All methods, in the order they are reported.

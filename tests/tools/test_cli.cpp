@@ -205,6 +205,40 @@ const char* kStrandedWorld =
 
 }  // namespace
 
+TEST_CASE("an unknown subcommand is named, with the nearest one", "[e2e][cli]") {
+  const Result typo = run_relayfleet("plna worlds/small-dense.yaml");
+  CHECK(typo.exit_code == 2);
+  CHECK_THAT(typo.err, Contains("unknown subcommand 'plna' (did you mean 'plan'?)"));
+  CHECK_THAT(typo.err, Contains("expected one of: sample, plan, bound"));
+  const Result far = run_relayfleet("foo");
+  CHECK(far.exit_code == 2);
+  CHECK_THAT(far.err, Contains("unknown subcommand 'foo'; expected one of:"));
+}
+
+TEST_CASE("plan --help points each method to the page of its parameters", "[e2e][cli]") {
+  const Result r = run_relayfleet("plan --help");
+  REQUIRE(r.exit_code == 0);
+  for (const auto& m : relayfleet::methods::all_methods()) {
+    INFO(m.name);
+    CHECK_THAT(r.out, Contains(m.name + ": " + m.page));
+    CHECK(fs::exists(fs::path(RELAYFLEET_SOURCE_DIR) / m.page));
+  }
+}
+
+TEST_CASE("plan prints why a plan is infeasible, and validate names its unserved packages",
+          "[e2e][cli][limits]") {
+  // hungarian cannot relay: on long-haul some goals lie beyond every robot's range.
+  const std::string plan = relayfleet::testing::temp_path("short.json");
+  const Result p = run_relayfleet("plan worlds/long-haul.yaml --seed 1 -m hungarian -o " + plan);
+  REQUIRE(p.exit_code == 3);
+  CHECK_THAT(p.err, Contains("hungarian: infeasible, "));
+  CHECK_THAT(p.err, Contains(" unserved: "));
+  CHECK_THAT(p.err, Contains("hungarian: unserved packages "));
+  const Result v = run_relayfleet("validate worlds/long-haul.yaml --seed 1 " + plan);
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out, Contains("packages unserved, as the plan declares (status infeasible): "));
+}
+
 TEST_CASE("plan and sample refuse zones that no method can serve", "[e2e][limits]") {
   const std::string world = write_temp("stranded.yaml", kStrandedWorld);
   const std::string out = relayfleet::testing::temp_path("never.json");

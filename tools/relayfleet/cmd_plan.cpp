@@ -40,6 +40,7 @@ int plan_command(const PlanArgs& a) {
             << fixed(plan.predicted.makespan, 1) << " s, planned in "
             << fixed(plan.planner_seconds, 3) << " s" << budget_text(plan.budget) << " -> "
             << a.out << "\n";
+  std::cerr << plan_problem_text(method.name, plan);
   return plan.status == PlanStatus::kOk ? kExitOk : kExitCheckFailed;
 }
 
@@ -52,7 +53,10 @@ Command add_plan_command(CLI::App& app) {
   std::string names;
   for (const auto& n : methods::method_names()) names += (names.empty() ? "" : ", ") + n;
   sub->add_option("-m,--method", a->method, "one of: " + names)->required();
-  sub->add_option("--set", a->sets, "method parameter key=value (repeatable; see docs/method.md)");
+  std::string pages;
+  for (const auto& m : methods::all_methods()) pages += "\n  " + m.name + ": " + m.page;
+  sub->add_option("--set", a->sets,
+                  "method parameter key=value (repeatable); each method's parameters:" + pages);
   sub->add_option("-o,--output", a->out, "plan JSON to write")->required();
   add_time_limit_option(sub, &a->time_limit);
   return {sub, [a] { return plan_command(*a); }};

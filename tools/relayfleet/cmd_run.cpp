@@ -74,12 +74,7 @@ int run_command(const RunArgs& a) {
   const bool render = !a.no_render && config.sections.render.enabled;
   const study::RunJobResult job = study::run_job(config, out, render, progress_hooks(render));
   std::cout << format_table(job.comparison);
-  for (const study::MethodOutcome& o : job.outcomes) {
-    const Plan& plan = o.run.plan;
-    if (plan.status == PlanStatus::kOk) continue;
-    std::cout << o.label << ": " << to_string(plan.status) << ", " << plan.unserved.size()
-              << " unserved: " << plan.reason << "\n";
-  }
+  for (const study::MethodOutcome& o : job.outcomes) std::cout << plan_problem_text(o.label, o.run.plan);
   std::cout << "outputs in " << out << "/"
             << (render ? " (replays: <method>/replay.mp4, comparison.png)" : "") << "\n";
   return job.passed ? kExitOk : kExitCheckFailed;

@@ -30,8 +30,14 @@ int validate_command(const ValidateArgs& a) {
               << " robots, " << actions << " actions, "
               << s.packages() - static_cast<int>(plan.unserved.size()) << " of " << s.packages()
               << " packages delivered";
-    if (!plan.unserved.empty()) std::cout << ", " << plan.unserved.size() << " listed unserved";
     std::cout << ")\n";
+    if (!plan.unserved.empty()) {
+      std::cout << a.plan << ": " << plan.unserved.size() << " of " << s.packages()
+                << " packages unserved, as the plan declares (status " << to_string(plan.status)
+                << "): " << package_list(plan.unserved, static_cast<std::size_t>(a.max_listed));
+      if (!plan.reason.empty()) std::cout << "; " << plan.reason;
+      std::cout << "\n";
+    }
     return kExitOk;
   }
   std::cout << format_violations(violations, static_cast<std::size_t>(a.max_listed));

@@ -21,6 +21,8 @@ inline constexpr int kExitCheckFailed = 3;
 using study::fixed;
 using study::format_table;
 using study::format_violations;
+using study::package_list;
+using study::plan_problem_text;
 
 /// A registered subcommand and what runs it; `run` returns the exit code.
 struct Command {

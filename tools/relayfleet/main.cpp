@@ -1,10 +1,13 @@
 // relayfleet: plan, simulate, check and render relay-based multi-robot delivery.
 // The only place that catches exceptions and maps them to exit codes.
 
+#include <algorithm>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "planner/core/error.hpp"
+#include "planner/core/suggest.hpp"
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/version.hpp"
 
@@ -20,6 +23,21 @@ int main(int argc, char** argv) {
       add_report_command(app), add_cvrplib_command(app), add_bench_command(app),
   };
 
+  // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const Command& c : commands) names.push_back(c.app->get_name());
+    const std::string word = argv[1];
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::cerr << "error: unknown subcommand '" << word << "'";
+      const std::string near = relayfleet::closest_match(word, names);
+      if (!near.empty()) std::cerr << " (did you mean '" << near << "'?)";
+      std::string all;
+      for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+      std::cerr << "; expected one of: " << all << "\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

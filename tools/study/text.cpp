@@ -65,4 +65,27 @@ std::string format_violations(const std::vector<check::Violation>& violations, s
   return out;
 }
 
+std::string package_list(const std::vector<int>& packages, std::size_t limit) {
+  std::string out;
+  const std::size_t shown = std::min(packages.size(), limit);
+  for (std::size_t i = 0; i < shown; ++i) {
+    if (i > 0) out += (i + 1 == shown && shown == packages.size()) ? " and " : ", ";
+    out += std::to_string(packages[i]);
+  }
+  if (packages.size() > shown) out += " ... and " + std::to_string(packages.size() - shown) + " more";
+  return out;
+}
+
+std::string plan_problem_text(const std::string& label, const Plan& plan, std::size_t limit) {
+  if (plan.status == PlanStatus::kOk && plan.unserved.empty()) return "";
+  std::string out = label + ": " + to_string(plan.status);
+  if (!plan.unserved.empty()) out += ", " + std::to_string(plan.unserved.size()) + " unserved";
+  if (!plan.reason.empty()) out += ": " + plan.reason;
+  out += "\n";
+  if (!plan.unserved.empty()) {
+    out += label + ": unserved packages " + package_list(plan.unserved, limit) + "\n";
+  }
+  return out;
+}
+
 }  // namespace relayfleet::study
