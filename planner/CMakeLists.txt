@@ -34,7 +34,6 @@ add_library(relayfleet_planner STATIC
   vcst/stage2.cpp
   vcst/vcst.cpp
   cvrp/construction.cpp
-  cvrp/decompose.cpp
   cvrp/genetic.cpp
   cvrp/individual.cpp
   cvrp/instance.cpp

@@ -29,7 +29,6 @@ add_executable(relayfleet_tests
   planner/schedule/test_retime.cpp
   planner/relay/test_relay.cpp
   planner/cvrp/test_cvrp.cpp
-  planner/cvrp/test_decompose.cpp
   planner/cvrp/test_ruin_recreate.cpp
   render/test_render_gl.cpp
   render/test_scene.cpp

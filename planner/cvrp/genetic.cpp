@@ -35,10 +35,8 @@ double initial_penalty(const Instance& instance, const Individual& savings) {
 
 class Search {
  public:
-  Search(const Instance& instance, const CvrpParams& params, Clock::time_point start,
-         const std::vector<std::vector<int>>* seed)
+  Search(const Instance& instance, const CvrpParams& params, Clock::time_point start)
       : instance_(instance),
-        seed_(seed),
         params_(params),
         start_(start),
         rng_(params.seed),
@@ -61,7 +59,6 @@ class Search {
   void report() const;
 
   const Instance& instance_;
-  const std::vector<std::vector<int>>* seed_;  // routes to start from, or null
   const CvrpParams& params_;
   Clock::time_point start_;
   Rng rng_;
@@ -130,17 +127,6 @@ void Search::build_initial_population() {
   record_best(savings_);
   Individual individual = savings_;
   educate(&individual);
-  if (seed_ != nullptr) {
-    // The given routes are the best so far before any search, then one more educated start.
-    individual.routes = *seed_;
-    individual.giant_tour.clear();
-    for (const auto& route : *seed_) {
-      individual.giant_tour.insert(individual.giant_tour.end(), route.begin(), route.end());
-    }
-    evaluate(instance_, population_.penalty(), &individual);
-    record_best(individual);
-    educate(&individual);
-  }
   const int count = params_.initial_population_factor * params_.population_size;
   std::vector<int> tour(instance_.n);
   for (int k = 1; k < count && !out_of_time(); ++k) {
@@ -208,8 +194,8 @@ void ordered_crossover(const std::vector<int>& a, const std::vector<int>& b, Rng
 }
 
 GeneticOutcome run_genetic(const Instance& instance, const CvrpParams& params,
-                           Clock::time_point start, const std::vector<std::vector<int>>* seed) {
-  Search search(instance, params, start, seed);
+                           Clock::time_point start) {
+  Search search(instance, params, start);
   return search.run();
 }
 

@@ -20,12 +20,9 @@ struct GeneticOutcome {
 };
 
 /// Runs the search on `instance` (n >= 2) until a stopping criterion of `params` holds; `start`
-/// is when the time limit began (for the time limit and progress reports only). With `seed`
-/// (capacity-feasible routes covering every customer once), the search starts from those routes
-/// as well and records them as its first best, so the result never costs more than they do.
+/// is when the time limit began (for the time limit and progress reports only).
 GeneticOutcome run_genetic(const Instance& instance, const CvrpParams& params,
-                           std::chrono::steady_clock::time_point start,
-                           const std::vector<std::vector<int>>* seed = nullptr);
+                           std::chrono::steady_clock::time_point start);
 
 /// Ordered crossover (OX): child keeps a[start..end] (cyclic) in place and fills the other
 /// positions with the remaining customers in b's order, starting after end.

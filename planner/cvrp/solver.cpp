@@ -5,7 +5,6 @@
 #include <string>
 #include <utility>
 
-#include "planner/cvrp/decompose.hpp"
 #include "planner/cvrp/genetic.hpp"
 #include "planner/cvrp/instance.hpp"
 #include "planner/cvrp/ruin_recreate.hpp"
@@ -38,10 +37,7 @@ void check_params(const CvrpParams& params) {
   require(params.repair_probability >= 0.0 && params.repair_probability <= 1.0,
           "repair_probability must be in [0, 1]");
   require(params.split_load_factor >= 1.0, "split_load_factor must be >= 1");
-  require(params.decomposition_threshold >= 0 && params.region_size >= 2 &&
-              params.region_iterations >= 1 && params.decomposition_stale_rounds >= 1,
-          "decomposition_threshold must be >= 0, region_size >= 2, region_iterations and "
-          "decomposition_stale_rounds >= 1");
+  require(params.ruin_recreate_threshold >= 0, "ruin_recreate_threshold must be >= 0");
   require(params.large_neighbours >= 1 && params.large_granular >= 1 &&
               params.ruin_customers >= 1.0 && params.ruin_string_length >= 1 &&
               params.anneal_iterations_per_customer >= 1,
@@ -67,53 +63,33 @@ CvrpResult finish(const CvrpProblem& problem, std::vector<std::vector<int>> rout
   return result;
 }
 
-// Above this many customers the whole-instance start is skipped: its (n + 1)^2 matrix would be
-// over 70 MB and a generation takes seconds.
-constexpr int kGlobalStartLimit = 3000;
-
-// Large instances: no (n + 1)^2 matrix; ruin and recreate, or a sweep start improved region by
-// region.
+// Large instances: no (n + 1)^2 matrix, so the demands are checked here.
 CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
                        std::chrono::steady_clock::time_point start) {
   check_problem_sizes(problem);
-  CvrpResult result;
   for (int c = 1; c <= problem.num_customers; ++c) {
     if (problem.demand[c] > problem.capacity) {
+      CvrpResult result;
       result.status = CvrpStatus::kInfeasible;
       return result;
     }
   }
-  if (params.large_method == LargeMethod::kRuinRecreate) {
-    RuinRecreateOutcome outcome = solve_ruin_recreate(problem, params, start);
-    return finish(problem, std::move(outcome.routes), outcome.iterations, 0, outcome.timed_out,
-                  start);
-  }
-  Routes initial;
-  long long global_iterations = 0;
-  if (params.time_limit_seconds > 0.0 && params.global_share > 0.0 &&
-      problem.num_customers <= kGlobalStartLimit) {
-    // The whole-instance search for a share of the time gives the regions a better start.
-    CvrpParams global = params;
-    global.time_limit_seconds = params.global_share * params.time_limit_seconds;
-    global.on_progress = nullptr;
-    const Instance instance = build_instance(problem, params.granular_size);
-    const GeneticOutcome outcome = run_genetic(instance, global, start);
-    initial = outcome.best.routes;
-    global_iterations = outcome.iterations;
-  } else {
-    initial = sweep_routes(problem);
-  }
-  DecompositionOutcome outcome = solve_by_regions(problem, std::move(initial), params, start);
-  return finish(problem, std::move(outcome.routes), outcome.iterations + global_iterations,
-                outcome.rounds, outcome.timed_out, start);
+  RuinRecreateOutcome outcome = solve_ruin_recreate(problem, params, start);
+  return finish(problem, std::move(outcome.routes), outcome.iterations, 0, outcome.timed_out,
+                start);
 }
 
 }  // namespace
 
+bool use_ruin_recreate(const CvrpProblem& problem, const CvrpParams& params) {
+  return params.ruin_recreate_threshold > 0 &&
+         problem.num_customers > params.ruin_recreate_threshold && !problem.coordinates.empty();
+}
+
 CvrpResult solve_cvrp(const CvrpProblem& problem, const CvrpParams& params) {
   const auto start = std::chrono::steady_clock::now();
   check_params(params);
-  if (use_decomposition(problem, params)) return solve_large(problem, params, start);
+  if (use_ruin_recreate(problem, params)) return solve_large(problem, params, start);
   const Instance instance = build_instance(problem, params.granular_size);
   if (instance.max_demand > instance.capacity) {
     CvrpResult result;
@@ -121,7 +97,9 @@ CvrpResult solve_cvrp(const CvrpProblem& problem, const CvrpParams& params) {
     return result;
   }
   if (instance.n < 2) {
-    return finish(problem, instance.n == 1 ? Routes{{1}} : Routes{}, 0, 0, false, start);
+    std::vector<std::vector<int>> routes;
+    if (instance.n == 1) routes.push_back({1});
+    return finish(problem, std::move(routes), 0, 0, false, start);
   }
   const GeneticOutcome outcome = run_genetic(instance, params, start);
   return finish(problem, outcome.best.routes, outcome.iterations, outcome.restarts,

@@ -28,12 +28,6 @@ struct CvrpProgress {
 
 /// Search settings. Defaults follow HGS-CVRP's published ones except where noted. With a time
 /// limit of 0 the result depends only on the problem and these values (bit-identical runs).
-/// The large-instance search (docs/cvrp.md, "Large instances").
-enum class LargeMethod {
-  kRuinRecreate,  // savings start, ruin and recreate with local search, simulated annealing
-  kRegions,       // sweep start, regions improved by the genetic search (decompose.hpp)
-};
-
 struct CvrpParams {
   std::uint64_t seed = 1;  // seeds the one std::mt19937_64 the search draws from
 
@@ -73,10 +67,10 @@ struct CvrpParams {
   // Split decodes routes up to this multiple of the capacity (excess is penalised, not barred).
   double split_load_factor = 1.5;
 
-  // Large instances: with more than `decomposition_threshold` customers and known coordinates
-  // (0 = never), solve_cvrp takes the large-instance path, by default the ruin-and-recreate
-  // search below (LargeMethod::kRuinRecreate); smaller instances keep the genetic search above.
-  LargeMethod large_method = LargeMethod::kRuinRecreate;
+  // Large instances: with more than `ruin_recreate_threshold` customers and known coordinates
+  // (0 = never), solve_cvrp runs the ruin-and-recreate search below instead of the genetic
+  // search above (use_ruin_recreate).
+  int ruin_recreate_threshold = 600;
 
   // Ruin and recreate (planner/cvrp/ruin_recreate.hpp). One iteration = one ruin, recreate,
   // local search on the touched customers and acceptance test; max_iterations counts these.
@@ -95,21 +89,6 @@ struct CvrpParams {
   // The schedule's length without a time limit or max_iterations, per customer.
   long long anneal_iterations_per_customer = 20;
 
-  // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep
-  // and improves one region of
-  // about `region_size` customers at a time (routes grouped by the polar angle of their
-  // barycentres, the grouping shifted every round), each region by this same genetic search
-  // for `region_iterations` iterations, seeded with its current routes. Without a time limit
-  // it stops after `decomposition_stale_rounds` rounds in a row without improvement, or when
-  // max_iterations region iterations are spent. 0 = never decompose.
-  int decomposition_threshold = 600;
-  int region_size = 250;
-  long long region_iterations = 1000;
-  int decomposition_stale_rounds = 4;
-  // Under a time limit, up to 3,000 customers: this share of it goes to the whole-instance
-  // search first, whose best solution is the regions' start (instead of the sweep).
-  double global_share = 0.0;
-
   // Progress reporting (never printed by the solver): called on every improvement of the best
   // feasible solution and every `progress_interval` iterations. Must not throw.
   std::function<void(const CvrpProgress&)> on_progress;
@@ -127,9 +106,13 @@ struct CvrpResult {
   CvrpStatus status = CvrpStatus::kOk;
   CvrpSolution solution;     // best feasible solution found (empty when infeasible)
   long long iterations = 0;  // genetic iterations done
-  int restarts = 0;          // population restarts (decomposition: rounds over the regions)
+  int restarts = 0;          // population restarts
   double seconds = 0.0;      // wall clock (s); informative only
 };
+
+/// True when solve_cvrp runs the ruin-and-recreate search on this problem rather than the
+/// genetic search: more than params.ruin_recreate_threshold (> 0) customers, with coordinates.
+bool use_ruin_recreate(const CvrpProblem& problem, const CvrpParams& params);
 
 /// Solves the closed CVRP with an unlimited fleet. Throws std::invalid_argument on a malformed
 /// problem (sizes, negative or non-finite or asymmetric distances, negative demand, capacity

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "planner/core/error.hpp"
@@ -191,6 +192,30 @@ TEST_CASE("cvrp: golden cost on X-n101-k25 with a pinned seed and iteration budg
   CHECK(validate_solution(instance.problem, result.solution).empty());
   // A change here is a change of the search's behaviour: say why in the commit (BKS 27591).
   CHECK(result.solution.cost == 27591.0);
+}
+
+// The small X instances at the `cvrp` method's budget of 100 iterations without improvement
+// (as `relayfleet bench cvrp --iterations 100 --quick`): the genetic search's costs and
+// iteration counts (docs/cvrp.md gaps 4.882, 1.074, 0.628 %).
+TEST_CASE("cvrp: golden costs on the small X instances at the cvrp method's budget",
+          "[cvrp][golden]") {
+  const std::vector<std::tuple<std::string, double, long long>> cases = {
+      {"X-n101-k25", 28938.0, 114},
+      {"X-n106-k14", 26645.0, 175},
+      {"X-n157-k13", 16982.0, 128},
+  };
+  for (const auto& [name, cost, iterations] : cases) {
+    INFO(name);
+    const auto instance = read_cvrplib_instance(cvrplib_file(name + ".vrp"));
+    CvrpParams params;
+    params.seed = 1;
+    params.max_iterations_without_improvement = 100;
+    params.restart_after = 100;
+    REQUIRE_FALSE(relayfleet::cvrp::use_ruin_recreate(instance.problem, params));
+    const CvrpResult result = solve_cvrp(instance.problem, params);
+    CHECK(result.solution.cost == cost);
+    CHECK(result.iterations == iterations);
+  }
 }
 
 TEST_CASE("cvrp: same seed and iterations give the same routes", "[cvrp]") {

@@ -136,7 +136,7 @@ TEST_CASE(
     "[cvrp]") {
   const CvrpProblem problem = random_cvrp_problem(17, 800, 30, 200);
   const CvrpParams params = iteration_params(3000);
-  REQUIRE(params.large_method == relayfleet::cvrp::LargeMethod::kRuinRecreate);
+  REQUIRE(relayfleet::cvrp::use_ruin_recreate(problem, params));
   const CvrpResult a = relayfleet::cvrp::solve_cvrp(problem, params);
   const CvrpResult b = relayfleet::cvrp::solve_cvrp(problem, params);
   CHECK(a.status == CvrpStatus::kOk);
@@ -176,6 +176,19 @@ TEST_CASE("cvrp ruin and recreate: iterations without improvement stop the searc
   }
 }
 
+TEST_CASE("cvrp ruin and recreate: only large instances with coordinates take it", "[cvrp]") {
+  CvrpParams params;
+  CvrpProblem problem = random_cvrp_problem(1, params.ruin_recreate_threshold, 30, 200);
+  CHECK_FALSE(relayfleet::cvrp::use_ruin_recreate(problem, params));
+  problem = random_cvrp_problem(1, params.ruin_recreate_threshold + 1, 30, 200);
+  CHECK(relayfleet::cvrp::use_ruin_recreate(problem, params));
+  problem.coordinates.clear();
+  CHECK_FALSE(relayfleet::cvrp::use_ruin_recreate(problem, params));
+  params.ruin_recreate_threshold = 0;
+  problem = random_cvrp_problem(1, 5000, 30, 200);
+  CHECK_FALSE(relayfleet::cvrp::use_ruin_recreate(problem, params));
+}
+
 TEST_CASE("cvrp ruin and recreate: a time limit ends it with the time-limit status", "[cvrp]") {
   const CvrpProblem problem = random_cvrp_problem(23, 700, 30, 200);
   CvrpParams params;
@@ -210,5 +223,21 @@ TEST_CASE("cvrp ruin and recreate: customers sharing a few positions are solved"
   for (int c : {1, 2, 699}) {
     REQUIRE(lists[c].size() == 10);
     for (int o : lists[c]) CHECK(problem.distance(c, o) == 0.0);  // its own spot holds 140
+  }
+}
+
+TEST_CASE("cvrp solver: a time limit too short for any search still returns a valid solution",
+          "[cvrp]") {
+  // The genetic search (300 customers) and ruin and recreate (700): each returns its feasible
+  // start at the least.
+  for (const int n : {300, 700}) {
+    INFO(n << " customers");
+    const CvrpProblem problem = random_cvrp_problem(29, n, 30, 200);
+    CvrpParams params;
+    params.time_limit_seconds = 1e-9;
+    REQUIRE(relayfleet::cvrp::use_ruin_recreate(problem, params) == (n == 700));
+    const CvrpResult result = relayfleet::cvrp::solve_cvrp(problem, params);
+    CHECK(result.status == CvrpStatus::kTimeLimit);
+    CHECK(validate_solution(problem, result.solution).empty());
   }
 }
