@@ -20,7 +20,9 @@ struct CvrpMethodParams {
   CvrpFleet fleet = CvrpFleet::kMinDistance;
   double max_makespan = 0.0;           // s, 0 = none; more robots are used until it is met
   std::uint64_t seed = 1;              // route solver seed
-  long long iterations = 5000;         // solver iterations without improvement (deterministic)
+  // The route solver's max_iterations_without_improvement, and the genetic search's
+  // restart_after (cvrp::CvrpParams); without a time limit the plan is deterministic.
+  long long iterations = 5000;
   // s of route-solver wall time for this call (plan_cvrp: all its solves together; solve_routes:
   // the one solve); 0 = what the clock has left, none without a clock or a limit on it.
   double time_limit = 0.0;

@@ -93,12 +93,8 @@ void Search::report() const {
   if (!params_.on_progress) return;
   CvrpProgress progress;
   progress.iteration = outcome_.iterations;
-  progress.iterations_without_improvement = stale_restart_;
-  progress.restarts = outcome_.restarts;
+  progress.iterations_without_improvement = stale_;
   progress.best_cost = outcome_.found ? outcome_.best.distance : 0.0;
-  progress.penalty = population_.penalty();
-  progress.feasible_population = population_.feasible_size();
-  progress.infeasible_population = population_.infeasible_size();
   progress.elapsed_seconds = elapsed();
   params_.on_progress(progress);
 }
@@ -152,7 +148,6 @@ void Search::iterate() {
   }
   if (params_.restart_after > 0 && stale_restart_ >= params_.restart_after && !should_stop()) {
     population_.clear();
-    ++outcome_.restarts;
     stale_restart_ = 0;
     build_initial_population();
   }

@@ -14,9 +14,8 @@ namespace relayfleet::cvrp {
 struct GeneticOutcome {
   bool found = false;  // a feasible individual exists (always, given demand <= capacity)
   Individual best;     // best feasible individual found
-  long long iterations = 0;
-  int restarts = 0;
-  bool timed_out = false;  // stopped by the time limit
+  long long iterations = 0;  // offspring made (crossover, Split, education)
+  bool timed_out = false;    // stopped by the time limit
 };
 
 /// Runs the search on `instance` (n >= 2) until a stopping criterion of `params` holds; `start`

@@ -162,12 +162,11 @@ struct Schedule {
 };
 
 void report(const CvrpParams& params, long long iterations, long long stale, double best,
-            double temperature, double elapsed) {
+            double elapsed) {
   CvrpProgress progress;
   progress.iteration = iterations;
   progress.iterations_without_improvement = stale;
   progress.best_cost = best;
-  progress.temperature = temperature;
   progress.elapsed_seconds = elapsed;
   params.on_progress(progress);
 }
@@ -241,12 +240,12 @@ RuinRecreateOutcome solve_ruin_recreate(const CvrpProblem& problem, const CvrpPa
     if (params.on_progress &&
         std::chrono::duration<double>(now - last_progress).count() >= kProgressSeconds) {
       last_progress = now;
-      report(params, outcome.iterations, stale, s.best_cost(), temperature, elapsed);
+      report(params, outcome.iterations, stale, s.best_cost(), elapsed);
     }
   }
   outcome.routes = s.best_routes();
   if (params.on_progress) {
-    report(params, outcome.iterations, stale, s.best_cost(), 0.0,
+    report(params, outcome.iterations, stale, s.best_cost(),
            std::chrono::duration<double>(Clock::now() - start).count());
   }
   return outcome;

@@ -51,12 +51,11 @@ void check_params(const CvrpParams& params) {
 // The result of a search that ended with `routes`: the cost recomputed from the problem's own
 // distances, in route order, so it is exactly what validate_solution and any caller compute.
 CvrpResult finish(const CvrpProblem& problem, std::vector<std::vector<int>> routes,
-                  long long iterations, int restarts, bool timed_out,
+                  long long iterations, bool timed_out,
                   std::chrono::steady_clock::time_point start) {
   CvrpResult result;
   result.solution.routes = std::move(routes);
   result.iterations = iterations;
-  result.restarts = restarts;
   if (timed_out) result.status = CvrpStatus::kTimeLimit;
   result.solution.cost = solution_cost(problem, result.solution);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -75,8 +74,7 @@ CvrpResult solve_large(const CvrpProblem& problem, const CvrpParams& params,
     }
   }
   RuinRecreateOutcome outcome = solve_ruin_recreate(problem, params, start);
-  return finish(problem, std::move(outcome.routes), outcome.iterations, 0, outcome.timed_out,
-                start);
+  return finish(problem, std::move(outcome.routes), outcome.iterations, outcome.timed_out, start);
 }
 
 }  // namespace
@@ -99,11 +97,10 @@ CvrpResult solve_cvrp(const CvrpProblem& problem, const CvrpParams& params) {
   if (instance.n < 2) {
     std::vector<std::vector<int>> routes;
     if (instance.n == 1) routes.push_back({1});
-    return finish(problem, std::move(routes), 0, 0, false, start);
+    return finish(problem, std::move(routes), 0, false, start);
   }
   const GeneticOutcome outcome = run_genetic(instance, params, start);
-  return finish(problem, outcome.best.routes, outcome.iterations, outcome.restarts,
-                outcome.timed_out, start);
+  return finish(problem, outcome.best.routes, outcome.iterations, outcome.timed_out, start);
 }
 
 }  // namespace relayfleet::cvrp

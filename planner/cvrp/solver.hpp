@@ -13,17 +13,16 @@
 
 namespace relayfleet::cvrp {
 
-/// A snapshot of the search, handed to CvrpParams::on_progress.
+/// A snapshot of the search, handed to CvrpParams::on_progress by whichever search runs (the
+/// genetic search, or ruin and recreate when use_ruin_recreate holds).
 struct CvrpProgress {
-  long long iteration = 0;                       // genetic iterations done
-  long long iterations_without_improvement = 0;  // since the current restart's best improved
-  int restarts = 0;                              // population restarts so far
-  double best_cost = 0.0;                        // best feasible cost so far (m), 0 if none yet
-  double penalty = 0.0;                          // current capacity penalty (m per unit of excess)
-  int feasible_population = 0;                   // sizes of the two subpopulations
-  int infeasible_population = 0;
-  double elapsed_seconds = 0.0;  // wall clock since the start of solve_cvrp
-  double temperature = 0.0;      // ruin and recreate: the annealing temperature (m)
+  long long iteration = 0;  // iterations done, in the unit max_iterations counts for this search
+  // Iterations in a row that have not improved the best feasible cost: what
+  // max_iterations_without_improvement is compared with (ruin and recreate counts them only
+  // once its temperature has reached its end value).
+  long long iterations_without_improvement = 0;
+  double best_cost = 0.0;        // best feasible cost so far (m), 0 if none yet
+  double elapsed_seconds = 0.0;  // wall clock since the start of solve_cvrp (s)
 };
 
 /// Search settings. Defaults follow HGS-CVRP's published ones except where noted. With a time
@@ -32,10 +31,13 @@ struct CvrpParams {
   std::uint64_t seed = 1;  // seeds the one std::mt19937_64 the search draws from
 
   // Stopping: the search ends at the first criterion reached; at least one must be set.
-  long long max_iterations = 0;  // genetic iterations in total, 0 = no limit
-  long long max_iterations_without_improvement = 20000;  // of the overall best, 0 = no limit
+  long long max_iterations = 0;  // iterations of the search that runs, in total; 0 = no limit
+  // In a row without improving the overall best (ruin and recreate: counted only once its
+  // temperature has reached its end value, see below); 0 = no limit.
+  long long max_iterations_without_improvement = 20000;
   double time_limit_seconds = 0.0;  // wall clock (s), 0 = no limit; makes results speed-dependent
 
+  // The genetic search, from here to split_load_factor (ruin and recreate has its own below).
   // Restart: after this many iterations without improving the current population's best, the
   // population is rebuilt from scratch (the overall best is kept). 0 = never restart. Only
   // useful when a stopping criterion larger than it is set.
@@ -89,25 +91,28 @@ struct CvrpParams {
   // The schedule's length without a time limit or max_iterations, per customer.
   long long anneal_iterations_per_customer = 20;
 
-  // Progress reporting (never printed by the solver): called on every improvement of the best
-  // feasible solution and every `progress_interval` iterations. Must not throw.
+  // Progress reporting (never printed by the solver). Must not throw. The genetic search calls it
+  // on every improvement of the best feasible solution and every `progress_interval` iterations;
+  // ruin and recreate every 0.25 s of wall clock and once at the end.
   std::function<void(const CvrpProgress&)> on_progress;
   long long progress_interval = 1000;
 };
 
 /// Why the search ended.
 enum class CvrpStatus {
-  kOk,          // stopped by an iteration criterion
+  kOk,          // stopped by an iteration criterion, or nothing to search (under 2 customers)
   kTimeLimit,   // stopped by the time limit; the best solution found is returned
   kInfeasible,  // a customer's demand exceeds the capacity; no solution
 };
 
 struct CvrpResult {
   CvrpStatus status = CvrpStatus::kOk;
-  CvrpSolution solution;     // best feasible solution found (empty when infeasible)
-  long long iterations = 0;  // genetic iterations done
-  int restarts = 0;          // population restarts
-  double seconds = 0.0;      // wall clock (s); informative only
+  CvrpSolution solution;  // best feasible solution found (empty when infeasible)
+  // Iterations of the search that ran, in the unit max_iterations counts: ruin-and-recreate
+  // iterations when use_ruin_recreate(problem, params), else genetic iterations; 0 when no
+  // search ran (infeasible, or under 2 customers).
+  long long iterations = 0;
+  double seconds = 0.0;  // wall clock (s); informative only
 };
 
 /// True when solve_cvrp runs the ruin-and-recreate search on this problem rather than the

@@ -19,6 +19,7 @@ using relayfleet::InputError;
 using relayfleet::Vec2;
 using relayfleet::cvrp::CvrpParams;
 using relayfleet::cvrp::CvrpProblem;
+using relayfleet::cvrp::CvrpProgress;
 using relayfleet::cvrp::CvrpResult;
 using relayfleet::cvrp::CvrpSolution;
 using relayfleet::cvrp::CvrpStatus;
@@ -228,6 +229,21 @@ TEST_CASE("cvrp: same seed and iterations give the same routes", "[cvrp]") {
   CHECK(a.solution.routes == b.solution.routes);
   CHECK(a.solution.cost == b.solution.cost);  // bit-identical, not merely close
   CHECK(a.iterations == b.iterations);
+}
+
+TEST_CASE("cvrp: progress counts iterations without improving the overall best", "[cvrp]") {
+  std::mt19937_64 rng(5);
+  const CvrpProblem problem = random_problem(rng, 40, 9, 30);
+  CvrpParams params = iteration_params(2, 60);
+  params.restart_after = 10;  // restarts reset their own count, not the one reported
+  params.progress_interval = 1;
+  std::vector<CvrpProgress> reports;
+  params.on_progress = [&reports](const CvrpProgress& p) { reports.push_back(p); };
+  const CvrpResult result = solve_cvrp(problem, params);
+  REQUIRE(!reports.empty());
+  CHECK(reports.back().iteration == result.iterations);
+  CHECK(reports.back().iterations_without_improvement == 60);
+  CHECK(reports.back().best_cost == Approx(result.solution.cost));
 }
 
 TEST_CASE("cvrp: random small instances give valid solutions", "[cvrp]") {
