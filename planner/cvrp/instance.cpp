@@ -50,7 +50,6 @@ void fill_matrix(const CvrpProblem& problem, Instance* instance) {
              ") must be finite and >= 0");
       }
       instance->dist[static_cast<std::size_t>(i) * nodes + j] = value;
-      instance->max_distance = std::max(instance->max_distance, value);
     }
   }
   for (int i = 0; i < nodes; ++i) {

@@ -22,7 +22,6 @@ struct Instance {
   bool has_coordinates = false;
   std::vector<Vec2> coordinates;  // size n + 1 when has_coordinates
   std::vector<int> polar_angle;   // per node in [0, kAngleSteps), all 0 without coordinates
-  double max_distance = 0.0;      // largest entry of dist (m)
   int max_demand = 0;
   long long total_demand = 0;
 
