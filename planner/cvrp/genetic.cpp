@@ -35,10 +35,8 @@ double initial_penalty(const Instance& instance, const Individual& savings) {
 
 class Search {
  public:
-  Search(const Instance& instance, const CvrpParams& params, Clock::time_point start,
-         const std::vector<std::vector<int>>* seed)
+  Search(const Instance& instance, const CvrpParams& params, Clock::time_point start)
       : instance_(instance),
-        seed_(seed),
         params_(params),
         start_(start),
         rng_(params.seed),
@@ -61,7 +59,6 @@ class Search {
   void report() const;
 
   const Instance& instance_;
-  const std::vector<std::vector<int>>* seed_;  // routes to start from, or null
   const CvrpParams& params_;
   Clock::time_point start_;
   Rng rng_;
@@ -96,12 +93,8 @@ void Search::report() const {
   if (!params_.on_progress) return;
   CvrpProgress progress;
   progress.iteration = outcome_.iterations;
-  progress.iterations_without_improvement = stale_restart_;
-  progress.restarts = outcome_.restarts;
+  progress.iterations_without_improvement = stale_;
   progress.best_cost = outcome_.found ? outcome_.best.distance : 0.0;
-  progress.penalty = population_.penalty();
-  progress.feasible_population = population_.feasible_size();
-  progress.infeasible_population = population_.infeasible_size();
   progress.elapsed_seconds = elapsed();
   params_.on_progress(progress);
 }
@@ -130,17 +123,6 @@ void Search::build_initial_population() {
   record_best(savings_);
   Individual individual = savings_;
   educate(&individual);
-  if (seed_ != nullptr) {
-    // The given routes are the best so far before any search, then one more educated start.
-    individual.routes = *seed_;
-    individual.giant_tour.clear();
-    for (const auto& route : *seed_) {
-      individual.giant_tour.insert(individual.giant_tour.end(), route.begin(), route.end());
-    }
-    evaluate(instance_, population_.penalty(), &individual);
-    record_best(individual);
-    educate(&individual);
-  }
   const int count = params_.initial_population_factor * params_.population_size;
   std::vector<int> tour(instance_.n);
   for (int k = 1; k < count && !out_of_time(); ++k) {
@@ -166,7 +148,6 @@ void Search::iterate() {
   }
   if (params_.restart_after > 0 && stale_restart_ >= params_.restart_after && !should_stop()) {
     population_.clear();
-    ++outcome_.restarts;
     stale_restart_ = 0;
     build_initial_population();
   }
@@ -208,8 +189,8 @@ void ordered_crossover(const std::vector<int>& a, const std::vector<int>& b, Rng
 }
 
 GeneticOutcome run_genetic(const Instance& instance, const CvrpParams& params,
-                           Clock::time_point start, const std::vector<std::vector<int>>* seed) {
-  Search search(instance, params, start, seed);
+                           Clock::time_point start) {
+  Search search(instance, params, start);
   return search.run();
 }
 

@@ -13,35 +13,31 @@
 
 namespace relayfleet::cvrp {
 
-/// A snapshot of the search, handed to CvrpParams::on_progress.
+/// A snapshot of the search, handed to CvrpParams::on_progress by whichever search runs (the
+/// genetic search, or ruin and recreate when use_ruin_recreate holds).
 struct CvrpProgress {
-  long long iteration = 0;                       // genetic iterations done
-  long long iterations_without_improvement = 0;  // since the current restart's best improved
-  int restarts = 0;                              // population restarts so far
-  double best_cost = 0.0;                        // best feasible cost so far (m), 0 if none yet
-  double penalty = 0.0;                          // current capacity penalty (m per unit of excess)
-  int feasible_population = 0;                   // sizes of the two subpopulations
-  int infeasible_population = 0;
-  double elapsed_seconds = 0.0;  // wall clock since the start of solve_cvrp
-  double temperature = 0.0;      // ruin and recreate: the annealing temperature (m)
+  long long iteration = 0;  // iterations done, in the unit max_iterations counts for this search
+  // Iterations in a row that have not improved the best feasible cost: what
+  // max_iterations_without_improvement is compared with (ruin and recreate counts them only
+  // once its temperature has reached its end value).
+  long long iterations_without_improvement = 0;
+  double best_cost = 0.0;        // best feasible cost so far (m), 0 if none yet
+  double elapsed_seconds = 0.0;  // wall clock since the start of solve_cvrp (s)
 };
 
 /// Search settings. Defaults follow HGS-CVRP's published ones except where noted. With a time
 /// limit of 0 the result depends only on the problem and these values (bit-identical runs).
-/// The large-instance search (docs/cvrp.md, "Large instances").
-enum class LargeMethod {
-  kRuinRecreate,  // savings start, ruin and recreate with local search, simulated annealing
-  kRegions,       // sweep start, regions improved by the genetic search (decompose.hpp)
-};
-
 struct CvrpParams {
   std::uint64_t seed = 1;  // seeds the one std::mt19937_64 the search draws from
 
   // Stopping: the search ends at the first criterion reached; at least one must be set.
-  long long max_iterations = 0;  // genetic iterations in total, 0 = no limit
-  long long max_iterations_without_improvement = 20000;  // of the overall best, 0 = no limit
+  long long max_iterations = 0;  // iterations of the search that runs, in total; 0 = no limit
+  // In a row without improving the overall best (ruin and recreate: counted only once its
+  // temperature has reached its end value, see below); 0 = no limit.
+  long long max_iterations_without_improvement = 20000;
   double time_limit_seconds = 0.0;  // wall clock (s), 0 = no limit; makes results speed-dependent
 
+  // The genetic search, from here to split_load_factor (ruin and recreate has its own below).
   // Restart: after this many iterations without improving the current population's best, the
   // population is rebuilt from scratch (the overall best is kept). 0 = never restart. Only
   // useful when a stopping criterion larger than it is set.
@@ -73,10 +69,10 @@ struct CvrpParams {
   // Split decodes routes up to this multiple of the capacity (excess is penalised, not barred).
   double split_load_factor = 1.5;
 
-  // Large instances: with more than `decomposition_threshold` customers and known coordinates
-  // (0 = never), solve_cvrp takes the large-instance path, by default the ruin-and-recreate
-  // search below (LargeMethod::kRuinRecreate); smaller instances keep the genetic search above.
-  LargeMethod large_method = LargeMethod::kRuinRecreate;
+  // Large instances: with more than `ruin_recreate_threshold` customers and known coordinates
+  // (0 = never), solve_cvrp runs the ruin-and-recreate search below instead of the genetic
+  // search above (use_ruin_recreate).
+  int ruin_recreate_threshold = 600;
 
   // Ruin and recreate (planner/cvrp/ruin_recreate.hpp). One iteration = one ruin, recreate,
   // local search on the touched customers and acceptance test; max_iterations counts these.
@@ -95,41 +91,33 @@ struct CvrpParams {
   // The schedule's length without a time limit or max_iterations, per customer.
   long long anneal_iterations_per_customer = 20;
 
-  // Regions (LargeMethod::kRegions, planner/cvrp/decompose.hpp): the search starts from a sweep
-  // and improves one region of
-  // about `region_size` customers at a time (routes grouped by the polar angle of their
-  // barycentres, the grouping shifted every round), each region by this same genetic search
-  // for `region_iterations` iterations, seeded with its current routes. Without a time limit
-  // it stops after `decomposition_stale_rounds` rounds in a row without improvement, or when
-  // max_iterations region iterations are spent. 0 = never decompose.
-  int decomposition_threshold = 600;
-  int region_size = 250;
-  long long region_iterations = 1000;
-  int decomposition_stale_rounds = 4;
-  // Under a time limit, up to 3,000 customers: this share of it goes to the whole-instance
-  // search first, whose best solution is the regions' start (instead of the sweep).
-  double global_share = 0.0;
-
-  // Progress reporting (never printed by the solver): called on every improvement of the best
-  // feasible solution and every `progress_interval` iterations. Must not throw.
+  // Progress reporting (never printed by the solver). Must not throw. The genetic search calls it
+  // on every improvement of the best feasible solution and every `progress_interval` iterations;
+  // ruin and recreate every 0.25 s of wall clock and once at the end.
   std::function<void(const CvrpProgress&)> on_progress;
   long long progress_interval = 1000;
 };
 
 /// Why the search ended.
 enum class CvrpStatus {
-  kOk,          // stopped by an iteration criterion
+  kOk,          // stopped by an iteration criterion, or nothing to search (under 2 customers)
   kTimeLimit,   // stopped by the time limit; the best solution found is returned
   kInfeasible,  // a customer's demand exceeds the capacity; no solution
 };
 
 struct CvrpResult {
   CvrpStatus status = CvrpStatus::kOk;
-  CvrpSolution solution;     // best feasible solution found (empty when infeasible)
-  long long iterations = 0;  // genetic iterations done
-  int restarts = 0;          // population restarts (decomposition: rounds over the regions)
-  double seconds = 0.0;      // wall clock (s); informative only
+  CvrpSolution solution;  // best feasible solution found (empty when infeasible)
+  // Iterations of the search that ran, in the unit max_iterations counts: ruin-and-recreate
+  // iterations when use_ruin_recreate(problem, params), else genetic iterations; 0 when no
+  // search ran (infeasible, or under 2 customers).
+  long long iterations = 0;
+  double seconds = 0.0;  // wall clock (s); informative only
 };
+
+/// True when solve_cvrp runs the ruin-and-recreate search on this problem rather than the
+/// genetic search: more than params.ruin_recreate_threshold (> 0) customers, with coordinates.
+bool use_ruin_recreate(const CvrpProblem& problem, const CvrpParams& params);
 
 /// Solves the closed CVRP with an unlimited fleet. Throws std::invalid_argument on a malformed
 /// problem (sizes, negative or non-finite or asymmetric distances, negative demand, capacity

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "planner/core/error.hpp"
@@ -18,6 +19,7 @@ using relayfleet::InputError;
 using relayfleet::Vec2;
 using relayfleet::cvrp::CvrpParams;
 using relayfleet::cvrp::CvrpProblem;
+using relayfleet::cvrp::CvrpProgress;
 using relayfleet::cvrp::CvrpResult;
 using relayfleet::cvrp::CvrpSolution;
 using relayfleet::cvrp::CvrpStatus;
@@ -193,6 +195,30 @@ TEST_CASE("cvrp: golden cost on X-n101-k25 with a pinned seed and iteration budg
   CHECK(result.solution.cost == 27591.0);
 }
 
+// The small X instances at the `cvrp` method's budget of 100 iterations without improvement
+// (as `relayfleet bench cvrp --iterations 100 --quick`): the genetic search's costs and
+// iteration counts (docs/cvrp.md gaps 4.882, 1.074, 0.628 %).
+TEST_CASE("cvrp: golden costs on the small X instances at the cvrp method's budget",
+          "[cvrp][golden]") {
+  const std::vector<std::tuple<std::string, double, long long>> cases = {
+      {"X-n101-k25", 28938.0, 114},
+      {"X-n106-k14", 26645.0, 175},
+      {"X-n157-k13", 16982.0, 128},
+  };
+  for (const auto& [name, cost, iterations] : cases) {
+    INFO(name);
+    const auto instance = read_cvrplib_instance(cvrplib_file(name + ".vrp"));
+    CvrpParams params;
+    params.seed = 1;
+    params.max_iterations_without_improvement = 100;
+    params.restart_after = 100;
+    REQUIRE_FALSE(relayfleet::cvrp::use_ruin_recreate(instance.problem, params));
+    const CvrpResult result = solve_cvrp(instance.problem, params);
+    CHECK(result.solution.cost == cost);
+    CHECK(result.iterations == iterations);
+  }
+}
+
 TEST_CASE("cvrp: same seed and iterations give the same routes", "[cvrp]") {
   std::mt19937_64 rng(11);
   const CvrpProblem problem = random_problem(rng, 60, 9, 30);
@@ -203,6 +229,21 @@ TEST_CASE("cvrp: same seed and iterations give the same routes", "[cvrp]") {
   CHECK(a.solution.routes == b.solution.routes);
   CHECK(a.solution.cost == b.solution.cost);  // bit-identical, not merely close
   CHECK(a.iterations == b.iterations);
+}
+
+TEST_CASE("cvrp: progress counts iterations without improving the overall best", "[cvrp]") {
+  std::mt19937_64 rng(5);
+  const CvrpProblem problem = random_problem(rng, 40, 9, 30);
+  CvrpParams params = iteration_params(2, 60);
+  params.restart_after = 10;  // restarts reset their own count, not the one reported
+  params.progress_interval = 1;
+  std::vector<CvrpProgress> reports;
+  params.on_progress = [&reports](const CvrpProgress& p) { reports.push_back(p); };
+  const CvrpResult result = solve_cvrp(problem, params);
+  REQUIRE(!reports.empty());
+  CHECK(reports.back().iteration == result.iterations);
+  CHECK(reports.back().iterations_without_improvement == 60);
+  CHECK(reports.back().best_cost == Approx(result.solution.cost));
 }
 
 TEST_CASE("cvrp: random small instances give valid solutions", "[cvrp]") {
