@@ -56,9 +56,11 @@ add_executable(relayfleet_tests
   tools/bad_input_cases.cpp
   tools/test_report.cpp
   tools/test_determinism.cpp
+  tools/test_doc_commands.cpp
   support/limit_cases.cpp
   support/process.cpp
   support/cvrp_problems.cpp
+  support/doc_commands.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp
