@@ -25,8 +25,9 @@
 // option the line names.
 //
 // Small inputs: kRewrites below shorten a command's work, each with its reason; nothing else
-// changes a command. kSkipped lists the commands not run here, each with its reason; any other
-// command the test cannot run fails it, with its page and line.
+// changes a command. kSkipped lists the commands not run here, each with its reason: no script
+// of tools/ shown today is cheap (each sets up, builds, or runs a whole study or the suite), so
+// none runs; any other command the test cannot run fails it, with its page and line.
 
 #include <unistd.h>
 
@@ -320,8 +321,9 @@ TEST_CASE("every command in README.md and docs/*.md runs from the repository roo
       continue;
     }
     const std::string id = ".doc-commands/" + std::to_string(d.line);
-    // `if` keeps a failing command from ending the shell under a page's own `set -e`.
-    s.text += "if " + as_run(d) + " >" + id + ".out 2>" + id +
+    // `if` keeps a failing command from ending the shell under a page's own `set -e`; the braces
+    // give its redirections to the whole line.
+    s.text += "if { " + as_run(d) + "; } >" + id + ".out 2>" + id +
               ".err </dev/null; then echo 0; else echo $?; fi >" + id + ".rc\n";
     s.commands.push_back(&d);
   }
