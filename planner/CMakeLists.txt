@@ -18,7 +18,7 @@ add_library(relayfleet_planner STATIC
   assign/lap.cpp
   schedule/timeline_builder.cpp
   schedule/retime.cpp
-  baselines/direct_limits.cpp
+  baselines/unserved.cpp
   baselines/hungarian.cpp
   bounds/lower_bound.cpp
   check/validator.cpp

@@ -11,11 +11,12 @@ add_executable(relayfleet_tests
   planner/world/test_sampler.cpp
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
+  planner/limits/test_reach.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
   planner/baselines/test_hungarian.cpp
   planner/baselines/test_cvrp_method.cpp
-  planner/baselines/test_direct_limits.cpp
+  planner/baselines/test_unserved.cpp
   planner/check/test_validator.cpp
   planner/methods/test_limits.cpp
   planner/methods/test_budget.cpp

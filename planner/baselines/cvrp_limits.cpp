@@ -6,7 +6,8 @@
 #include <algorithm>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/baselines/direct_limits.hpp"
+#include "planner/baselines/unserved.hpp"
+#include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
 
 namespace relayfleet::baselines {
@@ -19,8 +20,9 @@ struct Group {
 };
 
 // One group without zones; with zones one per zone holding the depot and a robot. A package goes
-// to the first group with a robot that can deliver it alone; `why[k]` not empty: to none.
-std::vector<Group> group_by_zone(const Scenario& s, const std::vector<std::string>& why, bool ret) {
+// to the first group with a robot that can deliver it alone; one no robot can (reach[k]): to none.
+std::vector<Group> group_by_zone(const Scenario& s, const std::vector<limits::PackageReach>& reach,
+                                 bool ret) {
   std::vector<Group> groups;
   if (!s.has_zones()) {
     groups.emplace_back();
@@ -31,10 +33,10 @@ std::vector<Group> group_by_zone(const Scenario& s, const std::vector<std::strin
     }
   }
   for (int k = 0; k < s.packages(); ++k) {
-    if (!why[k].empty()) continue;
+    if (!reach[k].alone) continue;
     for (Group& g : groups) {
       const bool can = std::any_of(g.robots.begin(), g.robots.end(),
-                                   [&](int m) { return can_deliver_alone(s, m, k, ret); });
+                                   [&](int m) { return limits::can_deliver_alone(s, m, k, ret); });
       if (can) {
         g.packages.push_back(k);
         break;
@@ -48,10 +50,10 @@ std::vector<Group> group_by_zone(const Scenario& s, const std::vector<std::strin
 
 Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
   const bool ret = p.return_to_depot;
-  const auto why = lone_trip_problems(s, ret);
+  const auto reach = limits::direct_reach(s, ret);
   std::vector<int> unserved;
   for (int k = 0; k < s.packages(); ++k) {
-    if (!why[k].empty()) unserved.push_back(k);
+    if (!reach[k].alone) unserved.push_back(k);
   }
   // The deadline is a makespan limit the assignment tries to meet with more robots.
   double target = s.deadline < kUnlimited ? s.deadline : 0.0;
@@ -61,7 +63,7 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
   std::vector<Trip> trips;
   Schedule all;
   all.trips_of.assign(s.fleet_size(), {});
-  const std::vector<Group> groups = group_by_zone(s, why, ret);
+  const std::vector<Group> groups = group_by_zone(s, reach, ret);
   int solves_left = static_cast<int>(
       std::count_if(groups.begin(), groups.end(), [](const Group& g) { return !g.packages.empty(); }));
   // The groups' solves share the call's time: each gets an even share of what is left.
@@ -89,9 +91,9 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
     }
   }
   Plan plan = build_trip_plan(s, trips, all, ret);
-  report_unserved(s, unserved, why, ret, &plan);
+  report_unserved(s, unserved, reach, ret, &plan);
   if (plan.status == PlanStatus::kOk && p.max_makespan > 0.0 &&
-      !within_limit(plan.predicted.makespan, p.max_makespan)) {
+      !limits::within_limit(plan.predicted.makespan, p.max_makespan)) {
     plan.status = PlanStatus::kInfeasible;
     plan.reason = makespan_reason(plan.predicted.makespan, p.max_makespan);
   }

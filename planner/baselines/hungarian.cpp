@@ -4,7 +4,8 @@
 #include <cassert>
 
 #include "planner/assign/lap.hpp"
-#include "planner/baselines/direct_limits.hpp"
+#include "planner/baselines/unserved.hpp"
+#include "planner/limits/reach.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::baselines {
@@ -30,43 +31,6 @@ std::vector<int> cheapest(const std::vector<double>& cost, std::size_t keep) {
     std::sort(idx.begin(), idx.end());
   }
   return idx;
-}
-
-// One assignment step: rows are robots measured from `from[r]`, columns the remaining
-// packages. With `via_depot` the cost is |from - S| + |S - g|, else |from - g|.
-// Returns row -> package id (-1 when the row gets none).
-std::vector<int> assign_step(const Scenario& s, const std::vector<Vec2>& from, bool via_depot,
-                             const std::vector<int>& remaining) {
-  std::vector<int> rows(from.size()), cols(remaining.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
-  for (std::size_t c = 0; c < cols.size(); ++c) cols[c] = static_cast<int>(c);
-  if (via_depot) {
-    // The cost is separable (a robot term plus a package term): an optimal assignment of
-    // min(rows, cols) pairs uses the cheapest packages (or robots) on their own term and any
-    // matching among them, so the matrix shrinks to that square without changing the optimum.
-    std::vector<double> a(from.size()), b(remaining.size());
-    for (std::size_t r = 0; r < a.size(); ++r) a[r] = distance(from[r], s.depot);
-    for (std::size_t c = 0; c < b.size(); ++c) b[c] = distance(s.depot, s.goals[remaining[c]]);
-    if (rows.size() <= cols.size()) cols = cheapest(b, rows.size());
-    else rows = cheapest(a, cols.size());
-  }
-  assign::CostMatrix cm;
-  cm.rows = static_cast<int>(rows.size());
-  cm.cols = static_cast<int>(cols.size());
-  cm.cost.reserve(static_cast<std::size_t>(cm.rows) * cm.cols);
-  for (int r : rows) {
-    for (int c : cols) {
-      const Vec2 g = s.goals[remaining[c]];
-      cm.cost.push_back(via_depot ? distance(from[r], s.depot) + distance(s.depot, g)
-                                  : distance(from[r], g));
-    }
-  }
-  const auto row_to_col = assign::solve_assignment(cm);
-  std::vector<int> pick(from.size(), -1);
-  for (std::size_t i = 0; i < row_to_col.size(); ++i) {
-    if (row_to_col[i] >= 0) pick[rows[i]] = remaining[cols[row_to_col[i]]];
-  }
-  return pick;
 }
 
 // Removes the taken package ids from `remaining`, keeping its order.
@@ -109,16 +73,23 @@ struct Budget {
 };
 
 // The limits a round is built under: the zones as robot x package permissions, and whether each
-// robot must keep the range to drive back to the depot.
+// robot must keep the range to drive back to the depot. Without limits every robot may serve
+// every package with infinite range and time: one zone holding every robot.
 struct RoundLimits {
   const Scenario& s;
   bool ret = false;
-  std::vector<char> allowed;  // allowed[m * N + k]: may_serve(s, m, k)
+  std::vector<char> allowed;  // allowed[m * N + k]: limits::may_serve(s, m, k)
+  bool bars_nothing = true;   // every pair fits in every round: all allowed, no range, no deadline
 
   RoundLimits(const Scenario& scenario, bool return_to_depot) : s(scenario), ret(return_to_depot) {
     for (int m = 0; m < s.fleet_size(); ++m) {
-      for (int k = 0; k < s.packages(); ++k) allowed.push_back(may_serve(s, m, k) ? 1 : 0);
+      for (int k = 0; k < s.packages(); ++k) {
+        allowed.push_back(limits::may_serve(s, m, k) ? 1 : 0);
+        if (!allowed.back()) bars_nothing = false;
+      }
+      if (s.range_of(m) < kUnlimited) bars_nothing = false;
     }
+    if (s.deadline < kUnlimited) bars_nothing = false;
   }
 
   // The leg (m) robot m, at `b`, drives to deliver package k next: through the depot when
@@ -141,23 +112,48 @@ struct RoundLimits {
     if (!allowed[static_cast<std::size_t>(m) * s.packages() + k]) return false;
     const Budget next = after(b, k, via_depot);
     const double back = ret ? distance(next.at, s.depot) : 0.0;
-    return within_limit(next.distance + back, s.range_of(m)) && within_limit(next.time, s.deadline);
+    return limits::within_limit(next.distance + back, s.range_of(m)) &&
+           limits::within_limit(next.time, s.deadline);
   }
 };
 
-// assign_step under the limits: a pair the robot cannot take (RoundLimits::fits) costs more than
-// any whole matching and is dropped afterwards, so the assignment serves as many robots as it
-// can and, among those matchings, the cheapest. Returns row -> package id (-1: none).
-std::vector<int> assign_step_within_limits(const RoundLimits& lim, const std::vector<int>& robots,
-                                           const std::vector<Budget>& budgets, bool via_depot,
-                                           const std::vector<int>& remaining) {
-  assign::CostMatrix cm{static_cast<int>(robots.size()), static_cast<int>(remaining.size()), {}};
-  std::vector<char> barred;
+// One assignment step: rows are the `robots` at `budgets`, columns the remaining packages, the
+// cost RoundLimits::leg. A pair the robot cannot take (RoundLimits::fits) costs more than any
+// whole matching and is dropped afterwards, so the assignment serves as many robots as it can
+// and, among those matchings, the cheapest. Returns row -> package id (-1: none).
+std::vector<int> assign_step(const RoundLimits& lim, const std::vector<int>& robots,
+                             const std::vector<Budget>& budgets, bool via_depot,
+                             const std::vector<int>& remaining) {
+  const Scenario& s = lim.s;
+  std::vector<int> rows(robots.size()), cols(remaining.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
+  for (std::size_t c = 0; c < cols.size(); ++c) cols[c] = static_cast<int>(c);
+  std::vector<char> barred;  // per matrix entry; empty when every pair fits
+  if (!lim.bars_nothing) {
+    for (int r : rows) {
+      for (int c : cols)
+        barred.push_back(lim.fits(robots[r], budgets[r], remaining[c], via_depot) ? 0 : 1);
+    }
+    if (std::find(barred.begin(), barred.end(), 1) == barred.end()) barred.clear();
+  }
+  if (via_depot && barred.empty()) {
+    // The cost is separable (a robot term plus a package term): an optimal assignment of
+    // min(rows, cols) pairs uses the cheapest packages (or robots) on their own term and any
+    // matching among them, so the matrix shrinks to that square without changing the optimum.
+    std::vector<double> a(rows.size()), b(cols.size());
+    for (std::size_t r = 0; r < a.size(); ++r) a[r] = distance(budgets[r].at, s.depot);
+    for (std::size_t c = 0; c < b.size(); ++c) b[c] = distance(s.depot, s.goals[remaining[c]]);
+    if (rows.size() <= cols.size())
+      cols = cheapest(b, rows.size());
+    else
+      rows = cheapest(a, cols.size());
+  }
+  assign::CostMatrix cm{static_cast<int>(rows.size()), static_cast<int>(cols.size()), {}};
+  cm.cost.reserve(static_cast<std::size_t>(cm.rows) * cm.cols);
   double worst = 0.0;
-  for (std::size_t r = 0; r < robots.size(); ++r) {
-    for (int k : remaining) {
-      cm.cost.push_back(lim.leg(budgets[r], k, via_depot));
-      barred.push_back(lim.fits(robots[r], budgets[r], k, via_depot) ? 0 : 1);
+  for (int r : rows) {
+    for (int c : cols) {
+      cm.cost.push_back(lim.leg(budgets[r], remaining[c], via_depot));
       worst = std::max(worst, cm.cost.back());
     }
   }
@@ -167,17 +163,20 @@ std::vector<int> assign_step_within_limits(const RoundLimits& lim, const std::ve
   }
   const auto row_to_col = assign::solve_assignment(cm);
   std::vector<int> pick(robots.size(), -1);
-  for (std::size_t r = 0; r < row_to_col.size(); ++r) {
-    const int c = row_to_col[r];
-    if (c >= 0 && !barred[r * remaining.size() + c]) pick[r] = remaining[c];
+  for (std::size_t i = 0; i < row_to_col.size(); ++i) {
+    const int c = row_to_col[i];
+    if (c >= 0 && (barred.empty() || !barred[i * cols.size() + c])) {
+      pick[rows[i]] = remaining[cols[c]];
+    }
   }
   return pick;
 }
 
-// The rounds of plan_rounds within the scenario's limits: a robot is offered only packages it
-// can still deliver within its zone, range and the deadline; the packages no robot can take any
-// more are unserved (docs/baselines.md, "Operating limits").
-Plan plan_rounds_within_limits(const Scenario& s, const HungarianParams& p, int per_robot) {
+// Rounds until every package is delivered or no robot can take another within its zone, range
+// and the deadline; `per_robot` assignment steps per round. The packages left over are unserved
+// (docs/baselines.md, "Operating limits").
+Plan plan_rounds(const Scenario& s, const HungarianParams& p, int per_robot) {
+  assert(find_scenario_problems(s).empty());
   const RoundLimits lim(s, p.return_to_depot);
   auto builders = start_builders(s);
   std::vector<int> remaining(s.goals.size());
@@ -185,7 +184,7 @@ Plan plan_rounds_within_limits(const Scenario& s, const HungarianParams& p, int 
   std::vector<char> taken(s.goals.size(), 0);
   while (!remaining.empty()) {
     std::vector<std::vector<int>> batches(builders.size());
-    std::vector<int> active(builders.size());
+    std::vector<int> active(builders.size());  // robots still loading this round
     std::vector<Budget> budgets(builders.size());
     for (std::size_t r = 0; r < builders.size(); ++r) {
       active[r] = static_cast<int>(r);
@@ -193,7 +192,7 @@ Plan plan_rounds_within_limits(const Scenario& s, const HungarianParams& p, int 
     }
     bool any = false;
     for (int step = 0; step < per_robot && !remaining.empty() && !active.empty(); ++step) {
-      const auto pick = assign_step_within_limits(lim, active, budgets, step == 0, remaining);
+      const auto pick = assign_step(lim, active, budgets, step == 0, remaining);
       std::vector<int> next_active;
       std::vector<Budget> next_budgets;
       for (std::size_t i = 0; i < active.size(); ++i) {
@@ -214,44 +213,9 @@ Plan plan_rounds_within_limits(const Scenario& s, const HungarianParams& p, int 
   Plan plan = finish(s, builders, p);
   if (!remaining.empty()) {
     const bool ret = p.return_to_depot;
-    report_unserved(s, remaining, lone_trip_problems(s, ret), ret, &plan);
+    report_unserved(s, remaining, limits::direct_reach(s, ret), ret, &plan);
   }
   return plan;
-}
-
-Plan plan_rounds(const Scenario& s, const HungarianParams& p, int per_robot) {
-  assert(find_scenario_problems(s).empty());
-  if (s.has_limits()) return plan_rounds_within_limits(s, p, per_robot);
-  auto builders = start_builders(s);
-  std::vector<int> remaining(s.goals.size());
-  for (std::size_t k = 0; k < remaining.size(); ++k) remaining[k] = static_cast<int>(k);
-  std::vector<char> taken(s.goals.size(), 0);
-  while (!remaining.empty()) {
-    std::vector<std::vector<int>> batches(builders.size());
-    std::vector<int> active(builders.size());  // robots still loading this round
-    std::vector<Vec2> from(builders.size());
-    for (std::size_t r = 0; r < builders.size(); ++r) {
-      active[r] = static_cast<int>(r);
-      from[r] = builders[r].position();
-    }
-    for (int step = 0; step < per_robot && !remaining.empty() && !active.empty(); ++step) {
-      const auto pick = assign_step(s, from, step == 0, remaining);
-      std::vector<int> next_active;
-      std::vector<Vec2> next_from;
-      for (std::size_t i = 0; i < active.size(); ++i) {
-        if (pick[i] < 0) continue;
-        batches[active[i]].push_back(pick[i]);
-        taken[pick[i]] = 1;
-        next_active.push_back(active[i]);
-        next_from.push_back(s.goals[pick[i]]);
-      }
-      remove_taken(&remaining, taken);
-      active = std::move(next_active);
-      from = std::move(next_from);
-    }
-    execute_round(s, batches, builders);
-  }
-  return finish(s, builders, p);
 }
 
 }  // namespace

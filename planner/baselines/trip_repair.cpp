@@ -4,7 +4,7 @@
 #include <deque>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/baselines/direct_limits.hpp"
+#include "planner/limits/reach.hpp"
 
 namespace relayfleet::baselines {
 namespace {
@@ -72,7 +72,8 @@ class Repair {
   bool fits(int m, const std::vector<int>& list) const {
     if (list.empty()) return true;
     const Load l = load(m, list);
-    return within_limit(l.distance, s_.range_of(m)) && within_limit(l.time, s_.deadline);
+    return limits::within_limit(l.distance, s_.range_of(m)) &&
+           limits::within_limit(l.time, s_.deadline);
   }
 
   // `list` without its i-th trip; when that was the last, the trip saving most ends the list.

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cmath>
 #include <numeric>
 
+#include "planner/core/vec2.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
 
@@ -17,17 +17,16 @@ double LimitCertificate::handoff_share() const {
 double RangeBudget::share() const { return needed > 0.0 ? carriable / needed : 1.0; }
 
 RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
-  const auto from_depot = [&](Vec2 p) { return std::hypot(p.x - s.depot.x, p.y - s.depot.y); };
   RangeBudget b;
   double reach = 0.0;  // R, m
   for (const Vec2& g : s.goals) {
-    b.needed += from_depot(g);
-    reach = std::max(reach, from_depot(g));
+    b.needed += distance(g, s.depot);
+    reach = std::max(reach, distance(g, s.depot));
   }
   for (int m : robots) {
     assert(s.range_of(m) < kUnlimited);
-    b.carriable +=
-        0.5 * s.capacity * (s.range_of(m) + reach - std::min(from_depot(s.robots[m]), reach));
+    b.carriable += 0.5 * s.capacity *
+                   (s.range_of(m) + reach - std::min(distance(s.robots[m], s.depot), reach));
   }
   return b;
 }

@@ -1,6 +1,9 @@
 #pragma once
-// The direct-reach test (docs/design.md §9): a certificate that a package cannot be delivered
-// by any plan without handoffs, and the numbers a person needs to act on it.
+// The direct-reach test (docs/design.md §9): which robot can deliver a package alone, straight
+// from its start through the depot, within its zone, its range and the deadline; a certificate
+// that a package cannot be delivered by any plan without handoffs; and why, in the words every
+// caller reports (the bound certificate and the direct baselines alike). A scenario without
+// limits is the general case with one zone holding every robot and no range or deadline.
 
 #include <string>
 #include <vector>
@@ -9,19 +12,43 @@
 
 namespace relayfleet::limits {
 
+/// Relative slack under which a range (m) or deadline (s) still counts as met: absorbs the
+/// rounding of sums taken in different orders, far below the breach check's tolerance.
+inline constexpr double kLimitSlack = 1e-9;
+
+/// True when `used` (m or s) is within `limit` up to kLimitSlack; always true for kUnlimited.
+bool within_limit(double used, double limit);
+
+/// True when robot m may pick up at the depot and deliver at goal k: both lie in its zone
+/// (always true without zones).
+bool may_serve(const Scenario& scenario, int robot, int package);
+
+/// True when robot m, straight from its start, can deliver package k alone within its zone, its
+/// range (with the drive back to the depot when `return_to_depot`) and the deadline.
+bool can_deliver_alone(const Scenario& scenario, int robot, int package, bool return_to_depot);
+
+/// Amounts as the limit reasons write them: "90 m" (whole metres), "24.0 s" (tenths).
+std::string metres_text(double m);
+std::string seconds_text(double s);
+
 /// What the direct-reach test says about one package.
 struct PackageReach {
-  bool needs_handoff = false;  // no robot can take it from the depot to its goal alone
-  int best_robot = -1;         // the robot needing the least range to do it alone (-1: none may)
-  double needed = 0.0;         // m, |p_m - S| + |S - g| for best_robot
+  bool needs_handoff = false;  // no robot may take it from the depot to its goal alone within
+                               // its zone and range, even one way: no direct plan delivers it
+  bool alone = false;          // some robot can_deliver_alone (zone, range, drive back, deadline)
+  int best_robot = -1;         // of the robots that may serve it, the one with the most range to
+                               // spare on the direct trip (-1: none may)
+  double needed = 0.0;         // m, |p_m - S| + |S - g_k| for best_robot
   double available = 0.0;      // m, that robot's range (kUnlimited when none)
-  std::string reason;          // why it needs a handoff ("" when it does not)
+  std::string reason;          // why no robot can deliver it alone ("" when one can): the
+                               // handoff reason first, then the drive back, then the deadline
 };
 
-/// The test for every package: package k needs a handoff when no single zone holds both the
-/// depot and its goal, or when every robot allowed to serve it would need more than its range
-/// for the direct trip |p_m - S| + |S - g_k|.
-std::vector<PackageReach> direct_reach(const Scenario& scenario);
+/// The test for every package: package k needs a handoff when no robot's zone holds both the
+/// depot and its goal (may_serve), or when every robot allowed to serve it would need more than
+/// its range for the direct trip |p_m - S| + |S - g_k|. `return_to_depot` adds the drive back to
+/// `alone` and `reason`, never to `needs_handoff`. Each reason names the goal, robot and amount.
+std::vector<PackageReach> direct_reach(const Scenario& scenario, bool return_to_depot = false);
 
 /// The packages that need a handoff, increasing.
 std::vector<int> packages_needing_handoff(const std::vector<PackageReach>& reach);

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/baselines/direct_limits.hpp"
+#include "planner/limits/reach.hpp"
 
 namespace relayfleet::relay {
 namespace {
@@ -82,8 +82,8 @@ class Packing {
 
   bool within_limits() const {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
-      if (!baselines::within_limit(finish(i, of_[i]), s_.deadline)) return false;
-      if (!baselines::within_limit(distance_of(i), s_.range_of(robots_[i]))) return false;
+      if (!limits::within_limit(finish(i, of_[i]), s_.deadline)) return false;
+      if (!limits::within_limit(distance_of(i), s_.range_of(robots_[i]))) return false;
     }
     return true;
   }

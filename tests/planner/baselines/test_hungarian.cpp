@@ -3,6 +3,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/check/validator.hpp"
+#include "planner/io/plan_json.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -73,4 +74,30 @@ TEST_CASE("more robots than packages leaves idle robots idle", "[hungarian]") {
   CHECK_FALSE(p.timelines[1].actions.empty());  // the robot at the depot goes
   CHECK(p.timelines[2].actions.empty());
   CHECK(p.predicted.fleet_distance == Approx(10.0));
+}
+
+TEST_CASE("hungarian rounds: limits that bar nothing plan exactly as no limits", "[hungarian][limits]") {
+  // No limits is the general case with one zone holding every robot and ranges and a deadline
+  // that never bind: the same scenario with such limits written out gives the same bytes.
+  int compared = 0;
+  for (const Scenario& s : testing::sampled_scenarios(1)) {
+    Scenario limited = s;
+    limited.zone_kind = ZoneKind::kPolygons;
+    limited.zones = {{s.workspace, {}}};
+    for (int m = 0; m < s.fleet_size(); ++m) limited.zones[0].robots.push_back(m);
+    limited.range.assign(s.robots.size(), 1e9);
+    limited.deadline = 1e9;
+    if (!find_scenario_problems(limited).empty()) continue;  // a workspace that is not convex
+    INFO(s.world << " seed " << s.seed);
+    REQUIRE(limited.has_limits());
+    for (bool ret : {false, true}) {
+      const baselines::HungarianParams p{.return_to_depot = ret};
+      CHECK(io::plan_to_json(baselines::plan_hungarian(limited, p)) ==
+            io::plan_to_json(baselines::plan_hungarian(s, p)));
+      CHECK(io::plan_to_json(baselines::plan_hungarian_batched(limited, p)) ==
+            io::plan_to_json(baselines::plan_hungarian_batched(s, p)));
+    }
+    ++compared;
+  }
+  CHECK(compared >= 3);
 }

@@ -1,4 +1,6 @@
-// The direct baselines under zones, range and deadline: hand cases whose answer is known.
+// The direct baselines under zones, range and deadline: hand cases whose answer is known, down to
+// the status, unserved list and reason of a plan that cannot serve everything (unserved.cpp).
+// Which robot can deliver a package alone is tested in tests/planner/limits/test_reach.cpp.
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,0 +1,84 @@
+#include "planner/baselines/unserved.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "planner/core/vec2.hpp"
+
+namespace relayfleet::baselines {
+namespace {
+
+// Where robot m ends the plan: its last travel's end, or its start.
+Vec2 end_position(const Scenario& s, const Plan& plan, int m) {
+  Vec2 at = s.robots[m];
+  for (const Action& a : plan.timelines[m].actions) {
+    if (a.kind == ActionKind::kTravel) at = a.to;
+  }
+  return at;
+}
+
+// How far (relative) `used` lies beyond `limit`; 0 or less when within, and for kUnlimited.
+double excess(double used, double limit) {
+  return limit < kUnlimited ? (used - limit) / std::max(limit, 1e-12) : -kUnlimited;
+}
+
+// Why package k, which some robot could deliver alone, is left over: the robot that comes
+// closest to taking one more trip for it at the end of the plan, and what it lacks.
+std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool ret) {
+  const double haul = distance(s.depot, s.goals[k]);
+  int best = -1;
+  double best_score = kUnlimited, best_used = 0.0, best_extra = 0.0, best_time = 0.0;
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    if (!limits::may_serve(s, m, k)) continue;
+    const Vec2 end = end_position(s, plan, m);
+    const double used = plan.predicted.robot_distance[m];
+    const double extra = distance(end, s.depot) + haul + (ret ? haul : 0.0);
+    const double t = plan.predicted.robot_finish[m] + (distance(end, s.depot) + haul) / s.speed +
+                     2.0 * s.service_time;
+    const double score = std::max(excess(used + extra, s.range_of(m)), excess(t, s.deadline));
+    if (best < 0 || score < best_score) {
+      best = m, best_score = score, best_used = used, best_extra = extra, best_time = t;
+    }
+  }
+  const std::string head = "goal " + std::to_string(k) + " is left undelivered";
+  if (best < 0) return head + ": no robot may serve it from the depot";
+  const std::string who = "robot " + std::to_string(best);
+  std::vector<std::string> lacks;
+  if (excess(best_used + best_extra, s.range_of(best)) > 0.0) {
+    lacks.push_back("would need " + limits::metres_text(best_extra) + " more with " +
+                    limits::metres_text(std::max(0.0, s.range_of(best) - best_used)) + " of its " +
+                    limits::metres_text(s.range_of(best)) + " range left");
+  }
+  if (excess(best_time, s.deadline) > 0.0) {
+    lacks.push_back("would deliver it at " + limits::seconds_text(best_time) +
+                    ", after the deadline of " + limits::seconds_text(s.deadline));
+  }
+  if (lacks.empty()) return head + " by this method although " + who + " could still take it";
+  std::string text = head +
+                     ": the robots that may serve it have spent their range or time on "
+                     "other packages; " +
+                     who + ", the best placed, " + lacks.front();
+  if (lacks.size() > 1) text += " and " + lacks.back();
+  return text;
+}
+
+}  // namespace
+
+void report_unserved(const Scenario& s, std::vector<int> unserved,
+                     const std::vector<limits::PackageReach>& reach, bool ret, Plan* plan) {
+  if (unserved.empty()) return;
+  std::sort(unserved.begin(), unserved.end());
+  unserved.erase(std::unique(unserved.begin(), unserved.end()), unserved.end());
+  const int k = unserved.front();
+  std::string reason = reach[k].alone ? left_over_reason(s, *plan, k, ret) : reach[k].reason;
+  if (unserved.size() > 1) {
+    const std::size_t more = unserved.size() - 1;
+    reason += " (and " + std::to_string(more) + (more == 1 ? " more package" : " more packages") +
+              " unserved)";
+  }
+  plan->status = PlanStatus::kInfeasible;
+  plan->reason = std::move(reason);
+  plan->unserved = std::move(unserved);
+}
+
+}  // namespace relayfleet::baselines
