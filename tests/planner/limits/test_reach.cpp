@@ -15,7 +15,7 @@ using relayfleet::limits::direct_reach;
 using relayfleet::testing::hand_scenario;
 using relayfleet::testing::rectangle;
 
-TEST_CASE("reach: a goal beyond every range needs a handoff; the best placed robot is named",
+TEST_CASE("reach: a goal beyond every range needs a handoff, and the best placed robot is named",
           "[limits][bounds]") {
   // Robot 0 waits at the depot with 60 m, robot 1 starts 70 m out with 60 m. Goal 2 is 90 m
   // out: robot 0 would need 90 m (30 short), robot 1 160 m (100 short).
