@@ -56,6 +56,7 @@ add_executable(relayfleet_tests
   tools/bad_input_cases.cpp
   tools/test_report.cpp
   tools/test_determinism.cpp
+  tools/test_record.cpp
   support/limit_cases.cpp
   support/process.cpp
   support/cvrp_problems.cpp
@@ -65,7 +66,7 @@ add_executable(relayfleet_tests
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)
-target_link_libraries(relayfleet_tests PRIVATE relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render relayfleet_fuzz_targets Catch2::Catch2WithMain)
+target_link_libraries(relayfleet_tests PRIVATE relayfleet_cli relayfleet_study relayfleet_io relayfleet_sim_io relayfleet_render relayfleet_fuzz_targets Catch2::Catch2WithMain)
 target_include_directories(relayfleet_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(relayfleet_tests PRIVATE
   RELAYFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -28,6 +28,7 @@ add_library(relayfleet_cli STATIC
   relayfleet/cmd_validate.cpp
   relayfleet/cmd_run.cpp
   relayfleet/cmd_bench.cpp
+  relayfleet/record.cpp
   relayfleet/bench_sim.cpp
   relayfleet/bench_render.cpp
   relayfleet/bench_cvrp.cpp
@@ -38,6 +39,9 @@ add_library(relayfleet_cli STATIC
   relayfleet/cmd_cvrplib.cpp
 )
 target_include_directories(relayfleet_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
+# A record of figures names the build type and the source tree's commit (tools/relayfleet/record.hpp).
+set_source_files_properties(relayfleet/record.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RELAYFLEET_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";RELAYFLEET_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(relayfleet_cli PUBLIC relayfleet_study CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json)
 

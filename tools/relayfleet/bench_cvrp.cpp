@@ -31,9 +31,9 @@ constexpr double kQuickSeconds = 2.0;    // s, time limit with --quick
 constexpr std::uint64_t kSeed = 1;       // the solver's seed for every run
 const std::vector<std::string> kLargeInstances = {"X-n502-k39", "X-n1001-k43"};
 const std::string kGeneratedPrefix = "generated:";  // --data generated:N
-// Reference costs of the generated instances: the best this solver finds in 10 minutes (seed 1,
-// `bench cvrp --data generated:N --seconds 600`, the ruin-and-recreate large path, under load on
-// 2 shared cores); a size without one shows a gap of 0.
+// Reference costs of the generated instances: the best this solver found in 10 minutes (seed 1,
+// `bench cvrp --data generated:N --seconds 600`, ruin and recreate; its record for N = 10000 is
+// docs/figures/bench/cvrp-g10000-600s.md); a size without one shows a gap of 0.
 const std::map<int, double> kGeneratedBest = {{10000, 434518.0}};
 constexpr int kGeneratedDefault = 10000;  // customers of the generated instance of the default run
 

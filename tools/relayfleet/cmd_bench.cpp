@@ -8,6 +8,8 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <streambuf>
 #include <string>
 #include <thread>
 #include <utility>
@@ -15,10 +17,12 @@
 
 #include "planner/core/error.hpp"
 #include "planner/geometry/polygon.hpp"
+#include "planner/io/text_file.hpp"
 #include "planner/methods/registry.hpp"
 #include "tools/relayfleet/bench.hpp"
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/options.hpp"
+#include "tools/relayfleet/record.hpp"
 #include "tools/relayfleet/resources.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 #include "tools/study/text.hpp"
@@ -73,9 +77,9 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
                        "expected one of 200, 1000, 5000 or 20000 goals");
     }
   }
-  std::vector<std::vector<std::string>> rows = {
-      {"goals", "robots", "method", "wall_ms", "time_limit_s", "stopped", "peak_rss_mb",
-       "fleet_distance_km", "handoffs"}};
+  std::vector<std::vector<std::string>> rows = {{"goals", "robots", "method", "wall_ms",
+                                                 "time_limit_s", "stopped", "peak_rss_mb",
+                                                 "fleet_distance_km", "handoffs"}};
   for (const auto& [n, m] : sizes) {
     const Scenario s = bench_scenario(n, m, 1);
     for (const auto& method : methods::all_methods()) {
@@ -89,7 +93,8 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       rows.push_back({std::to_string(n), std::to_string(m), method.name, fixed(ms, 1),
                       plan.budget.time_limit > 0.0 ? fixed(plan.budget.time_limit, 1) : "-",
-                      plan.budget.stopped, fixed(peak_rss_mb(), 1), fixed(plan.predicted.fleet_distance / 1000.0, 2),
+                      plan.budget.stopped, fixed(peak_rss_mb(), 1),
+                      fixed(plan.predicted.fleet_distance / 1000.0, 2),
                       std::to_string(plan.predicted.handoffs)});
       std::cerr << "  " << n << " x " << m << " " << method.name << ": " << fixed(ms, 1) << " ms\n";
     }
@@ -100,7 +105,8 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::string>> owner = {
-      {"--method", "planner"}, {"--goals", "planner"}, {"--time-limit", "planner"}, {"--seconds", "cvrp"}, {"--iterations", "cvrp"}, {"--data", "cvrp"},
+      {"--method", "planner"}, {"--goals", "planner"},   {"--time-limit", "planner"},
+      {"--seconds", "cvrp"},   {"--iterations", "cvrp"}, {"--data", "cvrp"},
       {"--robots", "sim"}};
   for (const auto& [option, only_for] : owner) {
     if (what != only_for && sub.count(option) > 0) {
@@ -117,8 +123,33 @@ struct BenchArgs {
   std::vector<double> seconds;
   std::vector<long long> iterations;
   std::vector<int> robots;
-  std::string data;  // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
+  std::string data;      // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
+  std::string markdown;  // a record of the figures to write there (tools/relayfleet/record.hpp)
   bool quick = false;
+};
+
+// A stream buffer that passes everything to `out` and keeps a copy, so that the figures a bench
+// prints also go to its record.
+class TeeBuffer : public std::streambuf {
+ public:
+  explicit TeeBuffer(std::streambuf* out) : out_(out) {}
+  const std::string& copy() const { return copy_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    copy_ += traits_type::to_char_type(c);
+    return out_->sputc(traits_type::to_char_type(c));
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    copy_.append(s, static_cast<std::size_t>(n));
+    return out_->sputn(s, n);
+  }
+  int sync() override { return out_->pubsync(); }
+
+ private:
+  std::streambuf* out_;
+  std::string copy_;
 };
 
 // The cvrp budgets asked for: time limits or iteration budgets, not both in one run.
@@ -133,17 +164,10 @@ std::vector<CvrpBudget> cvrp_budgets(const BenchArgs& a, const CLI::App& sub) {
   return budgets;
 }
 
-int bench_command(const BenchArgs& a, const CLI::App& sub) {
-  check_options_apply(a.what, sub);
-  for (const auto& m : a.methods) {
-    if (!methods::find_method(m)) {
-      throw InputError({"command line", 0, 0, "--method"},
-                       methods::unknown_method_message(m));
-    }
-  }
-  std::cerr << "bench " << a.what << " (" << std::thread::hardware_concurrency()
-            << " cores; planner, simulator and CVRP solver use one)\n";
-  if (a.what == "sim") {
+void run_bench(const BenchArgs& a, const CLI::App& sub) {
+  if (a.what == "machine") {
+    std::cout << machine_description();
+  } else if (a.what == "sim") {
     bench_sim(a.quick, a.robots);
   } else if (a.what == "render") {
     bench_render(a.quick);
@@ -153,6 +177,43 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
   } else {
     bench_planner(a.methods, a.goals, a.time_limit, a.quick);
   }
+}
+
+int bench_command(const BenchArgs& a, const CLI::App& sub) {
+  check_options_apply(a.what, sub);
+  for (const auto& m : a.methods) {
+    if (!methods::find_method(m)) {
+      throw InputError({"command line", 0, 0, "--method"}, methods::unknown_method_message(m));
+    }
+  }
+  if (a.what != "machine") {
+    std::cerr << "bench " << a.what << " (" << std::thread::hardware_concurrency()
+              << " cores; planner, simulator and CVRP solver use one)\n";
+  }
+  if (a.markdown.empty()) {
+    run_bench(a, sub);
+    return kExitOk;
+  }
+  // A path that cannot be written fails now, not after a run of minutes.
+  { const io::AtomicFileWriter probe(a.markdown); }
+  RecordInfo record;
+  record.title = "relayfleet bench " + a.what;
+  record.command_line = process_command_line();
+  record.started = std::chrono::system_clock::now();
+  TeeBuffer tee(std::cout.rdbuf());
+  std::streambuf* const console = std::cout.rdbuf(&tee);
+  try {
+    run_bench(a, sub);
+  } catch (...) {
+    std::cout.rdbuf(console);
+    throw;
+  }
+  std::cout.flush();
+  std::cout.rdbuf(console);
+  record.finished = std::chrono::system_clock::now();
+  record.body = tee.copy();
+  write_record(a.markdown, record);
+  std::cerr << "bench " << a.what << ": record written to " << a.markdown << "\n";
   return kExitOk;
 }
 
@@ -161,8 +222,10 @@ int bench_command(const BenchArgs& a, const CLI::App& sub) {
 Command add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "print speed and memory figures");
-  sub->add_option("WHAT", a->what, "what to measure: planner, sim, render or cvrp")
-      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp"}));
+  sub->add_option("WHAT", a->what,
+                  "what to measure: planner, sim, render or cvrp; machine prints the description "
+                  "of this machine that records carry")
+      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "machine"}));
   sub->add_option("--method", a->methods, "planner: only these methods (repeatable)");
   sub->add_option("--goals", a->goals,
                   "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "
@@ -184,6 +247,9 @@ Command add_bench_command(CLI::App& app) {
                   "cvrp: directory of CVRPLIB .vrp files and bks.csv, one .vrp file (bks.csv "
                   "beside it), or generated:N (N uniform customers; default: the bundled X "
                   "instances and generated:10000 at the largest budget)");
+  sub->add_option("--markdown", a->markdown,
+                  "also write the figures to this Markdown file (atomically), headed by the exact "
+                  "command line, the date (UTC) and the machine");
   sub->add_flag("--quick", a->quick,
                 "smaller runs: planner the two smallest sizes, sim 20 and 100 robots, render 60 "
                 "frames, cvrp instances up to 200 customers (at 2 s unless a budget is given)");
