@@ -2,7 +2,8 @@
 # Run the relay study (configs/relays.yaml), build its report, and write docs/relays.md (the
 # introduction docs/relays-intro.md followed by the report) with its figures in
 # docs/figures/relays/. Resumable: rerun after an interruption.
-# Extra arguments go to `relayfleet batch` (for example --threads 8).
+# Extra arguments go to `relayfleet batch` (for example --threads 8). The batch folder's
+# machine.md (tools/machine_stamp.sh) says who ran it, when and where; the report ends with it.
 # The study is accepted only when every run was simulated and passed its check: otherwise the
 # report is still written to out/relays-report, docs/ is left as it was, and the script exits 3.
 set -euo pipefail
@@ -12,6 +13,7 @@ tools/build.sh
 # The batch exits 3 when its table is complete but some run failed its check; the report below
 # counts those runs, so carry on to it.
 batch=0
+tools/machine_stamp.sh out/relays tools/relays.sh "$@"
 build/relayfleet batch configs/relays.yaml -o out/relays "$@" || batch=$?
 if ((batch != 0 && batch != 3)); then
   echo "relays: the batch failed (exit $batch); rerun to resume" >&2

@@ -14,6 +14,7 @@
 #include "tools/study/results.hpp"
 
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 namespace fs = std::filesystem;
 
 namespace {
@@ -66,7 +67,8 @@ std::vector<ResultRow> limits_rows() {
   const double cv_use[] = {0.5, 1.2, 0.7, 0.9};
   for (int t = 0; t < 4; ++t) {
     rows.push_back(row(t, "hungarian-batched", "ok", hb[t], 4, 0.0));
-    rows.push_back(row(t, "cvrp", cv_ok[t] ? "ok" : "infeasible", cv[t], cv_delivered[t], cv_use[t]));
+    rows.push_back(
+        row(t, "cvrp", cv_ok[t] ? "ok" : "infeasible", cv[t], cv_delivered[t], cv_use[t]));
     rows.push_back(row(t, "relay", "ok", rl[t], 4, 0.8, t == 3 ? "fail" : "pass"));
   }
   return rows;
@@ -112,7 +114,8 @@ std::map<std::string, std::map<std::string, std::string>> read_table(const std::
     }
     std::string k;
     for (int i = 0; i < key; ++i) k += (i ? "/" : "") + cells[i];
-    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i) out[k][header[i]] = cells[i];
+    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      out[k][header[i]] = cells[i];
   }
   return out;
 }
@@ -124,8 +127,10 @@ double num(const std::map<std::string, std::string>& rec, const std::string& col
 
 }  // namespace
 
-TEST_CASE("report: delivered share, plans not ok, range use and relay comparisons of a hand-made "
-          "table", "[report]") {
+TEST_CASE(
+    "report: delivered share, plans not ok, range use and relay comparisons of a hand-made "
+    "table",
+    "[report]") {
   const std::string out = report_on("report-limits", limits_rows());
   const auto lim = read_table(out + "/limits.csv", 2);
   const auto& cvrp = lim.at("w/cvrp");
@@ -142,7 +147,8 @@ TEST_CASE("report: delivered share, plans not ok, range use and relay comparison
 
   const std::string md = read_file(out + "/report.md");
   CHECK_THAT(md, Contains("| cvrp | 4 | 2 | 2 | 0.750 | 0.825 / 1.200 | 0.600 | 0.09 ± 0.01 |"));
-  CHECK_THAT(md, Contains("![Fleet distance versus makespan: w](figures/distance_vs_makespan_w.png)"));
+  CHECK_THAT(md,
+             Contains("![Fleet distance versus makespan: w](figures/distance_vs_makespan_w.png)"));
   CHECK(fs::exists(out + "/figures/distance_vs_makespan_w.svg"));
   // The relay's failed check in trial 3 is counted, as a failure on an ok plan.
   CHECK_THAT(md, Contains("**1 of 12 runs failed their check**"));
@@ -209,4 +215,37 @@ TEST_CASE("report: --require-checks exits 3 after writing the report when a run 
   rows.back().check = "pass";
   write_journal();
   CHECK(sh(cmd + " --require-checks >/dev/null 2>&1") == 0);
+}
+
+TEST_CASE("report: the section Record holds the batch folder's machine.md, or says it is missing",
+          "[report]") {
+  const std::string dir = relayfleet::testing::temp_path("report-record");
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/out");
+  std::ofstream(dir + "/out/batch.json")
+      << R"({"name": "t", "worlds": ["w"], "methods": [{"label": "hungarian"}, {"label": "cvrp"}]})";
+  std::ofstream(dir + "/results.csv") << relayfleet::study::rows_to_csv(plain_rows());
+  const std::string report = "/usr/bin/python3 tools/report/report.py " + dir +
+                             "/results.csv --batch " + dir + "/out/batch.json -o " + dir +
+                             "/report >/dev/null 2>&1";
+  REQUIRE(sh(report) == 0);
+  std::string md = read_file(dir + "/report/report.md");
+  CHECK_THAT(md, Contains("## Record\n\nThis report was written 20"));
+  CHECK_THAT(md, Contains("from the batch in `" + dir + "/out`."));
+  CHECK_THAT(md, Contains("no machine.md"));
+
+  // The study scripts' stamp, twice (a run and a resume), as tools/paper.sh writes it.
+  const std::string stamp = std::string("RELAYFLEET='") + RELAYFLEET_BINARY +
+                            "' tools/machine_stamp.sh " + dir + "/out tools/paper.sh --threads 2";
+  REQUIRE(sh(stamp + " && " + stamp) == 0);
+  const std::string machine = read_file(dir + "/out/machine.md");
+  CHECK_THAT(machine, StartsWith("The batch was run (or resumed) by `tools/paper.sh --threads 2` "
+                                 "from 20"));
+  CHECK_THAT(machine, Contains("- CPU: "));
+  CHECK(machine.find("The batch was run", 1) != std::string::npos);  // appended, not replaced
+  REQUIRE(sh(report) == 0);
+  md = read_file(dir + "/report/report.md");
+  CHECK_THAT(md, Contains(machine.substr(0, machine.size() - 2)));
+  CHECK_THAT(md, !Contains("no machine.md"));
+  CHECK(md.rfind("## Record") > md.rfind("## Figures"));
 }

@@ -7,6 +7,7 @@ Uses Debian's python3-numpy, python3-scipy and python3-matplotlib (call /usr/bin
 """
 import argparse
 import csv
+import datetime
 import html
 import json
 import math
@@ -405,7 +406,27 @@ def write_summary_csv(summary, path):
             wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in s.items()})
 
 
-def markdown(summary, worlds, methods, figures, meta, claims_lines=(), checks=(), extra=None):
+def record_lines(batch_path):
+    """The section "Record": when this report was written, from which batch folder, and the
+    batch's own record of who ran it, when and on which machine (machine.md beside batch.json,
+    appended by tools/machine_stamp.sh each time a study script runs the batch)."""
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    folder = os.path.dirname(batch_path) if batch_path else None
+    lines = ["## Record", ""]
+    lines += [f"This report was written {now} by `relayfleet report`"
+              + (f" from the batch in `{folder}`." if folder else "."), ""]
+    machine = os.path.join(folder, "machine.md") if folder else None
+    if machine and os.path.isfile(machine):
+        with open(machine) as f:
+            lines += [f.read().rstrip("\n"), ""]
+    else:
+        lines += ["The batch folder has no machine.md, so the machine its planner times were "
+                  "taken on is not recorded (tools/paper.sh and tools/relays.sh write it).", ""]
+    return lines
+
+
+def markdown(summary, worlds, methods, figures, meta, claims_lines=(), checks=(), extra=None,
+             record=()):
     """report.md. checks: check_counts(), shown in limits and relay studies and whenever a check
     failed; extra (limits and relay studies): the limits summary, relay comparisons and the
     per-world scatter figure names."""
@@ -452,6 +473,7 @@ def markdown(summary, worlds, methods, figures, meta, claims_lines=(), checks=()
     lines += ["## Figures", ""]
     for title, name in figures:
         lines += [f"**{title}**", "", f"![{title}](figures/{name}.png)", ""]
+    lines += record
     return "\n".join(lines) + "\n"
 
 
@@ -633,7 +655,8 @@ def main():
         write_summary_csv(extra["limits"], os.path.join(a.out, "limits.csv"))
         if extra["relay"]:
             write_summary_csv(extra["relay"], os.path.join(a.out, "relay.csv"))
-    md = markdown(summary, worlds, methods, figures, meta, claims(rows, worlds, methods), counts, extra)
+    md = markdown(summary, worlds, methods, figures, meta, claims(rows, worlds, methods), counts, extra,
+                  record_lines(a.batch))
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write(md)
     with open(os.path.join(a.out, "report.html"), "w") as f:
