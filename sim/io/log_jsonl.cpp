@@ -60,15 +60,16 @@ Json event_json(const SimEvent& e) {
   return j;
 }
 
-// A number as nlohmann's serializer writes it (shortest round trip, "1.0" for whole numbers).
+// A number as the tree writer writes it, through the JSON library's public serializer, so a
+// hand-built line has the same bytes as a dumped one. std::to_chars is not a substitute: its
+// shortest digits are the closest to the value, the library's Grisu2 may pick the other of two
+// shortest candidates (about 1 in 2,000 full-precision coordinates), which would change logs.
 void append_number(double x, std::string* out) {
   if (!std::isfinite(x)) throw std::logic_error("JSON cannot hold the number in a pose sample");
-  char buf[64];
-  char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, x);
-  out->append(buf, static_cast<std::size_t>(end - buf));
+  out->append(Json(x).dump());
 }
 
-/// One "poses" line, '\n' included: {"type":"poses","t","pos","load"} as nlohmann writes it
+/// One "poses" line, '\n' included: {"type":"poses","t","pos","load"} as the tree writer writes it
 /// compactly, without building the JSON tree (a fleet's sample is thousands of numbers, written
 /// twice a second).
 void append_poses_line(const PoseSample& p, std::string* out) {
