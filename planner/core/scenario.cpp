@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "planner/core/point_text.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
 
@@ -55,8 +56,7 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
     if (!finite(p)) {
       add(key, "expected finite coordinates");
     } else if (workspace_ok && !geometry::convex_contains(ccw, p, 1e-9 * scale)) {
-      add(key, "point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                   ") lies outside the workspace");
+      add(key, "point " + point_text(p) + " lies outside the workspace");
     }
   };
   check_point("depot", s.depot);
@@ -73,8 +73,9 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
   std::sort(order.begin(), order.end(), less);
   for (std::size_t i = 1; i < order.size(); ++i) {
     if (s.goals[order[i]] == s.goals[order[i - 1]]) {
-      add(indexed("goals", order[i]),
-          "repeats goals[" + std::to_string(order[i - 1]) + "]; goals must be distinct");
+      add(indexed("goals", order[i]), "point " + point_text(s.goals[order[i]]) + " repeats goal " +
+                                          std::to_string(order[i - 1]) +
+                                          "; goals must be distinct");
     }
   }
 

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "planner/core/suggest.hpp"
 #include "planner/io/input_limits.hpp"
@@ -168,6 +169,8 @@ std::string bounded(const std::string& noun, T min, T max, T no_min, T no_max) {
   return noun + " in [" + show(min) + ", " + show(max) + "]";
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 bool is_true_word(std::string_view t) { return t == "true" || t == "True" || t == "TRUE"; }
 bool is_false_word(std::string_view t) { return t == "false" || t == "False" || t == "FALSE"; }
 
@@ -283,6 +286,34 @@ InputLocation location(const Document& doc, const DocNode& node, const std::stri
   return InputLocation{doc.file, node.line, node.column, key_path};
 }
 
+InputLocation locate(const Document& doc, const std::string& key_path) {
+  const DocNode* at = &doc.root;
+  std::size_t i = 0;
+  while (i < key_path.size()) {
+    const DocNode* next = nullptr;
+    if (key_path[i] == '[') {
+      const std::size_t close = key_path.find(']', i);
+      if (close == std::string::npos) break;
+      std::size_t index = 0;
+      const auto r = std::from_chars(key_path.data() + i + 1, key_path.data() + close, index);
+      if (r.ec == std::errc() && at->kind == DocKind::kArray && index < at->items.size()) {
+        next = &at->items[index];
+      }
+      i = close + 1;
+    } else {
+      if (key_path[i] == '.') ++i;
+      const std::size_t end = std::min(key_path.find_first_of(".[", i), key_path.size());
+      next = at->find(key_path.substr(i, end - i));
+      i = end;
+    }
+    if (next == nullptr) break;
+    at = next;
+  }
+  // The root of an empty path, or of a key the file does not have, is no place to point at.
+  if (at == &doc.root) return InputLocation{doc.file, 0, 0, key_path};
+  return location(doc, *at, key_path);
+}
+
 void fail(const Document& doc, const DocNode& node, const std::string& key_path,
           const std::string& expected) {
   throw InputError(location(doc, node, key_path), expected);
@@ -358,103 +389,6 @@ std::string describe_value(const DocNode& node) {
   return s + "\"";
 }
 
-bool is_number(const DocNode& node) {
-  if (node.kind == DocKind::kNumber) return true;
-  return node.kind == DocKind::kString && !node.quoted &&
-         classify_number(node.text).form != NumberForm::kNone;
-}
-
-bool is_bool(const DocNode& node) {
-  if (node.kind == DocKind::kBool) return true;
-  return node.kind == DocKind::kString && !node.quoted &&
-         (is_true_word(node.text) || is_false_word(node.text));
-}
-
-double as_double(const Document& doc, const DocNode& node, const std::string& key_path) {
-  return read_finite(doc, node, key_path, "a number");
-}
-
-double as_double(const Document& doc, const DocNode& node, const std::string& key_path, double min,
-                 double max, std::string_view unit) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::string what = bounded<double>("a number", min, max, -kInf, kInf);
-  if (!unit.empty()) what += " (" + std::string(unit) + ")";
-  const double v = read_finite(doc, node, key_path, what);
-  if (v < min || v > max) fail_expected(doc, node, key_path, what);
-  return v;
-}
-
-long long as_integer(const Document& doc, const DocNode& node, const std::string& key_path) {
-  return read_integer(doc, node, key_path, "an integer");
-}
-
-long long as_integer(const Document& doc, const DocNode& node, const std::string& key_path,
-                     long long min, long long max) {
-  const std::string what = bounded<long long>("an integer", min, max, LLONG_MIN, LLONG_MAX);
-  const long long v = read_integer(doc, node, key_path, what);
-  if (v < min || v > max) fail_expected(doc, node, key_path, what);
-  return v;
-}
-
-std::uint64_t as_uint64(const Document& doc, const DocNode& node, const std::string& key_path) {
-  constexpr double kTwo64 = 18446744073709551616.0;
-  const std::string what = "an unsigned 64-bit integer";
-  double d = 0.0;
-  if (node.kind == DocKind::kNumber && node.text.empty()) {
-    d = node.number;
-  } else {
-    const NumberText n = number_of(doc, node, key_path, what);
-    if (n.signed_text) fail_expected(doc, node, key_path, what, " (no sign allowed)");
-    if (n.form == NumberForm::kInteger) {
-      std::uint64_t u = 0;
-      const auto r = std::from_chars(n.digits.data(), n.digits.data() + n.digits.size(), u, n.base);
-      if (r.ec != std::errc()) fail_expected(doc, node, key_path, what, " (out of range)");
-      return u;
-    }
-    if (n.form != NumberForm::kFloat || !to_double(n, &d)) fail_expected(doc, node, key_path, what);
-  }
-  if (d != std::floor(d) || d < 0.0 || d >= kTwo64) fail_expected(doc, node, key_path, what);
-  return static_cast<std::uint64_t>(d);
-}
-
-bool as_bool(const Document& doc, const DocNode& node, const std::string& key_path) {
-  if (node.kind == DocKind::kBool) return node.boolean;
-  if (node.kind == DocKind::kString && !node.quoted) {
-    if (is_true_word(node.text)) return true;
-    if (is_false_word(node.text)) return false;
-  }
-  fail_expected(doc, node, key_path, "true or false");
-}
-
-std::string as_string(const Document& doc, const DocNode& node, const std::string& key_path) {
-  switch (node.kind) {
-    case DocKind::kString:
-      return node.text;
-    case DocKind::kNumber:
-      return node.text.empty() ? format_double(node.number) : node.text;
-    case DocKind::kBool:
-      return node.boolean ? "true" : "false";
-    default:
-      fail_expected(doc, node, key_path, "a string");
-  }
-}
-
-Vec2 as_point(const Document& doc, const DocNode& node, const std::string& key_path) {
-  if (node.kind != DocKind::kArray || node.items.size() != 2) {
-    fail_expected(doc, node, key_path, "a point [x, y]");
-  }
-  // A non-number keeps the plain "expected a number"; the bound has its own message.
-  const auto coordinate = [&](std::size_t i) {
-    const std::string key = index_key(key_path, i);
-    const double v = as_double(doc, node.items[i], key);
-    if (std::abs(v) > kMaxCoordinate) {
-      fail_expected(doc, node.items[i], key, "a coordinate within +-1e7 m (the limit)");
-    }
-    return v;
-  };
-  return Vec2{coordinate(0), coordinate(1)};
-}
-
 void require_count_at_most(const Document& doc, const DocNode& node, const std::string& key_path,
                            long long max, const std::string& noun) {
   if (node.kind != DocKind::kArray) return;
@@ -464,37 +398,152 @@ void require_count_at_most(const Document& doc, const DocNode& node, const std::
        std::to_string(n) + " " + noun + ", more than the limit of " + std::to_string(max));
 }
 
-std::vector<Vec2> as_points(const Document& doc, const DocNode& node, const std::string& key_path) {
-  if (node.kind != DocKind::kArray) fail_expected(doc, node, key_path, "a list of points [x, y]");
-  require_count_at_most(doc, node, key_path, kMaxPointList, "points");
-  std::vector<Vec2> points;
-  points.reserve(node.items.size());
-  for (std::size_t i = 0; i < node.items.size(); ++i) {
-    points.push_back(as_point(doc, node.items[i], index_key(key_path, i)));
+Value::Value(const Document& doc, const DocNode& node, std::string path)
+    : doc_(&doc), node_(&node), path_(std::move(path)) {}
+
+Value Value::item(std::size_t i) const {
+  return Value(*doc_, node_->items[i], index_key(path_, i));
+}
+
+void Value::fail(const std::string& message) const { io::fail(*doc_, *node_, path_, message); }
+
+bool Value::is_number() const {
+  const DocNode& node = *node_;
+  if (node.kind == DocKind::kNumber) return true;
+  return node.kind == DocKind::kString && !node.quoted &&
+         classify_number(node.text).form != NumberForm::kNone;
+}
+
+bool Value::is_bool() const {
+  const DocNode& node = *node_;
+  if (node.kind == DocKind::kBool) return true;
+  return node.kind == DocKind::kString && !node.quoted &&
+         (is_true_word(node.text) || is_false_word(node.text));
+}
+
+double Value::number(Range range) const {
+  std::string what = bounded<double>("a number", range.min, range.max, -kInf, kInf);
+  if (range.above_min) {
+    what = range.max == kInf
+               ? "a number > " + format_double(range.min)
+               : "a number > " + format_double(range.min) + " and <= " + format_double(range.max);
   }
+  if (range.unit[0] != '\0') what += std::string(" (") + range.unit + ")";
+  const double v = read_finite(*doc_, *node_, path_, what);
+  const bool low = range.above_min ? !(v > range.min) : v < range.min;
+  if (low || v > range.max) fail_expected(*doc_, *node_, path_, what);
+  return v;
+}
+
+long long Value::integer(long long min, long long max) const {
+  const std::string what = bounded<long long>("an integer", min, max, LLONG_MIN, LLONG_MAX);
+  const long long v = read_integer(*doc_, *node_, path_, what);
+  if (v < min || v > max) fail_expected(*doc_, *node_, path_, what);
+  return v;
+}
+
+std::uint64_t Value::uint64() const {
+  constexpr double kTwo64 = 18446744073709551616.0;
+  const std::string what = "an unsigned 64-bit integer";
+  const DocNode& node = *node_;
+  double d = 0.0;
+  if (node.kind == DocKind::kNumber && node.text.empty()) {
+    d = node.number;
+  } else {
+    const NumberText n = number_of(*doc_, node, path_, what);
+    if (n.signed_text) fail_expected(*doc_, node, path_, what, " (no sign allowed)");
+    if (n.form == NumberForm::kInteger) {
+      std::uint64_t u = 0;
+      const auto r = std::from_chars(n.digits.data(), n.digits.data() + n.digits.size(), u, n.base);
+      if (r.ec != std::errc()) fail_expected(*doc_, node, path_, what, " (out of range)");
+      return u;
+    }
+    if (n.form != NumberForm::kFloat || !to_double(n, &d)) fail_expected(*doc_, node, path_, what);
+  }
+  if (d != std::floor(d) || d < 0.0 || d >= kTwo64) fail_expected(*doc_, node, path_, what);
+  return static_cast<std::uint64_t>(d);
+}
+
+bool Value::boolean() const {
+  const DocNode& node = *node_;
+  if (node.kind == DocKind::kBool) return node.boolean;
+  if (node.kind == DocKind::kString && !node.quoted) {
+    if (is_true_word(node.text)) return true;
+    if (is_false_word(node.text)) return false;
+  }
+  fail_expected(*doc_, node, path_, "true or false");
+}
+
+std::string Value::text() const {
+  const DocNode& node = *node_;
+  switch (node.kind) {
+    case DocKind::kString:
+      return node.text;
+    case DocKind::kNumber:
+      return node.text.empty() ? format_double(node.number) : node.text;
+    case DocKind::kBool:
+      return node.boolean ? "true" : "false";
+    default:
+      fail_expected(*doc_, node, path_, "a string");
+  }
+}
+
+std::string Value::choice(const std::vector<std::string>& choices) const {
+  if (node_->kind == DocKind::kObject || node_->kind == DocKind::kArray) {
+    fail_expected(*doc_, *node_, path_, "a word");
+  }
+  std::string word = text();
+  if (std::find(choices.begin(), choices.end(), word) != choices.end()) return word;
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+  std::string message = "expected one of " + list + ", got " + describe_value(*node_);
+  const std::string near = suggest(word, choices);
+  if (!near.empty()) message += " (did you mean '" + near + "'?)";
+  fail(message);
+}
+
+Vec2 Value::point() const {
+  if (node_->kind != DocKind::kArray || node_->items.size() != 2) {
+    fail_expected(*doc_, *node_, path_, "a point [x, y]");
+  }
+  // A non-number keeps the plain "expected a number"; the bound has its own message.
+  const auto coordinate = [&](std::size_t i) {
+    const Value c = item(i);
+    const double v = c.number();
+    if (std::abs(v) > kMaxCoordinate) {
+      fail_expected(*doc_, c.node(), c.path(), "a coordinate within +-1e7 m (the limit)");
+    }
+    return v;
+  };
+  return Vec2{coordinate(0), coordinate(1)};
+}
+
+std::vector<Vec2> Value::points() const {
+  if (node_->kind != DocKind::kArray) {
+    fail_expected(*doc_, *node_, path_, "a list of points [x, y]");
+  }
+  require_count_at_most(*doc_, *node_, path_, kMaxPointList, "points");
+  std::vector<Vec2> points;
+  points.reserve(node_->items.size());
+  for (std::size_t i = 0; i < node_->items.size(); ++i) points.push_back(item(i).point());
   return points;
 }
 
-std::vector<int> as_int_list(const Document& doc, const DocNode& node,
-                             const std::string& key_path) {
-  if (node.kind != DocKind::kArray) fail_expected(doc, node, key_path, "a list of integers");
+std::vector<int> Value::integers() const {
+  if (node_->kind != DocKind::kArray) fail_expected(*doc_, *node_, path_, "a list of integers");
   std::vector<int> values;
-  values.reserve(node.items.size());
-  for (std::size_t i = 0; i < node.items.size(); ++i) {
-    values.push_back(
-        static_cast<int>(as_integer(doc, node.items[i], index_key(key_path, i), INT_MIN, INT_MAX)));
+  values.reserve(node_->items.size());
+  for (std::size_t i = 0; i < node_->items.size(); ++i) {
+    values.push_back(static_cast<int>(item(i).integer(INT_MIN, INT_MAX)));
   }
   return values;
 }
 
-std::vector<double> as_double_list(const Document& doc, const DocNode& node,
-                                   const std::string& key_path) {
-  if (node.kind != DocKind::kArray) fail_expected(doc, node, key_path, "a list of numbers");
+std::vector<double> Value::numbers() const {
+  if (node_->kind != DocKind::kArray) fail_expected(*doc_, *node_, path_, "a list of numbers");
   std::vector<double> values;
-  values.reserve(node.items.size());
-  for (std::size_t i = 0; i < node.items.size(); ++i) {
-    values.push_back(as_double(doc, node.items[i], index_key(key_path, i)));
-  }
+  values.reserve(node_->items.size());
+  for (std::size_t i = 0; i < node_->items.size(); ++i) values.push_back(item(i).number());
   return values;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // A parsed input document (JSON or YAML) as one tree type that remembers where every value and key
-// was written, plus the conversions loaders use so that every bad-input error names file, line,
-// column, key path and what was expected.
+// was written, and Value, the typed reader of one value, so that every bad-input error names
+// file, line, column, key path and what was expected.
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,7 +19,7 @@ namespace relayfleet::io {
 enum class DocKind { kNull, kBool, kNumber, kString, kArray, kObject };
 
 /// One value of a document. JSON fills kBool/kNumber directly; YAML plain scalars stay kString with
-/// quoted == false and are read as numbers or booleans by the as_* conversions.
+/// quoted == false and are read as numbers or booleans by Value.
 struct DocNode {
   DocKind kind = DocKind::kNull;
   std::string text;            // scalar as written (string: unescaped value; number: its digits)
@@ -57,6 +58,12 @@ std::string index_key(const std::string& path, std::size_t index);
 
 /// The location of `node` in `doc`, naming `key_path`.
 InputLocation location(const Document& doc, const DocNode& node, const std::string& key_path);
+/// Where the value at `key_path` ("goals[9]", "zones[1].polygon", "robots.positions[3]") is
+/// written in `doc`: the one way a rule found after reading (find_scenario_problems, sampling)
+/// gets its line and column. Walks as far down the path as the document goes, so a key the
+/// file does not spell out is placed at its nearest written parent; the key stays `key_path`.
+InputLocation locate(const Document& doc, const std::string& key_path);
+
 /// Throws InputError at `node`, naming `key_path`, with `expected` as the message.
 [[noreturn]] void fail(const Document& doc, const DocNode& node, const std::string& key_path,
                        const std::string& expected);
@@ -70,39 +77,63 @@ std::string describe_value(const DocNode& node);
 /// checked the grammar). Values too small for a double read as zero; false when too large.
 bool parse_decimal(std::string_view text, double* value);
 
-/// True for a JSON number or a YAML plain scalar that reads as one (ints, floats, .inf, .nan).
-bool is_number(const DocNode& node);
-/// True for a JSON boolean or a YAML plain true/True/TRUE/false/False/FALSE.
-bool is_bool(const DocNode& node);
+/// The accepted values of a number read from a file, with its unit for messages.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();  // inclusive, unless above_min
+  double max = std::numeric_limits<double>::infinity();   // inclusive
+  const char* unit = "";                                  // "s", "m", "m/s", "Hz", ... or ""
+  bool above_min = false;  // min itself is refused: "a number > 0" (a length, a speed)
+};
 
-// Conversions. Each throws InputError at the node naming key_path and what was expected. A quoted
-// string is never a number or a boolean.
+/// One value of a document and its key path, read as one kind: the typed readers behind
+/// Fields (planner/io/fields.hpp), used alone for what is not a member of a mapping (a list's
+/// elements, a scalar that may also be a mapping). Each reader checks the kind, the range and
+/// the unit in one call and throws InputError at the value naming the key path and what was
+/// expected. A quoted string is never a number or a boolean. The document must outlive it.
+class Value {
+ public:
+  Value(const Document& doc, const DocNode& node, std::string path);
 
-/// A finite number.
-double as_double(const Document& doc, const DocNode& node, const std::string& key_path);
-/// A finite number in [min, max]; the message says "expected a number >= min (unit)" etc.
-double as_double(const Document& doc, const DocNode& node, const std::string& key_path, double min,
-                 double max, std::string_view unit = "");
-/// An integral value in the long long range (3, 3.0 and 3e2 are fine; 1.5 is not).
-long long as_integer(const Document& doc, const DocNode& node, const std::string& key_path);
-/// An integral value in [min, max]; the message says "expected an integer >= min" etc.
-long long as_integer(const Document& doc, const DocNode& node, const std::string& key_path,
-                     long long min, long long max);
-/// An integer in [0, 2^64 - 1] without a sign, exact over the full range (seeds, hashes).
-std::uint64_t as_uint64(const Document& doc, const DocNode& node, const std::string& key_path);
-/// true or false (YAML also True/TRUE/False/FALSE); "yes", 1 and "true" in quotes are errors.
-bool as_bool(const Document& doc, const DocNode& node, const std::string& key_path);
-/// The text of any scalar (string, number, boolean); null, lists and mappings are errors.
-std::string as_string(const Document& doc, const DocNode& node, const std::string& key_path);
-/// [x, y]: a list of exactly two finite numbers within +-kMaxCoordinate, m.
-Vec2 as_point(const Document& doc, const DocNode& node, const std::string& key_path);
-/// [[x, y], ...] of at most kMaxPointList points; element errors name "key[3]".
-std::vector<Vec2> as_points(const Document& doc, const DocNode& node, const std::string& key_path);
-/// A list of integers that fit in int; element errors name "key[3]".
-std::vector<int> as_int_list(const Document& doc, const DocNode& node, const std::string& key_path);
-/// [a, b, ...] of finite numbers, element paths "key[3]".
-std::vector<double> as_double_list(const Document& doc, const DocNode& node,
-                                   const std::string& key_path);
+  /// A finite number within `range`; "expected a number >= 0 (s), got -1".
+  double number(Range range = {}) const;
+  /// An integral value in [min, max] (3, 3.0 and 3e2 are fine; 1.5 is not).
+  long long integer(long long min = std::numeric_limits<long long>::min(),
+                    long long max = std::numeric_limits<long long>::max()) const;
+  /// An integer in [0, 2^64 - 1] without a sign, exact over the full range (seeds, hashes).
+  std::uint64_t uint64() const;
+  /// true or false (YAML also True/TRUE/False/FALSE); "yes", 1 and "true" in quotes are errors.
+  bool boolean() const;
+  /// The text of any scalar (string, number, boolean); null, lists and mappings are errors.
+  std::string text() const;
+  /// A scalar that is one of `choices`: "expected one of uniform, clustered, got "unifrom" (did
+  /// you mean 'uniform'?)".
+  std::string choice(const std::vector<std::string>& choices) const;
+  /// [x, y]: a list of exactly two finite numbers within +-kMaxCoordinate, m.
+  Vec2 point() const;
+  /// [[x, y], ...] of at most kMaxPointList points; element errors name "key[3]".
+  std::vector<Vec2> points() const;
+  /// [a, b, ...] of finite numbers; of integers that fit in int. Element paths "key[3]".
+  std::vector<double> numbers() const;
+  std::vector<int> integers() const;
+
+  /// True for a JSON number or a YAML plain scalar that reads as one (ints, floats, .inf, .nan).
+  bool is_number() const;
+  /// True for a JSON boolean or a YAML plain true/false.
+  bool is_bool() const;
+  /// Element i of a list, its path "key[i]". Precondition: i < node().items.size().
+  Value item(std::size_t i) const;
+  /// Throws InputError at this value with `message`.
+  [[noreturn]] void fail(const std::string& message) const;
+
+  const Document& doc() const { return *doc_; }
+  const DocNode& node() const { return *node_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  const Document* doc_;
+  const DocNode* node_;
+  std::string path_;
+};
 
 /// Throws "<n> <noun>, more than the limit of <max>" at `node` when it is a list longer than
 /// `max` (docs/formats.md, "Limits"); anything else passes, for the reader to judge.

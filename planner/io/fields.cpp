@@ -92,83 +92,72 @@ void Fields::fail_at(const std::string& key, const std::string& message) const {
   fail(*doc_, *node_, path_of(key), message);
 }
 
-double Fields::number(const std::string& key, Range r) const {
-  return as_double(*doc_, required(key), path_of(key), r.min, r.max, r.unit);
+Value Fields::value(const std::string& key) const {
+  return Value(*doc_, required(key), path_of(key));
 }
 
-bool Fields::read(const std::string& key, double* out, Range r) const {
+std::optional<Value> Fields::find(const std::string& key) const {
   const DocNode* v = optional(key);
-  if (v != nullptr) *out = as_double(*doc_, *v, path_of(key), r.min, r.max, r.unit);
-  return v != nullptr;
+  if (v == nullptr) return std::nullopt;
+  return Value(*doc_, *v, path_of(key));
+}
+
+double Fields::number(const std::string& key, Range r) const { return value(key).number(r); }
+
+bool Fields::read(const std::string& key, double* out, Range r) const {
+  const auto v = find(key);
+  if (v) *out = v->number(r);
+  return v.has_value();
 }
 
 long long Fields::integer(const std::string& key, long long min, long long max) const {
-  return as_integer(*doc_, required(key), path_of(key), min, max);
+  return value(key).integer(min, max);
 }
 
 bool Fields::read(const std::string& key, int* out, long long min, long long max) const {
-  const DocNode* v = optional(key);
-  if (v != nullptr) {
+  const auto v = find(key);
+  if (v) {
     min = std::max<long long>(min, std::numeric_limits<int>::min());
     max = std::min<long long>(max, std::numeric_limits<int>::max());
-    *out = static_cast<int>(as_integer(*doc_, *v, path_of(key), min, max));
+    *out = static_cast<int>(v->integer(min, max));
   }
-  return v != nullptr;
+  return v.has_value();
 }
 
-std::uint64_t Fields::uint64(const std::string& key) const {
-  return as_uint64(*doc_, required(key), path_of(key));
-}
+std::uint64_t Fields::uint64(const std::string& key) const { return value(key).uint64(); }
 
 bool Fields::read(const std::string& key, std::uint64_t* out) const {
-  const DocNode* v = optional(key);
-  if (v != nullptr) *out = as_uint64(*doc_, *v, path_of(key));
-  return v != nullptr;
+  const auto v = find(key);
+  if (v) *out = v->uint64();
+  return v.has_value();
 }
 
-bool Fields::boolean(const std::string& key) const {
-  return as_bool(*doc_, required(key), path_of(key));
-}
+bool Fields::boolean(const std::string& key) const { return value(key).boolean(); }
 
 bool Fields::read(const std::string& key, bool* out) const {
-  const DocNode* v = optional(key);
-  if (v != nullptr) *out = as_bool(*doc_, *v, path_of(key));
-  return v != nullptr;
+  const auto v = find(key);
+  if (v) *out = v->boolean();
+  return v.has_value();
 }
 
-std::string Fields::text(const std::string& key) const {
-  return as_string(*doc_, required(key), path_of(key));
-}
+std::string Fields::text(const std::string& key) const { return value(key).text(); }
 
 bool Fields::read(const std::string& key, std::string* out) const {
-  const DocNode* v = optional(key);
-  if (v != nullptr) *out = as_string(*doc_, *v, path_of(key));
-  return v != nullptr;
+  const auto v = find(key);
+  if (v) *out = v->text();
+  return v.has_value();
 }
 
 std::string Fields::choice(const std::string& key, const std::vector<std::string>& choices) const {
-  const DocNode& v = required(key);
-  std::string value = as_string(*doc_, v, path_of(key));
-  if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
-    fail(*doc_, v, path_of(key), "expected one of " + listed(choices) + ", got " + describe_value(v));
-  }
-  return value;
+  return value(key).choice(choices);
 }
 
-Vec2 Fields::point(const std::string& key) const {
-  return as_point(*doc_, required(key), path_of(key));
-}
+Vec2 Fields::point(const std::string& key) const { return value(key).point(); }
 
-std::vector<Vec2> Fields::points(const std::string& key) const {
-  return as_points(*doc_, required(key), path_of(key));
-}
+std::vector<Vec2> Fields::points(const std::string& key) const { return value(key).points(); }
 
-std::vector<double> Fields::numbers(const std::string& key) const {
-  return as_double_list(*doc_, required(key), path_of(key));
-}
+std::vector<double> Fields::numbers(const std::string& key) const { return value(key).numbers(); }
 
-std::vector<int> Fields::integers(const std::string& key) const {
-  return as_int_list(*doc_, required(key), path_of(key));
-}
+std::vector<int> Fields::integers(const std::string& key) const { return value(key).integers(); }
 
 }  // namespace relayfleet::io

@@ -1,23 +1,18 @@
 #pragma once
 // Reads one mapping of a document: its known keys (an unknown key is an error with a
 // did-you-mean suggestion, in every file kind), required and optional values, and typed readers
-// that keep the range, the unit and the error message of a field in one call.
+// that keep the range, the unit and the error message of a field in one call (Value's readers,
+// planner/io/doc.hpp, applied to a member). Every loader reads its values through these.
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/io/doc.hpp"
 
 namespace relayfleet::io {
-
-/// The accepted values of a number read from a file, with its unit for messages.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();  // inclusive
-  double max = std::numeric_limits<double>::infinity();   // inclusive
-  const char* unit = "";                                  // "s", "m", "m/s", "Hz", ... or ""
-};
 
 /// A view of one mapping in `doc`. The document must outlive it.
 class Fields {
@@ -36,6 +31,10 @@ class Fields {
   const DocNode* optional(const std::string& key) const;
   /// The value of `key`; when absent, throws "missing required key 'key'" at the mapping.
   const DocNode& required(const std::string& key) const;
+  /// The value of `key` for Value's readers; when absent, throws as required() does.
+  Value value(const std::string& key) const;
+  /// The value of `key`, or nothing when absent.
+  std::optional<Value> find(const std::string& key) const;
   /// The key path of a member: "robots.count", or "count" at the root.
   std::string path_of(const std::string& key) const;
   /// Where `key` itself is written (the mapping's position when absent), naming its path.

@@ -44,6 +44,7 @@ inline constexpr long long kMaxRelays = 200000;
 inline constexpr long long kMaxActions = 1000000;  // summed over a plan's timelines
 inline constexpr long long kMaxPolygonVertices = 10000;
 inline constexpr long long kMaxZones = 10000;
+inline constexpr long long kMaxCapacity = 1000000000;  // packages a robot carries at once
 /// Any list of points (a pose line, a plan's relays, ...), the largest count above.
 inline constexpr long long kMaxPointList = kMaxGoals;
 

@@ -1,39 +1,15 @@
 #include "planner/io/limits_doc.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/input_limits.hpp"
-#include "planner/limits/zones.hpp"
 
 namespace relayfleet::io {
 namespace {
 
 constexpr double kMaxMetres = 1e9;  // m; ranges and coordinates beyond this are refused as typos
-
-// Zones may share edges, never area: the later of two overlapping polygons is refused.
-void require_disjoint(const Document& doc, const DocNode& list, const std::string& path,
-                      const std::vector<Zone>& zones) {
-  for (std::size_t b = 1; b < zones.size(); ++b) {
-    for (std::size_t a = 0; a < b; ++a) {
-      const std::vector<Vec2> common = limits::clip_convex(zones[a].polygon, zones[b].polygon);
-      const double area = common.size() >= 3 ? 0.5 * geometry::signed_area2(common) : 0.0;
-      const double smaller = 0.5 * std::min(geometry::signed_area2(zones[a].polygon),
-                                            geometry::signed_area2(zones[b].polygon));
-      if (area > 1e-9 * smaller) {
-        char amount[48];
-        std::snprintf(amount, sizeof amount, "%.6g", area);
-        const DocNode& zone = list.items[b];
-        const DocNode* polygon = zone.find("polygon");
-        fail(doc, polygon != nullptr ? *polygon : zone, index_key(path, b) + ".polygon",
-             "overlaps " + index_key(path, a) + " (" + amount +
-                 " m^2 in common); zones may share edges, not area");
-      }
-    }
-  }
-}
 
 world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const std::string& path) {
   world::ZoneSpec spec;
@@ -45,26 +21,18 @@ world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const st
     const std::string key = index_key(path, i);
     const Fields z(doc, list.items[i], key, {"polygon", "robots"});
     Zone zone;
-    const std::vector<Vec2> vertices = z.points("polygon");
-    if (!geometry::is_convex(vertices)) {
-      z.fail_at("polygon",
-                "expected a convex polygon: at least 3 distinct vertices, positive area, every "
-                "turn the same way");
-    }
-    zone.polygon = geometry::counter_clockwise(vertices);
+    // Convexity and overlaps are rules of the scenario (limits::find_zone_problems), checked
+    // once there and located back here by key.
+    zone.polygon = geometry::counter_clockwise(z.points("polygon"));
     if (z.optional("robots") != nullptr) {
       zone.robots = z.integers("robots");
       for (std::size_t r = 0; r < zone.robots.size(); ++r) {
-        if (zone.robots[r] < 0) {
-          fail(doc, z.required("robots").items[r], index_key(z.path_of("robots"), r),
-               "expected a robot index >= 0");
-        }
+        if (zone.robots[r] < 0) z.value("robots").item(r).fail("expected a robot index >= 0");
       }
       ++with_robots;
     }
     spec.polygons.push_back(std::move(zone));
   }
-  require_disjoint(doc, list, path, spec.polygons);
   if (with_robots != 0 && with_robots != list.items.size()) {
     fail(doc, list, path,
          "expected 'robots' in every zone or in none (then each robot belongs to the zone it "
@@ -75,14 +43,7 @@ world::ZoneSpec read_polygons(const Document& doc, const DocNode& list, const st
 }
 
 // A number > 0 and at most `max`, in `unit`.
-double positive(const Document& doc, const DocNode& node, const std::string& path, double max,
-                const char* unit) {
-  const std::string expected = std::string("expected a number > 0 (") + unit + "), got ";
-  if (!is_number(node)) fail(doc, node, path, expected + describe_value(node));
-  const double v = as_double(doc, node, path, -std::numeric_limits<double>::max(), max, unit);
-  if (!(v > 0.0)) fail(doc, node, path, expected + describe_value(node));
-  return v;
-}
+constexpr Range positive(double max, const char* unit) { return {0.0, max, unit, true}; }
 
 }  // namespace
 
@@ -95,10 +56,9 @@ world::ZoneSpec read_zones(const Fields& f, bool allow_grid) {
   if (node->kind == DocKind::kArray) return read_polygons(doc, *node, path);
   if (node->kind == DocKind::kObject && allow_grid) {
     const Fields g(doc, *node, path, {"grid"});
-    const DocNode& grid = g.required("grid");
-    const std::vector<int> cells = as_int_list(doc, grid, g.path_of("grid"));
+    const std::vector<int> cells = g.integers("grid");
     if (cells.size() != 2 || cells[0] < 1 || cells[1] < 1 || cells[0] * 1LL * cells[1] > 10000) {
-      fail(doc, grid, g.path_of("grid"), "expected [cols, rows], two integers >= 1 (at most 10,000 cells)");
+      g.fail_at("grid", "expected [cols, rows], two integers >= 1 (at most 10,000 cells)");
     }
     spec.mode = world::ZoneMode::kGrid;
     spec.cols = cells[0];
@@ -121,12 +81,12 @@ world::RangeSpec read_world_range(const Fields& f) {
   if (node == nullptr) return r;
   if (node->kind == DocKind::kObject) {
     const Fields m(f.doc(), *node, f.path_of("range"), {"min", "max"});
-    r.min = positive(f.doc(), m.required("min"), m.path_of("min"), kMaxMetres, "m");
-    r.max = positive(f.doc(), m.required("max"), m.path_of("max"), kMaxMetres, "m");
+    r.min = m.number("min", positive(kMaxMetres, "m"));
+    r.max = m.number("max", positive(kMaxMetres, "m"));
     if (r.max < r.min) m.fail_at("max", "expected max >= min");
     return r;
   }
-  r.min = r.max = positive(f.doc(), *node, f.path_of("range"), kMaxMetres, "m");
+  r.min = r.max = f.number("range", positive(kMaxMetres, "m"));
   return r;
 }
 
@@ -135,22 +95,23 @@ std::vector<double> read_scenario_range(const Fields& f, int robots) {
   if (node == nullptr) return {};
   if (node->kind != DocKind::kArray) {
     return std::vector<double>(static_cast<std::size_t>(robots),
-                               positive(f.doc(), *node, f.path_of("range"), kMaxMetres, "m"));
+                               f.number("range", positive(kMaxMetres, "m")));
   }
   if (static_cast<int>(node->items.size()) != robots) {
     f.fail_at("range", "expected one number for the fleet or one per robot (" + std::to_string(robots) +
                            "), got a list of " + std::to_string(node->items.size()));
   }
   std::vector<double> range;
+  const Value list = f.value("range");
   for (std::size_t i = 0; i < node->items.size(); ++i) {
-    range.push_back(positive(f.doc(), node->items[i], index_key(f.path_of("range"), i), kMaxMetres, "m"));
+    range.push_back(list.item(i).number(positive(kMaxMetres, "m")));
   }
   return range;
 }
 
 double read_deadline(const Fields& f) {
   const DocNode* node = f.optional("deadline");
-  return node == nullptr ? kUnlimited : positive(f.doc(), *node, f.path_of("deadline"), 1e12, "s");
+  return node == nullptr ? kUnlimited : f.number("deadline", positive(1e12, "s"));
 }
 
 }  // namespace relayfleet::io

@@ -8,15 +8,15 @@
 namespace relayfleet::io {
 namespace {
 
-ParamValue read_value(const methods::ParamSpec& spec, const Document& doc, const DocNode& node,
-                      const std::string& path) {
+ParamValue read_value(const methods::ParamSpec& spec, const Value& value) {
+  const DocNode& node = value.node();
   switch (spec.type) {
     case methods::ParamType::kBool:
-      return as_bool(doc, node, path);
+      return value.boolean();
     case methods::ParamType::kInt: {
       constexpr double kLimit = 9.2e18;  // within the long long range
-      return as_integer(doc, node, path, static_cast<long long>(std::max(spec.min, -kLimit)),
-                        static_cast<long long>(std::min(spec.max, kLimit)));
+      return value.integer(static_cast<long long>(std::max(spec.min, -kLimit)),
+                           static_cast<long long>(std::min(spec.max, kLimit)));
     }
     case methods::ParamType::kDouble:
       if (!spec.choices.empty() && node.kind == DocKind::kString) {
@@ -27,15 +27,15 @@ ParamValue read_value(const methods::ParamSpec& spec, const Document& doc, const
         char* end = nullptr;
         std::strtod(node.text.c_str(), &end);
         if (node.text.empty() || *end != '\0') {
-          fail(doc, node, path, *methods::check_param_value(spec, ParamValue(std::string(node.text))));
+          value.fail(*methods::check_param_value(spec, ParamValue(std::string(node.text))));
         }
       }
-      return as_double(doc, node, path, spec.min, spec.max);
+      return value.number({spec.min, spec.max});
     case methods::ParamType::kChoice:
       if (node.kind == DocKind::kObject || node.kind == DocKind::kArray) {
-        fail(doc, node, path, "expected a word, got " + describe_value(node));
+        value.fail("expected a word, got " + describe_value(node));
       }
-      return as_string(doc, node, path);
+      return value.text();
   }
   return {};
 }
@@ -51,11 +51,13 @@ methods::ParamValues read_method_params(const methods::MethodInfo& method, const
   }
   if (node != nullptr) {
     const Fields f = Fields::any_keys(doc, *node, path);
-    for (const auto& [key, value] : node->members) {
+    for (const auto& member : node->members) {
+      const std::string& key = member.first;
       const methods::ParamSpec* spec = methods::find_param(method, key);
       if (spec == nullptr) throw InputError(f.key_location(key), methods::unknown_param_message(method, key));
-      ParamValue v = read_value(*spec, doc, value, f.path_of(key));
-      if (auto why = methods::check_param_value(*spec, v)) fail(doc, value, f.path_of(key), *why);
+      const Value field = f.value(key);
+      ParamValue v = read_value(*spec, field);
+      if (auto why = methods::check_param_value(*spec, v)) field.fail(*why);
       given.emplace_back(key, std::move(v));
     }
   }
@@ -67,8 +69,9 @@ methods::ParamValues read_method_params(const methods::MethodInfo& method, const
 
 ParamValue read_time_limit(const Document& doc, const DocNode& node, const std::string& path) {
   const methods::ParamSpec& spec = methods::time_limit_spec();
-  ParamValue v = read_value(spec, doc, node, path);
-  if (auto why = methods::check_param_value(spec, v)) fail(doc, node, path, *why);
+  const Value value(doc, node, path);
+  ParamValue v = read_value(spec, value);
+  if (auto why = methods::check_param_value(spec, v)) value.fail(*why);
   return v;
 }
 

@@ -1,5 +1,7 @@
 #include "planner/io/plan_json.hpp"
 
+#include <limits>
+
 #include "planner/io/fields.hpp"
 #include "planner/io/input_limits.hpp"
 #include "planner/io/json_doc.hpp"
@@ -32,41 +34,40 @@ Json predictions_json(const Predictions& p) {
   return j;
 }
 
-int as_int(const Document& doc, const DocNode& n, const std::string& path, long long lo) {
-  const long long v = as_integer(doc, n, path);
-  if (v < lo || v > 2147483647LL) fail(doc, n, path, "expected an integer >= " + std::to_string(lo));
-  return static_cast<int>(v);
+// An index or count of at least `lo` that fits in int.
+int index_at(const Fields& f, const std::string& key, long long lo) {
+  return static_cast<int>(f.integer(key, lo, std::numeric_limits<int>::max()));
 }
 
 // A parameter as the plan wrote it: a boolean, an integer (digits only), a number or a word.
-ParamValue param_value_from(const Document& doc, const DocNode& n, const std::string& path) {
+ParamValue param_value_from(const Value& v) {
+  const DocNode& n = v.node();
   if (n.kind == DocKind::kBool) return n.boolean;
   if (n.kind == DocKind::kNumber) {
-    if (n.text.find_first_of(".eE") == std::string::npos) return as_integer(doc, n, path);
-    return as_double(doc, n, path);
+    if (n.text.find_first_of(".eE") == std::string::npos) return v.integer();
+    return v.number();
   }
-  return as_string(doc, n, path);
+  return v.text();
 }
 
 Action action_from(const Document& doc, const DocNode& n, const std::string& path) {
   const Fields f(doc, n, path, {"kind", "to", "packages", "relay", "t_start", "t_end"});
   Action a;
-  const DocNode& kind = f.required("kind");
-  if (!parse_action_kind(as_string(doc, kind, f.path_of("kind")), &a.kind)) {
-    fail(doc, kind, f.path_of("kind"), "expected travel, pickup, deposit, deliver or wait");
+  if (!parse_action_kind(f.text("kind"), &a.kind)) {
+    f.fail_at("kind", "expected travel, pickup, deposit, deliver or wait");
   }
-  a.to = as_point(doc, f.required("to"), f.path_of("to"));
-  if (const DocNode* p = f.optional("packages")) a.packages = as_int_list(doc, *p, f.path_of("packages"));
-  if (const DocNode* r = f.optional("relay")) a.relay = as_int(doc, *r, f.path_of("relay"), -1);
-  a.t_start = as_double(doc, f.required("t_start"), f.path_of("t_start"));
-  a.t_end = as_double(doc, f.required("t_end"), f.path_of("t_end"));
+  a.to = f.point("to");
+  if (f.optional("packages") != nullptr) a.packages = f.integers("packages");
+  if (f.optional("relay") != nullptr) a.relay = index_at(f, "relay", -1);
+  a.t_start = f.number("t_start");
+  a.t_end = f.number("t_end");
   return a;
 }
 
 Timeline timeline_from(const Document& doc, const DocNode& n, const std::string& path) {
   const Fields f(doc, n, path, {"robot", "actions"});
   Timeline t;
-  t.robot = as_int(doc, f.required("robot"), f.path_of("robot"), 0);
+  t.robot = index_at(f, "robot", 0);
   const DocNode& actions = f.required("actions");
   if (actions.kind != DocKind::kArray) fail(doc, actions, f.path_of("actions"), "expected a list");
   t.actions.reserve(actions.items.size());
@@ -119,50 +120,44 @@ Plan plan_from_doc(const Document& doc) {
                  {"format", "version", "method", "params", "status", "reason", "unserved", "budget", "planner_seconds", "predicted",
                   "relays", "trunk", "generators", "cell_robot", "timelines"});
   Plan plan;
-  plan.method = as_string(doc, f.required("method"), "method");
+  plan.method = f.text("method");
   if (const DocNode* p = f.optional("params")) {
     const Fields pf = Fields::any_keys(doc, *p, "params");
-    for (const auto& [k, v] : p->members) plan.params.emplace_back(k, param_value_from(doc, v, pf.path_of(k)));
-  }
-  if (const DocNode* st = f.optional("status")) {
-    if (!parse_plan_status(as_string(doc, *st, "status"), &plan.status)) {
-      fail(doc, *st, "status", "expected ok, infeasible or timeout");
+    for (const auto& member : p->members) {
+      plan.params.emplace_back(member.first, param_value_from(pf.value(member.first)));
     }
+  }
+  if (f.optional("status") != nullptr && !parse_plan_status(f.text("status"), &plan.status)) {
+    f.fail_at("status", "expected ok, infeasible or timeout");
   }
   f.read("reason", &plan.reason);
   if (f.optional("unserved") != nullptr) plan.unserved = f.integers("unserved");
   if (const DocNode* b = f.optional("budget")) {
     const Fields bf(doc, *b, "budget", {"time_limit", "stopped"});
-    plan.budget.time_limit =
-        as_double(doc, bf.required("time_limit"), bf.path_of("time_limit"), 0.0, 1e9);
-    const DocNode& stopped = bf.required("stopped");
-    plan.budget.stopped = as_string(doc, stopped, bf.path_of("stopped"));
+    plan.budget.time_limit = bf.number("time_limit", {0.0, 1e9});
+    plan.budget.stopped = bf.text("stopped");
     if (plan.budget.stopped != "converged" && plan.budget.stopped != "time_limit" &&
         plan.budget.stopped != "complete") {
-      fail(doc, stopped, bf.path_of("stopped"), "expected converged, time_limit or complete");
+      bf.fail_at("stopped", "expected converged, time_limit or complete");
     }
   }
-  if (const DocNode* t = f.optional("planner_seconds")) {
-    plan.planner_seconds = as_double(doc, *t, "planner_seconds");
-  }
+  f.read("planner_seconds", &plan.planner_seconds);
   {
     const DocNode& pn = f.required("predicted");
     const Fields pf(doc, pn, "predicted",
                     {"fleet_distance", "makespan", "packages_per_km", "handoffs", "robot_distance",
                      "robot_finish"});
     Predictions& p = plan.predicted;
-    p.fleet_distance = as_double(doc, pf.required("fleet_distance"), pf.path_of("fleet_distance"));
-    p.makespan = as_double(doc, pf.required("makespan"), pf.path_of("makespan"));
-    p.packages_per_km = as_double(doc, pf.required("packages_per_km"), pf.path_of("packages_per_km"));
-    p.handoffs = as_int(doc, pf.required("handoffs"), pf.path_of("handoffs"), 0);
-    p.robot_distance = as_double_list(doc, pf.required("robot_distance"), pf.path_of("robot_distance"));
-    if (const DocNode* rf = pf.optional("robot_finish")) {
-      p.robot_finish = as_double_list(doc, *rf, pf.path_of("robot_finish"));
-    }
+    p.fleet_distance = pf.number("fleet_distance");
+    p.makespan = pf.number("makespan");
+    p.packages_per_km = pf.number("packages_per_km");
+    p.handoffs = index_at(pf, "handoffs", 0);
+    p.robot_distance = pf.numbers("robot_distance");
+    if (pf.optional("robot_finish") != nullptr) p.robot_finish = pf.numbers("robot_finish");
   }
   if (const DocNode* r = f.optional("relays")) {
     require_count_at_most(doc, *r, "relays", kMaxRelays, "relays");
-    plan.relays = as_points(doc, *r, "relays");
+    plan.relays = f.points("relays");
   }
   if (const DocNode* tr = f.optional("trunk")) {
     if (tr->kind != DocKind::kArray) fail(doc, *tr, "trunk", "expected a list of edges");
@@ -170,13 +165,12 @@ Plan plan_from_doc(const Document& doc) {
     for (std::size_t i = 0; i < tr->items.size(); ++i) {
       const std::string path = "trunk[" + std::to_string(i) + "]";
       const Fields ef(doc, tr->items[i], path, {"from", "to", "flow"});
-      plan.trunk.push_back({as_int(doc, ef.required("from"), ef.path_of("from"), 0),
-                            as_int(doc, ef.required("to"), ef.path_of("to"), 0),
-                            as_int(doc, ef.required("flow"), ef.path_of("flow"), 0)});
+      plan.trunk.push_back(
+          {index_at(ef, "from", 0), index_at(ef, "to", 0), index_at(ef, "flow", 0)});
     }
   }
-  if (const DocNode* gn = f.optional("generators")) plan.generators = as_points(doc, *gn, "generators");
-  if (const DocNode* cr = f.optional("cell_robot")) plan.cell_robot = as_int_list(doc, *cr, "cell_robot");
+  if (f.optional("generators") != nullptr) plan.generators = f.points("generators");
+  if (f.optional("cell_robot") != nullptr) plan.cell_robot = f.integers("cell_robot");
   const DocNode& tls = f.required("timelines");
   if (tls.kind != DocKind::kArray) fail(doc, tls, "timelines", "expected a list, one per robot");
   require_count_at_most(doc, tls, "timelines", kMaxRobots, "timelines");

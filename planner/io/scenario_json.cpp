@@ -44,15 +44,14 @@ std::string scenario_to_json(const Scenario& s) {
 
 void check_format(const Document& doc, const std::string& format, int max_version) {
   const Fields f = Fields::any_keys(doc, doc.root, "");
-  const DocNode& fmt = f.required("format");
-  if (as_string(doc, fmt, "format") != format) {
-    fail(doc, fmt, "format", "expected \"" + format + "\", got \"" + fmt.text + "\"");
+  const Value fmt = f.value("format");
+  if (fmt.text() != format) {
+    fmt.fail("expected \"" + format + "\", got \"" + fmt.node().text + "\"");
   }
-  const DocNode& ver = f.required("version");
-  const long long v = as_integer(doc, ver, "version");
+  const Value ver = f.value("version");
+  const long long v = ver.integer();
   if (v < 1 || v > max_version) {
-    fail(doc, ver, "version",
-         "this relayfleet reads " + format + " versions 1 to " + std::to_string(max_version) +
+    ver.fail("this relayfleet reads " + format + " versions 1 to " + std::to_string(max_version) +
              ", the file has version " + std::to_string(v));
   }
 }
@@ -68,25 +67,22 @@ Scenario scenario_from_doc(const Document& doc) {
     }
   }
   Scenario s;
-  if (const DocNode* n = f.optional("world")) s.world = as_string(doc, *n, "world");
-  if (const DocNode* n = f.optional("seed")) s.seed = as_uint64(doc, *n, "seed");
+  f.read("world", &s.world);
+  f.read("seed", &s.seed);
   // Counts first, so that an absurd list is refused before its elements are read.
   require_count_at_most(doc, f.required("workspace"), "workspace", kMaxPolygonVertices, "vertices");
   require_count_at_most(doc, f.required("robots"), "robots", kMaxRobots, "robots");
   require_count_at_most(doc, f.required("goals"), "goals", kMaxGoals, "goals");
-  s.workspace = as_points(doc, f.required("workspace"), "workspace");
+  s.workspace = f.points("workspace");
   require_extent(doc, f.required("workspace"), "workspace", s.workspace);
-  s.depot = as_point(doc, f.required("depot"), "depot");
-  const DocNode& cap = f.required("capacity");
-  const long long c = as_integer(doc, cap, "capacity");
-  if (c < 1 || c > 1000000000) fail(doc, cap, "capacity", "expected an integer >= 1");
-  s.capacity = static_cast<int>(c);
-  s.speed = as_double(doc, f.required("speed"), "speed");
-  s.service_time = as_double(doc, f.required("service_time"), "service_time");
+  s.depot = f.point("depot");
+  s.capacity = static_cast<int>(f.integer("capacity", 1, kMaxCapacity));
+  s.speed = f.number("speed");
+  s.service_time = f.number("service_time");
   // Zero and negative values are reported by require_usable below, as for a sampled scenario.
   require_time_scales(doc, f, s.speed, s.service_time);
-  s.robots = as_points(doc, f.required("robots"), "robots");
-  s.goals = as_points(doc, f.required("goals"), "goals");
+  s.robots = f.points("robots");
+  s.goals = f.points("goals");
   const world::ZoneSpec zones = read_zones(f, /*allow_grid=*/false);
   s.zone_kind = zones.mode == world::ZoneMode::kVoronoi ? ZoneKind::kVoronoi
                 : zones.mode == world::ZoneMode::kNone  ? ZoneKind::kNone
@@ -133,18 +129,7 @@ void require_usable(const Scenario& scenario, const Document* doc, const std::st
   const ScenarioProblem& p = problems.front();
   std::string detail = p.message;
   if (problems.size() > 1) detail += " (and " + std::to_string(problems.size() - 1) + " more)";
-  if (doc != nullptr) {
-    // Locate "goals[3]" as element 3 of "goals".
-    const std::string base = p.key.substr(0, p.key.find('['));
-    if (const DocNode* n = doc->root.find(base)) {
-      const DocNode* at = n;
-      if (const auto open = p.key.find('['); open != std::string::npos) {
-        const std::size_t i = std::stoul(p.key.substr(open + 1));
-        if (n->kind == DocKind::kArray && i < n->items.size()) at = &n->items[i];
-      }
-      fail(*doc, *at, p.key, detail);
-    }
-  }
+  if (doc != nullptr) throw InputError(locate(*doc, p.key), detail);
   throw InputError({source, 0, 0, p.key}, detail);
 }
 
@@ -155,13 +140,8 @@ void require_servable(const Scenario& scenario, const Document* doc, const std::
   const std::string key = index_key("zones", static_cast<std::size_t>(first.zone));
   std::string detail = limits::stranded_reason(first) + "; no method can deliver them";
   if (stranded.size() > 1) detail += " (and " + std::to_string(stranded.size() - 1) + " more zones)";
-  const DocNode* zones = doc != nullptr ? doc->root.find("zones") : nullptr;
-  if (zones != nullptr) {
-    // A listed polygon is located at its entry; voronoi and grid zones at the key.
-    const bool listed = zones->kind == DocKind::kArray &&
-                        static_cast<std::size_t>(first.zone) < zones->items.size();
-    fail(*doc, listed ? zones->items[first.zone] : *zones, key, detail);
-  }
+  // A listed polygon is located at its entry; voronoi and grid zones at the key.
+  if (doc != nullptr) throw InputError(locate(*doc, key), detail);
   throw InputError({source, 0, 0, key}, detail);
 }
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
 #include <utility>
 #include <vector>
 
+#include "planner/core/point_text.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
 #include "planner/io/input_limits.hpp"
@@ -28,47 +28,14 @@ std::string number_text(double v) {
   return buffer;
 }
 
-std::string point_text(Vec2 p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
+constexpr Range kPositiveMetres{0.0, kUnlimited, "m", /*above_min=*/true};
 
-void require_mapping(const Document& doc, const DocNode& node, const std::string& path,
-                     const std::string& what) {
-  if (node.kind != DocKind::kObject) {
-    fail(doc, node, path, "expected a mapping (" + what + "), got " + describe_value(node));
-  }
-}
-
-int integer_at_least(const Document& doc, const DocNode& node, const std::string& path,
-                     long long min) {
-  const long long v = as_integer(doc, node, path);
-  if (v < min || v > std::numeric_limits<int>::max()) {
-    fail(doc, node, path,
-         "expected an integer >= " + std::to_string(min) + ", got " + std::to_string(v));
-  }
-  return static_cast<int>(v);
-}
-
-double positive(const Document& doc, const DocNode& node, const std::string& path,
-                const std::string& unit) {
-  const double v = as_double(doc, node, path);
-  if (!(v > 0.0))
-    fail(doc, node, path, "expected a number > 0 (" + unit + "), got " + number_text(v));
-  return v;
-}
-
-Placement placement_of(const Document& doc, const DocNode& node, const std::string& path,
-                       const std::vector<std::string>& allowed) {
-  const std::string name = as_string(doc, node, path);
-  if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) {
-    if (name == "uniform") return Placement::kUniform;
-    if (name == "clustered") return Placement::kClustered;
-    return Placement::kExplicit;
-  }
-  std::string list;
-  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  std::string message = "unknown placement '" + name + "'";
-  const std::string near = suggest(name, allowed);
-  if (!near.empty()) message += " (did you mean '" + near + "'?)";
-  fail(doc, node, path, message + "; expected one of: " + list);
+// The placement named at `placement`, one of `allowed`.
+Placement placement_of(const Fields& f, const std::vector<std::string>& allowed) {
+  const std::string name = f.choice("placement", allowed);
+  if (name == "uniform") return Placement::kUniform;
+  if (name == "clustered") return Placement::kClustered;
+  return Placement::kExplicit;
 }
 
 // The workspace, counter-clockwise, as its points are checked against.
@@ -77,25 +44,20 @@ struct Region {
   double tolerance = 0.0;  // m, the same boundary allowance as find_scenario_problems
 };
 
-void require_inside(const Document& doc, const DocNode& node, const std::string& path,
-                    const Region& region, Vec2 p) {
-  if (!geometry::convex_contains(region.ccw, p, region.tolerance)) {
-    fail(doc, node, path, "point " + point_text(p) + " lies outside the workspace");
-  }
-}
-
-// Reads a list of points that must lie inside the workspace.
-std::vector<Vec2> points_inside(const Document& doc, const DocNode& node, const std::string& path,
-                                const Region& region) {
-  std::vector<Vec2> points = as_points(doc, node, path);
+// Fixed cluster centres: a world rule (a scenario has none), with the scenario's message.
+std::vector<Vec2> centres_inside(const Fields& f, const Region& region) {
+  std::vector<Vec2> points = f.points("centres");
+  const DocNode& list = f.required("centres");
   for (std::size_t i = 0; i < points.size(); ++i) {
-    require_inside(doc, node.items[i], index_key(path, i), region, points[i]);
+    if (!geometry::convex_contains(region.ccw, points[i], region.tolerance)) {
+      fail(f.doc(), list.items[i], index_key(f.path_of("centres"), i),
+           "point " + point_text(points[i]) + " lies outside the workspace");
+    }
   }
   return points;
 }
 
 Region load_workspace(const Document& doc, const DocNode& node) {
-  require_mapping(doc, node, "workspace", "rectangle or polygon");
   Fields f(doc, node, "workspace", {"rectangle", "polygon"});
   const DocNode* rectangle = f.optional("rectangle");
   const DocNode* polygon = f.optional("polygon");
@@ -105,13 +67,11 @@ Region load_workspace(const Document& doc, const DocNode& node) {
   std::vector<Vec2> vertices;
   if (rectangle != nullptr) {
     const std::string path = f.path_of("rectangle");
-    require_mapping(doc, *rectangle, path, "width, height and optional origin");
     Fields r(doc, *rectangle, path, {"width", "height", "origin"});
-    const double width = positive(doc, r.required("width"), r.path_of("width"), "m");
-    const double height = positive(doc, r.required("height"), r.path_of("height"), "m");
+    const double width = r.number("width", kPositiveMetres);
+    const double height = r.number("height", kPositiveMetres);
     Vec2 o;
-    if (const DocNode* origin = r.optional("origin"))
-      o = as_point(doc, *origin, r.path_of("origin"));
+    if (const auto origin = r.find("origin")) o = origin->point();
     vertices = {o, {o.x + width, o.y}, {o.x + width, o.y + height}, {o.x, o.y + height}};
     require_extent(doc, *rectangle, path, vertices);
     for (const Vec2& v : vertices) {
@@ -123,7 +83,7 @@ Region load_workspace(const Document& doc, const DocNode& node) {
     }
   } else {
     require_count_at_most(doc, *polygon, f.path_of("polygon"), kMaxPolygonVertices, "vertices");
-    vertices = as_points(doc, *polygon, f.path_of("polygon"));
+    vertices = f.points("polygon");
     require_extent(doc, *polygon, f.path_of("polygon"), vertices);
     if (!geometry::is_convex(vertices)) {
       fail(doc, *polygon, f.path_of("polygon"),
@@ -138,50 +98,37 @@ Region load_workspace(const Document& doc, const DocNode& node) {
   return region;
 }
 
-world::DepotSpec load_depot(const Document& doc, const DocNode& node, const Region& region) {
-  require_mapping(doc, node, "depot", "position, or placement: uniform");
+world::DepotSpec load_depot(const Document& doc, const DocNode& node) {
   Fields f(doc, node, "depot", {"placement", "position"});
   world::DepotSpec depot;
-  if (const DocNode* p = f.optional("placement")) {
-    depot.placement = placement_of(doc, *p, f.path_of("placement"), {"explicit", "uniform"});
-  }
+  if (f.optional("placement") != nullptr)
+    depot.placement = placement_of(f, {"explicit", "uniform"});
   if (depot.placement == Placement::kUniform) {
     f.forbid("position", "applies only when 'depot.placement' is explicit (here it is uniform)");
     return depot;
   }
-  const DocNode& position = f.required("position");
-  depot.position = as_point(doc, position, f.path_of("position"));
-  require_inside(doc, position, f.path_of("position"), region, depot.position);
+  // Inside the workspace is a rule of the scenario, located back here by world_key.
+  depot.position = f.point("position");
   return depot;
 }
 
-// Explicit positions: inside, agreeing with `count` when both are given; goals pairwise
-// distinct (a package is known by its goal), robots may share a start (a charging bay).
+// Explicit positions, agreeing with `count` when both are given. Being inside the workspace
+// and distinct goals are rules of the scenario, located back here by world_key.
 void load_explicit(const Document& doc, const Fields& f, const std::string& key,
-                   const Region& region, world::PointSpec* spec) {
+                   world::PointSpec* spec) {
   const DocNode& list = f.required("positions");
   const std::string path = f.path_of("positions");
   require_count_at_most(doc, list, path, key == "robots" ? kMaxRobots : kMaxGoals, key);
-  spec->positions = points_inside(doc, list, path, region);
-  std::map<std::pair<double, double>, std::size_t> seen;
-  for (std::size_t i = 0; key == "goals" && i < spec->positions.size(); ++i) {
-    const Vec2 p = spec->positions[i];
-    const auto [it, fresh] = seen.emplace(std::make_pair(p.x, p.y), i);
-    if (!fresh) {
-      fail(doc, list.items[i], index_key(path, i),
-           "repeats " + index_key(path, it->second) + "; " + key + " must be distinct");
-    }
-  }
+  spec->positions = f.points("positions");
   if (key == "robots" && spec->positions.empty()) {
     fail(doc, list, path, "expected at least one robot position");
   }
   spec->count = static_cast<int>(spec->positions.size());
-  if (const DocNode* count = f.optional("count")) {
-    const long long n = as_integer(doc, *count, f.path_of("count"));
+  if (const auto count = f.find("count")) {
+    const long long n = count->integer();
     if (n != spec->count) {
-      fail(doc, *count, f.path_of("count"),
-           "expected " + std::to_string(spec->count) + " (the number of positions listed), got " +
-               std::to_string(n));
+      count->fail("expected " + std::to_string(spec->count) +
+                  " (the number of positions listed), got " + std::to_string(n));
     }
   }
 }
@@ -189,7 +136,7 @@ void load_explicit(const Document& doc, const Fields& f, const std::string& key,
 // Clustered: a spread, and cluster centres drawn (clusters) or fixed (centres), or both agreeing.
 void load_clustered(const Document& doc, const DocNode& node, const Fields& f, const Region& region,
                     world::PointSpec* spec) {
-  spec->spread = positive(doc, f.required("spread"), f.path_of("spread"), "m");
+  spec->spread = f.number("spread", kPositiveMetres);
   const DocNode* clusters = f.optional("clusters");
   const DocNode* centres = f.optional("centres");
   if (clusters == nullptr && centres == nullptr) {
@@ -197,17 +144,17 @@ void load_clustered(const Document& doc, const DocNode& node, const Fields& f, c
          "expected 'clusters' (how many centres to draw) or 'centres' (fixed centres)");
   }
   if (centres != nullptr) {
-    spec->centres = points_inside(doc, *centres, f.path_of("centres"), region);
+    spec->centres = centres_inside(f, region);
     if (spec->centres.empty())
       fail(doc, *centres, f.path_of("centres"), "expected at least one centre");
   }
   if (clusters != nullptr) {
-    spec->clusters = integer_at_least(doc, *clusters, f.path_of("clusters"), 1);
-    if (spec->clusters > kMaxGoals) {
-      fail(doc, *clusters, f.path_of("clusters"),
-           std::to_string(spec->clusters) + " clusters, more than the limit of " +
-               std::to_string(kMaxGoals));
+    const long long n = f.integer("clusters", 1);
+    if (n > kMaxGoals) {
+      f.fail_at("clusters", std::to_string(n) + " clusters, more than the limit of " +
+                                std::to_string(kMaxGoals));
     }
+    spec->clusters = static_cast<int>(n);
     if (centres != nullptr && spec->clusters != static_cast<int>(spec->centres.size())) {
       fail(doc, *clusters, f.path_of("clusters"),
            "expected " + std::to_string(spec->centres.size()) +
@@ -221,12 +168,10 @@ void load_clustered(const Document& doc, const DocNode& node, const Fields& f, c
 // robots or goals.
 world::PointSpec load_points(const Document& doc, const DocNode& node, const std::string& key,
                              const Region& region) {
-  require_mapping(doc, node, key, "placement, count, ...");
   Fields f(doc, node, key, {"placement", "count", "clusters", "spread", "centres", "positions"});
   world::PointSpec spec;
-  if (const DocNode* p = f.optional("placement")) {
-    spec.placement =
-        placement_of(doc, *p, f.path_of("placement"), {"uniform", "clustered", "explicit"});
+  if (f.optional("placement") != nullptr) {
+    spec.placement = placement_of(f, {"uniform", "clustered", "explicit"});
   }
   const std::string here = std::string(" (here it is ") + world::to_string(spec.placement) + ")";
   const std::string placement_key = "'" + f.path_of("placement") + "'";
@@ -239,17 +184,16 @@ world::PointSpec load_points(const Document& doc, const DocNode& node, const std
     f.forbid("positions", "applies only when " + placement_key + " is explicit" + here);
   }
   if (spec.placement == Placement::kExplicit) {
-    load_explicit(doc, f, key, region, &spec);
+    load_explicit(doc, f, key, &spec);
     return spec;
   }
-  const DocNode& count = f.required("count");
-  spec.count = integer_at_least(doc, count, f.path_of("count"), key == "robots" ? 1 : 0);
+  const long long count = f.integer("count", key == "robots" ? 1 : 0);
   const long long max = key == "robots" ? kMaxRobots : kMaxGoals;
-  if (spec.count > max) {
-    fail(
-        doc, count, f.path_of("count"),
-        std::to_string(spec.count) + " " + key + ", more than the limit of " + std::to_string(max));
+  if (count > max) {
+    f.fail_at("count", std::to_string(count) + " " + key + ", more than the limit of " +
+                           std::to_string(max));
   }
+  spec.count = static_cast<int>(count);
   if (spec.placement == Placement::kClustered) load_clustered(doc, node, f, region, &spec);
   return spec;
 }
@@ -257,32 +201,24 @@ world::PointSpec load_points(const Document& doc, const DocNode& node, const std
 }  // namespace
 
 world::World load_world(const Document& doc) {
-  require_mapping(doc, doc.root, "", "a world: name, workspace, depot, robots, goals, ...");
   Fields f(doc, doc.root, "",
            {"name", "description", "workspace", "depot", "robots", "goals", "capacity", "speed",
             "service_time", "zones", "range", "deadline"});
   world::World w;
   w.source = doc.file;
-  const DocNode& name = f.required("name");
-  w.name = as_string(doc, name, "name");
-  if (w.name.empty()) fail(doc, name, "name", "expected a non-empty world name");
-  if (const DocNode* d = f.optional("description"))
-    w.description = as_string(doc, *d, "description");
+  w.name = f.text("name");
+  if (w.name.empty()) f.fail_at("name", "expected a non-empty world name");
+  f.read("description", &w.description);
 
   const Region region = load_workspace(doc, f.required("workspace"));
   w.workspace = region.ccw;
-  w.depot = load_depot(doc, f.required("depot"), region);
+  w.depot = load_depot(doc, f.required("depot"));
   w.robots = load_points(doc, f.required("robots"), "robots", region);
   w.goals = load_points(doc, f.required("goals"), "goals", region);
 
-  w.capacity = integer_at_least(doc, f.required("capacity"), "capacity", 1);
-  w.speed = positive(doc, f.required("speed"), "speed", "m/s");
-  const DocNode& service = f.required("service_time");
-  w.service_time = as_double(doc, service, "service_time");
-  if (!(w.service_time >= 0.0)) {
-    fail(doc, service, "service_time",
-         "expected a number >= 0 (s), got " + number_text(w.service_time));
-  }
+  w.capacity = static_cast<int>(f.integer("capacity", 1, kMaxCapacity));
+  w.speed = f.number("speed", {0.0, kUnlimited, "m/s", /*above_min=*/true});
+  w.service_time = f.number("service_time", {0.0, kUnlimited, "s"});
   require_time_scales(doc, f, w.speed, w.service_time);
   w.zones = read_zones(f, /*allow_grid=*/true);
   w.range = read_world_range(f);
@@ -293,6 +229,41 @@ world::World load_world(const Document& doc) {
 world::World load_world_file(const std::string& path) {
   const Document doc = load_yaml_file(path, kWorldFileLimit);
   return load_world(doc);
+}
+
+namespace {
+
+// The sampler names the world key at fault, not where the file writes it:
+// true when `e` is such an error of `file` whose key the file, not `elsewhere`, holds.
+bool needs_locating(const InputError& e, const std::string& file,
+                    const std::vector<std::string>& elsewhere) {
+  const InputLocation& where = e.where();
+  const std::string top = where.key.substr(0, where.key.find_first_of(".["));
+  return where.line == 0 && where.file == file &&
+         std::find(elsewhere.begin(), elsewhere.end(), top) == elsewhere.end();
+}
+
+}  // namespace
+
+Scenario sample_world(const Document& doc, const world::World& world, std::uint64_t seed,
+                      const std::vector<std::string>& elsewhere) {
+  try {
+    return world::sample_scenario(world, seed);
+  } catch (const InputError& e) {
+    if (!needs_locating(e, doc.file, elsewhere)) throw;
+    throw InputError(locate(doc, e.where().key), e.detail());
+  }
+}
+
+Scenario sample_world_file(const std::string& path, const world::World& world, std::uint64_t seed,
+                           const std::vector<std::string>& elsewhere) {
+  try {
+    return world::sample_scenario(world, seed);
+  } catch (const InputError& e) {
+    if (!needs_locating(e, path, elsewhere)) throw;
+    // Only on failure: read the file again to locate the key in it.
+    throw InputError(locate(load_yaml_file(path, kWorldFileLimit), e.where().key), e.detail());
+  }
 }
 
 }  // namespace relayfleet::io

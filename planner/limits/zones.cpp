@@ -1,9 +1,11 @@
 #include "planner/limits/zones.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <queue>
 
+#include "planner/core/point_text.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
 
@@ -197,47 +199,64 @@ std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
   std::vector<ScenarioProblem> problems;
   if (!s.has_zones()) return problems;
   const double tol = zone_tolerance(s);
+  const auto polygon_key = [](std::size_t z) { return zone_key(z) + ".polygon"; };
   for (std::size_t z = 0; z < s.zones.size(); ++z) {
     if (!geometry::is_convex(s.zones[z].polygon)) {
-      problems.push_back({zone_key(z), "expected a convex polygon of at least 3 distinct vertices with positive area"});
+      problems.push_back({polygon_key(z),
+                          "expected a convex polygon: at least 3 distinct vertices, positive area, "
+                          "every turn the same way"});
     }
   }
   if (!problems.empty()) return problems;
-  for (std::size_t a = 0; a < s.zones.size(); ++a) {
-    for (std::size_t b = a + 1; b < s.zones.size(); ++b) {
+  // Zones may share edges, never area: the later of two overlapping polygons is at fault.
+  for (std::size_t b = 1; b < s.zones.size(); ++b) {
+    for (std::size_t a = 0; a < b; ++a) {
       const auto overlap = clip_convex(s.zones[a].polygon, s.zones[b].polygon);
       const double area = overlap.size() >= 3 ? 0.5 * geometry::signed_area2(overlap) : 0.0;
       const double smaller = 0.5 * std::min(geometry::signed_area2(s.zones[a].polygon),
                                             geometry::signed_area2(s.zones[b].polygon));
       if (area > 1e-9 * smaller) {
-        problems.push_back({zone_key(b), "overlaps " + zone_key(a) + " (" + std::to_string(area) +
-                                             " m^2 in common); zones may share edges, not area"});
+        char amount[48];
+        std::snprintf(amount, sizeof amount, "%.6g", area);
+        problems.push_back({polygon_key(b), "overlaps " + zone_key(a) + " (" + amount +
+                                                " m^2 in common); zones may share edges, not area"});
       }
     }
   }
-  if (zones_containing(s, s.depot).empty()) problems.push_back({"depot", "lies in no zone; zones must cover the depot"});
+  if (zones_containing(s, s.depot).empty()) {
+    problems.push_back(
+        {"depot", "point " + point_text(s.depot) + " lies in no zone; zones must cover the depot"});
+  }
   for (std::size_t g = 0; g < s.goals.size(); ++g) {
     if (zones_containing(s, s.goals[g]).empty()) {
-      problems.push_back({"goals[" + std::to_string(g) + "]", "lies in no zone; zones must cover every goal"});
+      problems.push_back({"goals[" + std::to_string(g) + "]",
+                          "point " + point_text(s.goals[g]) +
+                              " lies in no zone; zones must cover every goal"});
     }
   }
   std::vector<int> count(s.robots.size(), 0);
   for (std::size_t z = 0; z < s.zones.size(); ++z) {
-    for (int r : s.zones[z].robots) {
+    for (std::size_t i = 0; i < s.zones[z].robots.size(); ++i) {
+      const int r = s.zones[z].robots[i];
+      const std::string key = zone_key(z) + ".robots[" + std::to_string(i) + "]";
       if (r < 0 || r >= s.fleet_size()) {
-        problems.push_back({zone_key(z) + ".robots", "names robot " + std::to_string(r) + ", but the scenario has " +
-                                                         std::to_string(s.fleet_size())});
+        problems.push_back({key, "names robot " + std::to_string(r) + ", but the scenario has " +
+                                     std::to_string(s.fleet_size())});
         continue;
       }
       ++count[r];
       if (!zone_contains(s.zones[z], s.robots[r], tol)) {
-        problems.push_back({zone_key(z) + ".robots", "robot " + std::to_string(r) + " starts outside the zone it is confined to"});
+        problems.push_back({key, "robot " + std::to_string(r) + " starts at " +
+                                     point_text(s.robots[r]) +
+                                     ", outside the zone it is confined to"});
       }
     }
   }
   for (std::size_t r = 0; r < count.size(); ++r) {
-    if (count[r] == 0) problems.push_back({"robots[" + std::to_string(r) + "]", "is confined to no zone"});
-    if (count[r] > 1) problems.push_back({"robots[" + std::to_string(r) + "]", "is confined to more than one zone"});
+    const std::string key = "robots[" + std::to_string(r) + "]";
+    const std::string start = "starts at " + point_text(s.robots[r]) + " and ";
+    if (count[r] == 0) problems.push_back({key, start + "is confined to no zone"});
+    if (count[r] > 1) problems.push_back({key, start + "is confined to more than one zone"});
   }
   return problems;
 }

@@ -102,17 +102,8 @@ std::vector<Vec2> place_points(std::mt19937_64& rng, const Region& region, const
 
 // Checks what sampling itself relies on; the rest is left to find_scenario_problems.
 void check_spec(const World& world, const PointSpec& spec, const std::string& key) {
-  if (spec.placement == Placement::kExplicit) {
-    std::set<std::pair<double, double>> seen;
-    // Goals must be distinct; explicit robots may share a start.
-    for (std::size_t i = 0; key == "goals" && i < spec.positions.size(); ++i) {
-      if (!seen.insert({spec.positions[i].x, spec.positions[i].y}).second) {
-        fail(world, key + ".positions[" + std::to_string(i) + "]",
-             "repeats an earlier position; " + key + " must be distinct");
-      }
-    }
-    return;
-  }
+  // Explicit points (distinct goals, inside the workspace) are the scenario's points.
+  if (spec.placement == Placement::kExplicit) return;
   if (spec.count < 0) fail(world, key + ".count", "expected an integer >= 0");
   if (spec.placement == Placement::kClustered) {
     if (spec.centres.empty() && spec.clusters < 1) {
@@ -153,6 +144,34 @@ Vec2 depot_of(std::mt19937_64& rng, const Region& region, const World& world) {
     if (inside(region, p)) return p;
   }
   fail(world, "depot", "could not draw a depot inside the workspace");
+}
+
+// The key of `world` a scenario drawn from it owes `scenario_key` to: "goals[9]" is
+// "goals.positions[9]" for explicit goals and "zones" for drawn ones (only the zones can be at
+// fault for a drawn point), "depot" is "depot.position" for a fixed depot, "zones[1].polygon"
+// stays itself for listed polygons and is "zones" for Voronoi or grid zones, "range[2]" is
+// "range"; other keys are the same in both.
+std::string world_key(const World& world, const std::string& scenario_key) {
+  const std::size_t end = scenario_key.find_first_of(".[");
+  const std::string top = scenario_key.substr(0, end);
+  const std::string rest = end == std::string::npos ? "" : scenario_key.substr(end);
+  if (top == "depot") {
+    return world.depot.placement == Placement::kExplicit ? "depot.position" : "depot";
+  }
+  if (top == "robots" || top == "goals") {
+    const PointSpec& spec = top == "robots" ? world.robots : world.goals;
+    if (spec.placement == Placement::kExplicit && !rest.empty() && rest[0] == '[') {
+      return top + ".positions" + rest;
+    }
+    // A drawn point lies inside the workspace and apart from the others; what can be wrong
+    // with it is that the zones leave it uncovered.
+    if (!rest.empty() && world.zones.mode != ZoneMode::kNone) return "zones";
+    return top;
+  }
+  // Listed polygons keep their order; Voronoi and grid zones are made from one key.
+  if (top == "zones") return world.zones.mode == ZoneMode::kPolygons ? scenario_key : top;
+  if (top == "range") return top;
+  return scenario_key;
 }
 
 }  // namespace
@@ -228,7 +247,18 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
   s.zones = limits::resolve_zones(world.zones, s.robots, s.workspace);
 
   const std::vector<ScenarioProblem> problems = find_scenario_problems(s);
-  if (!problems.empty()) fail(world, problems.front().key, problems.front().message);
+  if (!problems.empty()) {
+    const ScenarioProblem& p = problems.front();
+    const std::string key = world_key(world, p.key);
+    std::string message = p.message;
+    // A world key without the scenario's index (a drawn point, a Voronoi zone): name the point
+    // or zone by its place in the scenario and the seed that drew it.
+    if (key.find('[') == std::string::npos && p.key.find('[') != std::string::npos) {
+      message = "sampled " + p.key + " (seed " + std::to_string(seed) + "): " + message;
+    }
+    if (problems.size() > 1) message += " (and " + std::to_string(problems.size() - 1) + " more)";
+    fail(world, key, message);
+  }
   return s;
 }
 

@@ -204,7 +204,7 @@ PoseSample poses_from(const Document& doc, int robots) {
 bool read_body_line(const Document& doc, SimLog* log) {
   const DocNode* type_node = doc.root.kind == DocKind::kObject ? doc.root.find("type") : nullptr;
   if (type_node == nullptr) rio::fail(doc, doc.root, "type", "expected a line with a 'type' key");
-  const std::string type = rio::as_string(doc, *type_node, "type");
+  const std::string type = rio::Value(doc, *type_node, "type").text();
   if (type == "event") {
     log->events.push_back(event_from(doc));
   } else if (type == "poses") {

@@ -128,7 +128,7 @@ std::vector<BadInputCase> bad_input_cases() {
        5,
        15,
        "capacity",
-       "expected an integer, got \"three\""});
+       "expected an integer in [1, 1000000000], got \"three\""});
   c.push_back(
       {"scenario-unknown-key",
        "scenario",
@@ -169,7 +169,7 @@ std::vector<BadInputCase> bad_input_cases() {
        5,
        15,
        "capacity",
-       "expected an integer >= 1"});
+       "expected an integer in [1, 1000000000], got 0"});
   c.push_back({"scenario-outside",
                "scenario",
                {{"s.json", scenario("[[10, 10], [180, 20]]")}},
@@ -213,6 +213,32 @@ std::vector<BadInputCase> bad_input_cases() {
        13,
        "zones[1]",
        "no method can deliver them"});
+  // Rules found on the whole scenario (find_scenario_problems), located by their key.
+  c.push_back({"scenario-goal-in-no-zone",
+               "scenario",
+               {{"s.json",
+                 scenario("[[10, 10], [80, 20]]",
+                          ",\n  \"zones\": [{\"polygon\": [[0, 0], [50, 0], [50, 100], [0, 100]]}]",
+                          "[[1, 1], [2, 2]]")}},
+               plan_cmd,
+               "{in}/s.json",
+               7,
+               23,
+               "goals[1]",
+               "point (80, 20) lies in no zone; zones must cover every goal"});
+  c.push_back(
+      {"scenario-zone-overlap",
+       "scenario",
+       {{"s.json",
+         scenario("[[10, 10], [80, 20]]",
+                  ",\n  \"zones\": [{\"polygon\": [[0, 0], [60, 0], [60, 100], [0, 100]]},\n"
+                  "            {\"polygon\": [[50, 0], [100, 0], [100, 100], [50, 100]]}]")}},
+       plan_cmd,
+       "{in}/s.json",
+       9,
+       25,
+       "zones[1].polygon",
+       "overlaps zones[0] (1000 m^2 in common); zones may share edges, not area"});
   // Scenario JSON: resource limits.
   c.push_back({"scenario-file-size",
                "scenario",
@@ -318,7 +344,7 @@ std::vector<BadInputCase> bad_input_cases() {
                13,
                8,
                "range",
-               "expected a number > 0 (m), got \"far\""});
+               "expected a number > 0 and <= 1e+09 (m), got \"far\""});
   c.push_back({"world-unknown-key",
                "world",
                {{"w.yaml", world("cpacity: 3\n")}},
@@ -363,7 +389,7 @@ std::vector<BadInputCase> bad_input_cases() {
                9,
                10,
                "goals.count",
-               "expected an integer, got .inf"});
+               "expected an integer >= 0, got .inf"});
   c.push_back({"world-integer-overflow",
                "world",
                {{"w.yaml", world("", "goals:\n  count: 1e30\n")}},
@@ -372,7 +398,7 @@ std::vector<BadInputCase> bad_input_cases() {
                9,
                10,
                "goals.count",
-               "expected an integer, got 1e30"});
+               "expected an integer >= 0, got 1e30"});
   c.push_back({"world-file-size",
                "world",
                {{"w.yaml", kSparseGiB}},
@@ -445,6 +471,38 @@ std::vector<BadInputCase> bad_input_cases() {
                "workspace.rectangle",
                "more than the limit of 1e+07 m",
                true});
+  // Rules of the sampled scenario, located at the world key that caused them.
+  c.push_back({"world-outside",
+               "world",
+               {{"w.yaml",
+                 world("", "goals:\n  placement: explicit\n  positions: [[10, 10], [150, 20]]\n")}},
+               world_cmd,
+               "{in}/w.yaml",
+               10,
+               25,
+               "goals.positions[1]",
+               "point (150, 20) lies outside the workspace"});
+  c.push_back(
+      {"world-goal-in-no-zone",
+       "world",
+       {{"w.yaml", world("zones: [{polygon: [[0, 0], [100, 0], [100, 50], [0, 50]]}]\n",
+                         "goals:\n  placement: explicit\n  positions: [[10, 10], [80, 90]]\n")}},
+       world_cmd,
+       "{in}/w.yaml",
+       10,
+       25,
+       "goals.positions[1]",
+       "point (80, 90) lies in no zone; zones must cover every goal"});
+  c.push_back({"world-zone-overlap",
+               "world",
+               {{"w.yaml", world("zones:\n  - polygon: [[0, 0], [60, 0], [60, 100], [0, 100]]\n"
+                                 "  - polygon: [[50, 0], [100, 0], [100, 100], [50, 100]]\n")}},
+               world_cmd,
+               "{in}/w.yaml",
+               15,
+               14,
+               "zones[1].polygon",
+               "overlaps zones[0] (1000 m^2 in common)"});
   // Plan JSON.
   c.push_back(
       {"plan-unknown-action",

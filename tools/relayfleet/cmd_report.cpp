@@ -55,11 +55,9 @@ StudyOrder study_order(const std::vector<std::string>& dirs) {
   const io::Fields f(doc, doc.root, "",
                      {"format", "version", "name", "trials", "seed", "simulate", "worlds", "methods"});
   StudyOrder order;
-  const io::DocNode& worlds = f.required("worlds");
-  if (worlds.kind != io::DocKind::kArray) io::fail(doc, worlds, "worlds", "expected a list of world labels");
-  for (std::size_t i = 0; i < worlds.items.size(); ++i) {
-    order.world[io::as_string(doc, worlds.items[i], io::index_key("worlds", i))] = i;
-  }
+  const io::Value worlds = f.value("worlds");
+  if (worlds.node().kind != io::DocKind::kArray) worlds.fail("expected a list of world labels");
+  for (std::size_t i = 0; i < worlds.node().items.size(); ++i) order.world[worlds.item(i).text()] = i;
   const io::DocNode& methods = f.required("methods");
   if (methods.kind != io::DocKind::kArray) io::fail(doc, methods, "methods", "expected a list of methods");
   for (std::size_t i = 0; i < methods.items.size(); ++i) {

@@ -22,8 +22,7 @@ struct SampleArgs {
 
 int sample_command(const SampleArgs& a) {
   const io::Document doc = io::load_yaml_file(a.world, io::kWorldFileLimit);
-  const Scenario s = world::sample_scenario(io::load_world(doc), a.seed);
-  io::require_usable(s, nullptr, a.world);
+  const Scenario s = io::sample_world(doc, io::load_world(doc), a.seed);
   io::require_servable(s, &doc, a.world);
   const std::string json = io::scenario_to_json(s);
   if (a.out.empty()) {

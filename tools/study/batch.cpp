@@ -19,6 +19,7 @@
 #include "planner/core/error.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/io/text_file.hpp"
+#include "planner/io/world_yaml.hpp"
 #include "planner/world/world.hpp"
 
 namespace relayfleet::study {
@@ -233,7 +234,9 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     const StudyWorld& w = c.worlds[group.front().world];
     const int t = group.front().trial;
     const Trial trial = make_trial(
-        w.label, t, world::sample_scenario(w.world, c.base_seed + static_cast<std::uint64_t>(t)));
+        w.label, t,
+        io::sample_world_file(w.path, w.world, c.base_seed + static_cast<std::uint64_t>(t),
+                              w.limits.keys()));
     for (const RunId& id : group) {
       {
         std::lock_guard<std::mutex> lock(mutex);

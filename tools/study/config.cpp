@@ -39,11 +39,10 @@ void require_unique_label(const io::Document& doc, const io::DocNode& node, cons
   }
 }
 
-const methods::MethodInfo& method_named(const io::Document& doc, const io::DocNode& n,
-                                        const std::string& path) {
-  const std::string name = io::as_string(doc, n, path);
+const methods::MethodInfo& method_named(const io::Value& v) {
+  const std::string name = v.text();
   if (const auto* m = methods::find_method(name)) return *m;
-  io::fail(doc, n, path, methods::unknown_method_message(name));
+  v.fail(methods::unknown_method_message(name));
 }
 
 // A method name, or a mapping {method, label, params}; `shared` holds the file's top-level
@@ -52,13 +51,13 @@ MethodRun method_entry(const io::Document& doc, const io::DocNode& node, const s
                        const ParamList& shared) {
   MethodRun run;
   if (node.kind != io::DocKind::kObject) {
-    run.method = &method_named(doc, node, path);
+    run.method = &method_named(io::Value(doc, node, path));
     run.label = run.method->name;
     run.params = io::read_method_params(*run.method, doc, nullptr, path, shared);
     return run;
   }
   const io::Fields f(doc, node, path, {"method", "label", "params"});
-  run.method = &method_named(doc, f.required("method"), f.path_of("method"));
+  run.method = &method_named(f.value("method"));
   run.label = run.method->name;
   f.read("label", &run.label);
   run.params =
@@ -122,7 +121,7 @@ StudyWorld world_entry(const io::Document& doc, const io::DocNode& n, const std:
     f.read("label", &w.label);
     limits = read_overrides(f);
   }
-  w.path = resolve_path(doc, io::as_string(doc, *file_node, key));
+  w.path = resolve_path(doc, io::Value(doc, *file_node, key).text());
   // The non-throwing overload: a path the system refuses (too long, say) is bad input too.
   std::error_code ec;
   if (!std::filesystem::exists(w.path, ec)) {
@@ -130,11 +129,20 @@ StudyWorld world_entry(const io::Document& doc, const io::DocNode& n, const std:
              "no world file at " + w.path + (ec ? " (" + ec.message() + ")" : std::string()));
   }
   w.world = with_limits(io::load_world_file(w.path), limits);
+  w.limits = limits;
   if (w.label.empty()) w.label = w.world.name;
   return w;
 }
 
 }  // namespace
+
+std::vector<std::string> LimitOverrides::keys() const {
+  std::vector<std::string> out;
+  if (zones) out.emplace_back("zones");
+  if (range) out.emplace_back("range");
+  if (deadline) out.emplace_back("deadline");
+  return out;
+}
 
 world::World with_limits(world::World world, const LimitOverrides& limits) {
   if (limits.zones) world.zones = *limits.zones;
@@ -198,6 +206,11 @@ BatchConfig batch_config_from_doc(const io::Document& doc) {
   c.methods = method_entries(f);
   c.trials = static_cast<int>(f.integer("trials", 1, 1000000));
   f.read("seed", &c.base_seed);
+  // Every world's first trial is drawn now, so that a world the scenario rules refuse (an
+  // explicit point outside the workspace, overlapping zones) stops the batch before it starts.
+  for (const StudyWorld& w : c.worlds) {
+    io::sample_world_file(w.path, w.world, c.base_seed, w.limits.keys());
+  }
   f.read("simulate", &c.simulate);
   if (!c.simulate) f.forbid("sim", "'sim' settings apply only with 'simulate: true'");
   c.sections = read_sections(f);

@@ -38,6 +38,9 @@ struct LimitOverrides {
   std::optional<world::RangeSpec> range;
   std::optional<double> deadline;  // s
   bool empty() const { return !zones && !range && !deadline; }
+  /// The world keys these replace ("zones", "range", "deadline"): their errors belong to the
+  /// config file, not the world file (io::sample_world_file).
+  std::vector<std::string> keys() const;
 };
 
 /// `world` with the overrides applied.
@@ -59,6 +62,7 @@ struct StudyWorld {
   std::string label;  // the world's name unless given: the `world` column of the results
   std::string path;   // resolved against the batch file's folder
   world::World world; // as loaded, with the entry's limit overrides applied
+  LimitOverrides limits;  // the entry's overrides
 };
 
 enum class ReplayPolicy { kNone, kFirstTrial };

@@ -60,9 +60,7 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
 // The config's world with its limit overrides, sampled with the config's seed.
 Scenario sample_run_world(const RunConfig& config) {
   const world::World w = with_limits(io::load_world_file(config.world_path), config.limits);
-  Scenario s = world::sample_scenario(w, config.seed);
-  io::require_usable(s, nullptr, config.world_path);
-  return s;
+  return io::sample_world_file(config.world_path, w, config.seed, config.limits.keys());
 }
 
 }  // namespace

@@ -20,9 +20,7 @@ Scenario load_scenario_source(const std::string& path, std::optional<std::uint64
                               const std::string& seed_key) {
   if (is_world_file(path)) {
     if (!seed) throw InputError({path, 0, 0, seed_key}, "a world file needs a seed to sample a scenario");
-    Scenario s = world::sample_scenario(io::load_world_file(path), *seed);
-    io::require_usable(s, nullptr, path);
-    return s;
+    return io::sample_world_file(path, io::load_world_file(path), *seed);
   }
   if (seed) {
     throw InputError({path, 0, 0, seed_key},

@@ -120,7 +120,7 @@ TEST_CASE("parse_json reads values with their positions", "[io][json]") {
   CHECK(count.number == 3.0);
   CHECK(count.line == 3);
   CHECK(count.column == 12);
-  CHECK(as_integer(doc, count, "count") == 3);
+  CHECK(Value(doc, count, "count").integer() == 3);
 
   CHECK(root.find("ratio")->number == -150.0);
   CHECK(root.find("ratio")->text == "-1.5e2");
@@ -134,7 +134,7 @@ TEST_CASE("parse_json reads values with their positions", "[io][json]") {
   CHECK(pts.items[1].line == 7);
   CHECK(pts.items[1].column == 19);
   CHECK(pts.items[1].items[1].column == 25);
-  const std::vector<Vec2> points = as_points(doc, pts, "pts");
+  const std::vector<Vec2> points = Value(doc, pts, "pts").points();
   REQUIRE(points.size() == 2);
   CHECK(points[0] == Vec2{0.0, 1.0});
   CHECK(points[1] == Vec2{2.5, -3.0});
@@ -161,8 +161,8 @@ TEST_CASE("parse_json counts columns in characters and accepts edge values", "[i
   // Exact 64-bit integers survive (a double would round them).
   const Document big =
       parse_json("{\"seed\": 18446744073709551615, \"low\": -9223372036854775808}", "b.json");
-  CHECK(as_uint64(big, *big.root.find("seed"), "seed") == UINT64_MAX);
-  CHECK(as_integer(big, *big.root.find("low"), "low") == INT64_MIN);
+  CHECK(Value(big, *big.root.find("seed"), "seed").uint64() == UINT64_MAX);
+  CHECK(Value(big, *big.root.find("low"), "low").integer() == INT64_MIN);
 
   std::string deep(kMaxJsonDepth, '[');
   deep += std::string(kMaxJsonDepth, ']');
@@ -249,12 +249,12 @@ TEST_CASE("parse_yaml reads plain and quoted scalars with positions", "[io][yaml
   CHECK(count.line == 2);
   CHECK(count.column == 8);
   CHECK(root.key_marks[1] == std::pair<int, int>{2, 1});
-  CHECK(as_integer(doc, count, "count") == 3);
-  CHECK(as_double(doc, *root.find("ratio"), "ratio") == 1000.0);
-  CHECK(as_integer(doc, *root.find("ratio"), "ratio") == 1000);
-  CHECK(as_bool(doc, *root.find("flag"), "flag"));
+  CHECK(Value(doc, count, "count").integer() == 3);
+  CHECK(Value(doc, *root.find("ratio"), "ratio").number() == 1000.0);
+  CHECK(Value(doc, *root.find("ratio"), "ratio").integer() == 1000);
+  CHECK(Value(doc, *root.find("flag"), "flag").boolean());
   CHECK(root.find("quoted")->quoted);
-  CHECK(as_string(doc, *root.find("quoted"), "quoted") == "42");
+  CHECK(Value(doc, *root.find("quoted"), "quoted").text() == "42");
   CHECK(root.find("none")->kind == DocKind::kNull);
   // An empty value is placed at its key rather than at the next line.
   CHECK(root.find("empty")->kind == DocKind::kNull);
@@ -265,9 +265,9 @@ TEST_CASE("parse_yaml reads plain and quoted scalars with positions", "[io][yaml
   CHECK(list.items[1].line == 10);
   CHECK(list.items[1].column == 5);
   CHECK(list.items[1].items[1].column == 11);
-  CHECK(as_points(doc, list, "list") == std::vector<Vec2>{{0, 1}, {2.5, -3}});
-  CHECK(is_number(*root.find("inf")));
-  CHECK(as_integer(doc, *root.find("hex"), "hex") == 31);
+  CHECK(Value(doc, list, "list").points() == std::vector<Vec2>{{0, 1}, {2.5, -3}});
+  CHECK(Value(doc, *root.find("inf"), "").is_number());
+  CHECK(Value(doc, *root.find("hex"), "hex").integer() == 31);
   CHECK(root.find("block")->quoted);  // block scalars are strings
   CHECK(root.find("block")->text == "7\n");
   // Columns count characters: "été: [" puts '[' in column 6.
@@ -290,8 +290,8 @@ TEST_CASE("parse_yaml handles empty documents, anchors and merge keys", "[io][ya
   const DocNode& robot = *doc.root.find("robot");
   REQUIRE(robot.members.size() == 2);
   CHECK(robot.find("<<") == nullptr);
-  CHECK(as_double(doc, *robot.find("size"), "robot.size") == 3.0);
-  CHECK(as_double(doc, *robot.find("speed"), "robot.speed") == 1.5);
+  CHECK(Value(doc, *robot.find("size"), "robot.size").number() == 3.0);
+  CHECK(Value(doc, *robot.find("speed"), "robot.speed").number() == 1.5);
   CHECK(robot.key_marks.size() == robot.members.size());
   const DocNode& copy = *doc.root.find("copy");
   CHECK(copy.kind == DocKind::kObject);
@@ -337,42 +337,42 @@ TEST_CASE("conversions name the key and what was expected", "[io][doc]") {
   auto at = [&](const std::string& k) -> const DocNode& { return *r.find(k); };
 
   const InputError count =
-      error_of([&] { as_integer(doc, at("count"), "robots.count", 1, INT64_MAX); });
+      error_of([&] { Value(doc, at("count"), "robots.count").integer(1, INT64_MAX); });
   CHECK(std::string(count.what()) ==
         "worlds/x.yaml:2:10: 'robots.count': expected an integer >= 1, got \"abc\"");
-  check_error(error_of([&] { as_integer(doc, at("zero"), "robots.zero", 1, 10); }), "worlds/x.yaml",
+  check_error(error_of([&] { Value(doc, at("zero"), "robots.zero").integer(1, 10); }), "worlds/x.yaml",
               3, 9, "robots.zero", "expected an integer in [1, 10], got 0");
-  check_error(error_of([&] { as_integer(doc, at("half"), "robots.half"); }), "worlds/x.yaml", 4, 9,
+  check_error(error_of([&] { Value(doc, at("half"), "robots.half").integer(); }), "worlds/x.yaml", 4, 9,
               "robots.half", "expected an integer, got 1.5");
-  check_error(error_of([&] { as_double(doc, at("quoted"), "robots.quoted"); }), "worlds/x.yaml", 5,
+  check_error(error_of([&] { Value(doc, at("quoted"), "robots.quoted").number(); }), "worlds/x.yaml", 5,
               11, "robots.quoted", "expected a number, got \"3\" (quoted");
-  check_error(error_of([&] { as_integer(doc, at("quoted"), "robots.quoted"); }), "worlds/x.yaml", 5,
+  check_error(error_of([&] { Value(doc, at("quoted"), "robots.quoted").integer(); }), "worlds/x.yaml", 5,
               11, "robots.quoted", "quoted");
-  check_error(error_of([&] { as_bool(doc, at("yes"), "robots.yes"); }), "worlds/x.yaml", 6, 8,
+  check_error(error_of([&] { Value(doc, at("yes"), "robots.yes").boolean(); }), "worlds/x.yaml", 6, 8,
               "robots.yes", "expected true or false, got \"yes\"");
-  check_error(error_of([&] { as_double(doc, at("nan"), "robots.nan"); }), "worlds/x.yaml", 7, 8,
+  check_error(error_of([&] { Value(doc, at("nan"), "robots.nan").number(); }), "worlds/x.yaml", 7, 8,
               "robots.nan", "not finite");
-  check_error(error_of([&] { as_double(doc, at("inf"), "robots.inf"); }), "worlds/x.yaml", 8, 8,
+  check_error(error_of([&] { Value(doc, at("inf"), "robots.inf").number(); }), "worlds/x.yaml", 8, 8,
               "robots.inf", "not finite");
-  check_error(error_of([&] { as_double(doc, at("neg"), "robots.neg", 0.0, 1.0); }), "worlds/x.yaml",
+  check_error(error_of([&] { Value(doc, at("neg"), "robots.neg").number({0.0, 1.0}); }), "worlds/x.yaml",
               9, 8, "robots.neg", "expected a number in [0, 1], got -1");
-  check_error(error_of([&] { as_uint64(doc, at("neg"), "robots.neg"); }), "worlds/x.yaml", 9, 8,
+  check_error(error_of([&] { Value(doc, at("neg"), "robots.neg").uint64(); }), "worlds/x.yaml", 9, 8,
               "robots.neg", "unsigned");
-  check_error(error_of([&] { as_integer(doc, at("big"), "robots.big"); }), "worlds/x.yaml", 10, 8,
+  check_error(error_of([&] { Value(doc, at("big"), "robots.big").integer(); }), "worlds/x.yaml", 10, 8,
               "robots.big", "out of range");
-  check_error(error_of([&] { as_point(doc, at("p3"), "robots.p3"); }), "worlds/x.yaml", 11, 7,
+  check_error(error_of([&] { Value(doc, at("p3"), "robots.p3").point(); }), "worlds/x.yaml", 11, 7,
               "robots.p3", "expected a point [x, y], got a list of 3 items");
-  check_error(error_of([&] { as_points(doc, at("pts"), "robots.pts"); }), "worlds/x.yaml", 12, 21,
+  check_error(error_of([&] { Value(doc, at("pts"), "robots.pts").points(); }), "worlds/x.yaml", 12, 21,
               "robots.pts[1][1]", "expected a number, got \"x\"");
-  check_error(error_of([&] { as_int_list(doc, at("ints"), "robots.ints"); }), "worlds/x.yaml", 13,
+  check_error(error_of([&] { Value(doc, at("ints"), "robots.ints").integers(); }), "worlds/x.yaml", 13,
               16, "robots.ints[2]", "expected an integer in [-2147483648, 2147483647]");
-  check_error(error_of([&] { as_string(doc, at("none"), "robots.none"); }), "worlds/x.yaml", 14, 3,
+  check_error(error_of([&] { Value(doc, at("none"), "robots.none").text(); }), "worlds/x.yaml", 14, 3,
               "robots.none", "expected a string, got null");
-  check_error(error_of([&] { as_double(doc, at("map"), "robots.map"); }), "worlds/x.yaml", 15, 8,
+  check_error(error_of([&] { Value(doc, at("map"), "robots.map").number(); }), "worlds/x.yaml", 15, 8,
               "robots.map", "expected a number, got a mapping");
-  check_error(error_of([&] { as_points(doc, at("count"), "robots.count"); }), "worlds/x.yaml", 2,
+  check_error(error_of([&] { Value(doc, at("count"), "robots.count").points(); }), "worlds/x.yaml", 2,
               10, "robots.count", "list of points");
-  check_error(error_of([&] { as_uint64(doc, at("big"), "robots.big"); }), "worlds/x.yaml", 10, 8,
+  check_error(error_of([&] { Value(doc, at("big"), "robots.big").uint64(); }), "worlds/x.yaml", 10, 8,
               "robots.big", "out of range");
 }
 
@@ -382,39 +382,39 @@ TEST_CASE("conversions accept what they should", "[io][doc]") {
       " \"u\": 12345678901234567890, \"l\": [4, -5], \"p\": [1, 2.5]}",
       "ok.json");
   auto at = [&](const std::string& k) -> const DocNode& { return *doc.root.find(k); };
-  CHECK(as_integer(doc, at("i"), "i") == 3);
-  CHECK(as_integer(doc, at("e"), "e") == 300);
-  CHECK(as_uint64(doc, at("e"), "e") == 300u);
-  CHECK(as_double(doc, at("f"), "f") == 0.25);
-  CHECK_FALSE(as_bool(doc, at("b"), "b"));
-  CHECK(as_string(doc, at("s"), "s") == "txt");
-  CHECK(as_string(doc, at("n"), "n") == "-7");
-  CHECK(as_string(doc, at("b"), "b") == "false");
-  CHECK(as_integer(doc, at("n"), "n", -10, 0) == -7);
-  CHECK(as_uint64(doc, at("u"), "u") == 12345678901234567890ULL);
-  CHECK(as_int_list(doc, at("l"), "l") == std::vector<int>{4, -5});
-  CHECK(as_point(doc, at("p"), "p") == Vec2{1.0, 2.5});
-  CHECK(is_number(at("n")));
-  CHECK_FALSE(is_number(at("s")));
-  CHECK(is_bool(at("b")));
+  CHECK(Value(doc, at("i"), "i").integer() == 3);
+  CHECK(Value(doc, at("e"), "e").integer() == 300);
+  CHECK(Value(doc, at("e"), "e").uint64() == 300u);
+  CHECK(Value(doc, at("f"), "f").number() == 0.25);
+  CHECK_FALSE(Value(doc, at("b"), "b").boolean());
+  CHECK(Value(doc, at("s"), "s").text() == "txt");
+  CHECK(Value(doc, at("n"), "n").text() == "-7");
+  CHECK(Value(doc, at("b"), "b").text() == "false");
+  CHECK(Value(doc, at("n"), "n").integer(-10, 0) == -7);
+  CHECK(Value(doc, at("u"), "u").uint64() == 12345678901234567890ULL);
+  CHECK(Value(doc, at("l"), "l").integers() == std::vector<int>{4, -5});
+  CHECK(Value(doc, at("p"), "p").point() == Vec2{1.0, 2.5});
+  CHECK(Value(doc, at("n"), "").is_number());
+  CHECK_FALSE(Value(doc, at("s"), "").is_number());
+  CHECK(Value(doc, at("b"), "").is_bool());
 
   // A quoted JSON string is never a number, and a JSON string "true" is not a boolean.
   const Document q = parse_json("{\"x\": \"1.5\", \"t\": \"true\"}", "q.json");
-  check_error(error_of([&] { as_double(q, *q.root.find("x"), "x"); }), "q.json", 1, 7, "x",
+  check_error(error_of([&] { Value(q, *q.root.find("x"), "x").number(); }), "q.json", 1, 7, "x",
               "quoted");
-  check_error(error_of([&] { as_bool(q, *q.root.find("t"), "t"); }), "q.json", 1, 19, "t",
+  check_error(error_of([&] { Value(q, *q.root.find("t"), "t").boolean(); }), "q.json", 1, 19, "t",
               "expected true or false");
 
   const Document y =
       parse_yaml("a: +12\nb: 0o17\nc: -2.5E-1\nd: TRUE\ne: False\nf: .5\n", "y.yaml");
   auto yat = [&](const std::string& k) -> const DocNode& { return *y.root.find(k); };
-  CHECK(as_integer(y, yat("a"), "a") == 12);
-  CHECK(as_integer(y, yat("b"), "b") == 15);
-  CHECK(as_double(y, yat("c"), "c") == -0.25);
-  CHECK(as_bool(y, yat("d"), "d"));
-  CHECK_FALSE(as_bool(y, yat("e"), "e"));
-  CHECK(as_double(y, yat("f"), "f") == 0.5);
-  check_error(error_of([&] { as_uint64(y, yat("a"), "a"); }), "y.yaml", 1, 4, "a", "no sign");
+  CHECK(Value(y, yat("a"), "a").integer() == 12);
+  CHECK(Value(y, yat("b"), "b").integer() == 15);
+  CHECK(Value(y, yat("c"), "c").number() == -0.25);
+  CHECK(Value(y, yat("d"), "d").boolean());
+  CHECK_FALSE(Value(y, yat("e"), "e").boolean());
+  CHECK(Value(y, yat("f"), "f").number() == 0.5);
+  check_error(error_of([&] { Value(y, yat("a"), "a").uint64(); }), "y.yaml", 1, 4, "a", "no sign");
 }
 
 TEST_CASE("Fields reads required, optional and unknown keys", "[io][fields]") {
@@ -609,7 +609,7 @@ TEST_CASE("load_json_file and load_yaml_file name the file in errors", "[io][fil
   const Document world = load_yaml_file(yaml_path);
   CHECK(world.file == yaml_path);
   const DocNode& count = *world.root.find("robots")->find("count");
-  CHECK(as_integer(world, count, "robots.count", 1, 100) == 2);
+  CHECK(Value(world, count, "robots.count").integer(1, 100) == 2);
   CHECK(location(world, count, "robots.count").line == 2);
   check_error(error_of([&] { load_yaml_file((dir.path / "none.yaml").string()); }),
               (dir.path / "none.yaml").string(), 0, 0, "", "cannot read file");

@@ -61,11 +61,14 @@ std::string with_line(const std::string& prefix, const std::string& line) {
 }
 
 // Loads `yaml`, expects an InputError, and checks its location and message.
+// The world's own rules fail in load_world, the sampled scenario's (points inside the workspace,
+// distinct goals, zones) in sample_world: either way at the world key's line and column.
 void require_error(const std::string& yaml, int line, int column, const std::string& key,
                    const std::string& text) {
   INFO(yaml);
   try {
-    load_text(yaml);
+    const Document doc = parse_yaml(yaml, "inline.yaml");
+    sample_world(doc, load_world(doc), 1);
     FAIL("expected an InputError");
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -165,7 +168,8 @@ TEST_CASE("world yaml: explicit goals are honoured by the sampler", "[io][world]
 
 TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][world]") {
   SECTION("capacity < 1") {
-    require_error(with_line("capacity:", "capacity: 0"), 6, 11, "capacity", "integer >= 1");
+    require_error(with_line("capacity:", "capacity: 0"), 6, 11, "capacity",
+                  "expected an integer in [1, 1000000000], got 0");
   }
   SECTION("capacity not an integer") {
     require_error(with_line("capacity:", "capacity: 2.5"), 6, 11, "capacity", "integer");
@@ -238,7 +242,7 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
   SECTION("repeated explicit goals") {
     require_error(
         with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 1]]}"), 5,
-        58, "goals.positions[2]", "repeats goals.positions[0]");
+        58, "goals.positions[2]", "point (1, 1) repeats goal 0");
   }
   SECTION("explicit list and count disagree") {
     require_error(
@@ -345,6 +349,16 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[
   SECTION("a non-convex zone polygon") {
     require_error(kValid + "zones: [{polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}]\n",
                   9, 19, "zones[0].polygon", "convex");
+  }
+  SECTION("an explicit goal in no zone") {
+    require_error(with_line("goals:", "goals: {placement: explicit, positions: [[10, 10], [90, 70]]}") +
+                      "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]], robots: [0, 1, 2, 3]}]\n",
+                  5, 52, "goals.positions[1]", "point (90, 70) lies in no zone");
+  }
+  SECTION("a drawn goal in no zone is the zones' fault, named with its seed and point") {
+    // 30 goals drawn around 3 centres: some land outside the one strip of a zone.
+    require_error(kValid + "zones: [{polygon: [[40, 0], [60, 0], [60, 80], [40, 80]]}]\n", 9, 8,
+                  "zones", "(seed 1): point (");
   }
   SECTION("a grid of 0 columns") {
     require_error(kValid + "zones: {grid: [0, 2]}\n", 9, 15, "zones.grid", "two integers >= 1");

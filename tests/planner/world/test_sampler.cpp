@@ -322,7 +322,7 @@ TEST_CASE("sampler: a distribution that cannot reach the workspace fails instead
   REQUIRE_THROWS_AS(sample_scenario(w, 1), InputError);
 }
 
-TEST_CASE("sampler: unusable worlds throw InputError naming the key", "[world][sampler]") {
+TEST_CASE("sampler: unusable worlds throw InputError naming the world key", "[world][sampler]") {
   auto key_of = [](const World& w) {
     try {
       sample_scenario(w, 1);
@@ -360,10 +360,10 @@ TEST_CASE("sampler: unusable worlds throw InputError naming the key", "[world][s
   w = good;
   w.robots.placement = Placement::kExplicit;
   w.robots.positions = {{1, 1}, {200, 2}};
-  REQUIRE(key_of(w) == "robots[1]");
+  REQUIRE(key_of(w) == "robots.positions[1]");  // the world key the scenario's robots[1] came from
   w = good;
   w.depot.position = {-1, 50};
-  REQUIRE(key_of(w) == "depot");
+  REQUIRE(key_of(w) == "depot.position");
   w = good;
   w.capacity = 0;
   REQUIRE(key_of(w) == "capacity");
