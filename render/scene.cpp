@@ -45,8 +45,6 @@ std::pair<int, double> bracket(const std::vector<sim::PoseSample>& poses, double
   return {i, span > 0.0 ? (t - poses[i].t) / span : 0.0};
 }
 
-Vec2 lerp(Vec2 a, Vec2 b, double f) { return a + f * (b - a); }
-
 Vec2 robot_position(const sim::SimLog& log, int robot, double t) {
   const auto [i, f] = bracket(log.poses, t);
   if (f == 0.0) return log.poses[i].pos[robot];
@@ -99,7 +97,7 @@ FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLo
     const double next = i + 1 < static_cast<int>(cache.fleet_odometry.size())
                             ? cache.fleet_odometry[i + 1]
                             : cache.fleet_odometry[i];
-    s.fleet_distance = cache.fleet_odometry[i] + f * (next - cache.fleet_odometry[i]);
+    s.fleet_distance = lerp(cache.fleet_odometry[i], next, f);
   }
   for (const sim::SimEvent& e : log.events) {
     const int n = static_cast<int>(e.packages.size());

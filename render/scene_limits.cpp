@@ -125,7 +125,7 @@ void limits_state_at(const Scenario& scenario, const sim::SimLog& log, const Sce
         const auto& odo = cache.robot_odometry;
         const double next =
             pose + 1 < static_cast<int>(odo.size()) ? odo[pose + 1][m] : odo[pose][m];
-        used = cache.odometry_scale[m] * (odo[pose][m] + f * (next - odo[pose][m]));
+        used = cache.odometry_scale[m] * lerp(odo[pose][m], next, f);
       }
       state->exhausted[m] = cache.exhausted_at[m] <= t;
       const double left = state->exhausted[m] ? 0.0 : 1.0 - used / scenario.range[m];

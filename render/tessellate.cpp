@@ -14,11 +14,6 @@ constexpr double kPad = 0.5;
 // Mitres of polygon fringes are at most this many half-widths long (very sharp corners).
 constexpr double kMaxMitre = 4.0;
 
-Vec2 normalized(Vec2 v) {
-  const double n = norm(v);
-  return n > 0.0 ? (1.0 / n) * v : Vec2{0.0, 0.0};
-}
-Vec2 perpendicular(Vec2 d) { return {-d.y, d.x}; }
 
 // Drops points within a pixel of the last one kept and points on a straight run (within a
 // quarter pixel): trails sampled at 2 Hz have thousands, and each point costs two triangles.

@@ -25,7 +25,7 @@ TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed)
   out.land_time = leg.begin + length / speed;
   const double progress = std::clamp(speed * (t0 + dt - leg.begin), 0.0, length);
   out.lands = progress >= length;
-  const Vec2 target = out.lands ? leg.to : leg.from + (progress / length) * (leg.to - leg.from);
+  const Vec2 target = out.lands ? leg.to : lerp(leg.from, leg.to, progress / length);
   out.velocity = (1.0 / dt) * (target - p);
   const double cap = kSpeedMargin * speed;
   if (const double v = std::sqrt(dot(out.velocity, out.velocity)); v > cap) {

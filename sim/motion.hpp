@@ -3,20 +3,11 @@
 // the scenario's speed, optional acceleration limit, and simple local avoidance for runs with
 // robot-robot collisions on.
 
-#include <cmath>
 #include <vector>
 
 #include "planner/core/vec2.hpp"
 
 namespace relayfleet::sim {
-
-/// |a - b| in m, as sqrt(dx^2 + dy^2): std::hypot guards against overflow that metre-scale
-/// coordinates never reach, and costs several times more in the per-step loop.
-inline double fast_distance(Vec2 a, Vec2 b) {
-  const double dx = a.x - b.x;
-  const double dy = a.y - b.y;
-  return std::sqrt(dx * dx + dy * dy);
-}
 
 struct TravelStep {
   Vec2 velocity;           // m/s, command for the step

@@ -70,7 +70,7 @@ PoseSample Recorder::sample_at(double t, const PoseWindow& w) const {
   for (int r = 0; r < robots_; ++r) {
     const Vec2 a = (*w.before)[r];
     const Vec2 b = (*w.after)[r];
-    s.pos[r] = f >= 1.0 ? b : a + f * (b - a);
+    s.pos[r] = f >= 1.0 ? b : lerp(a, b, f);
   }
   s.load = *w.loads;
   // Undo the load changes that happen after t.

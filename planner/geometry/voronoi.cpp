@@ -20,11 +20,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // close to a clipping line counts as on it: below this the coordinates are rounding noise.
 constexpr double kMergeTolerance = 1e-12;
 
-double squared_distance(Vec2 a, Vec2 b) {
-  const Vec2 d = a - b;
-  return d.x * d.x + d.y * d.y;
-}
-
 // Uniform grid of point ids, stored CSR: ids of grid cell c are ids[cell_start[c]..[c + 1]).
 // GeneratorIndex keeps its own copy of the arrays, so the search code reads them through spans.
 struct GridShape {

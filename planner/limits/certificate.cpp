@@ -17,7 +17,7 @@ double LimitCertificate::handoff_share() const {
 double RangeBudget::share() const { return needed > 0.0 ? carriable / needed : 1.0; }
 
 RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
-  const auto from_depot = [&](Vec2 p) { return std::hypot(p.x - s.depot.x, p.y - s.depot.y); };
+  const auto from_depot = [&](Vec2 p) { return distance(p, s.depot); };
   RangeBudget b;
   double reach = 0.0;  // R, m
   for (const Vec2& g : s.goals) {

@@ -10,8 +10,6 @@
 namespace relayfleet::limits {
 namespace {
 
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
 std::string ids_text(const std::vector<int>& ids) {
   std::string out;
   for (std::size_t i = 0; i < ids.size() && i < 8; ++i) out += (i ? ", " : "") + std::to_string(ids[i]);
@@ -31,7 +29,7 @@ std::vector<Vec2> clip_half_plane(const std::vector<Vec2>& poly, Vec2 a, Vec2 b)
     if (sp >= 0) out.push_back(p);
     if ((sp >= 0) != (sq >= 0)) {
       const double t = sp / (sp - sq);
-      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+      out.push_back(lerp(p, q, t));
     }
   }
   return out;
@@ -169,7 +167,7 @@ std::vector<SharedEdge> shared_edges(const std::vector<Zone>& zones, double min_
       SharedEdge found{static_cast<int>(a), static_cast<int>(b), {}, {}};
       for (std::size_t i = 0; i < pa.size(); ++i) {
         const Vec2 u = pa[i], v = pa[(i + 1) % pa.size()];
-        const double len = std::hypot(v.x - u.x, v.y - u.y);
+        const double len = distance(v, u);
         if (len <= 0.0) continue;
         const Vec2 d{(v.x - u.x) / len, (v.y - u.y) / len};
         const double tol = 1e-9 * std::max(1.0, len);
@@ -177,13 +175,13 @@ std::vector<SharedEdge> shared_edges(const std::vector<Zone>& zones, double min_
           const Vec2 s0 = pb[j], s1 = pb[(j + 1) % pb.size()];
           // Collinear: both ends of b's edge on a's edge line.
           if (std::abs(cross(u, v, s0)) / len > tol || std::abs(cross(u, v, s1)) / len > tol) continue;
-          const double t0 = (s0.x - u.x) * d.x + (s0.y - u.y) * d.y;
-          const double t1 = (s1.x - u.x) * d.x + (s1.y - u.y) * d.y;
+          const double t0 = dot(s0 - u, d);
+          const double t1 = dot(s1 - u, d);
           const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(len, std::max(t0, t1));
           if (hi - lo > std::max(min_length, best)) {
             best = hi - lo;
-            found.p = {u.x + lo * d.x, u.y + lo * d.y};
-            found.q = {u.x + hi * d.x, u.y + hi * d.y};
+            found.p = u + lo * d;
+            found.q = u + hi * d;
           }
         }
       }

@@ -171,7 +171,7 @@ class Rescue {
         return true;
       }
       if (mover < 0 || progress <= 1e-6 * std::max(1.0, rest)) return false;
-      const Vec2 h = at + (progress / rest) * (g - at);
+      const Vec2 h = lerp(at, g, progress / rest);
       legs->push_back({mover, at, h, false});
       used[mover] = 1;
       left[mover] -= distance(end[mover], at) + progress;

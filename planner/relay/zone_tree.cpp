@@ -31,13 +31,6 @@ struct Tree {
   std::vector<limits::SharedEdge> edges; // every shared edge between zones with robots
 };
 
-Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
 // Dijkstra over zones with robots from the zones holding the depot; a zone is entered where the
 // shared edge is nearest its parent's anchor.
 Tree build_tree(const Scenario& s, const std::vector<Zone>& zones) {

@@ -52,10 +52,7 @@ Vec2 geometric_relay_point(const geometry::SharedBoundary& b, const std::vector<
   // argmin over the segment of max(|q - p_i|, |q - p_j|): on the bisector both distances are
   // equal and grow away from the midpoint of p_i p_j, whose projection (clamped) is the answer.
   const Vec2 mid = 0.5 * (generators[b.i] + generators[b.j]);
-  const Vec2 ab = b.b - b.a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0.0 ? std::clamp(dot(mid - b.a, ab) / len2, 0.0, 1.0) : 0.0;
-  return b.a + t * ab;
+  return closest_on_segment(mid, b.a, b.b);
 }
 
 Structure build_structure(const Scenario& s, Variant variant, const VcstParams& p) {

@@ -31,12 +31,12 @@ TEST_CASE("neighbour grid: finds every robot within reach, in increasing index",
         CHECK(std::is_sorted(near.begin(), near.end()));
         CHECK(std::adjacent_find(near.begin(), near.end()) == near.end());
         for (int i = 0; i < n; ++i) {
-          if (sim::fast_distance(p[i], at) <= reach) {
+          if (fast_distance(p[i], at) <= reach) {
             CHECK(std::binary_search(near.begin(), near.end(), i));
           }
         }
         // Nothing farther than the two cells across (twice the reach each way).
-        for (int i : near) CHECK(sim::fast_distance(p[i], at) <= 4.0 * reach * 1.5);
+        for (int i : near) CHECK(fast_distance(p[i], at) <= 4.0 * reach * 1.5);
       }
     }
   }
