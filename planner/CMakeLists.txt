@@ -12,6 +12,7 @@ add_library(relayfleet_planner STATIC
   limits/breaches.cpp
   limits/trim.cpp
   limits/certificate.cpp
+  geometry/clip.cpp
   geometry/polygon.cpp
   geometry/segment_search.cpp
   world/sampler.cpp

@@ -20,6 +20,7 @@ add_executable(relayfleet_tests
   planner/methods/test_limits.cpp
   planner/methods/test_budget.cpp
   planner/core/test_scenario.cpp
+  planner/geometry/test_clip.cpp
   planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "planner/geometry/clip.hpp"
 #include "planner/geometry/polygon.hpp"
 
 namespace relayfleet::geometry {
@@ -160,40 +161,18 @@ void remove_duplicate_vertices(VoronoiCell& cell, double tol) {
   }
 }
 
-// Sutherland–Hodgman step: the part of `in` on p's side of the bisector of p and q, with the
-// new edge labelled `label`, written to `out`. Returns false (and leaves `out` alone) when the
-// bisector does not cut `in`, the common case, so the caller can skip a copy.
+// The part of `in` on p's side of the bisector of p and q, with the new edge labelled `label`,
+// written to `out`. Returns false (and leaves `out` alone) when the bisector does not cut `in`,
+// the common case, so the caller can skip a copy. A vertex within tol of the bisector counts as
+// inside, and the repeats that makes are merged here with their labels.
 bool clip_by_bisector(const VoronoiCell& in, Vec2 p, Vec2 q, int label, double tol,
-                      std::vector<double>& side, VoronoiCell& out) {
+                      VoronoiCell& out) {
   // The midpoint form a·(x - m) <= 0 is the half-plane a·x <= (|q|^2 - |p|^2) / 2 without the
   // cancellation that form suffers far from the origin.
-  const Vec2 a = q - p;
-  const Vec2 mid = 0.5 * (p + q);
-  const double eps = tol * norm(a);
-  const std::size_t n = in.polygon.size();
-  side.resize(n);
-  bool any_out = false;
-  for (std::size_t k = 0; k < n; ++k) {
-    side[k] = dot(a, in.polygon[k] - mid);
-    any_out = any_out || side[k] > eps;
-  }
-  if (!any_out) return false;
-  out.polygon.clear();
-  out.edge_neighbor.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t k1 = (k + 1) % n;
-    const bool in_k = side[k] <= eps;
-    const bool in_k1 = side[k1] <= eps;
-    if (in_k) {
-      out.polygon.push_back(in.polygon[k]);
-      out.edge_neighbor.push_back(in.edge_neighbor[k]);
-    }
-    if (in_k == in_k1) continue;
-    // Clamped: a vertex within eps of the line counts as inside, which can push t past [0, 1].
-    const double t = std::clamp(side[k] / (side[k] - side[k1]), 0.0, 1.0);
-    out.polygon.push_back(in.polygon[k] + t * (in.polygon[k1] - in.polygon[k]));
-    // Leaving the half-plane starts the new edge; entering it resumes the old edge k.
-    out.edge_neighbor.push_back(in_k ? label : in.edge_neighbor[k]);
+  const HalfPlane nearer_p{q - p, 0.5 * (p + q)};
+  if (!clip_half_plane(in.polygon, in.edge_neighbor, nearer_p, {tol, OnLine::kInside}, label,
+                       out.polygon, out.edge_neighbor)) {
+    return false;
   }
   remove_duplicate_vertices(out, tol);
   return true;
@@ -220,7 +199,6 @@ class CellBuilder {
   const VoronoiCell& workspace_;
   double tol_;
   std::vector<std::pair<double, int>> queue_;  // min-heap of (squared distance m^2, id)
-  std::vector<double> side_;
   VoronoiCell scratch_;
 };
 
@@ -250,7 +228,7 @@ VoronoiCell CellBuilder::build(int i) {
       const auto [d2, j] = queue_.back();
       queue_.pop_back();
       if (d2 > stop2) return cell;
-      if (clip_by_bisector(cell, p, generators_[j], j, tol_, side_, scratch_)) {
+      if (clip_by_bisector(cell, p, generators_[j], j, tol_, scratch_)) {
         std::swap(cell, scratch_);
         stop2 = 4.0 * max_squared_distance(cell.polygon, p) * (1.0 + 1e-9);
         if (cell.polygon.empty()) break;

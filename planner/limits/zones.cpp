@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 
+#include "planner/geometry/clip.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
 
@@ -19,22 +20,6 @@ std::string ids_text(const std::vector<int>& ids) {
 
 std::string zone_key(std::size_t z) { return "zones[" + std::to_string(z) + "]"; }
 
-// Keeps the part of the convex polygon on the left of the directed line a -> b.
-std::vector<Vec2> clip_half_plane(const std::vector<Vec2>& poly, Vec2 a, Vec2 b) {
-  std::vector<Vec2> out;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 p = poly[i], q = poly[(i + 1) % n];
-    const double sp = cross(a, b, p), sq = cross(a, b, q);
-    if (sp >= 0) out.push_back(p);
-    if ((sp >= 0) != (sq >= 0)) {
-      const double t = sp / (sp - sq);
-      out.push_back(lerp(p, q, t));
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 double zone_tolerance(const Scenario& s) {
@@ -44,11 +29,7 @@ double zone_tolerance(const Scenario& s) {
 }
 
 std::vector<Vec2> clip_convex(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip) {
-  std::vector<Vec2> out = subject;
-  for (std::size_t i = 0; i < clip.size() && !out.empty(); ++i) {
-    out = clip_half_plane(out, clip[i], clip[(i + 1) % clip.size()]);
-  }
-  return out;
+  return geometry::clip_convex(subject, clip, {0.0, geometry::OnLine::kInside});
 }
 
 std::vector<Zone> voronoi_zones(const std::vector<Vec2>& robots, const std::vector<Vec2>& workspace) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "planner/geometry/clip.hpp"
 #include "planner/geometry/polygon.hpp"
 
 namespace relayfleet::relay {
@@ -84,17 +85,9 @@ std::vector<Zone> power_zones(const Scenario& s, const RobotGroups& groups,
     for (std::size_t j = 0; j < n && !cell.empty(); ++j) {
       if (j == i) continue;
       const Vec2 pj = groups.sites[j];
-      // Keep x with 2 (pj - pi) . x <= |pj|^2 - |pi|^2 - wj + wi.
-      const Vec2 nrm = 2.0 * (pj - pi);
-      const double c = dot(pj, pj) - dot(pi, pi) - w[j] + w[i];
-      std::vector<Vec2> out;
-      for (std::size_t q = 0; q < cell.size(); ++q) {
-        const Vec2 a = cell[q], b = cell[(q + 1) % cell.size()];
-        const double fa = dot(nrm, a) - c, fb = dot(nrm, b) - c;
-        if (fa <= 0.0) out.push_back(a);
-        if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
-      }
-      cell = std::move(out);
+      // Keep x with 2 (pj - pi) . x <= |pj|^2 - |pi|^2 - wj + wi; a vertex on that line stays.
+      const geometry::HalfPlane nearer_i{2.0 * (pj - pi), {}, dot(pj, pj) - dot(pi, pi) - w[j] + w[i]};
+      cell = geometry::clip_half_plane(cell, nearer_i, {0.0, geometry::OnLine::kBoundary});
     }
     if (cell.size() < 3 || std::abs(geometry::signed_area2(cell)) <= 1e-12) continue;
     zones.push_back({cell, groups.robots[i]});
