@@ -11,6 +11,7 @@ add_executable(relayfleet_tests
   planner/world/test_sampler.cpp
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
+  planner/limits/test_zones.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
   planner/baselines/test_hungarian.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <queue>
 
-#include "planner/geometry/clip.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
 
@@ -26,10 +25,6 @@ double zone_tolerance(const Scenario& s) {
   if (s.workspace.size() < 3) return 1e-9;
   const auto box = geometry::bounding_box(s.workspace);
   return 1e-9 * std::max({1.0, box.hi.x - box.lo.x, box.hi.y - box.lo.y});
-}
-
-std::vector<Vec2> clip_convex(const std::vector<Vec2>& subject, const std::vector<Vec2>& clip) {
-  return geometry::clip_convex(subject, clip, {0.0, geometry::OnLine::kInside});
 }
 
 std::vector<Zone> voronoi_zones(const std::vector<Vec2>& robots, const std::vector<Vec2>& workspace) {
