@@ -13,9 +13,9 @@ HalfPlane left_of(Vec2 a, Vec2 b) {
   return {{d.y, -d.x}, a};
 }
 
-bool clip_half_plane(std::span<const Vec2> in, std::span<const int> in_labels,
-                     const HalfPlane& h, const ClipRule& rule, int cut_label,
-                     std::vector<Vec2>& out, std::vector<int>& out_labels) {
+bool clip_half_plane(std::span<const Vec2> in, std::span<const int> in_labels, const HalfPlane& h,
+                     const ClipRule& rule, int cut_label, std::vector<Vec2>& out,
+                     std::vector<int>& out_labels) {
   assert(in_labels.empty() || in_labels.size() == in.size());
   const double eps = rule.tolerance > 0.0 ? rule.tolerance * norm(h.normal) : 0.0;
   const std::size_t n = in.size();

@@ -48,9 +48,9 @@ struct ClipRule {
 /// labels follow their edges into `out_labels` and the new edge along the line gets
 /// `cut_label`. Returns false, leaving out and out_labels alone, when no vertex lies outside
 /// (the polygon is unchanged: callers skip a copy). An empty `out` means nothing is left.
-bool clip_half_plane(std::span<const Vec2> in, std::span<const int> in_labels,
-                     const HalfPlane& h, const ClipRule& rule, int cut_label,
-                     std::vector<Vec2>& out, std::vector<int>& out_labels);
+bool clip_half_plane(std::span<const Vec2> in, std::span<const int> in_labels, const HalfPlane& h,
+                     const ClipRule& rule, int cut_label, std::vector<Vec2>& out,
+                     std::vector<int>& out_labels);
 
 /// The part of the convex `polygon` inside `h`.
 std::vector<Vec2> clip_half_plane(const std::vector<Vec2>& polygon, const HalfPlane& h,

@@ -86,7 +86,8 @@ std::vector<Zone> power_zones(const Scenario& s, const RobotGroups& groups,
       if (j == i) continue;
       const Vec2 pj = groups.sites[j];
       // Keep x with 2 (pj - pi) . x <= |pj|^2 - |pi|^2 - wj + wi; a vertex on that line stays.
-      const geometry::HalfPlane nearer_i{2.0 * (pj - pi), {}, dot(pj, pj) - dot(pi, pi) - w[j] + w[i]};
+      const geometry::HalfPlane nearer_i{2.0 * (pj - pi), {},
+                                         dot(pj, pj) - dot(pi, pi) - w[j] + w[i]};
       cell = geometry::clip_half_plane(cell, nearer_i, {0.0, geometry::OnLine::kBoundary});
     }
     if (cell.size() < 3 || std::abs(geometry::signed_area2(cell)) <= 1e-12) continue;

@@ -45,7 +45,7 @@ TEST_CASE("clip: side_of and left_of measure from the origin along the normal", 
   CHECK(side_of(x_below_1, {0, 0}) == -2.0);  // |normal| = 2 times the distance
   CHECK(side_of(x_below_1, {1, -3}) == 0.0);
   CHECK(side_of({{0, 1}, {}, 3.0}, {7, 4}) == 1.0);  // y <= 3
-  const HalfPlane left = left_of({0, 0}, {1, 0});  // y >= 0
+  const HalfPlane left = left_of({0, 0}, {1, 0});    // y >= 0
   CHECK(side_of(left, {0.5, 1}) < 0.0);
   CHECK(side_of(left, {0.5, -1}) > 0.0);
   CHECK(side_of(left, {9, 0}) == 0.0);
@@ -59,8 +59,7 @@ TEST_CASE("clip: a square cut by one half-plane", "[geometry]") {
   }
 }
 
-TEST_CASE("clip: a square cut by three half-planes against hand-computed vertices",
-          "[geometry]") {
+TEST_CASE("clip: a square cut by three half-planes against hand-computed vertices", "[geometry]") {
   // [0, 4]^2 with x <= 3, then y <= 3, then x + y >= 1.
   std::vector<Vec2> p = square(4);
   p = clip_half_plane(p, {{1, 0}, {3, 0}});
@@ -75,8 +74,7 @@ TEST_CASE("clip: a square cut by three half-planes against hand-computed vertice
   require_same(q, {{1, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 1}});
 }
 
-TEST_CASE("clip: the tie rule decides whether a vertex on the line is cut against",
-          "[geometry]") {
+TEST_CASE("clip: the tie rule decides whether a vertex on the line is cut against", "[geometry]") {
   // x + y <= 2 through the corners (2, 0) and (0, 2) of [0, 2]^2; (2, 2) lies outside.
   const HalfPlane h{{1, 1}, {1, 1}};
   const std::vector<int> labels = {10, 11, 12, 13};  // bottom, right, top, left
