@@ -3,7 +3,7 @@
 // simulator steps it (sim/physics.hpp), or the straight-leg kinematics of the event-driven runs
 // (sim/kinematics.hpp). The executor reads positions and says when a robot starts and stops.
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::sim {
 

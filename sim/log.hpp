@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 #include "sim/config.hpp"
 
 namespace relayfleet::sim {

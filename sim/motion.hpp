@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::sim {
 

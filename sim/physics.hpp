@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 #include "sim/bodies.hpp"
 
 namespace relayfleet::sim {

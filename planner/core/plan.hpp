@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "planner/core/param_value.hpp"
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet {
 

@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::geometry {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "planner/core/error.hpp"
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::io {
 

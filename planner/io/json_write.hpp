@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/core/param_value.hpp"
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::io {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "planner/core/scenario.hpp"
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::world {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "planner/core/error.hpp"
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/io/cvrplib.hpp"
 #include "planner/io/text_file.hpp"

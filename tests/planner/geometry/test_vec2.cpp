@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 using namespace relayfleet;
 
