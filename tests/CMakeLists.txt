@@ -12,6 +12,7 @@ add_executable(relayfleet_tests
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
   planner/limits/test_reach.cpp
+  planner/limits/test_zones.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
   planner/baselines/test_hungarian.cpp
@@ -21,6 +22,8 @@ add_executable(relayfleet_tests
   planner/methods/test_limits.cpp
   planner/methods/test_budget.cpp
   planner/core/test_scenario.cpp
+  planner/geometry/test_clip.cpp
+  planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp
   planner/vcst/test_gmm_em.cpp

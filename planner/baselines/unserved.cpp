@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::baselines {
 namespace {

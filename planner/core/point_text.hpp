@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet {
 

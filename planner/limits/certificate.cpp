@@ -4,7 +4,7 @@
 #include <cassert>
 #include <numeric>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "planner/core/vec2.hpp"
+#include "planner/geometry/vec2.hpp"
 #include "planner/limits/zones.hpp"
 
 namespace relayfleet::limits {
