@@ -6,6 +6,7 @@
 #include <queue>
 
 #include "planner/core/point_text.hpp"
+#include "planner/geometry/clip.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
 
@@ -60,7 +61,7 @@ std::vector<Zone> grid_zones(const std::vector<Vec2>& workspace, int cols, int r
     for (int c = 0; c < cols; ++c) {
       const double x0 = box.lo.x + c * w, y0 = box.lo.y + r * h;
       const double x1 = c + 1 == cols ? box.hi.x : x0 + w, y1 = r + 1 == rows ? box.hi.y : y0 + h;
-      std::vector<Vec2> cell = clip_convex({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, ccw);
+      std::vector<Vec2> cell = geometry::clip_convex({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, ccw);
       if (cell.size() >= 3 && geometry::signed_area2(cell) > 1e-12 * w * h) zones.push_back({cell, {}});
     }
   }
@@ -185,7 +186,9 @@ std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
   // Zones may share edges, never area: the later of two overlapping polygons is at fault.
   for (std::size_t b = 1; b < s.zones.size(); ++b) {
     for (std::size_t a = 0; a < b; ++a) {
-      const auto overlap = clip_convex(s.zones[a].polygon, s.zones[b].polygon);
+      // Zone overlaps and grid cells take the clipper's default tie rule, OnLine::kBoundary, which
+      // never repeats a vertex, as a zone must not (geometry::is_convex).
+      const auto overlap = geometry::clip_convex(s.zones[a].polygon, s.zones[b].polygon);
       const double area = overlap.size() >= 3 ? 0.5 * geometry::signed_area2(overlap) : 0.0;
       const double smaller = 0.5 * std::min(geometry::signed_area2(s.zones[a].polygon),
                                             geometry::signed_area2(s.zones[b].polygon));

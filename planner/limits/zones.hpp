@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "planner/core/scenario.hpp"
-#include "planner/geometry/clip.hpp"
 #include "planner/world/world.hpp"
 
 namespace relayfleet::limits {
@@ -56,11 +55,6 @@ struct SharedEdge {
 
 /// Every shared edge longer than `min_length` (m), sorted by (a, b).
 std::vector<SharedEdge> shared_edges(const std::vector<Zone>& zones, double min_length);
-
-/// geometry's clipper (planner/io/limits_doc.cpp calls it by this name). Zone overlaps and grid
-/// cells take its default tie rule, OnLine::kBoundary, which never repeats a vertex, as a zone
-/// must not (geometry::is_convex).
-using geometry::clip_convex;
 
 /// Input problems of the zones, in the form of find_scenario_problems: a zone that is not
 /// convex or has no area, two zones whose interiors overlap, a depot or goal in no zone, a robot
