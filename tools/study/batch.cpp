@@ -222,7 +222,11 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
 
   // Rows need only the summary: pose samples are kept for the runs that are replayed only, so
   // memory stays flat however long the missions.
-  const PipelineOptions options{c.simulate, c.sections.sim, c.sections.check, false};
+  PipelineOptions options;
+  options.simulate = c.simulate;
+  options.sim = c.sections.sim;
+  options.check = c.sections.check;
+  options.keep_poses = false;
   BatchControl no_control;
   BatchControl& control = hooks.control ? *hooks.control : no_control;
   std::atomic<std::size_t> next{0};

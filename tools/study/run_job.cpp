@@ -86,7 +86,10 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
 
   render = render && config.sections.render.enabled;
   const render::RenderOptions& options = config.sections.render.options;
-  const PipelineOptions pipeline{true, config.sections.sim, config.sections.check};
+  PipelineOptions pipeline;
+  pipeline.simulate = true;
+  pipeline.sim = config.sections.sim;
+  pipeline.check = config.sections.check;
   for (const MethodRun& m : config.methods) {
     if (hooks.planning) hooks.planning(m.label);
     PipelineOptions options_of_method = pipeline;
