@@ -328,10 +328,13 @@ TEST_CASE("plan --time-limit bounds every searching method and the plan records 
   const std::string scenario = relayfleet::testing::temp_path("tl.json");
   REQUIRE(run_relayfleet("sample worlds/medium-balanced.yaml --seed 2 -o " + scenario).exit_code == 0);
   const std::string plan = relayfleet::testing::temp_path("tl-plan.json");
-  const Result r = run_relayfleet("plan " + scenario + " -m cvrp --time-limit 0.25 -o " + plan);
+  // A billion iterations without improvement cannot run out within 0.25 s on any machine: the
+  // time limit is what stops the search.
+  const Result r = run_relayfleet("plan " + scenario +
+                                  " -m cvrp --set iterations=1000000000 --time-limit 0.25 -o " + plan);
   REQUIRE(r.exit_code == 0);
   const std::string text = read_file(plan);
-  CHECK_THAT(text, Contains(R"("iterations":5000,"time_limit":0.25})"));  // the parameter
+  CHECK_THAT(text, Contains(R"("iterations":1000000000,"time_limit":0.25})"));  // the parameter
   CHECK_THAT(text, Contains(R"("budget": {"time_limit":0.25,"stopped":"time_limit"})"));
   CHECK_THAT(r.err, Contains("stopped at its 0.25 s time limit"));
   // Not a terminal: no progress line.
@@ -346,21 +349,23 @@ TEST_CASE("plan --time-limit bounds every searching method and the plan records 
   CHECK_THAT(bad.err, Contains("or auto, got soon"));
 }
 
-TEST_CASE("plan shows its progress on a terminal once it has taken 2 s", "[e2e][budget]") {
-  if (std::system("command -v script >/dev/null 2>&1") != 0) {
-    WARN("no `script` to give the plan a terminal: not checked");
-    return;
-  }
+TEST_CASE("plan shows its progress on a terminal once the quiet time is over", "[e2e][budget]") {
+  INFO("`script` (bsdutils, installed by tools/setup.sh) gives the plan a terminal");
+  REQUIRE(std::system("command -v script >/dev/null 2>&1") == 0);
   const std::string scenario = relayfleet::testing::temp_path("tty.json");
-  // 1,000 goals: far from converged after 2 s on any machine.
-  REQUIRE(run_relayfleet("sample worlds/scale/fulfilment-1000.yaml --seed 3 -o " + scenario).exit_code == 0);
+  REQUIRE(run_relayfleet("sample worlds/medium-balanced.yaml --seed 3 -o " + scenario).exit_code == 0);
   const std::string plan = relayfleet::testing::temp_path("tty-plan.json");
+  // RELAYFLEET_PROGRESS_AFTER=0 shows the line from the start instead of after 2 s, and a
+  // billion iterations without improvement keep the search going to its 1 s time limit on any
+  // machine, so the line is drawn (four times a second) while the search runs.
   // `script` runs the command with a terminal as its stdout and stderr.
-  const Result r = run_relayfleet("--version >/dev/null && script -qec \"'" + std::string(RELAYFLEET_BINARY) +
-                                  "' plan " + scenario + " -m cvrp --time-limit 3 -o " + plan + "\" /dev/null");
+  const Result r = run_relayfleet("--version >/dev/null && RELAYFLEET_PROGRESS_AFTER=0 script -qec \"'" +
+                                  std::string(RELAYFLEET_BINARY) + "' plan " + scenario +
+                                  " -m cvrp --set iterations=1000000000 --time-limit 1 -o " + plan +
+                                  "\" /dev/null");
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("cvrp: planning (route solver), best "));
   CHECK_THAT(r.out, Contains(" s left"));
   CHECK_THAT(r.out, Contains("\r\033[K"));  // redrawn in place
-  CHECK_THAT(r.out, Contains("stopped at its 3 s time limit"));
+  CHECK_THAT(r.out, Contains("stopped at its 1 s time limit"));
 }

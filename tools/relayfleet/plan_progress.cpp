@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <utility>
 
@@ -13,9 +14,19 @@ namespace {
 
 using study::fixed;
 
-constexpr double kQuietSeconds = 2.0;                             // quicker plans show nothing
-constexpr std::chrono::milliseconds kRedraw{250};                 // four redraws a second
+constexpr double kQuietSeconds = 2.0;              // s: quicker plans show nothing
+constexpr std::chrono::milliseconds kRedraw{250};  // four redraws a second
 constexpr const char* kClearLine = "\r\033[K";
+
+// s: RELAYFLEET_PROGRESS_AFTER when it is a number >= 0, else kQuietSeconds. The tests set it to
+// 0 so that the line shows however quickly the machine plans (docs/budgets.md).
+double quiet_seconds() {
+  const char* text = std::getenv("RELAYFLEET_PROGRESS_AFTER");
+  if (text == nullptr || *text == '\0') return kQuietSeconds;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  return *end == '\0' && seconds >= 0.0 ? seconds : kQuietSeconds;
+}
 
 }  // namespace
 
@@ -23,6 +34,7 @@ PlanProgress::PlanProgress(std::string label, double time_limit, bool enabled, s
     : label_(std::move(label)),
       unit_(std::move(unit)),
       time_limit_(time_limit),
+      quiet_seconds_(quiet_seconds()),
       start_(std::chrono::steady_clock::now()) {
   if (enabled) drawer_ = std::thread([this] { run(); });
 }
@@ -45,7 +57,7 @@ void PlanProgress::run() {
     SearchProgress p = latest_;
     p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     p.limit = time_limit_;
-    if (p.elapsed < kQuietSeconds) continue;
+    if (p.elapsed < quiet_seconds_) continue;
     drawn_ = true;
     std::cerr << kClearLine << progress_text(label_, p, unit_) << std::flush;
   }

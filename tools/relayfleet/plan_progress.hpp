@@ -2,7 +2,8 @@
 // Planning progress on a terminal: once a plan has taken 2 s, one line on stderr redrawn in place
 // four times a second with the time elapsed, the best cost the search has reported so far and,
 // under a time limit, the time left. Methods without a search show the time alone. Silent when
-// stderr is not a terminal.
+// stderr is not a terminal. The environment variable RELAYFLEET_PROGRESS_AFTER (s) replaces the
+// 2 s, so a test sees the line without needing a plan that takes 2 s.
 
 #include <chrono>
 #include <condition_variable>
@@ -43,6 +44,7 @@ class PlanProgress {
   const std::string label_;
   const std::string unit_;
   const double time_limit_;
+  const double quiet_seconds_;  // s of planning before the line shows
   const std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
   std::condition_variable wake_;
