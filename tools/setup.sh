@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
   libboost-dev catch2 libcli11-dev nlohmann-json3-dev
   ffmpeg parallel
+  bsdutils util-linux  # script and setpriv, which the CLI and batch tests run
   clang-14 libclang-rt-14-dev llvm-14 ccache
   python3 python3-numpy python3-scipy python3-matplotlib
 )

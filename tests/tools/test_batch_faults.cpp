@@ -222,12 +222,10 @@ TEST_CASE("batch: a folder that turns read-only stops with the file and the reas
   std::vector<std::string> as_user;
   if (::geteuid() == 0) {
     as_user = {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"};
-    if (sh("setpriv --reuid=65534 --regid=65534 --clear-groups " + kBin +
-           " --version >/dev/null 2>&1") != 0) {
-      WARN(
-          "skipped: running as root and cannot run the batch as an unprivileged user with setpriv");
-      return;
-    }
+    INFO("as root the batch must run as nobody: setpriv (util-linux, installed by "
+         "tools/setup.sh), and the binary reachable by that user");
+    REQUIRE(sh("setpriv --reuid=65534 --regid=65534 --clear-groups " + kBin +
+               " --version >/dev/null 2>&1") == 0);
   }
   const std::string dir = temp_path("readonly");
   const std::string out = dir + "/out", err = dir + "/err";
