@@ -17,7 +17,6 @@ add_executable(relayfleet_tests
   planner/baselines/test_cvrp_method.cpp
   planner/baselines/test_direct_limits.cpp
   planner/check/test_validator.cpp
-  planner/methods/test_limits.cpp
   planner/methods/test_budget.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_voronoi.cpp
@@ -50,7 +49,6 @@ add_executable(relayfleet_tests
   tools/test_batch_faults.cpp
   tools/test_sim_cli.cpp
   tools/test_study_config.cpp
-  tools/test_limits_worlds.cpp
   tools/test_cli.cpp
   tools/test_bad_inputs.cpp
   tools/bad_input_cases.cpp

@@ -1,7 +1,10 @@
-// The shipped worlds with operating limits (worlds/zoned-floors, long-haul, tight-battery,
-// deadline-rush; docs/worlds.md §4): they sample cleanly, round-trip through scenario JSON
-// version 2, and show the regimes their comments claim. Run with "[figures]" to print the
-// direct-reach figures docs/worlds.md quotes.
+// The operating limits on whole worlds (docs/worlds.md §4, docs/design.md §9). The shipped limit
+// worlds (zoned-floors, long-haul, tight-battery, deadline-rush) sample cleanly, round-trip
+// through scenario JSON version 2 and show the regimes their comments claim. On them and on a
+// yard with zones, ranges and a deadline, every method plans within the limits or is infeasible
+// with a reason and serves what it can within them, as the simulator confirms: the baselines plan
+// so, and run_method cuts the relay methods' plans to the limits. Run with "[figures]" to print
+// the direct-reach figures docs/worlds.md quotes.
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -13,16 +16,29 @@
 #include <string>
 #include <vector>
 
+#include "planner/check/validator.hpp"
 #include "planner/io/json_doc.hpp"
+#include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/world_yaml.hpp"
+#include "planner/limits/breaches.hpp"
 #include "planner/limits/certificate.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/methods/registry.hpp"
+#include "planner/vcst/vcst.hpp"
 #include "planner/world/world.hpp"
+#include "sim/check.hpp"
+#include "sim/simulate.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tools/study/pipeline.hpp"
 
 namespace relayfleet::limits {
 namespace {
+
+using Catch::Contains;
+using testing::hand_scenario;
+using testing::rectangle;
 
 constexpr std::uint64_t kFirstSeed = 1;
 constexpr std::uint64_t kLastSeed = 20;
@@ -68,6 +84,111 @@ std::string percent(double share) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * share);
   return buf;
+}
+
+// A 200 m x 100 m yard with the depot in the middle, 6 robots and 30 goals anywhere; ranges of
+// 250-600 m and a 500 s deadline; zones: none, a west and an east half (the depot on their shared
+// edge, so both halves' robots pick up there), or each robot's Voronoi cell.
+world::World limited_world(world::ZoneMode zones) {
+  world::World w;
+  w.name = "yard";
+  w.workspace = rectangle(200, 100);
+  w.depot = {world::Placement::kExplicit, {100, 50}};
+  w.robots.placement = world::Placement::kUniform;
+  w.robots.count = 6;
+  w.goals.placement = world::Placement::kUniform;
+  w.goals.count = 30;
+  w.capacity = 3;
+  w.speed = 1.5;
+  w.service_time = 2.0;
+  w.zones.mode = zones;
+  if (zones == world::ZoneMode::kGrid) {
+    w.zones.cols = 2;
+    w.zones.rows = 1;
+  }
+  w.range = {250, 600};
+  w.deadline = 500;
+  return w;
+}
+
+// The method's parameters with small search budgets: the sweeps check structure, not quality.
+methods::ParamValues quick_params(const methods::MethodInfo& m, ParamList given = {}) {
+  if (m.name == "cvrp") given.emplace_back("iterations", 200LL);
+  if (m.name == "relay") given.emplace_back("iterations", 50LL);
+  if (m.name == "gmm-lloyd") given.emplace_back("lloyd_samples", 1000LL);
+  std::vector<methods::ParamProblem> problems;
+  auto params = methods::resolve_params(m, given, &problems);
+  REQUIRE(problems.empty());
+  return params;
+}
+
+struct MethodCase {
+  std::string label;
+  const methods::MethodInfo* method;
+  methods::ParamValues params;
+  bool within;  // plans within the limits (a direct baseline or relay; else it only reports breaches)
+};
+
+// Every method; the direct baselines also with `return`.
+std::vector<MethodCase> method_cases() {
+  std::vector<MethodCase> out;
+  for (const std::string& name : methods::method_names()) {
+    const methods::MethodInfo* m = methods::find_method(name);
+    const bool direct = name == "hungarian" || name == "hungarian-batched" || name == "cvrp";
+    for (bool ret : {false, true}) {
+      if (ret && !direct) continue;
+      ParamList given;
+      if (direct) given.emplace_back("return", ret);
+      out.push_back({name + (ret ? " return" : ""), m, quick_params(*m, given),
+                     direct || name == "relay"});
+    }
+  }
+  return out;
+}
+
+std::string kinds_of(const sim::SimSummary& s) {
+  std::string out;
+  for (const auto& [k, n] : s.violation_kinds) out += k + "=" + std::to_string(n) + " ";
+  return out;
+}
+
+sim::SimConfig quick_sim() {
+  sim::SimConfig config;
+  config.dt = 0.25;
+  return config;
+}
+
+// The method's plan on a scenario with limits: ok within them, or infeasible with a reason;
+// either way it validates, breaks no limit, lists as unserved exactly what it does not deliver,
+// and simulates without a violation or a late delivery. Returns the plan's status.
+PlanStatus check_within_limits(const Scenario& s, const MethodCase& c) {
+  const Plan p = methods::run_method(*c.method, s, c.params);
+  INFO("status " << to_string(p.status) << ": " << p.reason);
+  CHECK(p.unserved == testing::undelivered(s, p));
+  for (const auto& v : check::validate_plan(s, p)) FAIL_CHECK(v.kind << ": " << v.message);
+  for (const auto& b : find_limit_breaches(s, p)) FAIL_CHECK(b.message);
+  if (p.status == PlanStatus::kOk) {
+    CHECK(p.unserved.empty());
+    CHECK(p.reason.empty());
+  } else {
+    CHECK(p.status == PlanStatus::kInfeasible);
+    CHECK_FALSE(p.reason.empty());
+    if (!c.within) {
+      // A relay method's plan was cut before its breaches, which the reason names first.
+      SearchClock clock(methods::time_limit_of(*c.method, s, c.params));
+      const auto breaches = find_limit_breaches(s, c.method->solve(s, c.params, clock));
+      REQUIRE_FALSE(breaches.empty());
+      CHECK_THAT(p.reason,
+                 Catch::StartsWith(breach_summary(breaches)) && Contains("packages unserved"));
+    }
+  }
+  const sim::SimLog log = sim::simulate(s, p, quick_sim());
+  INFO(kinds_of(log.summary));
+  CHECK(log.summary.violations == 0);
+  CHECK(log.summary.delivered == s.packages() - static_cast<int>(p.unserved.size()));
+  CHECK(log.summary.late == 0);
+  CHECK(sim::check_run(p, log.summary).passed);
+  return p.status;
 }
 
 }  // namespace
@@ -161,6 +282,124 @@ TEST_CASE("limit worlds: direct-reach figures over seeds 1-20", "[limits][world]
   CHECK(bay.hi < 0.5);
   for (const auto& [name, f] : budget) CHECK(f.lo > 1.2);  // no world is infeasible by its ranges
   CHECK(figures.at("deadline-rush").hi == 0.0);
+}
+
+TEST_CASE("limits: on a yard with limits every method's plan is within them or says why",
+          "[limits][methods][slow]") {
+  const auto cases = method_cases();
+  int ok = 0, infeasible = 0;
+  for (auto zones : {world::ZoneMode::kNone, world::ZoneMode::kGrid, world::ZoneMode::kVoronoi}) {
+    const world::World w = limited_world(zones);
+    for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
+      const Scenario s = world::sample_scenario(w, seed);
+      for (const MethodCase& c : cases) {
+        INFO("zones " << static_cast<int>(zones) << ", seed " << seed << ": " << c.label);
+        if (check_within_limits(s, c) == PlanStatus::kOk) {
+          ++ok;
+        } else {
+          ++infeasible;
+        }
+      }
+    }
+  }
+  // The sweep sees both outcomes.
+  CHECK(ok > 0);
+  CHECK(infeasible > 0);
+}
+
+TEST_CASE("limit worlds: every method's plan is within the limits or says why",
+          "[limits][methods][slow]") {
+  const auto cases = method_cases();
+  const auto files = testing::limit_world_files();
+  REQUIRE(files.size() == 4);
+  for (const std::string& file : files) {
+    const world::World w = io::load_world_file(file);
+    std::map<std::string, std::map<std::string, int>> status;  // method -> status -> count
+    for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
+      const Scenario s = world::sample_scenario(w, seed);
+      REQUIRE(s.has_limits());
+      for (const MethodCase& c : cases) {
+        INFO(w.name << " seed " << seed << ": " << c.label);
+        ++status[c.label][to_string(check_within_limits(s, c))];
+      }
+    }
+    for (const auto& [label, counts] : status) {
+      std::string line;
+      for (const auto& [st, n] : counts) line += st + " " + std::to_string(n) + "  ";
+      WARN(w.name << " " << label << ": " << line);
+    }
+  }
+}
+
+TEST_CASE("paper worlds in Voronoi zones: vcst-rcp keeps to its cells, cvrp says why it cannot",
+          "[limits][slow]") {
+  const methods::MethodInfo& rcp = *methods::find_method("vcst-rcp");
+  const methods::MethodInfo& cvrp = *methods::find_method("cvrp");
+  for (const std::string& file : testing::world_files()) {
+    world::World w = io::load_world_file(file);
+    w.zones.mode = world::ZoneMode::kVoronoi;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Scenario s = world::sample_scenario(w, seed);
+      INFO(w.name << " seed " << seed);
+      const Plan plan = methods::run_method(rcp, s, quick_params(rcp));
+      CHECK(plan.status == PlanStatus::kOk);
+      CHECK(check::validate_plan(s, plan).empty());
+      const sim::SimLog log = sim::simulate(s, plan, quick_sim());
+      INFO(kinds_of(log.summary));
+      CHECK(log.summary.violations == 0);
+      CHECK(log.summary.delivered == s.packages());
+      const Plan direct = methods::run_method(cvrp, s, quick_params(cvrp));
+      CHECK(direct.status == PlanStatus::kInfeasible);
+      CHECK_FALSE(direct.reason.empty());
+      CHECK_FALSE(direct.unserved.empty());
+    }
+  }
+}
+
+TEST_CASE("limits: vcst plans as without limits and reports its breaches", "[limits][vcst]") {
+  const Scenario limited = world::sample_scenario(limited_world(world::ZoneMode::kGrid), 3);
+  Scenario free = limited;
+  free.zone_kind = ZoneKind::kNone;
+  free.zones.clear();
+  free.range.clear();
+  free.deadline = kUnlimited;
+  for (auto variant : {vcst::Variant::kGeo, vcst::Variant::kRcp}) {
+    const Plan a = vcst::plan_vcst(free, variant, {});
+    Plan b = vcst::plan_vcst(limited, variant, {});
+    CHECK(a.status == PlanStatus::kOk);
+    const auto breaches = find_limit_breaches(limited, b);
+    REQUIRE_FALSE(breaches.empty());
+    CHECK(b.status == PlanStatus::kInfeasible);
+    CHECK(b.reason == breach_summary(breaches));
+    // The plan itself is the one made without limits.
+    b.status = a.status;
+    b.reason = a.reason;
+    CHECK(io::plan_to_json(a) == io::plan_to_json(b));
+  }
+}
+
+TEST_CASE("a scenario no method can serve is recorded as infeasible, not planned",
+          "[limits][study]") {
+  // Two halves; the east one holds a goal but no robot.
+  Scenario s = hand_scenario(rectangle(100, 40), {10, 20}, {{20, 20}, {80, 20}}, {{5, 5}}, 2);
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {50, 0}, {50, 40}, {0, 40}}, {0}},
+             {{{50, 0}, {100, 0}, {100, 40}, {50, 40}}, {}}};
+  REQUIRE(find_scenario_problems(s).empty());
+  const study::Trial trial = study::make_trial("hand", 0, s);
+  REQUIRE(trial.zone_problems.size() == 1);
+  CHECK_THAT(trial.zone_problems[0], Contains("zones[1]"));
+  study::MethodRun run{"cvrp", methods::find_method("cvrp"), {}};
+  run.params = methods::default_params(*run.method);
+  study::PipelineOptions options;
+  options.simulate = true;
+  const study::PipelineResult r = study::run_pipeline(trial, run, options);
+  CHECK(r.plan.status == PlanStatus::kInfeasible);
+  CHECK_THAT(r.plan.reason, Contains("zones[1] holds goals 1 but no robot"));
+  CHECK(r.plan.unserved == std::vector<int>{0, 1});
+  CHECK(r.plan_violations.empty());
+  CHECK(r.log.summary.undelivered == 2);
+  CHECK(r.passed());
 }
 
 }  // namespace relayfleet::limits

@@ -1,6 +1,7 @@
 // Cutting a plan to the operating limits (planner/limits/trim.hpp, docs/design.md §9): hand
-// plans that run out of range, deliver late or leave their zone, the relay methods on the limit
-// worlds, and a trimmed plan simulated and checked.
+// plans that run out of range, deliver late or leave their zone, run_method cutting a method
+// that ignores the limits, the relay methods on the limit worlds, and a trimmed plan simulated
+// and checked.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -172,6 +173,45 @@ TEST_CASE("trim: plans within their limits, or without any, are left as they are
   free_s.deadline = 64.0;
   CHECK_FALSE(limits::trim_to_limits(free_s, &a));
   CHECK(io::plan_to_json(a) == io::plan_to_json(free_p));
+}
+
+TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it infeasible",
+          "[limits][methods]") {
+  // A method that ignores the range: one robot drives 90 m on a 50 m range.
+  Scenario s = testing::hand_scenario(testing::rectangle(100, 20), {0, 10}, {{90, 10}}, {{0, 10}}, 1);
+  const methods::MethodInfo careless{"careless",
+                                     "straight to the goal, whatever the limits",
+                                     {},
+                                     [](const Scenario& sc, const methods::ParamValues&,
+                                        SearchClock&) {
+                                       schedule::TimelineBuilder b(0, sc.robots[0], sc.speed,
+                                                                   sc.service_time);
+                                       b.service(ActionKind::kPickup, {0});
+                                       b.travel(sc.goals[0]);
+                                       b.service(ActionKind::kDeliver, {0});
+                                       Plan p;
+                                       p.timelines.push_back(b.take());
+                                       p.predicted = schedule::predict(sc, p.timelines);
+                                       return p;
+                                     }};
+  const Plan free = methods::run_method(careless, s, methods::default_params(careless));
+  CHECK(free.status == PlanStatus::kOk);
+  CHECK(free.reason.empty());
+  s.range = {50};
+  SearchClock clock;
+  const Plan raw = careless.solve(s, methods::default_params(careless), clock);
+  const Plan p = methods::run_method(careless, s, methods::default_params(careless));
+  CHECK(p.status == PlanStatus::kInfeasible);
+  const std::string summary = limits::breach_summary(limits::find_limit_breaches(s, raw));
+  CHECK_THAT(p.reason, Catch::StartsWith(summary));
+  CHECK_THAT(p.reason, Contains("robot 0") && Contains("range of 50.00 m") &&
+                           Contains("leaves 1 of 1 packages unserved"));
+  // The robot would run out on its way with the package on board: the plan is cut before that
+  // travel, and the package stays at the depot.
+  CHECK(p.unserved == std::vector<int>{0});
+  CHECK(p.timelines[0].actions.empty());
+  CHECK(limits::find_limit_breaches(s, p).empty());
+  CHECK(check::validate_plan(s, p).empty());
 }
 
 TEST_CASE("trim: vcst-rcp on the limit worlds plans within the limits", "[limits][trim]") {
