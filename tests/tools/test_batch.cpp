@@ -5,13 +5,12 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
+#include "tests/support/process.hpp"
 #include "tests/support/scenarios.hpp"
 
 using Catch::Matchers::Contains;
@@ -29,20 +28,20 @@ int sh(const std::string& cmd) {
 
 std::string bin() { return RELAYFLEET_BINARY; }
 
-// Starts the batch in the background, kills it with SIGKILL after `ms` milliseconds.
-void run_and_kill(const std::string& out, int ms) {
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::chdir(RELAYFLEET_SOURCE_DIR);
-    ::execl(bin().c_str(), bin().c_str(), "batch", "configs/quick.yaml", "-o", out.c_str(),
-            "--threads", "2", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+int rows_of(const std::string& out) {
+  const std::string text = read_file(out + "/results.jsonl");
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Starts the batch in the background and kills it with SIGKILL once its journal holds `rows`
+// rows (earlier runs' rows included), wherever it is then: the moments follow the batch's
+// progress, not the clock, so the kills land at the same stages of the study on any machine.
+void run_and_kill(const std::string& out, int rows) {
+  const pid_t pid = relayfleet::testing::spawn(
+      {bin(), "batch", "configs/quick.yaml", "-o", out, "--threads", "2"}, "/dev/null");
+  relayfleet::testing::wait_until([&] { return rows_of(out) >= rows; });
   ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  relayfleet::testing::wait_exit(pid);
 }
 
 }  // namespace
@@ -54,9 +53,9 @@ TEST_CASE("batch: kill -9 at any moment, resume, and get the uninterrupted table
   CHECK(std::count(reference.begin(), reference.end(), '\n') == 1 + 2 * 4 * 5);
 
   const std::string resumed = relayfleet::testing::temp_path("resumed");
-  for (int ms : {150, 400, 700, 1100, 1600}) run_and_kill(resumed, ms);
-  const std::string journal = read_file(resumed + "/results.jsonl");
-  INFO("rows journaled before the final resume: " << std::count(journal.begin(), journal.end(), '\n'));
+  // At the start, then after 3, 10, 19 and 31 of the 40 rows.
+  for (int rows : {0, 3, 10, 19, 31}) run_and_kill(resumed, rows);
+  INFO("rows journaled before the final resume: " << rows_of(resumed));
   REQUIRE(sh(bin() + " batch configs/quick.yaml -o " + resumed + " --threads 2 2>/dev/null") == 0);
   CHECK(drop_csv_columns(read_file(resumed + "/results.csv"), {"planner_seconds"}) == reference);
   const std::string rows = read_file(resumed + "/results.jsonl");
