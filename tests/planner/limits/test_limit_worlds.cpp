@@ -126,7 +126,7 @@ struct MethodCase {
   std::string label;
   const methods::MethodInfo* method;
   methods::ParamValues params;
-  bool within;  // plans within the limits (a direct baseline or relay; else it only reports breaches)
+  bool within;  // plans within the limits (a direct baseline or relay); else it reports breaches
 };
 
 // Every method; the direct baselines also with `return`.
@@ -139,8 +139,8 @@ std::vector<MethodCase> method_cases() {
       if (ret && !direct) continue;
       ParamList given;
       if (direct) given.emplace_back("return", ret);
-      out.push_back({name + (ret ? " return" : ""), m, quick_params(*m, given),
-                     direct || name == "relay"});
+      out.push_back(
+          {name + (ret ? " return" : ""), m, quick_params(*m, given), direct || name == "relay"});
     }
   }
   return out;
