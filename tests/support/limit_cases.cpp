@@ -88,4 +88,13 @@ LimitCase zone_detour(int detours) {
   return c;
 }
 
+Scenario split_zones() {
+  Scenario s = hand_scenario(rectangle(100, 20), {10, 10}, {{20, 5}, {70, 10}, {40, 15}, {90, 10}},
+                             {{5, 5}, {30, 18}, {80, 10}}, 2);
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {50, 0}, {50, 20}, {0, 20}}, {0, 1}},
+             {{{50, 0}, {100, 0}, {100, 20}, {50, 20}}, {2}}};
+  return s;
+}
+
 }  // namespace relayfleet::testing

@@ -46,4 +46,9 @@ LimitCase direct_trip();
 /// each detour leaves its zone by 10 m.
 LimitCase zone_detour(int detours);
 
+/// A 100 x 20 m rectangle split into zones at x = 50: robots 0 (5, 5) and 1 (30, 18) share the
+/// depot's zone 0 with goals 0 (20, 5) and 2 (40, 15); robot 2 (80, 10) has zone 1 with goals
+/// 1 (70, 10) and 3 (90, 10). Capacity 2.
+Scenario split_zones();
+
 }  // namespace relayfleet::testing

@@ -10,6 +10,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/check/validator.hpp"
 #include "planner/limits/breaches.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -144,11 +145,7 @@ TEST_CASE("direct limits: a deadline exactly met is ok, one too early is not",
 TEST_CASE("direct limits: the depot zone's robots serve only their own zone's goals",
           "[limits][baselines]") {
   // Two zones split at x = 50; robots 0 and 1 share the depot's zone, robot 2 has the other.
-  Scenario s = hand_scenario(rectangle(100, 20), {10, 10}, {{20, 5}, {70, 10}, {40, 15}, {90, 10}},
-                             {{5, 5}, {30, 18}, {80, 10}}, 2);
-  s.zone_kind = ZoneKind::kPolygons;
-  s.zones = {{{{0, 0}, {50, 0}, {50, 20}, {0, 20}}, {0, 1}},
-             {{{50, 0}, {100, 0}, {100, 20}, {50, 20}}, {2}}};
+  const Scenario s = relayfleet::testing::split_zones();
   REQUIRE(find_scenario_problems(s).empty());
   for (const auto& m : direct_methods()) {
     for (bool ret : {false, true}) {

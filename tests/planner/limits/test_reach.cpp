@@ -8,6 +8,7 @@
 #include "planner/limits/certificate.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/world/world.hpp"
+#include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -124,11 +125,7 @@ TEST_CASE("reach: a deadline no robot with the range can meet, and one met exact
 TEST_CASE("reach: a goal outside every zone that holds the depot needs a handoff",
           "[limits][bounds]") {
   // Two zones split at x = 50; robots 0 and 1 share the depot's zone, robot 2 has the other.
-  Scenario s = hand_scenario(rectangle(100, 20), {10, 10}, {{20, 5}, {70, 10}, {40, 15}, {90, 10}},
-                             {{5, 5}, {30, 18}, {80, 10}}, 2);
-  s.zone_kind = ZoneKind::kPolygons;
-  s.zones = {{{{0, 0}, {50, 0}, {50, 20}, {0, 20}}, {0, 1}},
-             {{{50, 0}, {100, 0}, {100, 20}, {50, 20}}, {2}}};
+  const Scenario s = relayfleet::testing::split_zones();
   REQUIRE(find_scenario_problems(s).empty());
   CHECK(limits::may_serve(s, 0, 0));
   CHECK(limits::may_serve(s, 1, 2));

@@ -193,7 +193,8 @@ TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it i
                                        p.timelines.push_back(b.take());
                                        p.predicted = schedule::predict(sc, p.timelines);
                                        return p;
-                                     }};
+                                     },
+                                     "docs/design.md"};
   const Plan free = methods::run_method(careless, s, methods::default_params(careless));
   CHECK(free.status == PlanStatus::kOk);
   CHECK(free.reason.empty());

@@ -40,6 +40,6 @@ TEST_CASE("zones: overlapping zones are found, zones sharing an edge are not", "
   s.zones[1].polygon = {{1, 0}, {4, 0}, {4, 2}, {1, 2}};
   const auto problems = limits::find_zone_problems(s);
   REQUIRE(problems.size() == 1);
-  CHECK(problems[0].key == "zones[1]");
-  CHECK(problems[0].message.find("2.000000 m^2 in common") != std::string::npos);
+  CHECK(problems[0].key == "zones[1].polygon");
+  CHECK(problems[0].message.find("overlaps zones[0] (2 m^2 in common)") != std::string::npos);
 }
