@@ -277,7 +277,10 @@ TEST_CASE("every command in README.md and docs/*.md is one the doc test can run"
              std::regex_search(resolve_options(d.text), std::regex(r.pattern));
     }));
   }
-  for (const auto& [page, text] : kFreshFrom) {
+  for (const auto& fresh : kFreshFrom) {
+    // (clang 14 cannot capture a structured binding in a lambda.)
+    const std::string& page = fresh.first;
+    const std::string& text = fresh.second;
     INFO("fresh mirror from '" << text << "' of " << page);
     CHECK(std::any_of(lines.begin(), lines.end(),
                       [&](const DocLine& d) { return d.page == page && d.text == text; }));
