@@ -5,6 +5,8 @@
 #include <tuple>
 #include <utility>
 
+#include "planner/geometry/vec2.hpp"
+
 namespace relayfleet::cvrp {
 namespace {
 
@@ -52,8 +54,6 @@ Grid build_grid(const CvrpProblem& problem) {
   return grid;
 }
 
-double euclidean(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
 }  // namespace
 
 std::vector<std::vector<int>> nearest_customers(const CvrpProblem& problem, int k) {
@@ -78,7 +78,7 @@ std::vector<std::vector<int>> nearest_customers(const CvrpProblem& problem, int 
             const int cell = row * grid.cols + col;
             for (int m = grid.start[cell]; m < grid.start[cell + 1]; ++m) {
               const int o = grid.members[m];
-              if (o != c) found.emplace_back(euclidean(p, problem.coordinates[o]), o);
+              if (o != c) found.emplace_back(distance(p, problem.coordinates[o]), o);
             }
           }
           if (ring == 0) break;
