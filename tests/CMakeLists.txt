@@ -58,6 +58,7 @@ add_executable(relayfleet_tests
   tools/test_report.cpp
   tools/test_determinism.cpp
   tools/test_doc_commands.cpp
+  tools/test_tutorial.cpp
   tools/test_record.cpp
   support/limit_cases.cpp
   support/process.cpp

@@ -33,16 +33,20 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
   auto add = [&](std::string key, std::string message) {
     problems.push_back({std::move(key), std::move(message)});
   };
-  if (s.capacity < 1) add("capacity", "expected an integer >= 1, got " + std::to_string(s.capacity));
-  if (!(s.speed > 0.0) || !std::isfinite(s.speed)) add("speed", "expected a finite number > 0 (m/s)");
+  if (s.capacity < 1)
+    add("capacity", "expected an integer >= 1, got " + std::to_string(s.capacity));
+  if (!(s.speed > 0.0) || !std::isfinite(s.speed))
+    add("speed", "expected a finite number > 0 (m/s)");
   if (!(s.service_time >= 0.0) || !std::isfinite(s.service_time)) {
     add("service_time", "expected a finite number >= 0 (s)");
   }
   if (s.robots.empty()) add("robots", "expected at least one robot");
 
   bool workspace_ok = std::all_of(s.workspace.begin(), s.workspace.end(), finite);
-  if (!workspace_ok || !geometry::is_convex(s.workspace)) {
-    add("workspace", "expected a convex polygon of at least 3 distinct vertices with positive area");
+  if (!workspace_ok) {
+    add("workspace", "expected finite coordinates");
+  } else if (const std::string problem = workspace_problem(s.workspace); !problem.empty()) {
+    add("workspace", problem);
     workspace_ok = false;
   }
   const auto ccw = workspace_ok ? geometry::counter_clockwise(s.workspace) : std::vector<Vec2>{};
@@ -81,12 +85,14 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
 
   // Operating limits (docs/design.md §9).
   if (!s.range.empty() && s.range.size() != s.robots.size()) {
-    add("range", "expected one number for the fleet or one per robot (" + std::to_string(s.robots.size()) +
-                     "), got a list of " + std::to_string(s.range.size()));
+    add("range", "expected one number for the fleet or one per robot (" +
+                     std::to_string(s.robots.size()) + "), got a list of " +
+                     std::to_string(s.range.size()));
   } else {
     for (std::size_t i = 0; i < s.range.size(); ++i) {
       if (!(s.range[i] > 0.0) || !std::isfinite(s.range[i])) {
-        add(s.range.size() == 1 ? "range" : indexed("range", i), "expected a finite number > 0 (m)");
+        add(s.range.size() == 1 ? "range" : indexed("range", i),
+            "expected a finite number > 0 (m)");
       }
     }
   }
@@ -95,6 +101,17 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
     for (ScenarioProblem& p : limits::find_zone_problems(s)) problems.push_back(std::move(p));
   }
   return problems;
+}
+
+std::string workspace_problem(const std::vector<Vec2>& workspace) {
+  const std::string problem = geometry::convexity_problem(workspace);
+  if (problem.empty()) return "";
+  return "expected a convex polygon, but " + problem +
+         ". relayfleet plans in one convex workspace with nothing inside it; for a floor of "
+         "another shape (an L, a U, rooms off a corridor), give a convex polygon around it as the "
+         "workspace, split the floor into convex 'zones' so that every robot stays on floor it "
+         "may cross (packages change robots at shared edges), and place goals on the floor with "
+         "'placement: explicit' (docs/worlds.md, \"Operating limits\")";
 }
 
 }  // namespace relayfleet

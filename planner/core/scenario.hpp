@@ -62,4 +62,9 @@ struct ScenarioProblem {
 /// starts (docs/design.md §9). Empty when the scenario is usable.
 std::vector<ScenarioProblem> find_scenario_problems(const Scenario& scenario);
 
+/// Why `workspace` cannot be one ("expected a convex polygon: it turns the other way at vertex 3
+/// (5, 5) ..."), with what relayfleet supports instead, or "" when it is fine. Every reader of a
+/// workspace (world YAML, scenario JSON, the sampler) refuses with this text.
+std::string workspace_problem(const std::vector<Vec2>& workspace);
+
 }  // namespace relayfleet

@@ -1,6 +1,7 @@
 #pragma once
 // Convex polygon predicates for the workspace (docs/design.md §1).
 
+#include <string>
 #include <vector>
 
 #include "planner/geometry/vec2.hpp"
@@ -13,6 +14,10 @@ double signed_area2(const std::vector<Vec2>& polygon);
 /// True when the polygon has at least 3 vertices, positive area, no repeated consecutive
 /// vertices and turns the same way at every vertex (collinear vertices allowed).
 bool is_convex(const std::vector<Vec2>& polygon);
+
+/// Why `polygon` is not convex in is_convex's sense, in words for an error message ("it turns
+/// the other way at vertex 3 (5, 5)"; vertices counted from 0 as written), or "" when it is.
+std::string convexity_problem(const std::vector<Vec2>& polygon);
 
 /// The polygon in counter-clockwise order (reversed when it was clockwise).
 std::vector<Vec2> counter_clockwise(std::vector<Vec2> polygon);

@@ -85,10 +85,8 @@ Region load_workspace(const Document& doc, const DocNode& node) {
     require_count_at_most(doc, *polygon, f.path_of("polygon"), kMaxPolygonVertices, "vertices");
     vertices = f.points("polygon");
     require_extent(doc, *polygon, f.path_of("polygon"), vertices);
-    if (!geometry::is_convex(vertices)) {
-      fail(doc, *polygon, f.path_of("polygon"),
-           "expected a convex polygon: at least 3 distinct vertices, positive area, every turn "
-           "the same way (clockwise or counter-clockwise)");
+    if (const std::string problem = workspace_problem(vertices); !problem.empty()) {
+      fail(doc, *polygon, f.path_of("polygon"), problem);
     }
   }
   Region region;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "planner/core/error.hpp"
+#include "planner/core/scenario.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/world/world.hpp"
@@ -207,9 +208,8 @@ Vec2 round_to_mm(Vec2 p) {
 }
 
 Scenario sample_scenario(const World& world, std::uint64_t seed) {
-  if (!geometry::is_convex(world.workspace)) {
-    fail(world, "workspace",
-         "expected a convex polygon of at least 3 distinct vertices with positive area");
+  if (const std::string problem = workspace_problem(world.workspace); !problem.empty()) {
+    fail(world, "workspace", problem);
   }
   check_spec(world, world.robots, "robots");
   check_spec(world, world.goals, "goals");

@@ -64,6 +64,16 @@ TEST_CASE("convexity accepts either orientation and collinear vertices", "[geome
   CHECK(geometry::is_convex({{0, 0}, {0, 10}, {10, 10}, {10, 0}}));
   CHECK(geometry::is_convex({{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}}));
   CHECK_FALSE(geometry::is_convex({{0, 0}, {10, 10}, {10, 0}, {0, 10}}));  // bow tie
+  CHECK(geometry::convexity_problem({{0, 0}, {10, 0}, {10, 10}}).empty());
+  CHECK(geometry::convexity_problem({{0, 0}, {10, 0}}) ==
+        "it has 2 vertices, at least 3 are needed");
+  CHECK(geometry::convexity_problem({{0, 0}, {10, 0}, {10, 0}, {0, 10}}) ==
+        "vertex 2 (10, 0) repeats the one before it");
+  CHECK(geometry::convexity_problem({{0, 0}, {5, 0}, {10, 0}}) ==
+        "its area is zero (every vertex on one line)");
+  // An L: the corner at (5, 5) turns against the others.
+  CHECK(geometry::convexity_problem({{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}}) ==
+        "it turns the other way at vertex 3 (5, 5) (a reflex corner: the polygon is not convex)");
   const auto ccw = geometry::counter_clockwise({{0, 0}, {0, 10}, {10, 10}, {10, 0}});
   CHECK(geometry::signed_area2(ccw) > 0);
   CHECK(geometry::convex_contains(ccw, {10, 5}));

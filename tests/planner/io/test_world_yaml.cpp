@@ -208,7 +208,12 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
     require_error(
         with_line("workspace:",
                   "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
-        2, 22, "workspace.polygon", "convex");
+        2, 22, "workspace.polygon", "turns the other way at vertex 2 (50, 10)");
+    // The refusal says what is supported instead of the shape given.
+    require_error(
+        with_line("workspace:",
+                  "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
+        2, 22, "workspace.polygon", "split the floor into convex 'zones'");
   }
   SECTION("a degenerate workspace") {
     require_error(with_line("workspace:", "workspace: {polygon: [[0, 0], [50, 0], [100, 0]]}"), 2,
@@ -307,9 +312,10 @@ TEST_CASE("world yaml: operating limits load in every form", "[io][world][limits
   CHECK(grid.zones.mode == world::ZoneMode::kGrid);
   CHECK(grid.zones.cols == 3);
   CHECK(grid.zones.rows == 2);
-  const world::World polygons = load_text(
-      kValid + "zones:\n  - {polygon: [[0, 0], [50, 0], [50, 80], [0, 80]]}\n"
-               "  - {polygon: [[100, 0], [100, 80], [50, 80], [50, 0]]}\n");  // clockwise
+  const world::World polygons =
+      load_text(kValid +
+                "zones:\n  - {polygon: [[0, 0], [50, 0], [50, 80], [0, 80]]}\n"
+                "  - {polygon: [[100, 0], [100, 80], [50, 80], [50, 0]]}\n");  // clockwise
   REQUIRE(polygons.zones.polygons.size() == 2);
   CHECK_FALSE(polygons.zones.robots_listed);
   CHECK(geometry::signed_area2(polygons.zones.polygons[1].polygon) > 0.0);  // stored ccw
@@ -333,17 +339,21 @@ TEST_CASE("world yaml: operating limits load in every form", "[io][world][limits
   CHECK(s.robots == unlimited.robots);
 }
 
-TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[io][world][limits]") {
+TEST_CASE("world yaml: bad operating limits name file, line, column and key",
+          "[io][world][limits]") {
   // kValid has 8 lines; each limit is appended as line 9.
   SECTION("a negative range") { require_error(kValid + "range: -5\n", 9, 8, "range", "> 0"); }
-  SECTION("a non-numeric range") { require_error(kValid + "range: far\n", 9, 8, "range", "a number"); }
+  SECTION("a non-numeric range") {
+    require_error(kValid + "range: far\n", 9, 8, "range", "a number");
+  }
   SECTION("max below min") {
     require_error(kValid + "range: {min: 500, max: 100}\n", 9, 24, "range.max", "max >= min");
   }
   SECTION("a deadline of 0") { require_error(kValid + "deadline: 0\n", 9, 11, "deadline", "> 0"); }
   SECTION("overlapping zone polygons") {
-    require_error(kValid + "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]]}, "
-                           "{polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]}]\n",
+    require_error(kValid +
+                      "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]]}, "
+                      "{polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]}]\n",
                   9, 68, "zones[1].polygon", "overlaps zones[0]");
   }
   SECTION("a non-convex zone polygon") {
@@ -351,9 +361,10 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[
                   9, 19, "zones[0].polygon", "convex");
   }
   SECTION("an explicit goal in no zone") {
-    require_error(with_line("goals:", "goals: {placement: explicit, positions: [[10, 10], [90, 70]]}") +
-                      "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]], robots: [0, 1, 2, 3]}]\n",
-                  5, 52, "goals.positions[1]", "point (90, 70) lies in no zone");
+    require_error(
+        with_line("goals:", "goals: {placement: explicit, positions: [[10, 10], [90, 70]]}") +
+            "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]], robots: [0, 1, 2, 3]}]\n",
+        5, 52, "goals.positions[1]", "point (90, 70) lies in no zone");
   }
   SECTION("a drawn goal in no zone is the zones' fault, named with its seed and point") {
     // 30 goals drawn around 3 centres: some land outside the one strip of a zone.
@@ -373,9 +384,10 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key", "[
 
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
-      "capacity-constrained", "deadline-rush", "large-distribution", "large-warehouse",
-      "long-haul",            "medium-balanced", "medium-high-capacity", "small-dense",
-      "small-sparse",         "tight-battery",   "zoned-floors"};
+      "capacity-constrained", "deadline-rush", "large-distribution",
+      "large-warehouse",      "long-haul",     "medium-balanced",
+      "medium-high-capacity", "small-dense",   "small-sparse",
+      "tight-battery",        "zoned-floors"};
   const auto files = shipped_world_files();
   std::vector<std::string> names;
   for (const std::string& file : files) {
