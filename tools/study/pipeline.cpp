@@ -82,7 +82,6 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.packages_per_km = p.packages_per_km;
   row.handoffs = p.handoffs;
   row.lower_bound = lb.lower_bound;
-  row.gap = lb.lower_bound > 0.0 ? (p.fleet_distance - lb.lower_bound) / lb.lower_bound : 0.0;
   row.planner_seconds = r.plan.planner_seconds;
   row.stopped = r.plan.budget.stopped;
   row.plan_violations = static_cast<int>(r.plan_violations.size());
@@ -98,6 +97,9 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
     row.sim_makespan = r.log.summary.makespan;
     row.check = r.passed() ? "pass" : "fail";
     row.violations += r.log.summary.violations;
+  }
+  if (is_ok_row(row)) {
+    row.gap = lb.lower_bound > 0.0 ? (p.fleet_distance - lb.lower_bound) / lb.lower_bound : 0.0;
   }
   return row;
 }

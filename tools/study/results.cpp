@@ -33,7 +33,7 @@ io::Json row_json(const ResultRow& r) {
   j["packages_per_km"] = r.packages_per_km;
   j["handoffs"] = r.handoffs;
   j["lower_bound"] = r.lower_bound;
-  j["gap"] = r.gap;
+  j["gap"] = r.gap ? io::Json(*r.gap) : io::Json(nullptr);
   j["planner_seconds"] = r.planner_seconds;
   j["stopped"] = r.stopped;
   j["plan_violations"] = r.plan_violations;
@@ -67,7 +67,9 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.packages_per_km = f.number("packages_per_km");
   r.handoffs = integer("handoffs");
   r.lower_bound = f.number("lower_bound");
-  r.gap = f.number("gap");
+  // null for a run that is not ok (a journal written before that rule has a number there, which
+  // is dropped below).
+  if (f.required("gap").kind != io::DocKind::kNull) r.gap = f.number("gap");
   r.planner_seconds = f.number("planner_seconds");
   f.read("stopped", &r.stopped);  // absent in journals written before budgets were recorded
   r.plan_violations = integer("plan_violations");
@@ -80,6 +82,7 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.unserved = integer("unserved");
   r.range_use = f.number("range_use");
   r.reason = f.text("reason");
+  if (!is_ok_row(r)) r.gap.reset();
   return r;
 }
 
@@ -106,12 +109,18 @@ const std::vector<std::string>& result_columns() {
   return kColumns;
 }
 
+bool is_ok_row(const ResultRow& r) {
+  return r.status == "ok" && r.unserved == 0 && r.delivered == r.packages &&
+         r.plan_violations == 0 && r.check != "fail";
+}
+
 std::string row_to_csv(const ResultRow& row) {
   const io::Json j = row_json(row);
   std::vector<std::string> fields;
   for (const std::string& key : result_columns()) {
     const io::Json& v = j.at(key);
-    fields.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+    // A value that is null (the gap of a run that is not ok) is an empty field.
+    fields.push_back(v.is_string() ? v.get<std::string>() : v.is_null() ? "" : v.dump());
   }
   return io::csv_record(fields);
 }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -25,7 +26,9 @@ struct ResultRow {
   double packages_per_km = 0.0;   // predicted
   int handoffs = 0;
   double lower_bound = 0.0;       // m
-  double gap = 0.0;               // (fleet_distance - lower_bound) / lower_bound
+  // (fleet_distance - lower_bound) / lower_bound (0 when the bound is 0) for an ok run; empty
+  // for any other, whose distance is not that of a solution (is_ok_row, docs/batch.md).
+  std::optional<double> gap;
   double planner_seconds = 0.0;   // s, wall clock (the only column that differs between runs,
                                   // but for rows whose search `stopped` on its time limit)
   std::string stopped;            // how the planner's budget ended (Plan::budget.stopped)
@@ -43,6 +46,13 @@ struct ResultRow {
 
   std::tuple<std::string, int, std::string> key() const { return {world, trial, method}; }
 };
+
+/// Whether a run is ok, the one rule by which `run` and the report rank plans and give a gap to
+/// the lower bound (docs/batch.md, "Which plans count"): the plan's status is ok, it serves and
+/// delivers every package, has no static violation and did not fail its check. Any other plan's
+/// distance is not that of a solution of its scenario. tools/report/stats.py applies the same
+/// rule to the columns of results.csv.
+bool is_ok_row(const ResultRow& row);
 
 /// An output that cannot be written (disk full, file too large, read-only or forbidden folder):
 /// what() names the file and the OS reason. Not bad input: the same command succeeds once the
@@ -83,7 +93,8 @@ class Journal {
 };
 
 /// Reads the rows of a results.jsonl (a trailing partial line is ignored); InputError naming
-/// file and line for anything else malformed.
+/// file and line for anything else malformed. A row that is not ok has no gap, also when an
+/// older journal recorded one.
 std::vector<ResultRow> read_journal(const std::string& path);
 /// read_journal on text already read; `file` names it in errors.
 std::vector<ResultRow> journal_from_text(const std::string& text, const std::string& file);

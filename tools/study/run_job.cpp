@@ -23,6 +23,7 @@ double pct(double a, double b) { return b != 0.0 ? 100.0 * (a - b) / b : 0.0; }
 // The comparison table; with operating limits it also shows deliveries, late packages and the
 // largest range use, so an infeasible plan reads as what it is.
 std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOutcome>& outcomes,
+                                                      const std::vector<MethodRun>& methods,
                                                       const Trial& trial) {
   const bounds::LowerBounds& lb = trial.bounds;
   const bool limits = trial.scenario.has_limits();
@@ -32,7 +33,9 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
       "valid", "check"};
   if (limits) header.insert(header.begin() + 2, {"delivered", "late", "range_use_pct"});
   std::vector<std::vector<std::string>> rows = {header};
-  for (const auto& o : outcomes) {
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const MethodOutcome& o = outcomes[i];
+    const bool ok = is_ok_row(make_row(trial, methods[i], o.run));
     const Predictions& p = o.run.plan.predicted;
     const auto& sum = o.run.log.summary;
     const std::size_t bad = o.run.plan_violations.size();
@@ -41,8 +44,9 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
         fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
         fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
         fixed(lb.lower_bound, 1),
-        // The bound is for plans that deliver everything: a partial plan has no gap to it.
-        o.run.plan.unserved.empty() ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
+        // The bound is for solutions: a plan that is not ok (partial, infeasible, failed its
+        // check) has no gap to it, as in the batch's table.
+        ok ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
         std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
         bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
         o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"};
@@ -110,7 +114,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
     for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
     render::render_comparison(s, panels, path("comparison.png"), options);
   }
-  job.comparison = comparison_rows(job.outcomes, job.trial);
+  job.comparison = comparison_rows(job.outcomes, config.methods, job.trial);
   std::string csv;
   for (const auto& row : job.comparison) csv += io::csv_record(row);
   io::write_file(path("comparison.csv"), csv);
