@@ -56,6 +56,8 @@ add_executable(relayfleet_tests
   tools/test_bad_inputs.cpp
   tools/bad_input_cases.cpp
   tools/test_report.cpp
+  tools/test_report_rules.cpp
+  tools/report_support.cpp
   tools/test_determinism.cpp
   tools/test_doc_commands.cpp
   tools/test_record.cpp

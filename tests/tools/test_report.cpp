@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tests/support/scenarios.hpp"
+#include "tests/tools/report_support.hpp"
 #include "tools/study/results.hpp"
 
 using Catch::Matchers::Contains;
@@ -20,45 +21,25 @@ namespace fs = std::filesystem;
 namespace {
 
 using relayfleet::study::ResultRow;
+using relayfleet::testing::num;
 using relayfleet::testing::read_file;
+using relayfleet::testing::read_table;
+using relayfleet::testing::report_on;
 
-int sh(const std::string& cmd) {
-  const int status = std::system(("cd '" RELAYFLEET_SOURCE_DIR "' && " + cmd).c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int sh(const std::string& cmd) { return relayfleet::testing::sh_in_source(cmd); }
 
-// One run of world "w" with 4 packages; the rest of the row as an ok, simulated, passed run.
+// One run of world "w" (report_row).
 ResultRow row(int trial, const std::string& method, const std::string& status, double distance,
               int delivered, double range_use, const std::string& check = "pass") {
-  ResultRow r;
-  r.world = "w";
-  r.trial = trial;
-  r.seed = 1 + static_cast<std::uint64_t>(trial);
-  r.method = method;
-  r.method_name = method;
-  r.packages = 4;
-  r.robots = 2;
-  r.status = status;
-  r.fleet_distance = distance;
-  r.makespan = 600.0 + 10.0 * trial;
-  r.packages_per_km = 1000.0 * delivered / distance;
-  r.lower_bound = 40.0;
-  r.gap = (distance - 40.0) / 40.0;
-  r.simulated = true;
-  r.sim_fleet_distance = distance;
-  r.sim_makespan = r.makespan;
-  r.check = check;
-  r.delivered = delivered;
-  r.unserved = 4 - delivered;
-  r.range_use = range_use;
-  if (status != "ok") r.reason = "robot 0 is planned beyond its range";
-  return r;
+  return relayfleet::testing::report_row("w", trial, method, status, distance, delivered,
+                                         range_use, check);
 }
 
 // The hand-made study. cvrp: ok, infeasible, ok, infeasible, delivering 4, 1, 4, 3 of 4
 // packages (delivered share (1 + 0.25 + 1 + 0.75) / 4 = 0.75), range use 0.5, 1.2, 0.7, 0.9
-// (mean 0.825, largest 1.2, over ok plans 0.6). relay: always ok, 90, 80, 60, 100 m against
-// cvrp's 100, 50, 80, 120 m; both ok in trials 0 and 2, with reductions 0.1 and 0.25.
+// (mean 0.825, largest 1.2, over ok plans 0.6). relay: status ok, 90, 80, 60, 100 m against
+// cvrp's 100, 50, 80, 120 m, but its check fails in trial 3, so its plan there is not ok; both
+// ok in trials 0 and 2, with reductions 0.1 and 0.25.
 std::vector<ResultRow> limits_rows() {
   std::vector<ResultRow> rows;
   const double hb[] = {120, 100, 90, 130}, cv[] = {100, 50, 80, 120}, rl[] = {90, 80, 60, 100};
@@ -83,48 +64,6 @@ std::vector<ResultRow> plain_rows() {
   return rows;
 }
 
-// Runs the script from the source tree on the rows; returns the report folder.
-std::string report_on(const std::string& name, const std::vector<ResultRow>& rows) {
-  const std::string dir = relayfleet::testing::temp_path(name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir + "/results.csv") << relayfleet::study::rows_to_csv(rows);
-  REQUIRE(sh("/usr/bin/python3 tools/report/report.py " + dir + "/results.csv -o " + dir +
-             "/report >/dev/null 2>&1") == 0);
-  return dir + "/report";
-}
-
-// The records of a small CSV without quoting, keyed by the values of the first `key` columns
-// joined with '/'; each record maps column name to value.
-std::map<std::string, std::map<std::string, std::string>> read_table(const std::string& path,
-                                                                     int key) {
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::vector<std::string> header;
-  std::map<std::string, std::map<std::string, std::string>> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (line.size() && line.back() == ',') cells.push_back("");
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::string k;
-    for (int i = 0; i < key; ++i) k += (i ? "/" : "") + cells[i];
-    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i)
-      out[k][header[i]] = cells[i];
-  }
-  return out;
-}
-
-double num(const std::map<std::string, std::string>& rec, const std::string& col) {
-  REQUIRE(rec.count(col));
-  return std::stod(rec.at(col));
-}
-
 }  // namespace
 
 TEST_CASE(
@@ -136,7 +75,7 @@ TEST_CASE(
   const auto& cvrp = lim.at("w/cvrp");
   CHECK(num(cvrp, "n") == 4);
   CHECK(num(cvrp, "ok") == 2);
-  CHECK(num(cvrp, "infeasible") == 2);
+  CHECK(num(cvrp, "not_ok") == 2);
   CHECK(num(cvrp, "delivered_share_mean") == Approx(0.75));
   CHECK(num(cvrp, "range_use_mean") == Approx(0.825));
   CHECK(num(cvrp, "range_use_max") == Approx(1.2));
@@ -146,11 +85,13 @@ TEST_CASE(
   CHECK(lim.at("w/hungarian-batched").at("range_use_mean") == "nan");  // no range in use
 
   const std::string md = read_file(out + "/report.md");
-  CHECK_THAT(md, Contains("| cvrp | 4 | 2 | 2 | 0.750 | 0.825 / 1.200 | 0.600 | 0.09 ± 0.01 |"));
+  CHECK_THAT(md, Contains("| cvrp | 4 | 2 | 2 | infeasible 2, not all delivered 2 | 0.750 | "
+                          "0.825 / 1.200 | 0.600 | 0.09 ± 0.01 |"));
+  CHECK_THAT(md, Contains("| relay | 4 | 3 | 1 | failed check 1 | 1.000 |"));
   CHECK_THAT(md,
              Contains("![Fleet distance versus makespan: w](figures/distance_vs_makespan_w.png)"));
   CHECK(fs::exists(out + "/figures/distance_vs_makespan_w.svg"));
-  // The relay's failed check in trial 3 is counted, as a failure on an ok plan.
+  // The relay's failed check in trial 3 is counted, as a failure of a plan whose status is ok.
   CHECK_THAT(md, Contains("**1 of 12 runs failed their check**"));
   CHECK_THAT(md, Contains("| relay | 4 | 4 | 1 | 1 | 0 |"));
   // The baselines' reductions pair only trials where both plans are ok.
@@ -162,7 +103,7 @@ TEST_CASE(
   REQUIRE(rel.size() == 2);  // against hungarian-batched and cvrp
   const auto& vs_cvrp = rel.at("w/relay/cvrp");
   CHECK(num(vs_cvrp, "both_ok") == 2);
-  CHECK(num(vs_cvrp, "only_relay_ok") == 2);
+  CHECK(num(vs_cvrp, "only_relay_ok") == 1);  // trial 1; in trial 3 neither is ok
   CHECK(num(vs_cvrp, "only_method_ok") == 0);
   CHECK(num(vs_cvrp, "reduction") == Approx(0.175));  // mean of 1 - 90/100 and 1 - 60/80
   // 95 % t interval on two pairs: 0.175 -/+ t(0.975, 1) * std(0.1, 0.25) / sqrt(2).
@@ -171,10 +112,9 @@ TEST_CASE(
   // Paired t-test on the distances: differences -10 and -20 m, t = -3 with 1 degree of freedom.
   CHECK(num(vs_cvrp, "p_t") == Approx(0.204833).epsilon(1e-4));
   const auto& vs_hb = rel.at("w/relay/hungarian-batched");
-  CHECK(num(vs_hb, "both_ok") == 4);
-  CHECK(num(vs_hb, "reduction") ==
-        Approx((1 - 90.0 / 120 + 1 - 80.0 / 100 + 1 - 60.0 / 90 + 1 - 100.0 / 130) / 4));
-  CHECK_THAT(md, Contains("| cvrp | 2 | 2 | 0 | +17.5% (-77.8 to 112.8 %) |"));
+  CHECK(num(vs_hb, "both_ok") == 3);  // not trial 3, where relay failed its check
+  CHECK(num(vs_hb, "reduction") == Approx((1 - 90.0 / 120 + 1 - 80.0 / 100 + 1 - 60.0 / 90) / 3));
+  CHECK_THAT(md, Contains("| cvrp | 2 | 1 | 0 | +17.5% (-77.8 to 112.8 %) |"));
 }
 
 TEST_CASE("report: a study without limits or relay has none of their sections", "[report]") {
@@ -213,6 +153,7 @@ TEST_CASE("report: --require-checks exits 3 after writing the report when a run 
   CHECK_THAT(read_file(dir + "/err.txt"), Contains("1 of 12 runs failed their check"));
   CHECK(fs::exists(dir + "/report/report.md"));
   rows.back().check = "pass";
+  rows.back().gap = (rows.back().fleet_distance - 40.0) / 40.0;  // ok now, so it has a gap
   write_journal();
   CHECK(sh(cmd + " --require-checks >/dev/null 2>&1") == 0);
 }

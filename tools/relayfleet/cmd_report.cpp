@@ -104,7 +104,9 @@ int report_command(const ReportArgs& a) {
            std::tuple(order.world.at(y.world), y.trial, order.method.at(y.method));
   });
   // Build the whole report beside its destination, then swap it in.
-  const fs::path final_dir(a.out);
+  // Without a trailing '/', so that REPORT.partial is a sibling of REPORT, not inside it.
+  fs::path final_dir = fs::path(a.out).lexically_normal();
+  if (!final_dir.has_filename()) final_dir = final_dir.parent_path();
   const fs::path partial = final_dir.string() + ".partial";
   fs::remove_all(partial);
   fs::create_directories(partial);
@@ -121,8 +123,10 @@ int report_command(const ReportArgs& a) {
   }
   fs::remove_all(final_dir);
   fs::rename(partial, final_dir);
-  std::cerr << "report: " << rows.size() << " rows from " << a.dirs.size()
-            << " folder(s) -> " << a.out << "/report.md, report.html\n";
+  // Only final paths are printed: the script, which writes into the .partial folder, names none.
+  std::cerr << "report: " << rows.size() << " rows from " << a.dirs.size() << " folder(s) -> "
+            << (final_dir / "report.md").string() << ", " << (final_dir / "report.html").string()
+            << "\n";
   if (a.require_checks) {
     const std::string shortfall = check_shortfall(rows);
     if (!shortfall.empty()) {
