@@ -52,8 +52,8 @@ std::string report_on(const std::string& name, const std::vector<study::ResultRo
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir + "/results.csv") << study::rows_to_csv(rows);
-  REQUIRE(sh_in_source("/usr/bin/python3 tools/report/report.py " + dir + "/results.csv -o " +
-                       dir + "/report >/dev/null 2>&1") == 0);
+  REQUIRE(sh_in_source("/usr/bin/python3 tools/report/report.py " + dir + "/results.csv -o " + dir +
+                       "/report >/dev/null 2>&1") == 0);
   return dir + "/report";
 }
 
@@ -74,7 +74,8 @@ CsvTable read_table(const std::string& path, int key) {
     }
     std::string k;
     for (int i = 0; i < key; ++i) k += (i ? "/" : "") + cells[i];
-    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i) out[k][header[i]] = cells[i];
+    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      out[k][header[i]] = cells[i];
   }
   return out;
 }

@@ -31,8 +31,8 @@ int sh(const std::string& cmd) { return relayfleet::testing::sh_in_source(cmd); 
 // One run of world "w" (report_row).
 ResultRow row(int trial, const std::string& method, const std::string& status, double distance,
               int delivered, double range_use, const std::string& check = "pass") {
-  return relayfleet::testing::report_row("w", trial, method, status, distance, delivered,
-                                         range_use, check);
+  return relayfleet::testing::report_row("w", trial, method, status, distance, delivered, range_use,
+                                         check);
 }
 
 // The hand-made study. cvrp: ok, infeasible, ok, infeasible, delivering 4, 1, 4, 3 of 4

@@ -37,8 +37,9 @@ std::vector<ResultRow> misleading_rows(int trials) {
     rows.push_back(report_row("w", t, "relay", "ok", 2600, 4, 0.9));
   }
   for (int t = 0; t < trials; ++t) {
-    for (auto [method, distance] : {std::pair{"hungarian-batched", 300.0 + t},
-                                    std::pair{"cvrp", 200.0 + 2 * t}, std::pair{"relay", 190.0 + t}}) {
+    for (auto [method, distance] :
+         {std::pair{"hungarian-batched", 300.0 + t}, std::pair{"cvrp", 200.0 + 2 * t},
+          std::pair{"relay", 190.0 + t}}) {
       ResultRow r = report_row("v", t, method, "ok", distance, 4, 0.5);
       r.makespan = r.sim_makespan = 14400.0 + 60.0 * t;
       rows.push_back(r);
@@ -81,7 +82,8 @@ std::string decoded(const std::string& s) {
 std::vector<std::string> local_links(const std::string& folder) {
   std::vector<std::string> links;
   const std::regex html_link(R"((?:src|href|poster)=\"([^\"]+)\")"), md_link(R"(\]\(([^)]+)\))");
-  for (const auto& [file, re] : {std::pair{"/report.html", html_link}, std::pair{"/report.md", md_link}}) {
+  for (const auto& [file, re] :
+       {std::pair{"/report.html", html_link}, std::pair{"/report.md", md_link}}) {
     const std::string text = read_file(folder + file);
     for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it) {
       const std::string target = (*it)[1];
@@ -93,8 +95,10 @@ std::vector<std::string> local_links(const std::string& folder) {
 
 }  // namespace
 
-TEST_CASE("report: plans that are not ok are marked, have no gap and are never ranked",
-          "[report]") {
+TEST_CASE(
+    "report: plans that are not ok are marked, have no gap and are never ranked; tests, n "
+    "and units are named",
+    "[report]") {
   const std::vector<ResultRow> rows = misleading_rows(5);
   const std::string out = report_on("report-not-ok", rows);
   // results.csv: the gap of a plan that is not ok is empty, and the script reads it back.
@@ -125,6 +129,28 @@ TEST_CASE("report: plans that are not ok are marked, have no gap and are never r
   CHECK_THAT(md, Contains("| relay vs | n pairs (both ok) |"));
   CHECK_THAT(md, Contains("| cvrp | 0 | 5 | 0 | – | no ok pair |"));
 
+  // The tests and n are named, with a warning: n = 5 pairs cannot reach p < 0.05.
+  CHECK_THAT(md, Contains("the paired t-test (t) and the Wilcoxon signed-rank test (W)"));
+  CHECK_THAT(md, Contains("The stars are those of the **larger** of the two p-values"));
+  CHECK_THAT(md, Contains("**Warning: too few pairs for any significant result.**"));
+  CHECK_THAT(md, Contains("with n = 5 the smallest p-value the Wilcoxon signed-rank test can give "
+                          "is 0.0625"));
+  // World v, relay against cvrp: five shorter plans, the t-test below 1e-3, Wilcoxon at 0.0625.
+  CHECK_THAT(md, Contains("n.s.† (t "));
+  CHECK_THAT(md, Contains(" / W 0.062, n = 5)"));
+
+  // Time columns in s, min or h by magnitude. World w: makespans of 600 to 640 s, in minutes;
+  // world v: about 4 h, in hours.
+  const auto w = md.find("## w"), v = md.find("## v");
+  REQUIRE(w != std::string::npos);
+  REQUIRE(v != std::string::npos);
+  const std::string world_w = md.substr(w, v - w), world_v = md.substr(v);
+  CHECK_THAT(world_w, Contains("| makespan (min) |"));
+  CHECK_THAT(world_w, Contains("| relay | 5 / 5 | 2.60 ± 0.00 | 1.54 ± 0.00 | 10.3 ± 0.3 |"));
+  CHECK_THAT(world_w, Contains("makespan, ok plans (min)"));
+  CHECK_THAT(world_v, Contains("| makespan (h) |"));
+  CHECK_THAT(world_v, Contains("planner time, all runs (s)"));
+
   // report.html carries every table of report.md, the same cells.
   const std::string html = read_file(out + "/report.html");
   CHECK(count_of(md, "\n|---|") > 4);
@@ -142,46 +168,25 @@ TEST_CASE("report: plans that are not ok are marked, have no gap and are never r
   CHECK(read_file(again + "/figures/distance.svg") == read_file(out + "/figures/distance.svg"));
 }
 
-TEST_CASE("report: each comparison names its tests and n, and warns when n cannot be significant",
+TEST_CASE("report: with enough pairs there is no warning, and the stars follow both tests",
           "[report]") {
-  const std::string md = read_file(report_on("report-small-n", misleading_rows(5)) + "/report.md");
-  CHECK_THAT(md, Contains("the paired t-test (t) and the Wilcoxon signed-rank test (W)"));
-  CHECK_THAT(md, Contains("The stars are those of the **larger** of the two p-values"));
-  CHECK_THAT(md, Contains("**Warning: too few pairs for any significant result.**"));
-  CHECK_THAT(md, Contains("with n = 5 the smallest p-value the Wilcoxon signed-rank test can give "
-                          "is 0.0625"));
-  // World v, relay against cvrp: five shorter plans, the t-test below 1e-3, Wilcoxon at 0.0625.
-  CHECK_THAT(md, Contains("n.s.† (t "));
-  CHECK_THAT(md, Contains(" / W 0.062, n = 5)"));
-
-  const std::string big = read_file(report_on("report-large-n", misleading_rows(12)) + "/report.md");
+  const std::string big =
+      read_file(report_on("report-large-n", misleading_rows(12)) + "/report.md");
   CHECK_THAT(big, !Contains("Warning: too few pairs"));
   CHECK_THAT(big, Contains("*** (t "));
   CHECK_THAT(big, Contains(" / W 4.9e-04, n = 12)"));  // 2 / 2^12
 }
 
-TEST_CASE("report: time columns are in s, min or h by their magnitude", "[report]") {
-  const std::string md = read_file(report_on("report-units", misleading_rows(5)) + "/report.md");
-  // World w: makespans of 600 to 640 s, in minutes; world v: about 4 h, in hours.
-  const auto w = md.find("## w"), v = md.find("## v");
-  REQUIRE(w != std::string::npos);
-  REQUIRE(v != std::string::npos);
-  const std::string world_w = md.substr(w, v - w), world_v = md.substr(v);
-  CHECK_THAT(world_w, Contains("| makespan (min) |"));
-  CHECK_THAT(world_w, Contains("| relay | 5 / 5 | 2.60 ± 0.00 | 1.54 ± 0.00 | 10.3 ± 0.3 |"));
-  CHECK_THAT(world_w, Contains("makespan, ok plans (min)"));
-  CHECK_THAT(world_v, Contains("| makespan (h) |"));
-  CHECK_THAT(world_v, Contains("planner time, all runs (s)"));
-}
-
-TEST_CASE("results: the gap of a row that is not ok is empty in CSV and null in the journal, and "
-          "reads back",
-          "[report]") {
+TEST_CASE(
+    "results: the gap of a row that is not ok is empty in CSV and null in the journal, and "
+    "reads back",
+    "[report]") {
   const ResultRow bad = report_row("w", 0, "cvrp", "infeasible", 1200, 2, 0.9);
   const ResultRow good = report_row("w", 0, "relay", "ok", 2600, 4, 0.9);
   CHECK_FALSE(bad.gap.has_value());
   CHECK_THAT(relayfleet::study::row_to_jsonl(bad), Contains("\"gap\":null"));
-  CHECK_THAT(relayfleet::study::row_to_csv(bad), Contains(",40.0,,0.0,"));  // lower bound, gap, time
+  CHECK_THAT(relayfleet::study::row_to_csv(bad),
+             Contains(",40.0,,0.0,"));  // lower bound, gap, time
   const auto back = relayfleet::study::journal_from_text(
       relayfleet::study::row_to_jsonl(bad) + relayfleet::study::row_to_jsonl(good), "j.jsonl");
   REQUIRE(back.size() == 2);
@@ -195,9 +200,10 @@ TEST_CASE("results: the gap of a row that is not ok is empty in CSV and null in 
   CHECK_FALSE(relayfleet::study::journal_from_text(old, "old.jsonl")[0].gap.has_value());
 }
 
-TEST_CASE("report: a batch's report moved elsewhere keeps every link, replays have posters, and "
-          "only final paths are printed",
-          "[report][gl]") {
+TEST_CASE(
+    "report: a batch's report moved elsewhere keeps every link, replays have posters, and "
+    "only final paths are printed",
+    "[report][gl]") {
   const std::string dir = relayfleet::testing::temp_path("report-moved");
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -235,7 +241,7 @@ TEST_CASE("report: a batch's report moved elsewhere keeps every link, replays ha
   fs::remove_all(dir + "/out");
   const std::string moved = dir + "/elsewhere/moved";
   const std::vector<std::string> links = local_links(moved);
-  CHECK(links.size() > 12);  // data files, figures, and two replays with posters, in both files
+  CHECK(links.size() >= 20);  // six figures and two replays with posters, in both files
   for (const std::string& link : links) {
     INFO(link);
     CHECK(fs::is_regular_file(moved + "/" + link));

@@ -48,9 +48,9 @@ def intro(meta, summary, worlds, methods, relay):
     need = {lv: stats.min_pairs(lv) for lv, _ in stats.LEVELS}
     blocks = [Heading(1, f"Report: {meta.get('name', 'batch')}"),
               Para(f"{len(worlds)} worlds, {len(methods)} method entries, up to {n} paired trials "
-                   "each (trial t of a world is one scenario solved by every method). Data: "
-                   "[results.csv](results.csv) (every run), [summary.csv](summary.csv) (the tables "
-                   "below), and beside each bar chart in `figures/` the CSV of what it plots."),
+                   "each (trial t of a world is one scenario solved by every method). Data in this "
+                   "folder: `results.csv` (every run), `summary.csv` (the tables below), and "
+                   "beside each bar chart in `figures/` the CSV of what it plots."),
               Para("**Which plans count.** A plan is **ok** when its status is `ok`, it serves and "
                    "delivers every package, has no static violation and, when simulated, passed "
                    "its plan-vs-sim check. Only ok plans are ranked: the means in the tables, the "

@@ -46,9 +46,8 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
         fixed(lb.lower_bound, 1),
         // The bound is for solutions: a plan that is not ok (partial, infeasible, failed its
         // check) has no gap to it, as in the batch's table.
-        ok ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
-        std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
-        bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
+        ok ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-", std::to_string(p.handoffs),
+        fixed(o.run.plan.planner_seconds, 3), bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
         o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"};
     if (limits) {
       row.insert(row.begin() + 2,
