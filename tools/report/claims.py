@@ -58,7 +58,8 @@ def claims(rows, worlds, methods):
         red = [100 * reduction("vcst-rcp", b, w) for w in worlds]
         m = float(np.mean(red))
         cells.append((f"{m:.1f} % ({min(red):.1f} to {max(red):.1f} %)", claim_verdict(m, 18, 50)))
-    direct_row("vcst-rcp reduces fleet distance by 31 % on average, 18 % to nearly 50 % by scenario",
+    direct_row("vcst-rcp reduces fleet distance by 31 % on average, 18 % to nearly 50 % by "
+               "scenario",
                "18 to 50 %", cells)
     cells = []
     for b in bases:
@@ -100,7 +101,8 @@ def claims(rows, worlds, methods):
         r = [reduction("vcst-rcp", base, w) for w in worlds]
         ps = [larger_p(rows, w, "vcst-rcp", base) for w in worlds]
         better = sum(1 for x, p in zip(r, ps) if x > 0 and p < 0.05)
-        other.rows.append([f"significantly outperforms OR-Tools CVRP (here: our HGS-based `{base}`)",
+        other.rows.append([f"significantly outperforms OR-Tools CVRP (here: our HGS-based "
+                           f"`{base}`)",
                            "shorter, p < 0.05, in every world",
                            f"vcst-rcp {100 * np.mean(r):+.1f} % on average; significantly shorter "
                            f"in {better} of {len(worlds)} worlds",

@@ -115,7 +115,8 @@ def draw_scatter(ax, rows, world, methods, title, means=False):
         if ok and means:
             ax.scatter([np.mean([r["makespan"] / unit[1] for r in ok])],
                        [np.mean([r["fleet_distance"] / 1000 for r in ok])],
-                       s=160, marker="X", color=colour, edgecolors="black", linewidths=1.0, zorder=5)
+                       s=160, marker="X", color=colour, edgecolors="black", linewidths=1.0,
+                       zorder=5)
     ax.set_title(title, fontsize=9)
     ax.set_xlabel(f"makespan ({unit[0]})")
     ax.set_ylabel("fleet distance (km)")

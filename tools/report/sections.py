@@ -63,11 +63,12 @@ def intro(meta, summary, worlds, methods, relay):
                    "pairs the fleet distances of two methods on the trials where both are ok "
                    "(n pairs) and runs two two-sided tests on them: the paired t-test (t) and "
                    "the Wilcoxon signed-rank test (W). The stars are those of the **larger** of "
-                   f"the two p-values, so a difference is starred only when both tests reach the "
+                   "the two p-values, so a difference is starred only when both tests reach the "
                    "level: `*` p < 0.05, `**` p < 0.01, `***` p < 0.001, n.s. otherwise. The "
-                   f"Wilcoxon test on n pairs cannot give a p-value below 2 / 2^n, so a star "
-                   f"needs at least {need[0.05]} pairs, `**` at least {need[0.01]} and `***` at least "
-                   f"{need[0.001]}; {DAGGER} marks a comparison with fewer than {need[0.05]}.")]
+                   "Wilcoxon test on n pairs cannot give a p-value below 2 / 2^n, so a star "
+                   f"needs at least {need[0.05]} pairs, `**` at least {need[0.01]} and `***` at "
+                   f"least {need[0.001]}; {DAGGER} marks a comparison with fewer than "
+                   f"{need[0.05]}.")]
     sizes = comparison_sizes(summary, relay)
     small = [k for k in sizes if k < need[level]]
     if small:
