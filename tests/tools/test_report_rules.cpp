@@ -96,7 +96,7 @@ std::vector<std::string> local_links(const std::string& folder) {
 }  // namespace
 
 TEST_CASE(
-    "report: plans that are not ok are marked, have no gap and are never ranked; tests, n "
+    "report: plans that are not ok are marked, have no gap and are never ranked, and tests, n "
     "and units are named",
     "[report]") {
   const std::vector<ResultRow> rows = misleading_rows(5);
