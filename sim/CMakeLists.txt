@@ -7,6 +7,7 @@ add_library(relayfleet_sim STATIC
   motion.cpp
   executor.cpp
   limit_watch.cpp
+  stand_off.cpp
   simulate.cpp
   event_run.cpp
   neighbours.cpp

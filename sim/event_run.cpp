@@ -148,7 +148,7 @@ void EventRun::begin_leg(int robot) {
   const RobotRun& run = executor_.run(robot);
   LegState& leg = legs_[robot];
   leg.from = run.leg_start;
-  leg.to = executor_.action_of(robot).to;
+  leg.to = run.target;  // the action's `to`: no stand points without collisions
   leg.begin = run.since;
   leg.length = distance(leg.from, leg.to);
   leg.dir = leg.length > 0.0 ? (1.0 / leg.length) * (leg.to - leg.from) : Vec2{};

@@ -30,6 +30,7 @@ Executor::Executor(const Scenario& scenario, const Plan& plan, const SimConfig& 
       config_(config),
       bodies_(bodies),
       recorder_(recorder),
+      stand_off_(scenario, config),
       custody_(scenario.packages(), scenario.fleet_size()),
       timelines_(static_cast<std::size_t>(scenario.fleet_size()), nullptr),
       runs_(static_cast<std::size_t>(scenario.fleet_size())) {
@@ -114,9 +115,10 @@ void Executor::start_action(int robot, double t) {
       run.since = t;
       run.velocity = {};
       run.leg_start = bodies_.position(robot);
+      run.target = stand_off_.point(robot, a.to);
       run.best_remaining = std::numeric_limits<double>::infinity();
       run.progress_time = t;
-      if (distance(bodies_.position(robot), a.to) <= config_.arrival_tolerance) {
+      if (distance(bodies_.position(robot), run.target) <= config_.arrival_tolerance) {
         advance(robot, t);  // already there: a zero-length travel
       } else {
         set_traveling(robot, true);

@@ -17,6 +17,7 @@
 #include "sim/custody.hpp"
 #include "sim/bodies.hpp"
 #include "sim/recorder.hpp"
+#include "sim/stand_off.hpp"
 
 namespace relayfleet::sim {
 
@@ -36,6 +37,7 @@ struct RobotRun {
   bool service_ok = true;  // the service passed its location check
   Vec2 velocity;           // m/s, last travel command
   Vec2 leg_start;          // m, where the current travel began
+  Vec2 target;             // m, where the current travel heads: its `to` or its stand point
   double best_remaining = std::numeric_limits<double>::infinity();  // m, closest approach
   double progress_time = 0.0;  // s, when the robot last got noticeably closer
   int version = 0;             // bumps on every scheduling change, to drop stale entries
@@ -137,6 +139,7 @@ class Executor {
   const SimConfig& config_;
   Bodies& bodies_;
   Recorder& recorder_;
+  StandOff stand_off_;
   Custody custody_;
   std::vector<const Timeline*> timelines_;  // by robot, nullptr = no actions
   std::vector<RobotRun> runs_;

@@ -92,6 +92,29 @@ double LimitWatch::zone_exit_along(int robot, Vec2 from, Vec2 dir, double length
   return std::max(hi, 0.0);
 }
 
+Vec2 LimitWatch::keep_swerve_in_zone(int robot, Vec2 p, Vec2 planned, Vec2 steered,
+                                     double dt) const {
+  const int zone = scenario_.zone_of_robot(robot);
+  if (zone < 0) return steered;
+  const std::vector<Vec2>& poly = scenario_.zones[zone].polygon;
+  const Vec2 a_end = p + dt * planned;
+  const Vec2 b_end = p + dt * steered;
+  const double bound = limits::zone_excess(scenario_.zones[zone], a_end);
+  // Outside edge i by g_i(l) = ga + l (gb - ga) at the swerve share l: the largest l in [0, 1]
+  // that keeps every g_i within the planned step's excess.
+  double share = 1.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 u = poly[i];
+    const Vec2 w = poly[(i + 1) % poly.size()];
+    const double len = distance(u, w);
+    if (len <= 0.0) continue;
+    const double ga = -cross(u, w, a_end) / len;
+    const double gb = -cross(u, w, b_end) / len;
+    if (gb > bound && gb > ga) share = std::min(share, std::max(0.0, (bound - ga) / (gb - ga)));
+  }
+  return share >= 1.0 ? steered : planned + share * (steered - planned);
+}
+
 std::string LimitWatch::exhausted_message(int robot, Vec2 at, double t, int action,
                                           const Action* travel,
                                           const std::vector<int>& load) const {

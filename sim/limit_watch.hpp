@@ -40,6 +40,13 @@ class LimitWatch {
   /// zone at most once. *end_excess: m outside the zone where the line stops.
   double zone_exit_along(int robot, Vec2 from, Vec2 dir, double length, double* end_excess) const;
 
+  /// Solid robots (docs/simulator.md, "Solid robots in zones"): a robot at p (m) whose travel
+  /// command `planned` (m/s) was turned to `steered` by local avoidance keeps as much of the
+  /// swerve as leaves the end of its dt s step no farther outside its zone than the planned
+  /// step's end (and, from inside, within the zone): avoidance never takes a robot out of its
+  /// zone, while a plan's own leg out of it still goes out and is reported.
+  Vec2 keep_swerve_in_zone(int robot, Vec2 p, Vec2 planned, Vec2 steered, double dt) const;
+
   /// The message of a "battery_exhausted" violation: robot, range, where and when it stopped,
   /// during which action (`travel`, nullptr when unknown) and what stays on board.
   std::string exhausted_message(int robot, Vec2 at, double t, int action, const Action* travel,

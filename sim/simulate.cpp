@@ -142,7 +142,7 @@ void Run::step(double t0, double t1) {
     if (drains_[r] != 0) {
       drains_[r] = 0;
       // Out of range short of the waypoint: the robot stops where it is.
-      const double remaining = fast_distance(pos_after_[r], executor_.action_of(r).to);
+      const double remaining = fast_distance(pos_after_[r], executor_.run(r).target);
       if (remaining > config_.arrival_tolerance) {
         exhaust(r, t1);
         continue;
@@ -157,19 +157,20 @@ void Run::step(double t0, double t1) {
 
 void Run::command(int robot, double t0, TravelStep* plan) {
   RobotRun& run = executor_.run(robot);
-  const Action& a = executor_.action_of(robot);
+  const Vec2 to = run.target;
   const Vec2 p = pos_after_[robot];
   if (exact_control_) {
-    *plan = track_leg({run.leg_start, a.to, run.since}, p, t0, config_.dt, limits_.speed);
+    *plan = track_leg({run.leg_start, to, run.since}, p, t0, config_.dt, limits_.speed);
   } else {
     *plan =
-        plan_travel_step(p, a.to, run.velocity, t0, std::max(run.since, t0), config_.dt, limits_);
+        plan_travel_step(p, to, run.velocity, t0, std::max(run.since, t0), config_.dt, limits_);
   }
   Vec2 v = plan->velocity;
   if (config_.collisions) {
     grid_.near(p, &nearby_);
-    v = avoid_robots(robot, p, v, fast_distance(p, a.to), nearby_, pos_after_, commanded_,
+    v = avoid_robots(robot, p, v, fast_distance(p, to), nearby_, pos_after_, commanded_,
                      config_.robot_radius);
+    if (watch_.has_zones()) v = watch_.keep_swerve_in_zone(robot, p, plan->velocity, v, config_.dt);
     if (!(v == plan->velocity)) plan->lands = false;
   }
   if (watch_.has_ranges()) {
@@ -183,7 +184,7 @@ void Run::command(int robot, double t0, TravelStep* plan) {
 
 void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   RobotRun& run = executor_.run(robot);
-  const double remaining = fast_distance(pos_after_[robot], executor_.action_of(robot).to);
+  const double remaining = fast_distance(pos_after_[robot], run.target);
   // With exact control a travel ends on the step that lands it, at the exact landing time; a
   // full step that merely ends within the tolerance would arrive up to tolerance / v early, and
   // over hundreds of legs that bias reorders relay hand-overs. With an acceleration limit or

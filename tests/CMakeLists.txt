@@ -46,6 +46,7 @@ add_executable(relayfleet_tests
   sim/test_simulate.cpp
   sim/test_stepping.cpp
   sim/test_neighbours.cpp
+  sim/test_stand_off.cpp
   sim/test_tampering.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
