@@ -51,6 +51,7 @@ add_library(relayfleet_planner STATIC
   baselines/cvrp_method.cpp
   baselines/cvrp_limits.cpp
   baselines/trip_repair.cpp
+  relay/handoff_span.cpp
   relay/zone_tree.cpp
   relay/virtual_zones.cpp
   relay/rescue.cpp

@@ -30,6 +30,7 @@ add_executable(relayfleet_tests
   planner/vcst/test_tour.cpp
   planner/vcst/test_vcst.cpp
   planner/schedule/test_retime.cpp
+  planner/relay/test_handoff_span.cpp
   planner/relay/test_relay.cpp
   planner/cvrp/test_cvrp.cpp
   planner/cvrp/test_ruin_recreate.cpp

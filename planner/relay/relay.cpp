@@ -7,6 +7,7 @@
 
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/limits/breaches.hpp"
+#include "planner/relay/handoff_span.hpp"
 #include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
 #include "planner/relay/virtual_zones.hpp"
@@ -65,6 +66,7 @@ class Search {
         if (out_of_time()) break;
         TreeOptions o = options(weight);
         o.side_entries = side;
+        o.handoff_clearance = kHandoffClearance;
         o.time_limit = clock_.share(left--);
         offer(plan_zone_tree(s_, s_.zones, o));
       }

@@ -11,6 +11,7 @@
 #include "planner/baselines/cvrp_trips.hpp"
 #include "planner/geometry/segment_search.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/relay/handoff_span.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
@@ -218,6 +219,7 @@ class ZoneTreePlanner {
 
     // The component's trips, each with its own start (its handoff point) when so configured.
     const Vec2 feeder_anchor = root ? s_.depot : tree_.anchor[comp.feeder];
+    const Span span = root ? Span{} : handoff_span(comp.edge, zones_, o_.handoff_clearance);
     std::vector<int> trip_index(trips.size(), kNone);
     for (std::size_t r = 0; r < zones_[z].robots.size(); ++r) {
       for (int t : sch.trips_of[r]) {
@@ -232,7 +234,7 @@ class ZoneTreePlanner {
           const Vec2 first = zt.stops.front().at, last = zt.stops.back().at;
           const double share = o_.handoff_weight * 2.0 * static_cast<double>(zt.packages.size()) /
                                static_cast<double>(s_.capacity);
-          zt.start = geometry::minimise_on_segment(comp.edge.p, comp.edge.q, [&](Vec2 h) {
+          zt.start = geometry::minimise_on_segment(span.p, span.q, [&](Vec2 h) {
             return distance(h, first) + distance(h, last) + share * distance(h, feeder_anchor);
           });
         }

@@ -25,6 +25,10 @@ struct TreeOptions {
   // >= 0: each child trip picks its own point on the shared edge, minimising its closed tour
   // plus this weight times the parent's round trip share (2 |h - a| n / C) to reach it.
   double handoff_weight = -1.0;
+  // m: with handoff_weight >= 0, handoff points keep this far from the zones' edges that meet
+  // their shared edge at its ends (handoff_span): kHandoffClearance on the scenario's zones,
+  // where solid robots stand beside them; 0 (the whole edge) on virtual zones, which bind no one.
+  double handoff_clearance = 0.0;
   // True: trips a robot cannot take within its range go to another of the zone's robots, or are
   // left unserved. False: ranges are ignored (to measure how much each robot would need).
   bool respect_range = true;
