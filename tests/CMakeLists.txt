@@ -48,6 +48,7 @@ add_executable(relayfleet_tests
   sim/test_stepping.cpp
   sim/test_neighbours.cpp
   sim/test_stand_off.cpp
+  sim/test_solid_zones.cpp
   sim/test_tampering.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
