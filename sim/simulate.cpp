@@ -193,11 +193,13 @@ void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   // Not before the step began: a robot held back (a wall, a capped step) lands late.
   double t = arrived && plan.lands ? std::clamp(plan.land_time, t1 - config_.dt, t1) : t1;
   if (!arrived && config_.collisions) {
-    // Crowded places: close enough to serve and stuck for a while counts as arrived.
+    // Crowded places: close enough to serve and stuck for a while counts as arrived. Close to
+    // the place itself, which a stand point is not (docs/simulator.md, "Solid robots in zones").
+    const double to_place = fast_distance(pos_after_[robot], executor_.action_of(robot).to);
     if (remaining < run.best_remaining - kProgress) {
       run.best_remaining = remaining;
       run.progress_time = t1;
-    } else if (remaining <= config_.service_radius && t1 - run.progress_time >= kBlockedTime) {
+    } else if (to_place <= config_.service_radius && t1 - run.progress_time >= kBlockedTime) {
       arrived = true;
       t = t1;
     }
