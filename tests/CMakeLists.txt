@@ -30,6 +30,7 @@ add_executable(relayfleet_tests
   planner/vcst/test_tour.cpp
   planner/vcst/test_vcst.cpp
   planner/schedule/test_retime.cpp
+  planner/relay/test_handoff_span.cpp
   planner/relay/test_relay.cpp
   planner/cvrp/test_cvrp.cpp
   planner/cvrp/test_ruin_recreate.cpp
@@ -46,6 +47,8 @@ add_executable(relayfleet_tests
   sim/test_simulate.cpp
   sim/test_stepping.cpp
   sim/test_neighbours.cpp
+  sim/test_stand_off.cpp
+  sim/test_solid_zones.cpp
   sim/test_tampering.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
