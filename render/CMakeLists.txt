@@ -5,6 +5,7 @@ add_library(relayfleet_render STATIC
   scene_parts.cpp
   scene_limits.cpp
   scene_handoffs.cpp
+  text_metrics.cpp
   handoffs.cpp
   hud_compact.cpp
   osmesa_context.cpp

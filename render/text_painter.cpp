@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "render/text_metrics.hpp"
+
 namespace relayfleet::render {
 
 namespace {
@@ -70,15 +72,13 @@ const TextPainter::Sprite& TextPainter::sprite(const std::string& text, int font
   return cache_.emplace(key, std::move(s)).first->second;
 }
 
-// Regular text in Hershey Simplex, bold in Hershey Duplex with a heavier stroke; `size` is the
-// capital height in pixels.
+// Regular text in Hershey Simplex, bold in Hershey Duplex with a heavier stroke (text_style);
+// `size` is the capital height in pixels.
 void TextPainter::draw(cv::Mat& image, const TextItem& item, Vec2 px, double size) {
-  const int font = item.bold ? cv::FONT_HERSHEY_DUPLEX : cv::FONT_HERSHEY_SIMPLEX;
+  const TextStyle style = text_style(item, size);
   int baseline = 0;
-  const double unit_height = cv::getTextSize("H", font, 1.0, 1, &baseline).height;
-  const double scale = size / unit_height;
-  const int thickness = std::max(1, static_cast<int>(std::lround(size / (item.bold ? 10 : 14))));
-  const cv::Size box = cv::getTextSize(item.text, font, scale, thickness, &baseline);
+  const cv::Size box =
+      cv::getTextSize(item.text, style.font, style.scale, style.thickness, &baseline);
   double x = px.x;
   double y = px.y;
   if (item.h_align == HAlign::kCenter) x -= 0.5 * box.width;
@@ -86,9 +86,7 @@ void TextPainter::draw(cv::Mat& image, const TextItem& item, Vec2 px, double siz
   if (item.v_align == VAlign::kMiddle) y += 0.5 * box.height;
   if (item.v_align == VAlign::kTop) y += box.height;
   const cv::Point origin(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)));
-  const int halo =
-      item.halo ? thickness + 2 * std::max(1, static_cast<int>(std::lround(size / 8))) : 0;
-  const Sprite& s = sprite(item.text, font, scale, thickness, halo);
+  const Sprite& s = sprite(item.text, style.font, style.scale, style.thickness, style.halo);
   if (!s.halo.empty()) blend(image, s.halo, origin + s.shift, {255, 255, 255});
   blend(image, s.ink, origin + s.shift, to_rgb(item.color));
 }
