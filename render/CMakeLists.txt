@@ -5,6 +5,8 @@ add_library(relayfleet_render STATIC
   scene_parts.cpp
   scene_limits.cpp
   scene_handoffs.cpp
+  scene_labels.cpp
+  labels.cpp
   text_metrics.cpp
   handoffs.cpp
   hud_compact.cpp

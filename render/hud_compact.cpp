@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "render/scene_parts.hpp"
+#include "render/text_metrics.hpp"
 
 namespace relayfleet::render {
 
@@ -13,9 +14,10 @@ namespace {
 
 // Compact HUD: values two to a line, a denser legend with two swatches a row.
 constexpr double kRowStep = 0.078;
-constexpr double kColumn = 0.215;       // from the left column to the right one
-constexpr double kCompactStep = 0.031;  // between legend rows
-constexpr double kSwatchA = 0.012;      // swatch centres, from the HUD's left edge
+constexpr double kColumn = 0.215;         // from the left column to the right one
+constexpr double kColumnGap = 0.012;      // text in the left column ends this far before the right
+constexpr double kMinColumnText = 0.022;  // a value smaller than this to fit takes a whole line
+constexpr double kSwatchA = 0.012;        // swatch centres, from the HUD's left edge
 constexpr double kSwatchB = 0.040;
 constexpr double kCompactTextX = 0.062;
 constexpr double kSwatchScale = 0.8;
@@ -41,17 +43,24 @@ void SceneBuilder::add_compact_hud(const HudInfo& hud, bool with_cells) {
 double SceneBuilder::add_compact_rows(const HudInfo& hud) {
   double y = 0.225;
   int column = 0;
+  const double room = kColumn - kColumnGap;
   for (const HudRow& row : hud.rows) {
-    if (row.wide && column == 1) {
+    // A value that would shrink below kMinColumnText to fit its column takes a line of its own.
+    const bool wide = row.wide ||
+                      fit_text_size(row.value, kValueText, true, false, room) < kMinColumnText ||
+                      fit_text_size(row.label, kSmallText, false, false, room) < kSmallText;
+    if (wide && column == 1) {
       y += kRowStep;
       column = 0;
     }
     const double x = hud_x_ + column * kColumn;
-    add_text(row.label, {x, y}, kSmallText, palette::kMutedInk);
-    add_text(row.value, {x, y + 0.042}, kValueText, row.colour, HAlign::kLeft, VAlign::kBottom,
-             true);
+    const double width = wide ? 0.0 : room;  // 0: to the panel's edge
+    add_text(row.label, {x, y}, kSmallText, palette::kMutedInk, HAlign::kLeft, VAlign::kBottom,
+             false, width);
+    add_text(row.value, {x, y + kValueDrop}, kValueText, row.colour, HAlign::kLeft, VAlign::kBottom,
+             true, width);
     if (row.progress) add_progress_bar(x, y + kRowStep, kColumn - 0.02, hud.progress);
-    if (row.wide || column == 1) {
+    if (wide || column == 1) {
       y += kRowStep;
       column = 0;
     } else {
@@ -67,8 +76,8 @@ double SceneBuilder::add_range_chart(double y, const HudInfo& hud) {
   const double top = *std::max_element(hud.range_use.begin(), hud.range_use.end());
   const int worst = static_cast<int>(std::max_element(hud.range_use.begin(), hud.range_use.end()) -
                                      hud.range_use.begin());
-  add_text("range used (most: robot " + std::to_string(worst) + ", " + percent(top) + ")",
-           {x, y}, kSmallText, palette::kMutedInk);
+  add_text("range used (most: robot " + std::to_string(worst) + ", " + percent(top) + ")", {x, y},
+           kSmallText, palette::kMutedInk);
   // Bars to a common scale whose top is 100 % or the largest share; a track marks 100 %.
   const double scale = std::max(1.0, top);
   const double width = kPanelWidth - 0.06;
@@ -124,7 +133,7 @@ double SceneBuilder::add_compact_markers(double y, const HudInfo& hud) {
     } else {
       add_diamond({b, y}, kRelayHalf * s, palette::kRelayBusy, kLayerHud, -1, Space::kScreen);
     }
-    add_compact_label(&y, !hud.summary  ? "relay: empty, packages waiting"
+    add_compact_label(&y, !hud.summary   ? "relay: empty, packages waiting"
                           : hud.handoffs ? "relay: unused, sized by relayed"
                                          : "relay: unused, packages relayed");
     if (live) {
@@ -132,7 +141,7 @@ double SceneBuilder::add_compact_markers(double y, const HudInfo& hud) {
       add_compact_label(&y, "handoff: deposit or pickup");
     }
   }
-  add_compact_robots(&y, hud.limits);
+  add_compact_robots(&y, hud);
   return y;
 }
 
@@ -170,7 +179,8 @@ void SceneBuilder::add_compact_goals(double* y, const LimitLegend& lim) {
   }
 }
 
-void SceneBuilder::add_compact_robots(double* y, const LimitLegend& lim) {
+void SceneBuilder::add_compact_robots(double* y, const HudInfo& hud) {
+  const LimitLegend& lim = hud.limits;
   const double s = kSwatchScale;
   Disc robot{.center = {hud_x_ + kSwatchA, *y},
              .radius = kRobotRadius * s,
@@ -181,7 +191,9 @@ void SceneBuilder::add_compact_robots(double* y, const LimitLegend& lim) {
              .space = Space::kScreen};
   scene_.discs.push_back(robot);
   add_text("2", robot.center, kLoadText * s, kWhite, HAlign::kCenter, VAlign::kMiddle, true);
-  add_compact_label(y, "robot: packages carried");
+  add_tag("7", {hud_x_ + kSwatchB, *y}, palette::kRobots[0], -1, Space::kScreen);
+  add_compact_label(
+      y, hud.summary ? "robot at its end: id, packages left" : "robot: id, packages carried");
   if (!lim.range) return;
   const double ring = (kRobotRadius + kRingGap + 0.5 * kRingWidth) * s;
   robot.center.y = *y;
@@ -211,13 +223,15 @@ double SceneBuilder::add_compact_lines(double y, const HudInfo& hud, bool with_c
     }
     add_compact_label(&y, "trunk edge, width by flow");
   }
-  scene_.polylines.push_back({.points = {{a - 0.01, y}, {b + 0.01, y}},
+  scene_.polylines.push_back({.points = {{a - 0.004, y}, {b + 0.01, y}},
                               .width = kTrailWidth,
                               .color = palette::kRobots[0],
                               .alpha = {hud.summary ? 0.6F : 0.1F, 0.9F},
                               .layer = kLayerHud,
                               .space = Space::kScreen});
-  add_compact_label(&y, hud.summary ? "robot's path" : "trail");
+  add_triangle({a - 0.004, y}, kStartHalf * kSwatchScale, palette::kRobots[0], kLayerHud + 1, -1,
+               Space::kScreen);
+  add_compact_label(&y, hud.summary ? "robot's start and path" : "robot's start; trail");
   if (lim.zones || with_cells) {
     const double h = 0.011;
     const std::vector<Vec2> square = {
@@ -234,7 +248,7 @@ double SceneBuilder::add_compact_lines(double y, const HudInfo& hud, bool with_c
     }
     add_compact_label(&y, !lim.zones          ? "Voronoi cell of a robot"
                           : lim.voronoi_zones ? "zone: Voronoi cell of its robot"
-                                              : "zone, in its robots' colour");
+                                              : "zone; its robots in shades of it");
   }
   return y;
 }

@@ -243,12 +243,16 @@ Scene compose(const Scenario& scenario, const Plan& plan, const SceneCache& cach
   b.add_trunk();
   b.add_goals(state.delivered_by, cache.robot_color);
   b.add_goal_marks(state.late, state.undelivered);
+  b.add_starts(cache.starts, cache.robot_color);
   if (chain != nullptr) b.add_chain(*chain, cache.robot_color);
   b.add_relays(state.relay_count, cache.relay_throughput, state.relay_waiting, cache.robot_color);
   add_pulses(plan, cache, state, &b);
   b.add_depot();
-  b.add_robots(state.pos, state.load, robot_fill(cache, state));
+  const std::vector<Rgba> fill = robot_fill(cache, state);
+  b.add_robots(state.pos, fill);
   if (!state.range_left.empty()) b.add_range_rings(state.pos, state.range_left, state.exhausted);
+  b.add_scale_bar();
+  b.add_map_labels(state.pos, state.load, fill, cache.robot_color);
   if (options.hud) b.add_hud(hud, draw_cells(cache, options));
   if (!options.title.empty()) b.add_title(options.title, options.subtitle);
   return b.take();
@@ -277,6 +281,7 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
       cache.robot_color[robot] = cache.cell_color[c];
     }
   }
+  cache.starts = log.poses.empty() ? scenario.robots : log.poses.front().pos;
   double fleet = 0.0;
   for (std::size_t i = 0; i < log.poses.size(); ++i) {
     for (int m = 0; i > 0 && m < robots; ++m) {

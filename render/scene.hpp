@@ -9,6 +9,8 @@
 // Colours are colour-blind safe:
 // - robots and their Voronoi cells: Paul Tol's "muted" qualitative scheme (9 colours; Tol,
 //   "Colour Schemes", SRON/EPS/TN/09-002), chosen so neighbouring cells differ (greedy colouring);
+//   the robots of one zone take shades of its colour (its hue, their lightness spread apart), and
+//   a robot's shade is used for everything of it: disc, id tag, start triangle, trail, goals;
 // - accents from Okabe & Ito's palette: orange E69F00 for a relay holding packages, bluish green
 //   009E73 for the delivered progress bar;
 // - everything else is neutral grey/black, and no state is shown by colour alone: pending goals
@@ -80,6 +82,7 @@ enum Layer : int {
   kLayerTrails = 40,
   kLayerChain = 45,  // the still's highlighted package chain and the ring at its end
   kLayerGoals = 50,
+  kLayerStarts = 52,     // each robot's start marker
   kLayerGoalMarks = 55,  // late rings and never-delivered crosses on goals
   kLayerHandoffLinks = 58,  // a handoff's link line from the robot to the point
   kLayerRelays = 60,
@@ -87,7 +90,7 @@ enum Layer : int {
   kLayerDepot = 70,
   kLayerRobots = 80,
   kLayerBattery = 85,  // range rings round robots and crosses on robots out of range
-  kLayerLabels = 90,   // text attached to world things (relay counts, robot loads)
+  kLayerLabels = 90,   // text attached to world things (relay counts, robot ids and loads)
   kLayerHud = 100,     // screen-space HUD, legend and titles
 };
 
@@ -167,6 +170,10 @@ struct Scene {
   std::vector<Polyline> polylines;
   std::vector<Disc> discs;
   std::vector<TextItem> texts;
+  // Where text went (frame units), for tests and for whoever places more: every map label
+  // placed (relay counts, robot ids and loads) and the scale bar's label; no two overlap.
+  std::vector<ScreenBox> labels;
+  ScreenBox panel{0.0, 0.0, 0.0, 0.0};  // the HUD panel's text area; empty (x1 = x0) without HUD
 };
 
 /// The world-to-frame-units map: frame = offset + scale * (x, -y) (frame y points down).
@@ -201,7 +208,8 @@ struct SceneCache {
   std::vector<Vec2> workspace;           // ccw
   std::vector<std::vector<Vec2>> cells;  // Voronoi cell polygons of the generators
   std::vector<Rgba> cell_color;          // per cell
-  std::vector<Rgba> robot_color;         // per robot: the colour of the cell it serves
+  std::vector<Rgba> robot_color;         // per robot: its cell's colour, or a shade of its zone's
+  std::vector<Vec2> starts;              // m, per robot: where it starts (first pose sample)
   std::vector<double> fleet_odometry;    // m, fleet distance at each pose sample
   bool relay_method = false;             // the plan has generators (relays, cells)
   double end_time = 0.0;                 // s, last pose or event

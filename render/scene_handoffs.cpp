@@ -134,7 +134,24 @@ double SceneBuilder::add_chain_caption(double y, const HudInfo& hud) {
                                 .layer = kLayerHud + 1,
                                 .space = Space::kScreen});
   }
-  for (const std::string& line : hud.chain_caption) add_compact_label(&y, line);
+  // Lines that would run off the frame give way: the last line that fits ends with "... -> "
+  // and the last robot; where only one fits, the heading and the robots share it (add_text
+  // shrinks it to the panel's width).
+  const int room =
+      std::max(1, static_cast<int>(std::floor((1.0 - kMargin - y) / kCompactStep)) + 1);
+  std::vector<std::string> lines = hud.chain_caption;
+  if (static_cast<int>(lines.size()) > room) {
+    const std::string& last = lines.back();
+    const std::size_t arrow = last.rfind("->");
+    const std::string tail = "... " + (arrow == std::string::npos ? last : last.substr(arrow));
+    if (room == 1) {
+      lines = {lines[0] + ", " + (lines.size() == 2 ? lines[1] : lines[1] + " " + tail)};
+    } else {
+      lines.resize(room);
+      lines.back() = tail;
+    }
+  }
+  for (const std::string& line : lines) add_compact_label(&y, line);
   return y;
 }
 

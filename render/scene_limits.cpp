@@ -76,9 +76,17 @@ void prepare_limits(const Scenario& scenario, const sim::SimLog& log, SceneCache
   const int robots = scenario.fleet_size();
   if (scenario.has_zones()) {
     cache->zone_color = colour_zones(scenario);
+    // Its robots take shades of the zone's colour, in the order of their ids.
+    std::vector<std::vector<int>> members(scenario.zones.size());
     for (int m = 0; m < robots; ++m) {
       const int z = scenario.zone_of_robot(m);
-      if (z >= 0) cache->robot_color[m] = cache->zone_color[z];
+      if (z >= 0) members[z].push_back(m);
+    }
+    for (std::size_t z = 0; z < members.size(); ++z) {
+      const int k = static_cast<int>(members[z].size());
+      for (int i = 0; i < k; ++i) {
+        cache->robot_color[members[z][i]] = shade(cache->zone_color[z], i, k);
+      }
     }
   }
   if (!scenario.range.empty()) {

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "render/handoffs.hpp"
+#include "render/labels.hpp"
+#include "render/text_metrics.hpp"
 
 namespace relayfleet::render {
 
@@ -27,7 +29,8 @@ SceneBuilder::SceneBuilder(const Scenario& scenario, const Plan& plan, const Sce
   scene_.aspect = options.aspect;
   const double panel = options.hud ? kPanelWidth : 0.0;
   const double top = options.title.empty() ? 0.0 : kTitleHeight;
-  scene_.map_area = {kMargin, top + kMargin, options.aspect - panel - kMargin, 1.0 - kMargin};
+  scene_.map_area = {kMargin, top + kMargin, options.aspect - panel - kMargin,
+                     1.0 - kMargin - kScaleStrip};
   // Pad the workspace so robots on its boundary stay whole; the pad depends on the scale.
   geometry::Box box = geometry::bounding_box(scenario.workspace);
   const double pad = 1.3 * kRobotRadius / fit_view(box, scene_.map_area).scale;
@@ -42,6 +45,11 @@ SceneBuilder::SceneBuilder(const Scenario& scenario, const Plan& plan, const Sce
   scene_.map_area.x1 = left + map_width;
   hud_x_ = scene_.map_area.x1 + 2.0 * kMargin;
   fit_ = fit_view(box, scene_.map_area);
+  if (options.hud) scene_.panel = {hud_x_ - kMargin, 0.0, options.aspect - kTextPad, 1.0};
+}
+
+Vec2 SceneBuilder::to_world(Vec2 f) const {
+  return {(f.x - fit_.offset_x) / fit_.scale, (fit_.offset_y - f.y) / fit_.scale};
 }
 
 void SceneBuilder::add_workspace(const std::vector<Vec2>& ccw_workspace) {
@@ -140,21 +148,21 @@ void SceneBuilder::add_relays(const std::vector<int>& count, const std::vector<i
       for (const WaitingPackage& w : waiting[q]) stack.push_back(robot_colour[w.robot]);
     }
     const int ref = static_cast<int>(r);
-    const double h = metres(relay_half(throughput.empty() ? 0 : throughput[r], busiest));
+    const double half = relay_half(throughput.empty() ? 0 : throughput[r], busiest);
+    const double h = metres(half);
     add_diamond(c, h, total > 0 ? palette::kRelayBusy : kWhite, kLayerRelays, ref, Space::kWorld);
     // The stack goes above the rings of the point's handoffs, which would otherwise cross it.
     if (!stack.empty())
       add_stack({c.x, c.y + h}, stack, 1.0, kLayerHandoffs + 1, ref, Space::kWorld);
-    if (total <= 0) continue;
-    scene_.texts.push_back({.text = std::to_string(total),
-                            .pos = {c.x + 1.1 * h, c.y + 0.5 * h},
-                            .size = kLabelText,
-                            .color = palette::kInk,
-                            .halo = true,
-                            .bold = true,
-                            .layer = kLayerLabels,
-                            .ref = ref,
-                            .space = Space::kWorld});
+    // The marker's box for the labels: the diamond and the stack's rows above it.
+    const Vec2 f = fit_.to_frame(c);
+    ScreenBox box{f.x - half, f.y - half, f.x + half, f.y + half};
+    if (!stack.empty()) {
+      const int rows = (std::min(static_cast<int>(stack.size()), kStackMax) + 1) / 2;
+      const double w = 0.5 * kStackPitch + kStackHalf;
+      box = merged(box, {f.x - w, f.y - half - 0.003 - rows * kStackPitch, f.x + w, f.y});
+    }
+    relay_marks_.push_back({box, total, ref});
   }
 }
 
@@ -175,8 +183,7 @@ void SceneBuilder::add_depot() {
              Space::kWorld);
 }
 
-void SceneBuilder::add_robots(const std::vector<Vec2>& pos, const std::vector<int>& load,
-                              const std::vector<Rgba>& robot_colour) {
+void SceneBuilder::add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour) {
   for (std::size_t m = 0; m < pos.size(); ++m) {
     const int ref = static_cast<int>(m);
     scene_.discs.push_back({.center = pos[m],
@@ -186,22 +193,15 @@ void SceneBuilder::add_robots(const std::vector<Vec2>& pos, const std::vector<in
                             .outline = palette::kInk,
                             .layer = kLayerRobots,
                             .ref = ref});
-    if (load[m] <= 0) continue;
-    scene_.texts.push_back({.text = std::to_string(load[m]),
-                            .pos = pos[m],
-                            .size = kLoadText,
-                            .color = is_light(robot_colour[m]) ? palette::kInk : kWhite,
-                            .h_align = HAlign::kCenter,
-                            .v_align = VAlign::kMiddle,
-                            .bold = true,
-                            .layer = kLayerLabels,
-                            .ref = ref,
-                            .space = Space::kWorld});
   }
 }
 
 void SceneBuilder::add_text(std::string text, Vec2 pos, double size, Rgba colour, HAlign h,
-                            VAlign v, bool bold) {
+                            VAlign v, bool bold, double room) {
+  if (h == HAlign::kLeft) {
+    if (!(room > 0.0)) room = scene_.aspect - kTextPad - pos.x;
+    size = fit_text_size(text, size, bold, false, room);
+  }
   scene_.texts.push_back({.text = std::move(text),
                           .pos = pos,
                           .size = size,
@@ -222,12 +222,8 @@ void SceneBuilder::add_title(const std::string& title, const std::string& subtit
 void SceneBuilder::add_hud_heading(const HudInfo& hud) {
   const double x = hud_x_;
   add_text(hud.heading, {x, 0.06}, kSmallText, palette::kMutedInk);
-  // Long method names shrink to the panel; a bold Hershey glyph is ~0.95 cap heights wide.
-  const double room = scene_.aspect - x - kMargin;
-  const double method_size =
-      std::min(kMethodText,
-               room / (0.95 * static_cast<double>(std::max<std::size_t>(hud.method.size(), 1))));
-  add_text(hud.method, {x, 0.115}, method_size, palette::kInk, HAlign::kLeft, VAlign::kBottom,
+  // Long method names shrink to the panel (add_text).
+  add_text(hud.method, {x, 0.115}, kMethodText, palette::kInk, HAlign::kLeft, VAlign::kBottom,
            true);
   add_text(hud.world, {x, 0.155}, kSmallText, palette::kMutedInk);
 }
@@ -258,7 +254,7 @@ void SceneBuilder::add_hud(const HudInfo& hud, bool with_cells) {
   double y = 0.225;
   for (const HudRow& row : hud.rows) {
     add_text(row.label, {x, y}, kSmallText, palette::kMutedInk);
-    add_text(row.value, {x, y + 0.042}, kValueText, row.colour, HAlign::kLeft, VAlign::kBottom,
+    add_text(row.value, {x, y + kValueDrop}, kValueText, row.colour, HAlign::kLeft, VAlign::kBottom,
              true);
     y += 0.078;
   }
@@ -316,7 +312,9 @@ double SceneBuilder::add_legend_markers(double y, const HudInfo& hud) {
                           .layer = kLayerHud,
                           .space = Space::kScreen});
   add_text("2", {sx, y}, kLoadText, kWhite, HAlign::kCenter, VAlign::kMiddle, true);
-  add_legend_label(&y, "robot: packages carried");
+  add_legend_label(&y, hud.summary ? "robot at its end: packages left" : "robot: packages carried");
+  add_tag("7", {sx, y}, palette::kRobots[0], -1, Space::kScreen);
+  add_legend_label(&y, "robot's id, in its colour");
   return y;
 }
 
@@ -332,13 +330,15 @@ void SceneBuilder::add_legend_lines(double y, const HudInfo& hud, bool with_cell
     }
     add_legend_label(&y, "trunk edge, width by flow");
   }
-  scene_.polylines.push_back({.points = {{sx - 0.018, y}, {sx + 0.018, y}},
+  scene_.polylines.push_back({.points = {{sx - 0.012, y}, {sx + 0.018, y}},
                               .width = kTrailWidth,
                               .color = palette::kRobots[0],
                               .alpha = {hud.summary ? 0.6F : 0.1F, 0.9F},
                               .layer = kLayerHud,
                               .space = Space::kScreen});
-  add_legend_label(&y, hud.summary ? "robot's path" : "trail");
+  add_triangle({sx - 0.012, y}, kStartHalf, palette::kRobots[0], kLayerHud + 1, -1,
+               Space::kScreen);
+  add_legend_label(&y, hud.summary ? "robot's start and path" : "robot's start; trail");
   if (with_cells) {
     const double h = 0.013;
     // Twice the map's tint: on the grey panel the map's own tint would hardly show.

@@ -18,6 +18,8 @@ constexpr double kTrailWidth = 0.0042;
 constexpr double kMargin = 0.025;     // around the map
 constexpr double kPanelWidth = 0.47;  // HUD panel right of the map: ~340 px at 720p
 constexpr double kTitleHeight = 0.1;  // strip above the map for a panel title and subtitle
+constexpr double kScaleStrip = 0.03;  // strip below the map for the scale bar
+constexpr double kTextPad = 0.01;     // text keeps this far from the frame's right edge
 
 // Marker sizes, frame units: a robot is ~19 px across at 720p, big enough for its load digit.
 constexpr double kRobotRadius = 0.0135;
@@ -36,6 +38,9 @@ constexpr double kValueText = 0.027;
 constexpr double kMethodText = 0.036;
 constexpr double kLabelText = 0.0155;
 constexpr double kLoadText = 0.0125;
+// A HUD value's baseline below its label's: clear of the label's descenders and the value's
+// tallest glyphs (/ in "3 / 18").
+constexpr double kValueDrop = 0.045;
 
 constexpr Rgba kWhite = rgb_hex(0xFFFFFF);
 
@@ -43,6 +48,7 @@ constexpr Rgba kWhite = rgb_hex(0xFFFFFF);
 constexpr double kLegendStep = 0.041;   // frame units between rows
 constexpr double kSwatchX = 0.016;      // swatch centre, from the HUD's left edge
 constexpr double kLegendTextX = 0.045;  // text start, from the HUD's left edge
+constexpr double kCompactStep = 0.031;  // between rows of the compact HUD's legend
 
 // Operating limits: zone outlines and the range ring round a robot.
 constexpr double kZoneEdge = 0.0022;
@@ -61,6 +67,12 @@ constexpr double kChainWidth = 0.008;   // a leg of the still's highlighted chai
 constexpr double kChainCasing = 0.002;  // white edge on each side of a leg
 constexpr double kChainEdge = 0.0012;   // and a dark one outside it
 
+// Map labels (scene_labels.cpp): ids on tags in the robot's colour, start markers, scale bar.
+constexpr double kIdText = 0.0125;     // capital height of a robot's id
+constexpr double kTagPad = 0.0008;     // between an id's ink box and its tag's edge
+constexpr double kLabelGap = 0.002;    // between a label and the marker it names
+constexpr double kStartHalf = 0.0085;  // circumradius of a robot's start triangle
+
 inline bool is_light(Rgba c) { return 0.2126F * c.r + 0.7152F * c.g + 0.0722F * c.b > 0.55F; }
 
 inline Rgba with_alpha(Rgba c, float a) {
@@ -73,6 +85,10 @@ inline Rgba darker(Rgba c, float by) {
   for (float* v : {&c.r, &c.g, &c.b}) *v *= 1.0F - by;
   return c;
 }
+
+/// A shade of `base` for robot i of k sharing it (the robots of one zone): the same hue and
+/// saturation, the lightness spread evenly round the base's; k = 1 gives `base`.
+Rgba shade(Rgba base, int i, int k);
 
 /// Half diagonal of a relay's diamond, frame units: kRelayHalf where nothing passed, growing
 /// with the square root of the point's share of the busiest point's packages.
@@ -146,6 +162,15 @@ struct HudInfo {
   std::vector<Rgba> robot_colour;  // per robot, for the range-use bars
 };
 
+/// A relay point's marker in one frame (its diamond and stack, frame units) and its count.
+struct RelayMark {
+  ScreenBox box;
+  int count = 0;
+  int ref = -1;  // the relay naming the point
+};
+
+class LabelPlacer;
+
 class SceneBuilder {
  public:
   SceneBuilder(const Scenario& scenario, const Plan& plan, const SceneOptions& options);
@@ -161,8 +186,18 @@ class SceneBuilder {
                   const std::vector<std::vector<WaitingPackage>>& waiting = {},
                   const std::vector<Rgba>& robot_colour = {});
   void add_depot();
-  void add_robots(const std::vector<Vec2>& pos, const std::vector<int>& load,
-                  const std::vector<Rgba>& robot_colour);
+  void add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour);
+  // Map labels and markers (scene_labels.cpp).
+  /// A triangle at each robot's start in its colour.
+  void add_starts(const std::vector<Vec2>& starts, const std::vector<Rgba>& robot_colour);
+  /// A bar of a round length in metres under the map's lower left corner, with its label.
+  void add_scale_bar();
+  /// Every map label, placed so that none overlaps another (LabelPlacer): robots' loads on
+  /// their discs, relay counts (relays whose markers touch share one label with their sum)
+  /// and robots' ids on tags in their colours. Call after add_relays and add_robots.
+  /// `fill` is each disc's colour (grey when out of range), `colour` its tag's (the robot's).
+  void add_map_labels(const std::vector<Vec2>& pos, const std::vector<int>& load,
+                      const std::vector<Rgba>& fill, const std::vector<Rgba>& colour);
   // Operating limits (scene_limits.cpp).
   void add_zones(const std::vector<Rgba>& zone_colour);
   /// Rings on late goals, crosses on goals never delivered (either list may be empty).
@@ -193,8 +228,23 @@ class SceneBuilder {
   void add_stack_swatch(Vec2 centre, double half);
   void add_pulse_swatch(Vec2 centre, double half);
   void add_square(Vec2 centre, double half, Rgba fill, Rgba edge, int layer, Space space);
+  /// Screen text; left-aligned text is shrunk to end within `room` (frame units) of `pos`,
+  /// by default before the frame's right edge (less kTextPad).
   void add_text(std::string text, Vec2 pos, double size, Rgba colour, HAlign h = HAlign::kLeft,
-                VAlign v = VAlign::kBottom, bool bold = false);
+                VAlign v = VAlign::kBottom, bool bold = false, double room = 0.0);
+  /// An id tag (text on a rectangle in `colour`) centred on `centre` (frame units, `space`).
+  void add_tag(const std::string& text, Vec2 centre, Rgba colour, int ref, Space space);
+  /// The box (frame units) of an id tag, centred on the origin.
+  ScreenBox tag_box(const std::string& text) const;
+  /// A start triangle (circumradius `half`, metres or frame units as `space`).
+  void add_triangle(Vec2 centre, double half, Rgba fill, int layer, int ref, Space space);
+  Vec2 to_world(Vec2 frame) const;
+  // The three kinds of map label, in the order add_map_labels places them.
+  void place_loads(const std::vector<Vec2>& pos, const std::vector<int>& load,
+                   const std::vector<Rgba>& fill, LabelPlacer* placer);
+  void place_relay_counts(LabelPlacer* placer);
+  void place_ids(const std::vector<ScreenBox>& markers, const std::vector<Rgba>& colour,
+                 LabelPlacer* placer);
   // Legend rows from frame-unit height y down; each returns where the next row goes.
   void add_legend_label(double* y, const std::string& text);
   double add_legend_markers(double y, const HudInfo& hud);
@@ -209,7 +259,7 @@ class SceneBuilder {
   void add_compact_legend(double y, const HudInfo& hud, bool with_cells);
   double add_compact_markers(double y, const HudInfo& hud);
   void add_compact_goals(double* y, const LimitLegend& limits);
-  void add_compact_robots(double* y, const LimitLegend& limits);
+  void add_compact_robots(double* y, const HudInfo& hud);
   double add_compact_lines(double y, const HudInfo& hud, bool with_cells);
   void add_compact_label(double* y, const std::string& text);
   /// The highlighted chain's swatch and caption lines from y; returns where the next row goes.
@@ -219,6 +269,8 @@ class SceneBuilder {
 
   const Scenario& scenario_;
   const Plan& plan_;
+  std::vector<RelayMark> relay_marks_;         // filled by add_relays, labelled by add_map_labels
+  ScreenBox scale_label_{0.0, 0.0, 0.0, 0.0};  // the scale bar's label, once drawn
   Scene scene_;
   ViewFit fit_;
   double hud_x_ = 0.0;  // frame units, left edge of the HUD text

@@ -37,6 +37,7 @@ add_executable(relayfleet_tests
   render/test_scene.cpp
   render/test_scene_limits.cpp
   render/test_handoffs.cpp
+  render/test_labels.cpp
   render/test_draw_pipeline.cpp
   render/test_video_pipeline.cpp
   render/io/test_options_io.cpp

@@ -235,9 +235,11 @@ TEST_CASE("render: robots move between pose samples and show their load", "[rend
   const Disc* r0 = in_layer(scene.discs, kLayerRobots)[0];
   CHECK(r0->center.x == Approx(35.0));  // halfway from (20, 30) to (50, 30)
   CHECK(r0->center.y == Approx(30.0));
+  // Loads sit on the discs' centres (ids sit on tags beside them).
   std::vector<std::string> loads;
   for (const TextItem* t : in_layer(scene.texts, kLayerLabels)) {
-    if (!t->halo) loads.push_back(t->text);
+    const Disc* under = in_layer(scene.discs, kLayerRobots)[std::max(t->ref, 0)];
+    if (!t->halo && t->pos == under->center) loads.push_back(t->text);
   }
   CHECK(loads == std::vector<std::string>{"4"});  // robot 0 carries 4, robot 1 nothing
 }
@@ -340,14 +342,17 @@ TEST_CASE("render: the draw list of a run without limits is pinned", "[render]")
   // look must be deliberate, and say so where these numbers change. Changed when handoffs were
   // drawn: the hand run hands packages 2 and 3 over at relay 0 (stack, ring, link line, the
   // relay's size, the still's chain and caption); runs without handoffs are pinned below.
+  // Changed again, with those below, when labels were placed (robots' ids and start triangles,
+  // the scale bar and its strip under the map, relay counts placed round their markers, HUD
+  // text fitted to its column or panel, a legend row for ids, starts drawn on the path's row).
   SceneOptions options;
   options.trail_seconds = 10.0;
   const Scene frame = build_scene(hand_scenario(), hand_plan(), hand_log(), 25.0, options);
   const Scene end = build_scene(hand_scenario(), hand_plan(), hand_log(), 60.0, options);
   const Scene summary = build_summary_scene(hand_scenario(), hand_plan(), hand_log(), {});
-  CHECK(fingerprint(frame) == 0xc8146bb21321dd02ULL);
-  CHECK(fingerprint(end) == 0x3be761e6f6c52b31ULL);
-  CHECK(fingerprint(summary) == 0xe3266bfb4ad818afULL);
+  CHECK(fingerprint(frame) == 0xc765bc95a869fa0dULL);
+  CHECK(fingerprint(end) == 0x23458ddc3f00822dULL);
+  CHECK(fingerprint(summary) == 0xe15cace64455b975ULL);
 }
 
 TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]") {
@@ -368,13 +373,13 @@ TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]
   SceneOptions options;
   options.trail_seconds = 10.0;
   const Scenario s = hand_scenario();
-  CHECK(fingerprint(build_scene(s, hand_plan(), log, 25.0, options)) == 0xaa8abc6b7009b2e9ULL);
-  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, {})) == 0x1fae5225e46c6ee1ULL);
+  CHECK(fingerprint(build_scene(s, hand_plan(), log, 25.0, options)) == 0x7710243546840cf2ULL);
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, {})) == 0x733436efa3efee63ULL);
   CHECK(fingerprint(build_scene(s, baseline, baseline_log, 25.0, options)) ==
-        0xafe3a6be81d5b5feULL);
-  CHECK(fingerprint(build_summary_scene(s, baseline, baseline_log, {})) == 0x98c731d611cd7888ULL);
+        0xd147b99a0fafc8ebULL);
+  CHECK(fingerprint(build_summary_scene(s, baseline, baseline_log, {})) == 0x66bfe42f578aebfaULL);
   SceneOptions panel;
   panel.hud = false;
   panel.title = "vcst-rcp";
-  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, panel)) == 0x5def787b34572bb6ULL);
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, panel)) == 0xbb6b1b0233d5bedfULL);
 }

@@ -179,7 +179,7 @@ TEST_CASE("render limits: zones drawn with their polygons, robots in their zone'
   CHECK(same_rgb(robots[1]->fill, tints[1]->color));
   // Zones replace the relay method's Voronoi cells; the legend names them.
   CHECK(in_layer(scene.polygons, kLayerCells).empty());
-  CHECK(find_text(scene, "zone, in its robots' colour") != nullptr);
+  CHECK(find_text(scene, "zone; its robots in shades of it") != nullptr);
   CHECK(find_text(scene, "Voronoi cell of a robot") == nullptr);
 }
 
