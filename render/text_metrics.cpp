@@ -21,10 +21,17 @@ constexpr const char* kDescending = "#$(),/;Q[\\]gjpqy{|}";
 int font_of(bool bold) { return bold ? cv::FONT_HERSHEY_DUPLEX : cv::FONT_HERSHEY_SIMPLEX; }
 
 // getTextSize's height of "H" at fontScale 1: capital rise plus half a stroke, px per unit of
-// size. The same for both fonts; computed once.
+// size; computed once per font (every label's box asks for it).
 double unit_height(int font) {
-  int baseline = 0;
-  return cv::getTextSize("H", font, 1.0, 1, &baseline).height;
+  static const double simplex = [] {
+    int baseline = 0;
+    return cv::getTextSize("H", cv::FONT_HERSHEY_SIMPLEX, 1.0, 1, &baseline).height;
+  }();
+  static const double duplex = [] {
+    int baseline = 0;
+    return cv::getTextSize("H", cv::FONT_HERSHEY_DUPLEX, 1.0, 1, &baseline).height;
+  }();
+  return font == cv::FONT_HERSHEY_DUPLEX ? duplex : simplex;
 }
 
 // Advance of `text` in font units (getTextSize's width at scale 1 less its one-pixel stroke).
