@@ -336,8 +336,7 @@ void SceneBuilder::add_legend_lines(double y, const HudInfo& hud, bool with_cell
                               .alpha = {hud.summary ? 0.6F : 0.1F, 0.9F},
                               .layer = kLayerHud,
                               .space = Space::kScreen});
-  add_triangle({sx - 0.012, y}, kStartHalf, palette::kRobots[0], kLayerHud + 1, -1,
-               Space::kScreen);
+  add_triangle({sx - 0.012, y}, kStartHalf, palette::kRobots[0], kLayerHud + 1, -1, Space::kScreen);
   add_legend_label(&y, hud.summary ? "robot's start and path" : "robot's start; trail");
   if (with_cells) {
     const double h = 0.013;

@@ -372,8 +372,8 @@ TEST_CASE("labels: the busiest run of every shipped world lays out without overl
   config.dt = 0.25;
   for (const std::string& file : files) {
     const bool json = file.ends_with(".json");
-    const Scenario s = json ? io::load_scenario_file(file)
-                            : world::sample_scenario(io::load_world_file(file), 1);
+    const Scenario s =
+        json ? io::load_scenario_file(file) : world::sample_scenario(io::load_world_file(file), 1);
     const bool limited = s.has_limits();
     std::vector<std::string> methods = {"vcst-rcp"};
     if (limited) methods.push_back("relay");
