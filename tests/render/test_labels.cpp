@@ -359,9 +359,10 @@ TEST_CASE("labels: text boxes hold every pixel the painter draws", "[render][gl]
 TEST_CASE("labels: the busiest run of every shipped world lays out without overlaps",
           "[render][slow]") {
   // Per world: vcst-rcp's run, and for worlds with limits relay's as well (without limits
-  // relay's plan is cvrp's, which hands nothing over: docs/relay.md); the one whose log has the
-  // most deposits at relays is checked, at 24 instants of its replay and in its still, in a
-  // 16:9 frame and (the still) as a comparison panel.
+  // relay's best candidate is a route plan that hands nothing over, docs/relay.md); the one
+  // whose log has the most deposits at relays is checked, at 25 instants of its replay and in
+  // its still, in a 16:9 frame and (the still) as a comparison panel, and nearly every robot's
+  // id must find a place.
   // Also the still of docs/renderer.md (small-sparse seed 3 with every limit), whose HUD holds
   // the most rows: figures, deadline, range bars, the legend of every limit and a chain.
   std::vector<std::string> files = testing::world_files();
@@ -405,12 +406,19 @@ TEST_CASE("labels: the busiest run of every shipped world lays out without overl
     SceneOptions options;
     options.trail_seconds = cache.end_time / 40.0;
     options.handoff_seconds = cache.end_time / 40.0;
+    int tags = 0;  // robots' ids placed, over all frames and the still
     for (int i = 0; i <= 24; ++i) {
       const double t = cache.end_time * i / 24.0;
       INFO("t = " << t);
-      CHECK(check_layout(build_scene(s, best_plan, best_log, cache, t, options)) == 0);
+      const Scene scene = build_scene(s, best_plan, best_log, cache, t, options);
+      CHECK(check_layout(scene) == 0);
+      tags += tag_count(scene);
     }
-    CHECK(check_layout(build_summary_scene(s, best_plan, best_log, options)) == 0);
+    const Scene still = build_summary_scene(s, best_plan, best_log, options);
+    CHECK(check_layout(still) == 0);
+    tags += tag_count(still);
+    // Crowds may leave an id out, but hardly ever (2 of about 5,000 at the time of writing).
+    CHECK(tags >= 0.95 * 26 * s.fleet_size());
     SceneOptions panel;
     panel.aspect = 0.91;
     panel.hud = false;
