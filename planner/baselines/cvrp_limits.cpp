@@ -96,6 +96,7 @@ Plan plan_cvrp_within_limits(const Scenario& s, const CvrpMethodParams& p) {
       !limits::within_limit(plan.predicted.makespan, p.max_makespan)) {
     plan.status = PlanStatus::kInfeasible;
     plan.reason = makespan_reason(plan.predicted.makespan, p.max_makespan);
+    plan.reason_kind = ReasonKind::kMakespan;
   }
   return plan;
 }

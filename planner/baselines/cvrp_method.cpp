@@ -270,6 +270,7 @@ Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
   if (!met) {
     plan.status = PlanStatus::kInfeasible;
     plan.reason = makespan_reason(plan.predicted.makespan, p.max_makespan);
+    plan.reason_kind = ReasonKind::kMakespan;
   }
   return plan;
 }

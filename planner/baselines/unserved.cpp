@@ -23,8 +23,10 @@ double excess(double used, double limit) {
 }
 
 // Why package k, which some robot could deliver alone, is left over: the robot that comes
-// closest to taking one more trip for it at the end of the plan, and what it lacks.
-std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool ret) {
+// closest to taking one more trip for it at the end of the plan, and what it lacks (the first of
+// which is *kind; kMethod when it lacks nothing).
+std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool ret,
+                             ReasonKind* kind) {
   const double haul = distance(s.depot, s.goals[k]);
   int best = -1;
   double best_score = kUnlimited, best_used = 0.0, best_extra = 0.0, best_time = 0.0;
@@ -41,10 +43,13 @@ std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool re
     }
   }
   const std::string head = "goal " + std::to_string(k) + " is left undelivered";
+  *kind = ReasonKind::kZone;
   if (best < 0) return head + ": no robot may serve it from the depot";
   const std::string who = "robot " + std::to_string(best);
   std::vector<std::string> lacks;
-  if (excess(best_used + best_extra, s.range_of(best)) > 0.0) {
+  const bool out_of_range = excess(best_used + best_extra, s.range_of(best)) > 0.0;
+  *kind = out_of_range ? ReasonKind::kRange : ReasonKind::kDeadline;
+  if (out_of_range) {
     lacks.push_back("would need " + limits::metres_text(best_extra) + " more with " +
                     limits::metres_text(std::max(0.0, s.range_of(best) - best_used)) + " of its " +
                     limits::metres_text(s.range_of(best)) + " range left");
@@ -53,7 +58,10 @@ std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool re
     lacks.push_back("would deliver it at " + limits::seconds_text(best_time) +
                     ", after the deadline of " + limits::seconds_text(s.deadline));
   }
-  if (lacks.empty()) return head + " by this method although " + who + " could still take it";
+  if (lacks.empty()) {
+    *kind = ReasonKind::kMethod;
+    return head + " by this method although " + who + " could still take it";
+  }
   std::string text = head +
                      ": the robots that may serve it have spent their range or time on "
                      "other packages; " +
@@ -70,7 +78,8 @@ void report_unserved(const Scenario& s, std::vector<int> unserved,
   std::sort(unserved.begin(), unserved.end());
   unserved.erase(std::unique(unserved.begin(), unserved.end()), unserved.end());
   const int k = unserved.front();
-  std::string reason = reach[k].alone ? left_over_reason(s, *plan, k, ret) : reach[k].reason;
+  ReasonKind kind = reach[k].reason_kind;
+  std::string reason = reach[k].alone ? left_over_reason(s, *plan, k, ret, &kind) : reach[k].reason;
   if (unserved.size() > 1) {
     const std::size_t more = unserved.size() - 1;
     reason += " (and " + std::to_string(more) + (more == 1 ? " more package" : " more packages") +
@@ -78,6 +87,7 @@ void report_unserved(const Scenario& s, std::vector<int> unserved,
   }
   plan->status = PlanStatus::kInfeasible;
   plan->reason = std::move(reason);
+  plan->reason_kind = kind;
   plan->unserved = std::move(unserved);
 }
 

@@ -19,6 +19,15 @@ constexpr std::array<std::pair<PlanStatus, const char*>, 3> kStatusNames = {{
     {PlanStatus::kTimeout, "timeout"},
 }};
 
+constexpr std::array<std::pair<ReasonKind, const char*>, 6> kReasonKindNames = {{
+    {ReasonKind::kNone, ""},
+    {ReasonKind::kRange, "range"},
+    {ReasonKind::kDeadline, "deadline"},
+    {ReasonKind::kZone, "zone"},
+    {ReasonKind::kMakespan, "makespan"},
+    {ReasonKind::kMethod, "method"},
+}};
+
 template <typename Enum, std::size_t N>
 const char* name_of(const std::array<std::pair<Enum, const char*>, N>& names, Enum value) {
   for (const auto& [e, name] : names) {
@@ -48,6 +57,11 @@ bool parse_action_kind(const std::string& name, ActionKind* kind) {
 const char* to_string(PlanStatus status) { return name_of(kStatusNames, status); }
 bool parse_plan_status(const std::string& name, PlanStatus* status) {
   return value_of(kStatusNames, name, status);
+}
+
+const char* to_string(ReasonKind kind) { return name_of(kReasonKindNames, kind); }
+bool parse_reason_kind(const std::string& name, ReasonKind* kind) {
+  return value_of(kReasonKindNames, name, kind);
 }
 
 Action make_action(ActionKind kind, Vec2 to, std::vector<int> packages, int relay) {

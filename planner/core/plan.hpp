@@ -57,6 +57,17 @@ enum class PlanStatus { kOk, kInfeasible, kTimeout };
 const char* to_string(PlanStatus status);
 bool parse_plan_status(const std::string& name, PlanStatus* status);
 
+/// What a plan's `reason` is about, a closed set so that a batch can count its runs that are not
+/// ok by cause (docs/formats.md, "Reason kinds"): a robot's range, the deadline, the zones (a goal
+/// no robot's zone reaches from the depot, or a handoff between zones that cannot be made), the
+/// cvrp method's max_makespan, or the method itself (it left out a package a robot could still
+/// deliver within every limit). kNone while the plan is ok.
+enum class ReasonKind { kNone, kRange, kDeadline, kZone, kMakespan, kMethod };
+/// "range", "deadline", "zone", "makespan", "method"; "" for kNone.
+const char* to_string(ReasonKind kind);
+/// Inverse of to_string ("" gives kNone); false when `name` is not a reason kind.
+bool parse_reason_kind(const std::string& name, ReasonKind* kind);
+
 /// What a method was allowed and why it stopped (docs/budgets.md).
 struct PlanBudget {
   double time_limit = 0.0;  // s of planning wall time the method had, 0 = none
@@ -68,6 +79,7 @@ struct Plan {
   ParamList params;                 // resolved parameters, in declaration order
   PlanStatus status = PlanStatus::kOk;
   std::string reason;               // why the status is not ok: package, robot and amount
+  ReasonKind reason_kind = ReasonKind::kNone;  // what the reason is about, set with it
   std::vector<int> unserved;        // packages the plan does not deliver (infeasible plans), increasing
   std::vector<Timeline> timelines;  // one per robot, timelines[m].robot == m
   std::vector<Vec2> relays;         // relay positions by relay id, m

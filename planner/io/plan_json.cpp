@@ -83,13 +83,14 @@ Timeline timeline_from(const Document& doc, const DocNode& n, const std::string&
 std::string plan_to_json(const Plan& plan) {
   Json j;
   j["format"] = "relayfleet-plan";
-  j["version"] = kPlanVersion;
+  j["version"] = plan.reason_kind != ReasonKind::kNone ? 2 : 1;
   j["method"] = plan.method;
   Json params = Json::object();
   for (const auto& [k, v] : plan.params) params[k] = param_value_json(v);
   j["params"] = params;
   j["status"] = to_string(plan.status);
   if (!plan.reason.empty()) j["reason"] = plan.reason;
+  if (plan.reason_kind != ReasonKind::kNone) j["reason_kind"] = to_string(plan.reason_kind);
   if (!plan.unserved.empty()) j["unserved"] = plan.unserved;
   if (!plan.budget.stopped.empty()) {
     j["budget"] = {{"time_limit", plan.budget.time_limit}, {"stopped", plan.budget.stopped}};
@@ -117,8 +118,12 @@ std::string plan_to_json(const Plan& plan) {
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
   const Fields f(doc, doc.root, "",
-                 {"format", "version", "method", "params", "status", "reason", "unserved", "budget", "planner_seconds", "predicted",
-                  "relays", "trunk", "generators", "cell_robot", "timelines"});
+                 {"format", "version", "method", "params", "status", "reason", "reason_kind",
+                  "unserved", "budget", "planner_seconds", "predicted", "relays", "trunk",
+                  "generators", "cell_robot", "timelines"});
+  if (f.integer("version") < 2) {
+    f.forbid("reason_kind", "'reason_kind' is a version-2 key; this file says version 1");
+  }
   Plan plan;
   plan.method = f.text("method");
   if (const DocNode* p = f.optional("params")) {
@@ -131,6 +136,10 @@ Plan plan_from_doc(const Document& doc) {
     f.fail_at("status", "expected ok, infeasible or timeout");
   }
   f.read("reason", &plan.reason);
+  if (f.optional("reason_kind") != nullptr &&
+      !parse_reason_kind(f.text("reason_kind"), &plan.reason_kind)) {
+    f.fail_at("reason_kind", "expected range, deadline, zone, makespan or method");
+  }
   if (f.optional("unserved") != nullptr) plan.unserved = f.integers("unserved");
   if (const DocNode* b = f.optional("budget")) {
     const Fields bf(doc, *b, "budget", {"time_limit", "stopped"});

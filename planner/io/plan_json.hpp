@@ -1,5 +1,6 @@
 #pragma once
-// Plan files (docs/design.md §8): format "relayfleet-plan", version 1.
+// Plan files (docs/design.md §8, docs/formats.md): format "relayfleet-plan". Version 2 adds
+// `reason_kind`; a plan without it is written as version 1, byte for byte as before it existed.
 
 #include <string>
 
@@ -8,7 +9,7 @@
 
 namespace relayfleet::io {
 
-inline constexpr int kPlanVersion = 1;
+inline constexpr int kPlanVersion = 2;
 
 std::string plan_to_json(const Plan& plan);
 /// Reads a plan; shape and types are checked here, consistency with a scenario by the validator.

@@ -127,12 +127,23 @@ std::string breach_summary(const std::vector<LimitBreach>& breaches) {
   return text;
 }
 
+ReasonKind breach_reason_kind(const std::vector<LimitBreach>& breaches) {
+  if (breaches.empty()) return ReasonKind::kNone;
+  const std::string& kind = breaches.front().kind;
+  return kind == "zone"    ? ReasonKind::kZone
+         : kind == "range" ? ReasonKind::kRange
+                           : ReasonKind::kDeadline;
+}
+
 bool report_breaches(const Scenario& s, Plan* plan) {
   if (!s.has_limits()) return false;
   const auto breaches = find_limit_breaches(s, *plan);
   if (breaches.empty()) return false;
   if (plan->status == PlanStatus::kOk) plan->status = PlanStatus::kInfeasible;
-  if (plan->reason.empty()) plan->reason = breach_summary(breaches);
+  if (plan->reason.empty()) {
+    plan->reason = breach_summary(breaches);
+    plan->reason_kind = breach_reason_kind(breaches);
+  }
   return true;
 }
 

@@ -31,11 +31,14 @@ std::vector<LimitBreach> find_limit_breaches(const Scenario& scenario, const Pla
 
 /// A one-line reason for a plan's `reason` field: the first breach and how many more.
 std::string breach_summary(const std::vector<LimitBreach>& breaches);
+/// The reason kind of breach_summary: that of the first breach ("late" is kDeadline); kNone for
+/// no breach.
+ReasonKind breach_reason_kind(const std::vector<LimitBreach>& breaches);
 
 /// Says honestly that a plan breaks a limit, leaving its actions as they are: an ok plan with a
 /// breach becomes kInfeasible, and a plan with a breach and no reason gets breach_summary as its
-/// reason. Returns whether it breaks a limit. Nothing is checked without limits. (run_method
-/// then cuts such a plan to the limits: limits/trim.hpp.)
+/// reason (and breach_reason_kind as its kind). Returns whether it breaks a limit. Nothing is
+/// checked without limits. (run_method then cuts such a plan to the limits: limits/trim.hpp.)
 bool report_breaches(const Scenario& scenario, Plan* plan);
 
 }  // namespace relayfleet::limits

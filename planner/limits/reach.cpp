@@ -27,13 +27,15 @@ DirectTrip direct_trip(const Scenario& s, int robot, int package, bool ret) {
 
 // Why no robot can deliver package k alone, from what the search found: the handoff reasons
 // (no zone, no range one way), then the drive back, then the deadline (the earliest delivery of
-// a robot with the range, `fastest`, at `earliest` s).
+// a robot with the range, `fastest`, at `earliest` s). *kind receives what the reason is about.
 std::string lone_trip_reason(const Scenario& s, int k, const PackageReach& r, bool one_way,
-                             int fastest, double earliest) {
+                             int fastest, double earliest, ReasonKind* kind) {
   const std::string goal = "goal " + std::to_string(k);
+  *kind = ReasonKind::kZone;
   if (r.best_robot < 0) {
     return goal + " lies in no zone that also holds the depot: it needs a handoff between zones";
   }
+  *kind = ReasonKind::kRange;
   const double haul = distance(s.depot, s.goals[k]);
   const std::string head = goal + " is " + metres_text(haul) + " from the depot";
   const std::string best =
@@ -46,6 +48,7 @@ std::string lone_trip_reason(const Scenario& s, int k, const PackageReach& r, bo
     return head + best + metres_text(r.needed + haul) + " of its " + metres_text(r.available) +
            " range to deliver it and drive back to the depot";
   }
+  *kind = ReasonKind::kDeadline;
   return head + "; the earliest a robot with the range for it can deliver it is " +
          seconds_text(earliest) + " (robot " + std::to_string(fastest) +
          "), after the deadline of " + seconds_text(s.deadline);
@@ -105,7 +108,7 @@ std::vector<PackageReach> direct_reach(const Scenario& s, bool ret) {
     }
     r.needs_handoff = !one_way;
     r.alone = fastest >= 0 && within_limit(earliest, s.deadline);
-    if (!r.alone) r.reason = lone_trip_reason(s, k, r, one_way, fastest, earliest);
+    if (!r.alone) r.reason = lone_trip_reason(s, k, r, one_way, fastest, earliest, &r.reason_kind);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
 
 namespace relayfleet::limits {
@@ -42,6 +43,7 @@ struct PackageReach {
   double available = 0.0;      // m, that robot's range (kUnlimited when none)
   std::string reason;          // why no robot can deliver it alone ("" when one can): the
                                // handoff reason first, then the drive back, then the deadline
+  ReasonKind reason_kind = ReasonKind::kNone;  // what `reason` is about: zone, range or deadline
 };
 
 /// The test for every package: package k needs a handoff when no robot's zone holds both the

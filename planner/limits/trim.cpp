@@ -139,6 +139,10 @@ bool trim_to_limits(const Scenario& s, Plan* plan) {
   plan->unserved.assign(unserved.begin(), unserved.end());
   plan->predicted = schedule::predict(s, plan->timelines);
   if (plan->status == PlanStatus::kOk) plan->status = PlanStatus::kInfeasible;
+  // The reason leads with the plan's own when it had one, and so does its kind.
+  if (plan->reason.empty() || plan->reason_kind == ReasonKind::kNone) {
+    plan->reason_kind = breach_reason_kind(original);
+  }
   plan->reason = trimmed_reason(plan->reason, breach_summary(original),
                                 static_cast<int>(plan->unserved.size()), s.packages());
   return true;

@@ -88,7 +88,9 @@ class Rescue {
     if (out.unserved.empty()) {
       out.status = PlanStatus::kOk;
       out.reason.clear();
+      out.reason_kind = ReasonKind::kNone;
     } else {
+      out.reason_kind = ReasonKind::kRange;
       out.reason = std::to_string(out.unserved.size()) +
                    " packages left unserved even by chains of robots with range to spare, the "
                    "first package " + std::to_string(out.unserved.front());

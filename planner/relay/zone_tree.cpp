@@ -344,6 +344,7 @@ class ZoneTreePlanner {
     plan.unserved.assign(unserved_.begin(), unserved_.end());
     if (!plan.unserved.empty()) {
       plan.status = PlanStatus::kInfeasible;
+      plan.reason_kind = ReasonKind::kZone;
       plan.reason = "the zone tree leaves " + std::to_string(plan.unserved.size()) +
                     " packages unserved, the first package " + std::to_string(plan.unserved.front());
     }

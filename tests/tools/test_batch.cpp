@@ -12,6 +12,8 @@
 
 #include "tests/support/process.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tools/study/results.hpp"
+#include "tools/study/text.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -218,4 +220,62 @@ TEST_CASE("batch: one thread or two, the same table with limits and relay, and p
   REQUIRE_FALSE(log.empty());
   CHECK(log == read_file(dir + "/log-b.jsonl"));
   CHECK(read_file(dir + "/summary-a.json") == read_file(dir + "/summary-b.json"));
+}
+
+TEST_CASE("batch: the outcome lines count runs not ok by reason kind and failed checks by cause",
+          "[batch][text]") {
+  using relayfleet::study::ResultRow;
+  auto row = [](const std::string& status, const std::string& kind, const std::string& check,
+                int plan_violations = 0, int violations = 0) {
+    ResultRow r;
+    r.status = status;
+    r.reason_kind = kind;
+    r.check = check;
+    r.plan_violations = plan_violations;
+    r.violations = violations;
+    return r;
+  };
+  std::vector<ResultRow> rows = {row("ok", "", "pass"), row("ok", "", "")};
+  CHECK(relayfleet::study::batch_outcome_text(rows) == "all 2 runs ok\n");
+  rows.push_back(row("infeasible", "range", "pass"));
+  rows.push_back(row("infeasible", "makespan", "pass"));
+  rows.push_back(row("infeasible", "range", "pass"));
+  rows.push_back(row("infeasible", "", ""));  // a journal from before kinds were recorded
+  rows.push_back(row("ok", "", "fail", 0, 2));
+  rows.push_back(row("ok", "", "fail", 1, 1));
+  rows.push_back(row("ok", "", "fail"));
+  CHECK(relayfleet::study::batch_outcome_text(rows) ==
+        "4 of 9 runs not ok: 2 range, 1 infeasible, 1 makespan\n"
+        "3 of 9 runs failed their check: 1 out of tolerance, 1 with plan violations, "
+        "1 with simulation violations\n");
+}
+
+TEST_CASE("batch: ends with the runs not ok by reason kind, recorded in the table", "[batch]") {
+  const std::string dir = relayfleet::testing::temp_path("reason-kinds");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = dir + "/kinds.yaml";
+  // hungarian cannot relay: on long-haul some goals lie beyond every robot's range.
+  std::ofstream(file) << "name: kinds\nworlds: [" RELAYFLEET_SOURCE_DIR "/worlds/long-haul.yaml]\n"
+                      << "methods: [hungarian, hungarian-batched]\ntrials: 2\n";
+  REQUIRE(sh(bin() + " batch " + file + " -o " + dir + "/out --threads 1 2>" + dir + "/err.txt") ==
+          0);
+  const std::string err = read_file(dir + "/err.txt");
+  INFO(err);
+  // Every run of this table is infeasible for want of range, and says so.
+  const std::vector<relayfleet::study::ResultRow> rows =
+      relayfleet::study::read_journal(dir + "/out/results.jsonl");
+  REQUIRE(rows.size() == 4);
+  for (const auto& r : rows) {
+    INFO(r.method << " trial " << r.trial << ": " << r.reason);
+    CHECK(r.status == "infeasible");
+    CHECK(r.reason_kind == "range");
+  }
+  CHECK_THAT(err, Contains("\nbatch: 4 of 4 runs not ok: 4 range\n"));
+  const std::string csv = read_file(dir + "/out/results.csv");
+  CHECK_THAT(csv.substr(0, csv.find('\n')), Catch::EndsWith(",reason,reason_kind"));
+  CHECK_THAT(csv, Contains(",range\n"));
+  // A resumed batch counts the rows it found as well.
+  REQUIRE(sh(bin() + " batch " + file + " -o " + dir + "/out 2>" + dir + "/again.txt") == 0);
+  CHECK_THAT(read_file(dir + "/again.txt"), Contains("batch: 4 of 4 runs not ok: 4 range\n"));
 }

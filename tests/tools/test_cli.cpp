@@ -231,7 +231,8 @@ TEST_CASE("plan prints why a plan is infeasible, and validate names its unserved
   const std::string plan = relayfleet::testing::temp_path("short.json");
   const Result p = run_relayfleet("plan worlds/long-haul.yaml --seed 1 -m hungarian -o " + plan);
   REQUIRE(p.exit_code == 3);
-  CHECK_THAT(p.err, Contains("hungarian: infeasible, "));
+  CHECK_THAT(p.err, Contains("hungarian: infeasible (range), "));  // the reason's kind
+  CHECK_THAT(read_file(plan), Contains("\"reason_kind\": \"range\""));
   CHECK_THAT(p.err, Contains(" unserved: "));
   CHECK_THAT(p.err, Contains("hungarian: unserved packages "));
   const Result v = run_relayfleet("validate worlds/long-haul.yaml --seed 1 " + plan);

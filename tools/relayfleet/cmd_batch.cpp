@@ -7,6 +7,7 @@
 #include <atomic>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -201,11 +202,10 @@ int batch_command(const BatchArgs& a, const std::string& program) {
             << fixed(s.wall_seconds > 0 ? static_cast<double>(s.ran) / s.wall_seconds : 0.0, 2)
             << " runs/s); " << s.skipped << " already done; results in " << a.out
             << "/results.csv\n";
-  if (s.failed_checks > 0) {
-    std::cerr << "batch: " << s.failed_checks << " runs failed their check (column 'check')\n";
-    return kExitCheckFailed;
-  }
-  return kExitOk;
+  // How the runs ended, by reason kind (columns 'reason_kind' and 'check').
+  std::istringstream outcome(study::batch_outcome_text(s.rows));
+  for (std::string line; std::getline(outcome, line);) std::cerr << "batch: " << line << "\n";
+  return s.failed_checks > 0 ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace

@@ -309,6 +309,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     if (it != by_key.end()) ordered.push_back(*it->second);
   }
   write_output((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
+  summary.rows = std::move(ordered);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -93,6 +93,7 @@ struct BatchSummary {
   std::size_t failed_checks = 0;
   bool stopped = false;  // a stop was requested and runs are left (a rerun resumes)
   double wall_seconds = 0.0;
+  std::vector<ResultRow> rows;  // the shard's table as results.csv holds it (batch_outcome_text)
 };
 
 /// Runs every unfinished run of the shard, appending rows to OUT/results.jsonl as they finish,

@@ -15,6 +15,7 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   plan.method = method.method->name;
   plan.params = method.params.list();
   plan.status = PlanStatus::kInfeasible;
+  plan.reason_kind = ReasonKind::kZone;
   for (const std::string& w : why) plan.reason += (plan.reason.empty() ? "" : "; ") + w;
   plan.reason =
       "not planned: the zones make this scenario infeasible for every method: " + plan.reason;
@@ -91,6 +92,7 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.unserved = static_cast<int>(r.plan.unserved.size());
   row.delivered = row.packages - row.unserved;
   row.reason = r.plan.reason;
+  row.reason_kind = to_string(r.plan.reason_kind);
   row.range_use = planned_range_use(s, r.plan);
   if (r.simulated) {
     row.delivered = r.log.summary.delivered;

@@ -46,6 +46,7 @@ io::Json row_json(const ResultRow& r) {
   j["unserved"] = r.unserved;
   j["range_use"] = r.range_use;
   j["reason"] = r.reason;
+  j["reason_kind"] = r.reason_kind;
   return j;
 }
 
@@ -80,6 +81,7 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.unserved = integer("unserved");
   r.range_use = f.number("range_use");
   r.reason = f.text("reason");
+  f.read("reason_kind", &r.reason_kind);  // absent in journals written before reason kinds
   return r;
 }
 
@@ -98,11 +100,33 @@ std::vector<ResultRow> parse_journal(const std::string& path, const std::string&
 
 const std::vector<std::string>& result_columns() {
   // The keys of row_json, in its order.
-  static const std::vector<std::string> kColumns = {
-      "world", "trial", "seed", "method", "method_name", "packages", "robots", "status",
-      "fleet_distance", "makespan", "packages_per_km", "handoffs", "lower_bound", "gap",
-      "planner_seconds", "stopped", "plan_violations", "simulated", "sim_fleet_distance", "sim_makespan",
-      "check", "violations", "delivered", "unserved", "range_use", "reason"};
+  static const std::vector<std::string> kColumns = {"world",
+                                                    "trial",
+                                                    "seed",
+                                                    "method",
+                                                    "method_name",
+                                                    "packages",
+                                                    "robots",
+                                                    "status",
+                                                    "fleet_distance",
+                                                    "makespan",
+                                                    "packages_per_km",
+                                                    "handoffs",
+                                                    "lower_bound",
+                                                    "gap",
+                                                    "planner_seconds",
+                                                    "stopped",
+                                                    "plan_violations",
+                                                    "simulated",
+                                                    "sim_fleet_distance",
+                                                    "sim_makespan",
+                                                    "check",
+                                                    "violations",
+                                                    "delivered",
+                                                    "unserved",
+                                                    "range_use",
+                                                    "reason",
+                                                    "reason_kind"};
   return kColumns;
 }
 

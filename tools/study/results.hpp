@@ -40,6 +40,7 @@ struct ResultRow {
   int unserved = 0;               // packages the plan does not serve (infeasible plans)
   double range_use = 0.0;         // largest planned distance / range over the robots; 0 = no range
   std::string reason;             // why the status is not ok ("" when it is)
+  std::string reason_kind;        // what the reason is about (Plan::reason_kind; "" when ok)
 
   std::tuple<std::string, int, std::string> key() const { return {world, trial, method}; }
 };

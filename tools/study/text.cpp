@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <system_error>
 
 #include "planner/core/error.hpp"
@@ -79,11 +80,59 @@ std::string package_list(const std::vector<int>& packages, std::size_t limit) {
 std::string plan_problem_text(const std::string& label, const Plan& plan, std::size_t limit) {
   if (plan.status == PlanStatus::kOk && plan.unserved.empty()) return "";
   std::string out = label + ": " + to_string(plan.status);
+  if (plan.reason_kind != ReasonKind::kNone)
+    out += std::string(" (") + to_string(plan.reason_kind) + ")";
   if (!plan.unserved.empty()) out += ", " + std::to_string(plan.unserved.size()) + " unserved";
   if (!plan.reason.empty()) out += ": " + plan.reason;
   out += "\n";
   if (!plan.unserved.empty()) {
     out += label + ": unserved packages " + package_list(plan.unserved, limit) + "\n";
+  }
+  return out;
+}
+
+namespace {
+
+// "8 range, 4 makespan": the counts, largest first (ties by name).
+std::string counts_text(const std::map<std::string, std::size_t>& counts) {
+  std::vector<std::pair<std::string, std::size_t>> sorted(counts.begin(), counts.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string out;
+  for (const auto& [name, n] : sorted) {
+    out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string batch_outcome_text(const std::vector<ResultRow>& rows) {
+  const std::string total = std::to_string(rows.size());
+  std::map<std::string, std::size_t> kinds;
+  std::map<std::string, std::size_t> failures;
+  std::size_t not_ok = 0;
+  std::size_t failed = 0;
+  for (const ResultRow& r : rows) {
+    if (r.status != "ok") {
+      ++not_ok;
+      ++kinds[r.reason_kind.empty() ? r.status : r.reason_kind];
+    }
+    if (r.check != "fail") continue;
+    ++failed;
+    // What made it fail, from the row's own counts: the plan's static violations, the
+    // simulation's, or neither (a row of the check out of its tolerance).
+    const bool sim_violations = r.violations > r.plan_violations;
+    if (r.plan_violations > 0) ++failures["with plan violations"];
+    if (sim_violations) ++failures["with simulation violations"];
+    if (r.plan_violations == 0 && !sim_violations) ++failures["out of tolerance"];
+  }
+  std::string out = not_ok == 0 ? "all " + total + " runs ok\n"
+                                : std::to_string(not_ok) + " of " + total +
+                                      " runs not ok: " + counts_text(kinds) + "\n";
+  if (failed > 0) {
+    out += std::to_string(failed) + " of " + total +
+           " runs failed their check: " + counts_text(failures) + "\n";
   }
   return out;
 }

@@ -176,3 +176,37 @@ TEST_CASE("bad plan JSON is refused with its location", "[io][json]") {
     CHECK_THAT(e.what(), Contains("timelines[0].actions[0].kind"));
   }
 }
+
+TEST_CASE("plan JSON: the reason kind round-trips as version 2 and a bad one is refused",
+          "[io][json]") {
+  Plan plan = baselines::plan_hungarian_batched(testing::sampled_scenarios(1).front(), {});
+  CHECK_THAT(io::plan_to_json(plan), Contains("\"version\": 1,"));  // no version-2 key
+  plan.status = PlanStatus::kInfeasible;
+  plan.reason = "goal 3 is far";
+  plan.reason_kind = ReasonKind::kRange;
+  plan.unserved = {3};
+  const std::string text = io::plan_to_json(plan);
+  CHECK_THAT(text, Contains("\"version\": 2,"));
+  CHECK_THAT(text, Contains("\"reason_kind\": \"range\""));
+  const Plan back = io::plan_from_doc(io::parse_json(text, "p.json"));
+  CHECK(back.reason_kind == ReasonKind::kRange);
+  CHECK(io::plan_to_json(back) == text);
+  try {
+    io::plan_from_doc(io::parse_json(
+        replace(text, "\"reason_kind\": \"range\"", "\"reason_kind\": \"battery\""), "p.json"));
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().key == "reason_kind");
+    CHECK_THAT(e.what(), Contains("expected range, deadline, zone, makespan or method"));
+  }
+  // A version-1 file has no version-2 key.
+  CHECK_THROWS_WITH(io::plan_from_doc(io::parse_json(
+                        replace(text, "\"version\": 2", "\"version\": 1"), "p.json")),
+                    Contains("'reason_kind' is a version-2 key; this file says version 1"));
+  for (ReasonKind k : {ReasonKind::kNone, ReasonKind::kRange, ReasonKind::kDeadline,
+                       ReasonKind::kZone, ReasonKind::kMakespan, ReasonKind::kMethod}) {
+    ReasonKind again = ReasonKind::kMethod;
+    CHECK(parse_reason_kind(to_string(k), &again));
+    CHECK(again == k);
+  }
+}

@@ -170,9 +170,11 @@ PlanStatus check_within_limits(const Scenario& s, const MethodCase& c) {
   if (p.status == PlanStatus::kOk) {
     CHECK(p.unserved.empty());
     CHECK(p.reason.empty());
+    CHECK(p.reason_kind == ReasonKind::kNone);
   } else {
     CHECK(p.status == PlanStatus::kInfeasible);
     CHECK_FALSE(p.reason.empty());
+    CHECK(p.reason_kind != ReasonKind::kNone);  // every reason says what it is about
     if (!c.within) {
       // A relay method's plan was cut before its breaches, which the reason names first.
       SearchClock clock(methods::time_limit_of(*c.method, s, c.params));
@@ -371,9 +373,11 @@ TEST_CASE("limits: vcst plans as without limits and reports its breaches", "[lim
     REQUIRE_FALSE(breaches.empty());
     CHECK(b.status == PlanStatus::kInfeasible);
     CHECK(b.reason == breach_summary(breaches));
+    CHECK(b.reason_kind == breach_reason_kind(breaches));
     // The plan itself is the one made without limits.
     b.status = a.status;
     b.reason = a.reason;
+    b.reason_kind = a.reason_kind;
     CHECK(io::plan_to_json(a) == io::plan_to_json(b));
   }
 }
@@ -396,6 +400,7 @@ TEST_CASE("a scenario no method can serve is recorded as infeasible, not planned
   const study::PipelineResult r = study::run_pipeline(trial, run, options);
   CHECK(r.plan.status == PlanStatus::kInfeasible);
   CHECK_THAT(r.plan.reason, Contains("zones[1] holds goals 1 but no robot"));
+  CHECK(r.plan.reason_kind == ReasonKind::kZone);
   CHECK(r.plan.unserved == std::vector<int>{0, 1});
   CHECK(r.plan_violations.empty());
   CHECK(r.log.summary.undelivered == 2);
