@@ -4,6 +4,7 @@ add_library(relayfleet_planner STATIC
   core/error.cpp
   core/param_value.cpp
   core/plan.cpp
+  core/provenance.cpp
   core/scenario.cpp
   core/search_clock.cpp
   core/suggest.cpp
@@ -76,6 +77,7 @@ add_library(relayfleet_io STATIC
   io/limits_doc.cpp
   io/scenario_json.cpp
   io/plan_json.cpp
+  io/hashes.cpp
   io/method_params.cpp
   io/cvrplib.cpp
 )

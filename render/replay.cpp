@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "planner/core/error.hpp"
+#include "planner/core/provenance.hpp"
 #include "render/draw.hpp"
 #include "render/scene.hpp"
 
@@ -50,15 +51,15 @@ void check_counts(const Scenario& scenario, const Plan& plan, const sim::SimLog&
            "the log was made by method '" + log.method + "' but the plan is from '" + plan.method +
                "'");
   }
-  auto check_hash = [&](const char* key, std::uint64_t in_log, std::uint64_t wanted) {
-    if (in_log == 0 || wanted == 0 || in_log == wanted) return;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "the log's %s is %016llx but the input's is %016llx", key,
-                  static_cast<unsigned long long>(in_log), static_cast<unsigned long long>(wanted));
-    reject(expected, key, std::string(buf) + ": the log belongs to other inputs");
+  // The hashes through the one tie check every command uses (planner/core/provenance.hpp).
+  auto named = [](const std::string& file, const char* otherwise) {
+    return file.empty() ? std::string(otherwise) : file;
   };
-  check_hash("scenario_hash", log.scenario_hash, expected.scenario_hash);
-  check_hash("plan_hash", log.plan_hash, expected.plan_hash);
+  const std::string log_file = named(expected.log_file, "the log");
+  require_tie({log_file, "scenario_hash", "is a log of scenario", log.scenario_hash,
+               named(expected.scenario_file, "the scenario"), expected.scenario_hash});
+  require_tie({log_file, "plan_hash", "is a log of plan", log.plan_hash,
+               named(expected.plan_file, "the plan"), expected.plan_hash});
 }
 
 // The references inside the log and plan that the scene builder follows must be in range.

@@ -41,6 +41,8 @@ struct LogExpectations {
   std::uint64_t scenario_hash = 0;  // compared with a non-zero log.scenario_hash
   std::uint64_t plan_hash = 0;      // compared with a non-zero log.plan_hash
   std::string log_file{};           // named in error messages
+  std::string scenario_file{};      // named in error messages with log_file
+  std::string plan_file{};          // named in error messages with log_file
 };
 
 /// Throws InputError with a clear message when the log does not belong to this scenario and

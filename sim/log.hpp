@@ -46,6 +46,11 @@ struct SimSummary {
   double sim_seconds = 0.0;  // s of simulated time at the end (not wall time)
   long long steps = 0;       // physics steps taken (time jumps not counted)
   std::string method;        // the plan's method, so a summary file stands alone
+  // The run's inputs (docs/formats.md, "Provenance"), so that `check` can tell the summary of
+  // another plan: set with the log's (sim/io's stamped), written in a summary file only (a log
+  // holds them in its header). 0 = not recorded.
+  std::uint64_t scenario_hash = 0;
+  std::uint64_t plan_hash = 0;
   // Operating limits (docs/design.md §9); written only for a scenario with limits, so the
   // summaries and logs of unlimited scenarios are byte for byte what they were.
   bool limits = false;             // the scenario had zones, ranges or a deadline

@@ -6,6 +6,7 @@ add_executable(relayfleet_tests
   planner/io/test_input_limits.cpp
   planner/io/test_world_yaml.cpp
   planner/io/test_scenario_plan_json.cpp
+  planner/io/test_hashes.cpp
   planner/io/test_method_params.cpp
   planner/io/test_csv_jsonl.cpp
   planner/world/test_sampler.cpp

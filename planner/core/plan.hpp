@@ -1,6 +1,7 @@
 #pragma once
 // What a method returns: per-robot timelines with predictions (docs/design.md §3.7–3.8, plan keys in §8).
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,6 +69,15 @@ const char* to_string(ReasonKind kind);
 /// Inverse of to_string ("" gives kNone); false when `name` is not a reason kind.
 bool parse_reason_kind(const std::string& name, ReasonKind* kind);
 
+/// Which scenario a plan was made for (docs/formats.md, "Provenance"). Set by whoever plans a
+/// scenario it read or sampled (the command line, the study pipeline), never by a method: the
+/// hash is of the scenario's JSON, which only the I/O layer writes (planner/io/hashes.hpp).
+struct PlanSource {
+  std::uint64_t scenario_hash = 0;  // FNV-1a of the scenario JSON; 0 = not recorded (older plans)
+  std::string world_file;           // the world YAML the scenario was sampled from; "" = none
+  std::uint64_t world_seed = 0;     // the seed it was sampled with (with world_file only)
+};
+
 /// What a method was allowed and why it stopped (docs/budgets.md).
 struct PlanBudget {
   double time_limit = 0.0;  // s of planning wall time the method had, 0 = none
@@ -90,6 +100,7 @@ struct Plan {
   PlanBudget budget;
   double planner_seconds = 0.0;     // s, wall clock; with budget.stopped "time_limit" the plan
                                     // itself depends on machine speed too
+  PlanSource source;                // the scenario it was made for
 };
 
 }  // namespace relayfleet

@@ -83,7 +83,15 @@ Timeline timeline_from(const Document& doc, const DocNode& n, const std::string&
 std::string plan_to_json(const Plan& plan) {
   Json j;
   j["format"] = "relayfleet-plan";
-  j["version"] = plan.reason_kind != ReasonKind::kNone ? 2 : 1;
+  const bool v2 = plan.source.scenario_hash != 0 || !plan.source.world_file.empty() ||
+                  plan.reason_kind != ReasonKind::kNone;
+  j["version"] = v2 ? 2 : 1;
+  // Provenance (docs/formats.md): absent when not recorded, so such a plan keeps its old bytes.
+  if (plan.source.scenario_hash != 0) j["scenario_hash"] = plan.source.scenario_hash;
+  if (!plan.source.world_file.empty()) {
+    j["world_file"] = plan.source.world_file;
+    j["world_seed"] = plan.source.world_seed;
+  }
   j["method"] = plan.method;
   Json params = Json::object();
   for (const auto& [k, v] : plan.params) params[k] = param_value_json(v);
@@ -117,14 +125,24 @@ std::string plan_to_json(const Plan& plan) {
 
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
-  const Fields f(doc, doc.root, "",
-                 {"format", "version", "method", "params", "status", "reason", "reason_kind",
-                  "unserved", "budget", "planner_seconds", "predicted", "relays", "trunk",
-                  "generators", "cell_robot", "timelines"});
+  const Fields f(
+      doc, doc.root, "",
+      {"format", "version", "scenario_hash", "world_file", "world_seed", "method", "params",
+       "status", "reason", "reason_kind", "unserved", "budget", "planner_seconds", "predicted",
+       "relays", "trunk", "generators", "cell_robot", "timelines"});
   if (f.integer("version") < 2) {
-    f.forbid("reason_kind", "'reason_kind' is a version-2 key; this file says version 1");
+    for (const char* key : {"scenario_hash", "world_file", "world_seed", "reason_kind"}) {
+      f.forbid(key, std::string("'") + key + "' is a version-2 key; this file says version 1");
+    }
   }
   Plan plan;
+  // Absent in plans written before they recorded their scenario: then nothing is checked.
+  f.read("scenario_hash", &plan.source.scenario_hash);
+  if (f.read("world_file", &plan.source.world_file)) {
+    plan.source.world_seed = f.uint64("world_seed");
+  } else {
+    f.forbid("world_seed", "'world_seed' goes with 'world_file', which this plan does not have");
+  }
   plan.method = f.text("method");
   if (const DocNode* p = f.optional("params")) {
     const Fields pf = Fields::any_keys(doc, *p, "params");

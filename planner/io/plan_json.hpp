@@ -1,6 +1,7 @@
 #pragma once
-// Plan files (docs/design.md §8, docs/formats.md): format "relayfleet-plan". Version 2 adds
-// `reason_kind`; a plan without it is written as version 1, byte for byte as before it existed.
+// Plan files (docs/design.md §8, docs/formats.md): format "relayfleet-plan". Version 2 adds the
+// scenario the plan was made for (`scenario_hash`, `world_file`, `world_seed`) and `reason_kind`;
+// a plan without them is written as version 1, byte for byte as before they existed.
 
 #include <string>
 

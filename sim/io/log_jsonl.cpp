@@ -6,11 +6,12 @@
 #include <string_view>
 #include <utility>
 
+#include "planner/core/provenance.hpp"
 #include "planner/io/fields.hpp"
+#include "planner/io/hashes.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/io/jsonl.hpp"
-#include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 #include "sim/io/config_io.hpp"
@@ -316,6 +317,9 @@ class LogReader {
     if (!have_summary_) {
       throw InputError({file, last_line_, 0, "type"}, "the log ends without its summary line");
     }
+    // The summary line leaves out the hashes its header holds.
+    log_.summary.scenario_hash = log_.scenario_hash;
+    log_.summary.plan_hash = log_.plan_hash;
     return std::move(log_);
   }
 
@@ -348,14 +352,29 @@ void save_log_file(const std::string& path, const SimLog& log) {
 std::string summary_to_json(const SimSummary& summary) {
   Json j;
   j["format"] = kSummaryFormat;
-  j["version"] = kSummaryVersion;
+  const bool v2 = summary.scenario_hash != 0 || summary.plan_hash != 0;
+  j["version"] = v2 ? 2 : 1;
+  // Provenance (docs/formats.md): absent when unknown, as in summaries written before it.
+  if (summary.scenario_hash != 0) j["scenario_hash"] = summary.scenario_hash;
+  if (summary.plan_hash != 0) j["plan_hash"] = summary.plan_hash;
   add_summary(summary, &j);
   return rio::to_json_text(j);
 }
 
 SimSummary summary_from_doc(const Document& doc) {
   rio::check_format(doc, kSummaryFormat, kSummaryVersion);
-  return summary_from(Fields(doc, doc.root, "", summary_keys("format", "version")));
+  std::vector<std::string> keys = summary_keys("format", "version");
+  keys.insert(keys.begin() + 2, {"scenario_hash", "plan_hash"});
+  const Fields f(doc, doc.root, "", keys);
+  if (f.integer("version") < 2) {
+    for (const char* key : {"scenario_hash", "plan_hash"}) {
+      f.forbid(key, std::string("'") + key + "' is a version-2 key; this file says version 1");
+    }
+  }
+  SimSummary s = summary_from(f);
+  f.read("scenario_hash", &s.scenario_hash);
+  f.read("plan_hash", &s.plan_hash);
+  return s;
 }
 
 SimSummary load_summary_file(const std::string& path) {
@@ -366,30 +385,29 @@ void save_summary_file(const std::string& path, const SimSummary& summary) {
   rio::write_file_atomic(path, summary_to_json(summary));
 }
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-std::uint64_t scenario_hash(const Scenario& scenario) {
-  return fnv1a64(rio::scenario_to_json(scenario));
-}
-
-std::uint64_t plan_hash(const Plan& plan) {
-  // planner_seconds is wall-clock time: leave it out so a re-planned identical plan matches.
-  Plan canonical = plan;
-  canonical.planner_seconds = 0.0;
-  return fnv1a64(rio::plan_to_json(canonical));
-}
-
 SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan) {
-  log.scenario_hash = scenario_hash(scenario);
-  log.plan_hash = plan_hash(plan);
+  log.scenario_hash = log.summary.scenario_hash = rio::scenario_hash(scenario);
+  log.plan_hash = log.summary.plan_hash = rio::plan_hash(plan);
   return log;
+}
+
+void require_summary_for(const Plan& plan, const std::string& plan_file, const SimSummary& summary,
+                         const std::string& summary_file) {
+  require_tie({.file = summary_file,
+               .key = "plan_hash",
+               .recorded_as = "is a run of plan",
+               .recorded = summary.plan_hash,
+               .input = plan_file,
+               .actual = rio::plan_hash(plan),
+               .hint = "check a plan against the summary of its own run"});
+  require_tie({.file = summary_file,
+               .key = "scenario_hash",
+               .recorded_as = "is a run of scenario",
+               .recorded = summary.scenario_hash,
+               .input = plan_file,
+               .actual = plan.source.scenario_hash,
+               .actual_as = "was planned for scenario",
+               .hint = "check a plan against the summary of its own run"});
 }
 
 SimLog log_header(const Scenario& scenario, const Plan& plan, const SimConfig& config) {

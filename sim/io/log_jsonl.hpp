@@ -7,8 +7,9 @@
 //    "message"]}                                  ... and
 //   {"type":"poses","t","pos":[[x,y],...],"load":[...]}   in time order, then last
 //   {"type":"summary", <the summary keys below>}
-// Summary ("relayfleet-summary", version 1): format, version, method, fleet_distance, makespan,
-// delivered, packages, robot_distance, violations, violation_kinds, sim_seconds, steps.
+// Summary ("relayfleet-summary", version 2): format, version, scenario_hash, plan_hash, method,
+// fleet_distance, makespan, delivered, packages, robot_distance, violations, violation_kinds,
+// sim_seconds, steps. The log's summary line leaves out the hashes: its header holds them.
 // Numbers are written in nlohmann's shortest round-trip form, so equal logs give equal bytes.
 
 #include <cstdint>
@@ -23,7 +24,9 @@
 namespace relayfleet::sim::io {
 
 inline constexpr int kSimLogVersion = 1;
-inline constexpr int kSummaryVersion = 1;
+// Version 2 adds the run's `scenario_hash` and `plan_hash`; a summary without them is written as
+// version 1, as before they existed.
+inline constexpr int kSummaryVersion = 2;
 
 /// The whole log as JSON Lines text (each line ends in '\n').
 std::string log_to_jsonl(const SimLog& log);
@@ -62,15 +65,15 @@ SimSummary summary_from_doc(const relayfleet::io::Document& doc);
 SimSummary load_summary_file(const std::string& path);
 void save_summary_file(const std::string& path, const SimSummary& summary);
 
-/// 64-bit FNV-1a of the bytes of `text`.
-std::uint64_t fnv1a64(const std::string& text);
-
-/// The hashes that tie a log to its scenario and plan: FNV-1a of their canonical JSON (the
-/// plan's wall-clock planner_seconds left out).
-std::uint64_t scenario_hash(const Scenario& scenario);
-std::uint64_t plan_hash(const Plan& plan);
-/// The log with its scenario and plan hashes filled in.
+/// The log with its scenario and plan hashes (planner/io/hashes.hpp) filled in, in its header
+/// and its summary.
 SimLog stamped(SimLog log, const Scenario& scenario, const Plan& plan);
+
+/// Throws InputError (exit 2) naming both files when `summary`, read from `summary_file`, is of
+/// a run of another plan than `plan` (read from `plan_file`), or of another scenario than the
+/// one the plan records. A hash either file does not record (older files) is not compared.
+void require_summary_for(const Plan& plan, const std::string& plan_file, const SimSummary& summary,
+                         const std::string& summary_file);
 /// A log with only what its header line holds: the plan's method, the fleet and package counts,
 /// the hashes and `config` (for LogFileWriter).
 SimLog log_header(const Scenario& scenario, const Plan& plan, const SimConfig& config);

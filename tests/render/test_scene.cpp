@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/core/error.hpp"
+#include "planner/io/hashes.hpp"
 #include "render/replay.hpp"
 #include "render/scene.hpp"
 #include "sim/io/log_jsonl.hpp"
@@ -162,7 +163,7 @@ std::uint64_t fingerprint(const Scene& s) {
     num((t.halo ? 1 : 0) + (t.bold ? 2 : 0));
     colour(t.color);
   }
-  return sim::io::fnv1a64(text);
+  return io::fnv1a64(text);
 }
 
 Scene scene_at(double t, const Plan& plan = hand_plan()) {

@@ -8,10 +8,12 @@
 
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/error.hpp"
+#include "planner/io/hashes.hpp"
 #include "planner/io/json_doc.hpp"
 #include "planner/io/text_file.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
+#include "tests/support/errors.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -22,7 +24,7 @@ sim::SimLog sample_log() {
   const Scenario s = testing::hand_cases()[1].second;  // robots on one spot
   const Plan plan = baselines::plan_hungarian_batched(s, {});
   sim::SimLog log = sim::simulate(s, plan, {});
-  log.scenario_hash = sim::io::fnv1a64("scenario");
+  log.scenario_hash = io::fnv1a64("scenario");
   log.plan_hash = 0xFFFFFFFFFFFFFFFFULL;  // the full unsigned range survives
   return log;
 }
@@ -51,10 +53,44 @@ int line_of(const std::string& text, const std::string& needle) {
 
 }  // namespace
 
-TEST_CASE("sim: fnv1a64 matches the reference values", "[sim][io]") {
-  CHECK(sim::io::fnv1a64("") == 0xcbf29ce484222325ULL);
-  CHECK(sim::io::fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
-  CHECK(sim::io::fnv1a64("foobar") == 0x85944171f73967e8ULL);
+TEST_CASE("sim: a summary file records its run's hashes, the log's header alone holds them",
+          "[sim][io][provenance]") {
+  const Scenario s = testing::hand_cases()[1].second;
+  Plan plan = baselines::plan_hungarian_batched(s, {});
+  io::record_source(s, "", &plan);
+  const sim::SimLog log = sim::io::stamped(sim::simulate(s, plan, {}), s, plan);
+  CHECK(log.summary.plan_hash == io::plan_hash(plan));
+  CHECK(log.summary.scenario_hash == io::scenario_hash(s));
+  const std::string summary = sim::io::summary_to_json(log.summary);
+  CHECK(summary.find("\"plan_hash\": " + std::to_string(io::plan_hash(plan))) != std::string::npos);
+  const sim::SimSummary back = sim::io::summary_from_doc(io::parse_json(summary, "sum.json"));
+  CHECK(back.plan_hash == log.summary.plan_hash);
+  CHECK(sim::io::summary_to_json(back) == summary);
+  const std::string text = sim::io::log_to_jsonl(log);
+  const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  CHECK(last.find("hash") == std::string::npos);
+  CHECK(sim::io::log_from_jsonl(text, "log.jsonl").summary.plan_hash == log.plan_hash);
+
+  // check's tie: the summary of this plan's run, not of another plan's or scenario's.
+  CHECK_NOTHROW(sim::io::require_summary_for(plan, "p.json", back, "sum.json"));
+  Plan other = plan;
+  other.predicted.fleet_distance += 1.0;
+  const InputError e = testing::input_error_of(
+      [&] { sim::io::require_summary_for(other, "other.json", back, "sum.json"); });
+  CHECK(e.where().file == "sum.json");
+  CHECK(e.where().key == "plan_hash");
+  CHECK_THAT(e.detail(), Catch::Matchers::Contains("sum.json is a run of plan ") &&
+                             Catch::Matchers::Contains(" but other.json is "));
+  Plan elsewhere = plan;
+  elsewhere.source.scenario_hash = 42;  // the same plan recorded for another scenario
+  CHECK_THROWS_WITH(sim::io::require_summary_for(elsewhere, "p.json", back, "sum.json"),
+                    Catch::Matchers::Contains("'scenario_hash'") &&
+                        Catch::Matchers::Contains("but p.json was planned for scenario"));
+  // A summary written before summaries recorded their plan is not checked.
+  sim::SimSummary old = back;
+  old.plan_hash = old.scenario_hash = 0;
+  CHECK_NOTHROW(sim::io::require_summary_for(other, "other.json", old, "sum.json"));
+  CHECK(sim::io::summary_to_json(old).find("hash") == std::string::npos);
 }
 
 TEST_CASE("sim: a log survives write, read, write byte for byte", "[sim][io]") {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/baselines/hungarian.hpp"
+#include "planner/io/hashes.hpp"
 #include "planner/methods/registry.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 #include "planner/vcst/vcst.hpp"
@@ -344,14 +345,14 @@ TEST_CASE("sim: same inputs give the same bytes, and the golden log hash", "[sim
   const std::string b = sim::io::log_to_jsonl(sim::simulate(c.scenario, c.plan, {}));
   CHECK(a == b);
   // Change only on purpose (simulator semantics or log format); say so in the commit.
-  CHECK(sim::io::fnv1a64(a) == 0x56beb7adc371cf8eULL);
+  CHECK(io::fnv1a64(a) == 0x56beb7adc371cf8eULL);
   // Fixed steps of Box2D, the schedule of every release before event-driven stepping: the
   // same bytes as then, but for the header's "fixed_steps" key.
   sim::SimConfig fixed;
   fixed.fixed_steps = true;
   sim::SimLog f = sim::simulate(c.scenario, c.plan, fixed);
   f.config.fixed_steps = false;
-  CHECK(sim::io::fnv1a64(sim::io::log_to_jsonl(f)) == 0x3fab6ae94c904d77ULL);
+  CHECK(io::fnv1a64(sim::io::log_to_jsonl(f)) == 0x3fab6ae94c904d77ULL);
 
   const Scenario s = testing::sampled_scenarios(1, 4)[3];  // medium-balanced
   const methods::MethodInfo* m = methods::find_method("vcst-rcp");

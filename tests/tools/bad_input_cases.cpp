@@ -1,5 +1,7 @@
 #include "tests/tools/bad_input_cases.hpp"
 
+#include <cstdint>
+
 namespace relayfleet::testing {
 namespace {
 
@@ -85,6 +87,25 @@ std::string plan(const std::string& actions, const std::string& relays = "[]") {
          ",\n"
          "\"timelines\": [{\"robot\": 0, \"actions\": " +
          actions + "}, {\"robot\": 1, \"actions\": []}]}\n";
+}
+
+// The plan of plan("[]") recording (as version 2) that it was made for the scenario of `hash`.
+std::string plan_of_scenario(std::uint64_t hash) {
+  const std::string head = "\"version\": 1, ";
+  std::string p = plan("[]");
+  return p.replace(p.find(head), head.size(),
+                   "\"version\": 2, \"scenario_hash\": " + std::to_string(hash) + ", ");
+}
+
+// The keys of a summary of two robots and two packages, nothing delivered, on one line.
+std::string summary_body() {
+  return "\"method\": \"hungarian\", \"fleet_distance\": 0, \"makespan\": 0, \"delivered\": 0, "
+         "\"packages\": 2, \"robot_distance\": [0, 0], \"violations\": 0, \"sim_seconds\": 0, "
+         "\"steps\": 0";
+}
+
+std::string replaced_once(std::string s, const std::string& from, const std::string& to) {
+  return s.replace(s.find(from), from.size(), to);
 }
 
 std::string vrp(const std::string& dimension, const std::string& coordinate) {
@@ -582,6 +603,50 @@ std::vector<BadInputCase> bad_input_cases() {
                "",
                "a summary is limited to 16777216 bytes",
                true});
+  // Inputs that do not belong together (docs/formats.md, "Provenance"): each names both files.
+  const std::string other_plan = plan_of_scenario(1);
+  c.push_back({"plan-other-scenario",
+               "plan",
+               {{"s.json", scenario()}, {"p.json", other_plan}},
+               "validate {in}/s.json {in}/p.json",
+               "{in}/p.json",
+               0,
+               0,
+               "scenario_hash",
+               "{in}/p.json was planned for scenario 0000000000000001 but {in}/s.json is "});
+  c.push_back({"sim-plan-other-scenario",
+               "plan",
+               {{"s.json", scenario()}, {"p.json", other_plan}},
+               "sim {in}/s.json {in}/p.json -o {out}/log.jsonl --summary {out}/sum.json",
+               "{in}/p.json",
+               0,
+               0,
+               "scenario_hash",
+               "{in}/p.json was planned for scenario 0000000000000001 but {in}/s.json is "});
+  c.push_back(
+      {"summary-other-plan",
+       "summary",
+       {{"p.json", plan("[]")},
+        {"sum.json", "{\"format\": \"relayfleet-summary\", \"version\": 2, \"plan_hash\": 1,\n" +
+                         summary_body() + "}\n"}},
+       "check {in}/p.json {in}/sum.json",
+       "{in}/sum.json",
+       0,
+       0,
+       "plan_hash",
+       "{in}/sum.json is a run of plan 0000000000000001 but {in}/p.json is "});
+  c.push_back({"log-other-plan",
+               "log",
+               {{"s.json", scenario()},
+                {"p.json", plan("[]")},
+                {"l.jsonl", replaced_once(log_header, "\"plan_hash\": 0", "\"plan_hash\": 1") +
+                                "{\"type\": \"summary\", " + summary_body() + "}\n"}},
+               "render {in}/s.json {in}/p.json {in}/l.jsonl -o {out}/replay.mp4",
+               "{in}/l.jsonl",
+               0,
+               0,
+               "plan_hash",
+               "{in}/l.jsonl is a log of plan 0000000000000001 but {in}/p.json is "});
   // Run and batch configuration.
   c.push_back({"run-unknown-method",
                "run config",

@@ -21,7 +21,7 @@ struct BadInputCase {
   int line = 0;           // 0: no line in the message
   int column = 0;         // 0: no column
   std::string key;        // the key path stderr names in quotes, "" for none
-  std::string message;    // a part of the message
+  std::string message;    // a part of the message ("{in}" as in `args`)
   bool resource = false;  // a resource limit: its refusal time is printed
 };
 

@@ -115,7 +115,7 @@ TEST_CASE("bad input catalog: each case exits 2, names file, position and key, w
       where += ": ";
       if (!c.key.empty()) where += "'" + c.key + "': ";
       CHECK_THAT(r.err, Catch::Matchers::Contains(where));
-      CHECK_THAT(r.err, Catch::Matchers::Contains(c.message));
+      CHECK_THAT(r.err, Catch::Matchers::Contains(replaced(c.message, in.string(), out.string())));
       CHECK(fs::is_empty(out));
       if (std::getenv("RELAYFLEET_PRINT_CATALOG") != nullptr) {
         // The docs table's row: `id` | kind | the message, with the folder shortened to "in/".

@@ -404,3 +404,120 @@ TEST_CASE("plan shows its progress on a terminal once the quiet time is over", "
   CHECK_THAT(r.out, Contains("\r\033[K"));  // redrawn in place
   CHECK_THAT(r.out, Contains("stopped at its 1 s time limit"));
 }
+
+namespace {
+
+// `text` with the first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// `text` without its lines that contain `needle` (a file as written before a key existed).
+std::string without_lines(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(needle) == std::string::npos) out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("inputs that do not belong together exit 2, naming both files", "[e2e][provenance]") {
+  const std::string dir = relayfleet::testing::temp_path("provenance");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto at = [&](const std::string& name) { return dir + "/" + name; };
+  const std::string world = "worlds/small-dense.yaml";
+  REQUIRE(run_relayfleet("sample " + world + " --seed 1 -o " + at("s1.json")).exit_code == 0);
+  REQUIRE(run_relayfleet("sample " + world + " --seed 2 -o " + at("s2.json")).exit_code == 0);
+  // p1 from the world and seed, p2 from a scenario file.
+  REQUIRE(
+      run_relayfleet("plan " + world + " --seed 1 -m hungarian -o " + at("p1.json")).exit_code ==
+      0);
+  REQUIRE(run_relayfleet("plan " + at("s2.json") + " -m hungarian -o " + at("p2.json")).exit_code ==
+          0);
+  CHECK_THAT(read_file(at("p1.json")), Contains("\"world_file\": \"" + world + "\""));
+  CHECK_THAT(read_file(at("p1.json")), Contains("\"world_seed\": 1"));
+  CHECK_THAT(read_file(at("p2.json")), Contains("\"scenario_hash\": "));
+  CHECK_FALSE(Contains("world_file").match(read_file(at("p2.json"))));
+
+  auto refused = [](const Result& r, const std::string& a, const std::string& b) {
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(a));
+    CHECK_THAT(r.err, Contains(b));
+    CHECK_THAT(r.err, Contains("they do not belong together"));
+  };
+  SECTION("validate") {
+    // The sampled file and the world with its seed are the same scenario.
+    CHECK(run_relayfleet("validate " + at("s1.json") + " " + at("p1.json")).exit_code == 0);
+    CHECK(run_relayfleet("validate " + world + " --seed 2 " + at("p2.json")).exit_code == 0);
+    const Result r = run_relayfleet("validate " + at("s1.json") + " " + at("p2.json"));
+    refused(r, at("p2.json") + " was planned for scenario ", " but " + at("s1.json") + " is ");
+    const Result w = run_relayfleet("validate " + world + " --seed 2 " + at("p1.json"));
+    refused(w, at("p1.json"), world + " (seed 2)");
+    CHECK_THAT(w.err, Contains("it was planned for " + world + " with seed 1"));
+    // A plan from before plans recorded their scenario is validated as it always was.
+    std::string text = without_lines(without_lines(read_file(at("p1.json")), "world_"), "_hash");
+    const std::string older =
+        write_temp("older-plan.json", replaced(text, "\"version\": 2", "\"version\": 1"));
+    CHECK(run_relayfleet("validate " + at("s1.json") + " " + older).exit_code == 0);
+    CHECK(run_relayfleet("validate " + at("s2.json") + " " + older).exit_code == 3);
+  }
+  SECTION("sim and check") {
+    REQUIRE(run_relayfleet("sim " + at("s1.json") + " " + at("p1.json") + " -o " + at("l1.jsonl") +
+                           " --summary " + at("sum1.json"))
+                .exit_code == 0);
+    CHECK_THAT(read_file(at("sum1.json")), Contains("\"plan_hash\": "));
+    const Result sim =
+        run_relayfleet("sim " + at("s1.json") + " " + at("p2.json") + " -o " + at("l2.jsonl"));
+    refused(sim, at("p2.json"), at("s1.json"));
+    CHECK_FALSE(fs::exists(at("l2.jsonl")));
+    CHECK(run_relayfleet("check " + at("p1.json") + " " + at("sum1.json")).exit_code == 0);
+    const Result check = run_relayfleet("check " + at("p2.json") + " " + at("sum1.json"));
+    refused(check, at("sum1.json") + " is a run of plan ", " but " + at("p2.json") + " is ");
+    // A summary from before summaries recorded their plan is checked as it always was.
+    const std::string old =
+        write_temp("old-sum.json", replaced(without_lines(read_file(at("sum1.json")), "_hash"),
+                                            "\"version\": 2", "\"version\": 1"));
+    CHECK(run_relayfleet("check " + at("p1.json") + " " + old).exit_code == 0);
+    CHECK(run_relayfleet("check " + at("p2.json") + " " + old).exit_code == 3);
+  }
+  SECTION("render") {
+    REQUIRE(run_relayfleet("sim " + at("s1.json") + " " + at("p1.json") + " -o " + at("l1.jsonl"))
+                .exit_code == 0);
+    const std::string mp4 = at("replay.mp4");
+    // The plan against the scenario first, then the log against both.
+    refused(run_relayfleet("render " + at("s1.json") + " " + at("p2.json") + " " + at("l1.jsonl") +
+                           " -o " + mp4),
+            at("p2.json") + " was planned for scenario ", at("s1.json"));
+    refused(run_relayfleet("render " + at("s2.json") + " " + at("p2.json") + " " + at("l1.jsonl") +
+                           " -o " + mp4),
+            at("l1.jsonl") + " is a log of scenario ", " but " + at("s2.json") + " is ");
+    CHECK_FALSE(fs::exists(mp4));
+  }
+}
+
+TEST_CASE("render takes a log with the scenario and plan it was made from",
+          "[e2e][provenance][gl]") {
+  const std::string dir = relayfleet::testing::temp_path("provenance-render");
+  fs::create_directories(dir);
+  const auto at = [&](const std::string& name) { return dir + "/" + name; };
+  const std::string world = "worlds/small-dense.yaml --seed 1";
+  REQUIRE(run_relayfleet("sample " + world + " -o " + at("s1.json")).exit_code == 0);
+  REQUIRE(run_relayfleet("plan " + world + " -m hungarian -o " + at("p1.json")).exit_code == 0);
+  REQUIRE(
+      run_relayfleet("sim " + world + " " + at("p1.json") + " -o " + at("l1.jsonl")).exit_code ==
+      0);
+  // The log came from the world and seed; the scenario file sampled from them is the same one.
+  const Result r = run_relayfleet("render " + at("s1.json") + " " + at("p1.json") + " " +
+                                  at("l1.jsonl") + " -o " + at("r.mp4") +
+                                  " --width 160 --height 96 --fps 5 --speed 200 --hold-seconds 0");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(fs::exists(at("r.mp4")));
+}

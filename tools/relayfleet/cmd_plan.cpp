@@ -32,7 +32,8 @@ int plan_command(const PlanArgs& a) {
   study::require_servable_source(s, a.scenario.path);
   PlanProgress progress(method.name + ": planning", methods::time_limit_of(method, s, params),
                         PlanProgress::terminal());
-  const Plan plan = methods::run_method(method, s, params, progress.callback());
+  Plan plan = methods::run_method(method, s, params, progress.callback());
+  record_scenario_arg(a.scenario, s, &plan);
   if (progress.reset()) std::cerr << "\r";
   io::write_file(a.out, io::plan_to_json(plan));
   std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "

@@ -7,11 +7,12 @@
 #include <memory>
 
 #include "planner/core/error.hpp"
+#include "planner/io/hashes.hpp"
 #include "planner/io/plan_json.hpp"
+#include "render/io/options_io.hpp"
 #include "render/replay.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "tools/relayfleet/commands.hpp"
-#include "render/io/options_io.hpp"
 #include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
 
@@ -42,9 +43,11 @@ int render_command(const RenderArgs& a) {
   options.frames_dir = a.frames;
   const Scenario s = load_scenario_arg(a.scenario);
   const Plan plan = io::load_plan_file(a.plan);
+  require_plan_for_arg(a.scenario, s, plan, a.plan);
   const sim::SimLog log = sim::io::load_log_file(a.log);
-  render::check_log_matches(s, plan, log,
-                            {sim::io::scenario_hash(s), sim::io::plan_hash(plan), a.log});
+  render::check_log_matches(
+      s, plan, log,
+      {io::scenario_hash(s), io::plan_hash(plan), a.log, scenario_arg_name(a.scenario), a.plan});
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   render::render_replay(s, plan, log, options, a.out, [tty](int frame, int total) {
     if (!tty && frame % 300 == 0) std::cerr << "render: frame " << frame << "/" << total << "\n";

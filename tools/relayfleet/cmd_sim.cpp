@@ -80,6 +80,7 @@ struct SimArgs {
 int sim_command(const SimArgs& a) {
   const Scenario s = load_scenario_arg(a.scenario);
   const Plan plan = io::load_plan_file(a.plan);
+  require_plan_for_arg(a.scenario, s, plan, a.plan);
   if (static_cast<int>(plan.timelines.size()) != s.fleet_size()) {
     throw InputError({a.plan, 0, 0, "timelines"},
                      "the plan has " + std::to_string(plan.timelines.size()) +
@@ -92,7 +93,7 @@ int sim_command(const SimArgs& a) {
     RemoveOnSignal guard;
     sim::io::LogFileWriter writer(a.log, sim::io::log_header(s, plan, a.config));
     guard.watch(writer.temp_path());
-    log = sim::simulate(s, plan, a.config, &writer);
+    log = sim::io::stamped(sim::simulate(s, plan, a.config, &writer), s, plan);
     writer.finish(log.summary);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -133,6 +134,7 @@ struct CheckArgs {
 int check_command(const CheckArgs& a) {
   const Plan plan = io::load_plan_file(a.plan);
   const sim::SimSummary summary = sim::io::load_summary_file(a.summary);
+  sim::io::require_summary_for(plan, a.plan, summary, a.summary);
   sim::CheckTolerances tol;
   tol.fleet_distance = tol.robot_distance = a.tol_distance;
   tol.makespan = a.tol_makespan;

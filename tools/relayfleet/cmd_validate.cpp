@@ -22,6 +22,7 @@ struct ValidateArgs {
 int validate_command(const ValidateArgs& a) {
   const Scenario s = load_scenario_arg(a.scenario);
   const Plan plan = io::load_plan_file(a.plan);
+  require_plan_for_arg(a.scenario, s, plan, a.plan);
   const auto violations = check::validate_plan(s, plan);
   if (violations.empty()) {
     std::size_t actions = 0;

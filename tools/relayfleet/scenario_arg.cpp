@@ -1,6 +1,7 @@
 #include "tools/relayfleet/scenario_arg.hpp"
 
 #include "planner/core/error.hpp"
+#include "planner/io/hashes.hpp"
 #include "planner/io/method_params.hpp"
 #include "tools/study/scenario_source.hpp"
 
@@ -14,6 +15,20 @@ void add_scenario_arg(CLI::App* sub, ScenarioArg* arg) {
 
 Scenario load_scenario_arg(const ScenarioArg& arg) {
   return study::load_scenario_source(arg.path, arg.seed, "--seed");
+}
+
+std::string scenario_arg_name(const ScenarioArg& arg) {
+  return arg.seed ? arg.path + " (seed " + std::to_string(*arg.seed) + ")" : arg.path;
+}
+
+void record_scenario_arg(const ScenarioArg& arg, const Scenario& scenario, Plan* plan) {
+  // A seed is accepted only with a world file (load_scenario_source).
+  io::record_source(scenario, arg.seed ? arg.path : std::string(), plan);
+}
+
+void require_plan_for_arg(const ScenarioArg& arg, const Scenario& scenario, const Plan& plan,
+                          const std::string& plan_file) {
+  io::require_plan_for(scenario, scenario_arg_name(arg), plan, plan_file);
 }
 
 const methods::MethodInfo& method_from_args(const std::string& name,

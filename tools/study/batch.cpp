@@ -240,7 +240,8 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     const Trial trial = make_trial(
         w.label, t,
         io::sample_world_file(w.path, w.world, c.base_seed + static_cast<std::uint64_t>(t),
-                              w.limits.keys()));
+                              w.limits.keys()),
+        w.path);
     for (const RunId& id : group) {
       {
         std::lock_guard<std::mutex> lock(mutex);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "planner/io/hashes.hpp"
 #include "planner/limits/zones.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
@@ -28,8 +29,8 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
 
 }  // namespace
 
-Trial make_trial(std::string world, int index, Scenario scenario) {
-  Trial t{std::move(world), index, std::move(scenario), {}, {}};
+Trial make_trial(std::string world, int index, Scenario scenario, std::string world_file) {
+  Trial t{std::move(world), index, std::move(scenario), {}, {}, std::move(world_file)};
   t.bounds = bounds::compute_lower_bounds(t.scenario);
   t.zone_problems = limits::zone_infeasibility(t.scenario);
   return t;
@@ -42,6 +43,7 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   r.plan = trial.zone_problems.empty()
                ? methods::run_method(*method.method, scenario, method.params, options.on_progress)
                : unplannable(scenario, method, trial.zone_problems);
+  io::record_source(scenario, trial.world_file, &r.plan);
   if (options.on_planned) options.on_planned();
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {

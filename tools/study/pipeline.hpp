@@ -33,10 +33,11 @@ struct Trial {
   Scenario scenario;
   bounds::LowerBounds bounds;
   std::vector<std::string> zone_problems;  // limits::zone_infeasibility: no method can serve it
+  std::string world_file;  // the world YAML it was sampled from ("" for a scenario file)
 };
 
 /// The scenario with its lower bounds and zone problems.
-Trial make_trial(std::string world, int index, Scenario scenario);
+Trial make_trial(std::string world, int index, Scenario scenario, std::string world_file = "");
 
 struct PipelineResult {
   Plan plan;
@@ -50,9 +51,10 @@ struct PipelineResult {
   bool passed() const { return plan_violations.empty() && (!simulated || check.passed); }
 };
 
-/// Plans the trial's scenario, validates and (with options.simulate) simulates and checks. A
-/// scenario whose zones make it infeasible for every method (Trial::zone_problems) is not
-/// planned: the result is an `infeasible` plan with the reason and every package unserved.
+/// Plans the trial's scenario (the plan records it: io::record_source), validates and (with
+/// options.simulate) simulates and checks. A scenario whose zones make it infeasible for every
+/// method (Trial::zone_problems) is not planned: the result is an `infeasible` plan with the reason
+/// and every package unserved.
 PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
                             const PipelineOptions& options);
 

@@ -71,7 +71,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
                           ? load_scenario_source(config.scenario_path, std::nullopt, "seed")
                           : sample_run_world(config);
   RunJobResult job;
-  job.trial = make_trial(scenario.world, 0, std::move(scenario));
+  job.trial = make_trial(scenario.world, 0, std::move(scenario), config.world_path);
   const Scenario& s = job.trial.scenario;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
   io::write_file(path("scenario.json"), io::scenario_to_json(s));
