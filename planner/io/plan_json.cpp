@@ -83,13 +83,22 @@ Timeline timeline_from(const Document& doc, const DocNode& n, const std::string&
 std::string plan_to_json(const Plan& plan) {
   Json j;
   j["format"] = "relayfleet-plan";
-  j["version"] = kPlanVersion;
+  const bool v2 = plan.source.scenario_hash != 0 || !plan.source.world_file.empty() ||
+                  plan.reason_kind != ReasonKind::kNone;
+  j["version"] = v2 ? 2 : 1;
+  // Provenance (docs/formats.md): absent when not recorded, so such a plan keeps its old bytes.
+  if (plan.source.scenario_hash != 0) j["scenario_hash"] = plan.source.scenario_hash;
+  if (!plan.source.world_file.empty()) {
+    j["world_file"] = plan.source.world_file;
+    j["world_seed"] = plan.source.world_seed;
+  }
   j["method"] = plan.method;
   Json params = Json::object();
   for (const auto& [k, v] : plan.params) params[k] = param_value_json(v);
   j["params"] = params;
   j["status"] = to_string(plan.status);
   if (!plan.reason.empty()) j["reason"] = plan.reason;
+  if (plan.reason_kind != ReasonKind::kNone) j["reason_kind"] = to_string(plan.reason_kind);
   if (!plan.unserved.empty()) j["unserved"] = plan.unserved;
   if (!plan.budget.stopped.empty()) {
     j["budget"] = {{"time_limit", plan.budget.time_limit}, {"stopped", plan.budget.stopped}};
@@ -116,10 +125,24 @@ std::string plan_to_json(const Plan& plan) {
 
 Plan plan_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-plan", kPlanVersion);
-  const Fields f(doc, doc.root, "",
-                 {"format", "version", "method", "params", "status", "reason", "unserved", "budget", "planner_seconds", "predicted",
-                  "relays", "trunk", "generators", "cell_robot", "timelines"});
+  const Fields f(
+      doc, doc.root, "",
+      {"format", "version", "scenario_hash", "world_file", "world_seed", "method", "params",
+       "status", "reason", "reason_kind", "unserved", "budget", "planner_seconds", "predicted",
+       "relays", "trunk", "generators", "cell_robot", "timelines"});
+  if (f.integer("version") < 2) {
+    for (const char* key : {"scenario_hash", "world_file", "world_seed", "reason_kind"}) {
+      f.forbid(key, std::string("'") + key + "' is a version-2 key; this file says version 1");
+    }
+  }
   Plan plan;
+  // Absent in plans written before they recorded their scenario: then nothing is checked.
+  f.read("scenario_hash", &plan.source.scenario_hash);
+  if (f.read("world_file", &plan.source.world_file)) {
+    plan.source.world_seed = f.uint64("world_seed");
+  } else {
+    f.forbid("world_seed", "'world_seed' goes with 'world_file', which this plan does not have");
+  }
   plan.method = f.text("method");
   if (const DocNode* p = f.optional("params")) {
     const Fields pf = Fields::any_keys(doc, *p, "params");
@@ -131,6 +154,10 @@ Plan plan_from_doc(const Document& doc) {
     f.fail_at("status", "expected ok, infeasible or timeout");
   }
   f.read("reason", &plan.reason);
+  if (f.optional("reason_kind") != nullptr &&
+      !parse_reason_kind(f.text("reason_kind"), &plan.reason_kind)) {
+    f.fail_at("reason_kind", "expected range, deadline, zone, makespan or method");
+  }
   if (f.optional("unserved") != nullptr) plan.unserved = f.integers("unserved");
   if (const DocNode* b = f.optional("budget")) {
     const Fields bf(doc, *b, "budget", {"time_limit", "stopped"});

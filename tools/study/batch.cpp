@@ -240,7 +240,8 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     const Trial trial = make_trial(
         w.label, t,
         io::sample_world_file(w.path, w.world, c.base_seed + static_cast<std::uint64_t>(t),
-                              w.limits.keys()));
+                              w.limits.keys()),
+        w.path);
     for (const RunId& id : group) {
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -309,6 +310,7 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
     if (it != by_key.end()) ordered.push_back(*it->second);
   }
   write_output((std::filesystem::path(out) / "results.csv").string(), rows_to_csv(ordered));
+  summary.rows = std::move(ordered);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

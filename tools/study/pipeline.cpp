@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "planner/io/hashes.hpp"
 #include "planner/limits/zones.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
@@ -15,6 +16,7 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
   plan.method = method.method->name;
   plan.params = method.params.list();
   plan.status = PlanStatus::kInfeasible;
+  plan.reason_kind = ReasonKind::kZone;
   for (const std::string& w : why) plan.reason += (plan.reason.empty() ? "" : "; ") + w;
   plan.reason =
       "not planned: the zones make this scenario infeasible for every method: " + plan.reason;
@@ -27,8 +29,8 @@ Plan unplannable(const Scenario& s, const MethodRun& method, const std::vector<s
 
 }  // namespace
 
-Trial make_trial(std::string world, int index, Scenario scenario) {
-  Trial t{std::move(world), index, std::move(scenario), {}, {}};
+Trial make_trial(std::string world, int index, Scenario scenario, std::string world_file) {
+  Trial t{std::move(world), index, std::move(scenario), {}, {}, std::move(world_file)};
   t.bounds = bounds::compute_lower_bounds(t.scenario);
   t.zone_problems = limits::zone_infeasibility(t.scenario);
   return t;
@@ -41,6 +43,7 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
   r.plan = trial.zone_problems.empty()
                ? methods::run_method(*method.method, scenario, method.params, options.on_progress)
                : unplannable(scenario, method, trial.zone_problems);
+  io::record_source(scenario, trial.world_file, &r.plan);
   if (options.on_planned) options.on_planned();
   r.plan_violations = check::validate_plan(scenario, r.plan);
   if (options.simulate) {
@@ -90,6 +93,7 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.unserved = static_cast<int>(r.plan.unserved.size());
   row.delivered = row.packages - row.unserved;
   row.reason = r.plan.reason;
+  row.reason_kind = to_string(r.plan.reason_kind);
   row.range_use = planned_range_use(s, r.plan);
   if (r.simulated) {
     row.delivered = r.log.summary.delivered;
