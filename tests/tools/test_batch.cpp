@@ -245,8 +245,18 @@ TEST_CASE("batch: the outcome lines count runs not ok by reason kind and failed 
   rows.push_back(row("ok", "", "fail", 1, 1));
   rows.push_back(row("ok", "", "fail"));
   CHECK(relayfleet::study::batch_outcome_text(rows) ==
-        "4 of 9 runs not ok: 2 range, 1 infeasible, 1 makespan\n"
+        "7 of 9 runs not ok: 3 failed check, 2 range, 1 infeasible, 1 makespan\n"
         "3 of 9 runs failed their check: 1 out of tolerance, 1 with plan violations, "
+        "1 with simulation violations\n");
+  // A plan with status ok that leaves packages undelivered in the simulation is no solution.
+  ResultRow partial = row("ok", "", "pass");
+  partial.packages = 5;
+  partial.delivered = 4;
+  rows.push_back(partial);
+  CHECK(relayfleet::study::batch_outcome_text(rows) ==
+        "8 of 10 runs not ok: 3 failed check, 2 range, 1 infeasible, 1 makespan, 1 not all "
+        "delivered\n"
+        "3 of 10 runs failed their check: 1 out of tolerance, 1 with plan violations, "
         "1 with simulation violations\n");
 }
 

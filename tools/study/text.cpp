@@ -114,9 +114,19 @@ std::string batch_outcome_text(const std::vector<ResultRow>& rows) {
   std::size_t not_ok = 0;
   std::size_t failed = 0;
   for (const ResultRow& r : rows) {
-    if (r.status != "ok") {
+    // Not ok by the rule the table and the report use (is_ok_row); a plan whose status is not
+    // ok counts under its reason's kind, any other under what makes it no solution.
+    if (!is_ok_row(r)) {
       ++not_ok;
-      ++kinds[r.reason_kind.empty() ? r.status : r.reason_kind];
+      if (r.status != "ok") {
+        ++kinds[r.reason_kind.empty() ? r.status : r.reason_kind];
+      } else if (r.check == "fail") {
+        ++kinds["failed check"];
+      } else if (r.plan_violations > 0) {
+        ++kinds["plan violations"];
+      } else {
+        ++kinds["not all delivered"];
+      }
     }
     if (r.check != "fail") continue;
     ++failed;
