@@ -42,7 +42,10 @@ study::ResultRow report_row(const std::string& world, int trial, const std::stri
   r.delivered = delivered;
   r.unserved = 4 - delivered;
   r.range_use = range_use;
-  if (status != "ok") r.reason = "robot 0 is planned beyond its range";
+  if (status != "ok") {
+    r.reason = "robot 0 is planned beyond its range";
+    r.reason_kind = "range";
+  }
   if (study::is_ok_row(r)) r.gap = (distance - 40.0) / 40.0;
   return r;
 }

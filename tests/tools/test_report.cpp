@@ -85,7 +85,7 @@ TEST_CASE(
   CHECK(lim.at("w/hungarian-batched").at("range_use_mean") == "nan");  // no range in use
 
   const std::string md = read_file(out + "/report.md");
-  CHECK_THAT(md, Contains("| cvrp | 4 | 2 | 2 | infeasible 2, not all delivered 2 | 0.750 | "
+  CHECK_THAT(md, Contains("| cvrp | 4 | 2 | 2 | infeasible (range) 2, not all delivered 2 | 0.750 | "
                           "0.825 / 1.200 | 0.600 | 0.09 ± 0.01 |"));
   CHECK_THAT(md, Contains("| relay | 4 | 3 | 1 | failed check 1 | 1.000 |"));
   CHECK_THAT(md,

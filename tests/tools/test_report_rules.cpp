@@ -127,6 +127,8 @@ TEST_CASE(
   CHECK_THAT(md, Contains("| hungarian-batched | 0 / 5 | no ok plan |"));
   CHECK_THAT(md, Contains("| relay | 5 / 5 | 2.60 ± 0.00 |"));
   CHECK_THAT(md, Contains("| relay vs | n pairs (both ok) |"));
+  // Why they are not ok, with the kind of the planner's reason.
+  CHECK_THAT(md, Contains("| infeasible (range) 5, not all delivered 5 |"));
   CHECK_THAT(md, Contains("| cvrp | 0 | 5 | 0 | – | no ok pair |"));
 
   // The tests and n are named, with a warning: n = 5 pairs cannot reach p < 0.05.

@@ -151,7 +151,8 @@ def not_ok_counts(rows, w, m):
     for r in rows:
         if r["world"] == w and r["method"] == m and not r["ok"]:
             if r["status"] != "ok":
-                c[r["status"]] += 1
+                kind = r.get("reason_kind") or ""
+                c[f"{r['status']} ({kind})" if kind else r["status"]] += 1
             if r["delivered"] < r["packages"] or r["unserved"]:
                 c["not all delivered"] += 1
             if r["plan_violations"]:
