@@ -149,36 +149,41 @@ SUMMARY = [("fleet_distance", 1e-3), ("packages_per_km", 1.0), ("makespan", 1 / 
            ("gap", 100.0)]
 
 
+def groups(rows, worlds, methods):
+    """Per world and method in the study's order, with at least one row: (world, method, its
+    rows, its ok rows)."""
+    for w in worlds:
+        for m in methods:
+            sel = [r for r in rows if r["world"] == w and r["method"] == m]
+            if sel:
+                yield w, m, sel, [r for r in sel if r["ok"]]
+
+
 def summarise(rows, worlds, methods):
     """Per world and method: n, ok plans, mean and std over the ok plans of fleet distance (km),
     packages per km, makespan (h) and gap (%), planner time (s) over all runs, failed checks,
     violations, and against each baseline the paired comparison over trials where both are ok."""
     out = []
-    for w in worlds:
-        for m in methods:
-            sel = [r for r in rows if r["world"] == w and r["method"] == m]
-            if not sel:
+    for w, m, sel, ok in groups(rows, worlds, methods):
+        rec = {"world": w, "method": m, "n": len(sel), "ok": len(ok)}
+        for col, scale in SUMMARY:
+            rec[col + "_mean"], rec[col + "_std"] = mean_std(
+                [r[col] * scale for r in ok if r[col] is not None])
+        rec["planner_seconds_mean"], rec["planner_seconds_std"] = mean_std(
+            [r["planner_seconds"] for r in sel])
+        rec["checks_failed"] = sum(1 for r in sel if r["check"] == "fail")
+        rec["violations"] = sum(r["violations"] for r in sel)
+        for base in BASELINES:
+            if base == m or base not in methods:
                 continue
-            ok = [r for r in sel if r["ok"]]
-            rec = {"world": w, "method": m, "n": len(sel), "ok": len(ok)}
-            for col, scale in SUMMARY:
-                rec[col + "_mean"], rec[col + "_std"] = mean_std(
-                    [r[col] * scale for r in ok if r[col] is not None])
-            rec["planner_seconds_mean"], rec["planner_seconds_std"] = mean_std(
-                [r["planner_seconds"] for r in sel])
-            rec["checks_failed"] = sum(1 for r in sel if r["check"] == "fail")
-            rec["violations"] = sum(r["violations"] for r in sel)
-            for base in BASELINES:
-                if base == m or base not in methods:
-                    continue
-                x, y = paired(rows, w, m, base)
-                if len(x) == 0:
-                    continue
-                c = compare(x, y)
-                rec[f"n_vs_{base}"] = c["n"]
-                rec[f"reduction_vs_{base}"] = c["reduction"]
-                rec[f"p_t_vs_{base}"], rec[f"p_w_vs_{base}"] = c["p_t"], c["p_w"]
-            out.append(rec)
+            x, y = paired(rows, w, m, base)
+            if len(x) == 0:
+                continue
+            c = compare(x, y)
+            rec[f"n_vs_{base}"] = c["n"]
+            rec[f"reduction_vs_{base}"] = c["reduction"]
+            rec[f"p_t_vs_{base}"], rec[f"p_w_vs_{base}"] = c["p_t"], c["p_w"]
+        out.append(rec)
     return out
 
 
@@ -199,26 +204,21 @@ def limits_summary(rows, worlds, methods):
     largest over all plans, mean over ok plans; nan without ranges) and fleet distance (km) and
     makespan (h) over ok plans."""
     out = []
-    for w in worlds:
-        for m in methods:
-            sel = [r for r in rows if r["world"] == w and r["method"] == m]
-            if not sel:
-                continue
-            ok = [r for r in sel if r["ok"]]
-            share = [r["delivered"] / r["packages"] if r["packages"] else 1.0 for r in sel]
-            use = [r["range_use"] for r in sel if r["range_use"] > 0]
-            use_ok = [r["range_use"] for r in ok if r["range_use"] > 0]
-            dist = mean_std([r["fleet_distance"] / 1000 for r in ok])
-            span = mean_std([r["makespan"] / 3600 for r in ok])
-            out.append({"world": w, "method": m, "n": len(sel), "ok": len(ok),
-                        "not_ok": len(sel) - len(ok),
-                        "status_not_ok": sum(1 for r in sel if r["status"] != "ok"),
-                        "delivered_share_mean": float(np.mean(share)),
-                        "range_use_mean": float(np.mean(use)) if use else float("nan"),
-                        "range_use_max": float(max(use)) if use else float("nan"),
-                        "ok_range_use_mean": float(np.mean(use_ok)) if use_ok else float("nan"),
-                        "ok_fleet_distance_mean": dist[0], "ok_fleet_distance_std": dist[1],
-                        "ok_makespan_mean": span[0], "ok_makespan_std": span[1]})
+    for w, m, sel, ok in groups(rows, worlds, methods):
+        share = [r["delivered"] / r["packages"] if r["packages"] else 1.0 for r in sel]
+        use = [r["range_use"] for r in sel if r["range_use"] > 0]
+        use_ok = [r["range_use"] for r in ok if r["range_use"] > 0]
+        dist = mean_std([r["fleet_distance"] / 1000 for r in ok])
+        span = mean_std([r["makespan"] / 3600 for r in ok])
+        out.append({"world": w, "method": m, "n": len(sel), "ok": len(ok),
+                    "not_ok": len(sel) - len(ok),
+                    "status_not_ok": sum(1 for r in sel if r["status"] != "ok"),
+                    "delivered_share_mean": float(np.mean(share)),
+                    "range_use_mean": float(np.mean(use)) if use else float("nan"),
+                    "range_use_max": float(max(use)) if use else float("nan"),
+                    "ok_range_use_mean": float(np.mean(use_ok)) if use_ok else float("nan"),
+                    "ok_fleet_distance_mean": dist[0], "ok_fleet_distance_std": dist[1],
+                    "ok_makespan_mean": span[0], "ok_makespan_std": span[1]})
     return out
 
 
