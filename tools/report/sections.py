@@ -150,15 +150,7 @@ def not_ok_counts(rows, w, m):
     c = Counter()
     for r in rows:
         if r["world"] == w and r["method"] == m and not r["ok"]:
-            if r["status"] != "ok":
-                kind = r.get("reason_kind") or ""
-                c[f"{r['status']} ({kind})" if kind else r["status"]] += 1
-            if r["delivered"] < r["packages"] or r["unserved"]:
-                c["not all delivered"] += 1
-            if r["plan_violations"]:
-                c["plan violations"] += 1
-            if r["check"] == "fail":
-                c["failed check"] += 1
+            c.update(category for category, _ in stats.not_ok_causes(r))
     return ", ".join(f"{k} {v}" for k, v in sorted(c.items())) or "–"
 
 

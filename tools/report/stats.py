@@ -42,18 +42,27 @@ def is_ok(r):
             and r["plan_violations"] == 0 and r["check"] != "fail")
 
 
+def not_ok_causes(r):
+    """What makes a row not ok, each cause as (its category, for counting; its words, with the
+    row's own numbers); empty when the row is ok."""
+    causes = []
+    if r["status"] != "ok":
+        kind = r.get("reason_kind") or ""
+        causes.append((f"{r['status']} ({kind})" if kind else r["status"], r["status"]))
+    if r["unserved"] or r["delivered"] < r["packages"]:
+        causes.append(("not all delivered",
+                       f"{r['packages'] - r['delivered']} of {r['packages']} packages not "
+                       "delivered"))
+    if r["plan_violations"]:
+        causes.append(("plan violations", f"{r['plan_violations']} plan violations"))
+    if r["check"] == "fail":
+        causes.append(("failed check", "failed its check"))
+    return causes
+
+
 def not_ok_reason(r):
     """Why a row is not ok, in a few words ("" when it is)."""
-    why = []
-    if r["status"] != "ok":
-        why.append(r["status"])
-    if r["unserved"] or r["delivered"] < r["packages"]:
-        why.append(f"{r['packages'] - r['delivered']} of {r['packages']} packages not delivered")
-    if r["plan_violations"]:
-        why.append(f"{r['plan_violations']} plan violations")
-    if r["check"] == "fail":
-        why.append("failed its check")
-    return ", ".join(why)
+    return ", ".join(words for _, words in not_ok_causes(r))
 
 
 def paired_ratio(rows, world, method, base, col):
