@@ -6,13 +6,13 @@
 
 namespace relayfleet::testing {
 
-namespace {
-
 std::string trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t\r");
   if (begin == std::string::npos) return "";
   return s.substr(begin, s.find_last_not_of(" \t\r") - begin + 1);
 }
+
+namespace {
 
 bool is_fence(const std::string& trimmed) {
   return trimmed.rfind("```", 0) == 0 || trimmed.rfind("~~~", 0) == 0;
@@ -139,6 +139,24 @@ std::vector<DocLine> doc_lines(const std::string& page, const std::string& markd
     continues = next_continues;
   }
   return out;
+}
+
+std::vector<std::vector<std::string>> fenced_blocks(const std::string& markdown,
+                                                    const std::string& info) {
+  std::vector<std::vector<std::string>> blocks;
+  std::istringstream in(markdown);
+  bool in_block = false, wanted = false;
+  for (std::string physical; std::getline(in, physical);) {
+    const std::string trimmed = trim(physical);
+    if (is_fence(trimmed)) {
+      in_block = !in_block;
+      wanted = in_block && trim(trimmed.substr(3)) == info;
+      if (wanted) blocks.emplace_back();
+    } else if (wanted && !trimmed.empty()) {
+      blocks.back().push_back(trimmed);
+    }
+  }
+  return blocks;
 }
 
 std::string first_word(const std::string& text) {

@@ -34,4 +34,12 @@ std::vector<DocLine> doc_lines(const std::string& page, const std::string& markd
 /// The first whitespace-separated word of `text`.
 std::string first_word(const std::string& text);
 
+/// `text` without its leading and trailing blanks (spaces, tabs, carriage returns).
+std::string trim(const std::string& text);
+
+/// The fenced blocks of `markdown` whose info string is `info` (```yaml: "yaml"), each as its
+/// non-blank lines, trimmed, in page order.
+std::vector<std::vector<std::string>> fenced_blocks(const std::string& markdown,
+                                                    const std::string& info);
+
 }  // namespace relayfleet::testing

@@ -8,43 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/doc_commands.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string trimmed(const std::string& line) {
-  const auto b = line.find_first_not_of(" \t");
-  const auto e = line.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : line.substr(b, e - b + 1);
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!trimmed(line).empty()) out.push_back(trimmed(line));
-  return out;
-}
-
-// The ```yaml blocks of a markdown page, as their non-blank lines.
-std::vector<std::vector<std::string>> yaml_blocks(const std::string& markdown) {
-  std::vector<std::vector<std::string>> blocks;
-  std::istringstream in(markdown);
-  bool inside = false;
   for (std::string line; std::getline(in, line);) {
-    const std::string t = trimmed(line);
-    if (!inside && t == "```yaml") {
-      inside = true;
-      blocks.emplace_back();
-    } else if (inside && t == "```") {
-      inside = false;
-    } else if (inside && !t.empty()) {
-      blocks.back().push_back(t);
-    }
+    const std::string trimmed = relayfleet::testing::trim(line);
+    if (!trimmed.empty()) out.push_back(trimmed);
   }
-  return blocks;
+  return out;
 }
 
 // True when every line of `block` is a line of `file`, in the same order.
@@ -62,8 +40,8 @@ bool is_part_of(const std::vector<std::string>& block, const std::vector<std::st
 
 TEST_CASE("the tutorial shows its files as they are", "[docs]") {
   const fs::path root(RELAYFLEET_SOURCE_DIR);
-  const auto blocks =
-      yaml_blocks(relayfleet::testing::read_file((root / "docs/tutorial.md").string()));
+  const auto blocks = relayfleet::testing::fenced_blocks(
+      relayfleet::testing::read_file((root / "docs/tutorial.md").string()), "yaml");
   REQUIRE(blocks.size() >= 3);  // the world, its limits, the study
   std::vector<std::vector<std::string>> files;
   for (const auto& e : fs::directory_iterator(root / "docs/tutorial"))
