@@ -5,6 +5,7 @@ add_library(relayfleet_planner STATIC
   core/param_value.cpp
   core/plan.cpp
   core/provenance.cpp
+  core/features.cpp
   core/scenario.cpp
   core/search_clock.cpp
   core/suggest.cpp

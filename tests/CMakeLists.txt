@@ -21,6 +21,7 @@ add_executable(relayfleet_tests
   planner/baselines/test_unserved.cpp
   planner/check/test_validator.cpp
   planner/methods/test_budget.cpp
+  planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp
   planner/geometry/test_vec2.cpp

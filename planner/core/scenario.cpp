@@ -17,6 +17,64 @@ std::string indexed(const char* key, std::size_t i) {
   return std::string(key) + "[" + std::to_string(i) + "]";
 }
 
+// A per-package or per-robot list is empty or has one entry each.
+template <typename T, typename Add>
+bool check_length(const std::vector<T>& list, std::size_t want, const char* key, const char* each,
+                  const Add& add) {
+  if (list.empty() || list.size() == want) return true;
+  add(key, "expected one entry per " + std::string(each) + " (" + std::to_string(want) +
+               "), got a list of " + std::to_string(list.size()));
+  return false;
+}
+
+// The general form's keys (docs/design.md §1): lengths, sizes, capacities, speeds and places.
+template <typename CheckPoint, typename Add>
+void add_general_problems(const Scenario& s, const CheckPoint& check_point, const Add& add) {
+  const std::size_t n = s.goals.size(), fleet = s.robots.size();
+  if (check_length(s.origins, n, "origins", "package", add)) {
+    for (std::size_t k = 0; k < s.origins.size(); ++k)
+      check_point(indexed("origins", k), s.origins[k]);
+  }
+  if (!s.has_depot && s.origins.empty()) {
+    add("depot", "expected a depot: without one, every package needs an origin ('origins')");
+  }
+  const bool capacities_ok = check_length(s.capacities, fleet, "capacity", "robot", add);
+  int largest = s.capacities.empty() ? s.capacity : 0;
+  for (std::size_t m = 0; capacities_ok && m < s.capacities.size(); ++m) {
+    largest = std::max(largest, s.capacities[m]);
+    if (s.capacities[m] < 1) {
+      add(indexed("capacity", m),
+          "expected an integer >= 1, got " + std::to_string(s.capacities[m]));
+    }
+  }
+  if (check_length(s.sizes, n, "sizes", "package", add)) {
+    for (std::size_t k = 0; k < s.sizes.size(); ++k) {
+      if (s.sizes[k] < 1) {
+        add(indexed("sizes", k), "expected an integer >= 1, got " + std::to_string(s.sizes[k]));
+      } else if (capacities_ok && largest >= 1 && s.sizes[k] > largest) {
+        add(indexed("sizes", k),
+            "package " + std::to_string(k) + " has size " + std::to_string(s.sizes[k]) +
+                ", more than any robot carries (at most " + std::to_string(largest) + ")");
+      }
+    }
+  }
+  if (check_length(s.speeds, fleet, "speed", "robot", add)) {
+    for (std::size_t m = 0; m < s.speeds.size(); ++m) {
+      if (!(s.speeds[m] > 0.0) || !std::isfinite(s.speeds[m])) {
+        add(indexed("speed", m), "expected a finite number > 0 (m/s)");
+      }
+    }
+  }
+  if (check_length(s.ends, fleet, "ends", "robot", add)) {
+    for (std::size_t m = 0; m < s.ends.size(); ++m) {
+      if (s.ends[m]) check_point(indexed("ends", m), *s.ends[m]);
+    }
+  }
+  for (std::size_t i = 0; i < s.transfer_points.size(); ++i) {
+    check_point(indexed("transfer_points", i), s.transfer_points[i]);
+  }
+}
+
 }  // namespace
 
 int Scenario::zone_of_robot(int m) const {
@@ -63,9 +121,10 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
       add(key, "point " + point_text(p) + " lies outside the workspace");
     }
   };
-  check_point("depot", s.depot);
+  if (s.has_depot) check_point("depot", s.depot);
   for (std::size_t i = 0; i < s.goals.size(); ++i) check_point(indexed("goals", i), s.goals[i]);
   for (std::size_t i = 0; i < s.robots.size(); ++i) check_point(indexed("robots", i), s.robots[i]);
+  add_general_problems(s, check_point, add);
 
   // Goals are distinct: package k is identified by where it goes.
   std::vector<std::size_t> order(s.goals.size());

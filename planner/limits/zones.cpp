@@ -200,9 +200,16 @@ std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
       }
     }
   }
-  if (zones_containing(s, s.depot).empty()) {
+  if (s.has_depot && zones_containing(s, s.depot).empty()) {
     problems.push_back(
         {"depot", "point " + point_text(s.depot) + " lies in no zone; zones must cover the depot"});
+  }
+  for (std::size_t k = 0; k < s.origins.size(); ++k) {
+    if (zones_containing(s, s.origins[k]).empty()) {
+      problems.push_back({"origins[" + std::to_string(k) + "]",
+                          "point " + point_text(s.origins[k]) +
+                              " lies in no zone; zones must cover every origin"});
+    }
   }
   for (std::size_t g = 0; g < s.goals.size(); ++g) {
     if (zones_containing(s, s.goals[g]).empty()) {
