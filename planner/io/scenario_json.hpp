@@ -1,7 +1,9 @@
 #pragma once
 // Scenario files (docs/design.md §8, §9): format "relayfleet-scenario". Version 2 adds the
-// operating limits `zones`, `range` and `deadline`; a scenario without them is written as
-// version 1, byte for byte as before they existed.
+// operating limits `zones`, `range` and `deadline`; version 3 the general form of
+// docs/design.md §1 (`origins`, `sizes`, `ends`, `transfer_points`, a list for `capacity` or
+// `speed`, no `depot`). A scenario is written in the lowest version that holds it, so one without
+// the newer keys reads and writes byte for byte as before they existed.
 
 #include <string>
 
@@ -12,12 +14,12 @@ namespace relayfleet::io {
 
 class Fields;  // planner/io/fields.hpp
 
-inline constexpr int kScenarioVersion = 2;
+inline constexpr int kScenarioVersion = 3;
 
 std::string scenario_to_json(const Scenario& scenario);
 
 /// Reads and checks a scenario document; every problem is an InputError naming the key.
-/// Unknown keys are refused, and so are version-2 keys in a version-1 file.
+/// Unknown keys are refused, and so are a newer version's keys in an older file.
 Scenario scenario_from_doc(const Document& doc);
 Scenario load_scenario_file(const std::string& path);
 
