@@ -22,6 +22,7 @@ add_executable(relayfleet_tests
   planner/baselines/test_unserved.cpp
   planner/check/test_validator.cpp
   planner/methods/test_budget.cpp
+  planner/methods/test_unsupported.cpp
   planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp

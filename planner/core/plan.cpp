@@ -13,10 +13,11 @@ constexpr std::array<std::pair<ActionKind, const char*>, 5> kActionNames = {{
     {ActionKind::kWait, "wait"},
 }};
 
-constexpr std::array<std::pair<PlanStatus, const char*>, 3> kStatusNames = {{
+constexpr std::array<std::pair<PlanStatus, const char*>, 4> kStatusNames = {{
     {PlanStatus::kOk, "ok"},
     {PlanStatus::kInfeasible, "infeasible"},
     {PlanStatus::kTimeout, "timeout"},
+    {PlanStatus::kUnsupported, "unsupported"},
 }};
 
 constexpr std::array<std::pair<ReasonKind, const char*>, 6> kReasonKindNames = {{

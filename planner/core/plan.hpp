@@ -54,7 +54,9 @@ struct Predictions {
   std::vector<double> robot_finish;     // s, end of each robot's last action
 };
 
-enum class PlanStatus { kOk, kInfeasible, kTimeout };
+/// kUnsupported: the method does not plan a feature the scenario uses (docs/design.md §1); the
+/// plan then holds no action and its reason names the feature and its first use.
+enum class PlanStatus { kOk, kInfeasible, kTimeout, kUnsupported };
 const char* to_string(PlanStatus status);
 bool parse_plan_status(const std::string& name, PlanStatus* status);
 
@@ -62,7 +64,8 @@ bool parse_plan_status(const std::string& name, PlanStatus* status);
 /// ok by cause (docs/formats.md, "Reason kinds"): a robot's range, the deadline, the zones (a goal
 /// no robot's zone reaches from the depot, or a handoff between zones that cannot be made), the
 /// cvrp method's max_makespan, or the method itself (it left out a package a robot could still
-/// deliver within every limit). kNone while the plan is ok.
+/// deliver within every limit). kNone while the plan is ok, and for an unsupported plan (its
+/// status says what the reason is about).
 enum class ReasonKind { kNone, kRange, kDeadline, kZone, kMakespan, kMethod };
 /// "range", "deadline", "zone", "makespan", "method"; "" for kNone.
 const char* to_string(ReasonKind kind);

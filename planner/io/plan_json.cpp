@@ -151,7 +151,7 @@ Plan plan_from_doc(const Document& doc) {
     }
   }
   if (f.optional("status") != nullptr && !parse_plan_status(f.text("status"), &plan.status)) {
-    f.fail_at("status", "expected ok, infeasible or timeout");
+    f.fail_at("status", "expected ok, infeasible, timeout or unsupported");
   }
   f.read("reason", &plan.reason);
   if (f.optional("reason_kind") != nullptr &&

@@ -103,14 +103,14 @@ MethodInfo cvrp_method() {
             c.iterations = v.get_int("iterations");
             c.clock = &clock;
             return baselines::plan_cvrp(s, c);
-          }, "docs/cvrp.md"};
+          }, "docs/cvrp.md", {}};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
   return {name, summary, vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }, "docs/method.md"};
+          }, "docs/method.md", {}};
 }
 
 MethodInfo relay_method() {
@@ -135,7 +135,7 @@ MethodInfo relay_method() {
             r.iterations = v.get_int("iterations");
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
             return relay::plan_relay(s, r, clock);
-          }, "docs/relay.md"};
+          }, "docs/relay.md", {}};
 }
 
 std::vector<MethodInfo> make_methods() {
@@ -145,13 +145,13 @@ std::vector<MethodInfo> make_methods() {
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
-               }, "docs/baselines.md"});
+               }, "docs/baselines.md", {}});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
-               }, "docs/baselines.md"});
+               }, "docs/baselines.md", {}});
   m.push_back(cvrp_method());
   m.push_back(vcst_method("vcst-geo", "Voronoi relays at the geometric min-max point, Steiner trunk",
                           vcst::Variant::kGeo));
@@ -161,6 +161,32 @@ std::vector<MethodInfo> make_methods() {
                           vcst::Variant::kGmmLloyd));
   m.push_back(relay_method());
   return m;
+}
+
+// What a method must have to plan without `feature`, for unsupported_reason.
+const char* feature_need(Feature feature) {
+  switch (feature) {
+    case Feature::kOrigins: return "needs one origin for every package";
+    case Feature::kNoDepot: return "needs a depot";
+    case Feature::kSizes: return "needs every package of size 1";
+    case Feature::kEnds: return "needs robots that may stop anywhere";
+    case Feature::kRobotCapacity: return "needs one capacity for every robot";
+    case Feature::kRobotSpeed: return "needs one speed for every robot";
+    case Feature::kTransferPoints: return "needs handoffs allowed anywhere";
+  }
+  return "needs a feature it lacks";
+}
+
+// A plan that serves nothing: an empty timeline per robot, every package unserved.
+Plan unsupported_plan(const Scenario& scenario, std::string reason) {
+  Plan plan;
+  plan.status = PlanStatus::kUnsupported;
+  plan.reason = std::move(reason);
+  for (int k = 0; k < scenario.packages(); ++k) plan.unserved.push_back(k);
+  for (int m = 0; m < scenario.fleet_size(); ++m) plan.timelines.push_back({m, {}});
+  plan.predicted.robot_distance.assign(scenario.robots.size(), 0.0);
+  plan.predicted.robot_finish.assign(scenario.robots.size(), 0.0);
+  return plan;
 }
 
 }  // namespace
@@ -261,14 +287,40 @@ double time_limit_of(const MethodInfo& method, const Scenario& scenario, const P
   return params.get_double(kTimeLimit);
 }
 
+std::string unsupported_reason(const MethodInfo& method, const Scenario& scenario) {
+  std::vector<FeatureUse> missing;
+  for (FeatureUse& use : find_features(scenario)) {
+    const auto& planned = method.features;
+    if (std::find(planned.begin(), planned.end(), use.feature) == planned.end()) {
+      missing.push_back(std::move(use));
+    }
+  }
+  if (missing.empty()) return "";
+  std::string reason =
+      method.name + " " + feature_need(missing[0].feature) + ": " + missing[0].what;
+  if (missing.size() > 1) {
+    std::string rest;
+    for (std::size_t i = 1; i < missing.size(); ++i) {
+      rest += std::string(i > 1 ? ", " : "") + to_string(missing[i].feature);
+    }
+    reason += " (and " + std::to_string(missing.size() - 1) + " more: " + rest + ")";
+  }
+  return reason;
+}
+
 Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params,
                 SearchClock::Callback on_progress) {
   const auto t0 = std::chrono::steady_clock::now();
   SearchClock clock(time_limit_of(method, scenario, params), std::move(on_progress));
-  Plan plan = method.solve(scenario, params, clock);
-  // The last word on the limits: a plan that breaks one is cut down to what it serves within
-  // them and is infeasible, so the simulator executes every plan as predicted.
-  limits::trim_to_limits(scenario, &plan);
+  Plan plan;
+  if (std::string why = unsupported_reason(method, scenario); !why.empty()) {
+    plan = unsupported_plan(scenario, std::move(why));
+  } else {
+    plan = method.solve(scenario, params, clock);
+    // The last word on the limits: a plan that breaks one is cut down to what it serves within
+    // them and is infeasible, so the simulator executes every plan as predicted.
+    limits::trim_to_limits(scenario, &plan);
+  }
   const auto t1 = std::chrono::steady_clock::now();
   plan.method = method.name;
   plan.params = params.list();

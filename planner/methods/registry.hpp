@@ -19,6 +19,9 @@ struct MethodInfo {
   // Draws every solve's time limit from the clock and notes when one stopped on time.
   std::function<Plan(const Scenario&, const ParamValues&, SearchClock&)> solve;
   std::string page;  // the docs page of its parameters, e.g. "docs/cvrp.md"
+  // The features of the general form it plans (docs/design.md §1); a scenario using any other
+  // gets a plan with status unsupported.
+  std::vector<Feature> features;
 };
 
 /// All methods, in the order they are reported.
@@ -60,9 +63,16 @@ double auto_time_limit(const Scenario& scenario);
 /// 0 = none, and always 0 for a method without a search (no `time_limit` parameter).
 double time_limit_of(const MethodInfo& method, const Scenario& scenario, const ParamValues& params);
 
+/// Why `method` cannot plan `scenario`: its name, what it needs and the first package or robot
+/// using the first feature it does not plan ("vcst-rcp needs one origin for every package:
+/// package 3 starts at (12, 40)"), and how many more features. "" when it plans the scenario.
+std::string unsupported_reason(const MethodInfo& method, const Scenario& scenario);
+
 /// Solves the scenario, stamping method name, resolved parameters, budget and planner_seconds.
 /// A plan that breaks an operating limit is cut to what it serves within them
-/// (limits::trim_to_limits) and is never ok. `on_progress`, when given, hears the search's best
+/// (limits::trim_to_limits) and is never ok. A scenario using a feature the method does not
+/// plan (unsupported_reason) gets a plan with status unsupported, no action and every package
+/// unserved, without solving. `on_progress`, when given, hears the search's best
 /// cost as it goes. Precondition: find_scenario_problems(scenario) is empty.
 Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamValues& params,
                 SearchClock::Callback on_progress = {});

@@ -240,6 +240,27 @@ TEST_CASE("plan prints why a plan is infeasible, and validate names its unserved
   CHECK_THAT(v.out, Contains("packages unserved, as the plan declares (status infeasible): "));
 }
 
+TEST_CASE("plan names the feature a method does not plan and writes an unsupported plan",
+          "[e2e][cli][general]") {
+  const std::string scenario = write_temp("origins.json", R"({
+  "format": "relayfleet-scenario", "version": 3,
+  "workspace": [[0, 0], [100, 0], [100, 100], [0, 100]], "depot": [50, 50],
+  "capacity": 2, "speed": 1.5, "service_time": 2,
+  "robots": [[0, 0], [10, 10]],
+  "goals": [[1, 1], [9, 1], [30, 30], [40, 40]],
+  "origins": [[50, 50], [50, 50], [50, 50], [12, 40]]
+})");
+  const std::string plan = relayfleet::testing::temp_path("unsupported.json");
+  const Result p = run_relayfleet("plan " + scenario + " -m vcst-rcp -o " + plan);
+  CHECK(p.exit_code == 3);
+  CHECK_THAT(p.err, Contains("vcst-rcp: unsupported: vcst-rcp needs one origin for every "
+                             "package: package 3 starts at (12, 40)"));
+  CHECK_THAT(read_file(plan), Contains("\"status\": \"unsupported\""));
+  const Result v = run_relayfleet("validate " + scenario + " " + plan);
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out, Contains("(status unsupported)"));
+}
+
 TEST_CASE("plan and sample refuse zones that no method can serve", "[e2e][limits]") {
   const std::string world = write_temp("stranded.yaml", kStrandedWorld);
   const std::string out = relayfleet::testing::temp_path("never.json");

@@ -36,6 +36,11 @@ int plan_command(const PlanArgs& a) {
   record_scenario_arg(a.scenario, s, &plan);
   if (progress.reset()) std::cerr << "\r";
   io::write_file(a.out, io::plan_to_json(plan));
+  if (plan.status == PlanStatus::kUnsupported) {
+    // Nothing was planned: the reason is all there is to say.
+    std::cerr << method.name << ": unsupported: " << plan.reason << " -> " << a.out << "\n";
+    return kExitCheckFailed;
+  }
   std::cerr << method.name << ": status " << to_string(plan.status) << ", fleet distance "
             << fixed(plan.predicted.fleet_distance, 1) << " m, makespan "
             << fixed(plan.predicted.makespan, 1) << " s, planned in "
