@@ -248,6 +248,11 @@ std::vector<ScenarioProblem> find_zone_problems(const Scenario& s) {
 std::vector<StrandedZone> stranded_zones(const Scenario& s) {
   std::vector<StrandedZone> out;
   if (!s.has_zones()) return out;
+  // Packages leave from the depot's zone only in today's special case; with origins (or no
+  // depot) this proof is not made yet, and claiming nothing is never false.
+  for (const FeatureUse& use : find_features(s)) {
+    if (use.feature == Feature::kOrigins || use.feature == Feature::kNoDepot) return out;
+  }
   const std::size_t n = s.zones.size();
   // Packages move only through zones that have robots, across edges of positive length.
   std::vector<std::vector<int>> next(n);

@@ -542,3 +542,70 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(r.exit_code == 0);
   CHECK(fs::exists(at("r.mp4")));
 }
+
+TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, naming its use",
+          "[e2e][cli][general]") {
+  const std::string twin = R"({
+  "format": "relayfleet-scenario", "version": 3,
+  "workspace": [[0, 0], [100, 0], [100, 100], [0, 100]], "depot": [50, 50],
+  "capacity": 2, "speed": 1.5, "service_time": 2,
+  "robots": [[0, 0], [10, 10]],
+  "goals": [[1, 1], [9, 1], [30, 30], [40, 40]],
+  "origins": [[50, 50], [50, 50], [50, 50], [50, 50]]
+})";
+  // Every origin at the depot uses no feature: the same scenario as today's special case.
+  const std::string special = write_temp("origins-at-depot.json", twin);
+  const std::string scenario =
+      write_temp("origins-away.json", replaced(twin, "[50, 50]]", "[12, 40]]"));
+  const std::string use = "package 3 starts at (12, 40): ";
+  const auto refused = [&](const Result& r, const std::string& tool, const std::string& subject) {
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("error: " + scenario + ": " + tool + ": " + use + subject +
+                               " every package starts at the depot; not supported yet"));
+  };
+  refused(run_relayfleet("bound " + scenario), "bound", "the lower bounds assume");
+  REQUIRE(run_relayfleet("bound " + special).exit_code == 0);
+
+  // A plan with actions, made for the special case and with no recorded scenario hash, so that
+  // only the origin tells the two scenarios apart.
+  const std::string made = relayfleet::testing::temp_path("special-plan.json");
+  REQUIRE(run_relayfleet("plan " + special + " -m hungarian -o " + made).exit_code == 0);
+  REQUIRE_THAT(read_file(made), Contains("{\"kind\":\"deliver\""));
+  const std::string plan =
+      write_temp("any-plan.json", without_lines(read_file(made), "scenario_hash"));
+  CHECK(run_relayfleet("validate " + special + " " + plan).exit_code == 0);
+  refused(run_relayfleet("validate " + scenario + " " + plan), "validate",
+          "the validator's checks assume");
+
+  // The plan of the scenario itself has no action: validate still accepts it.
+  const std::string unsupported = relayfleet::testing::temp_path("origins-unsupported.json");
+  REQUIRE(run_relayfleet("plan " + scenario + " -m hungarian -o " + unsupported).exit_code == 3);
+  const Result v = run_relayfleet("validate " + scenario + " " + unsupported);
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out,
+             Contains("4 of 4 packages unserved, as the plan declares (status unsupported)"));
+
+  const std::string log = relayfleet::testing::temp_path("origins-log.jsonl");
+  fs::remove(log);
+  refused(run_relayfleet("sim " + scenario + " " + unsupported + " -o " + log), "sim",
+          "the simulator's robots assume");
+  CHECK_FALSE(fs::exists(log));
+  const std::string mp4 = relayfleet::testing::temp_path("origins.mp4");
+  refused(run_relayfleet("render " + scenario + " " + unsupported + " " + log + " -o " + mp4),
+          "render", "the replays assume");
+  CHECK_FALSE(fs::exists(mp4));
+
+  const std::string out = relayfleet::testing::temp_path("origins-run");
+  fs::remove_all(out);
+  const std::string config = write_temp(
+      "origins-run.yaml", "scenario: " + scenario + "\nmethods: [hungarian]\noutput: " + out +
+                              "\n");
+  const Result r = run_relayfleet("run " + config + " --no-render");
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains(scenario + ": run: " + use +
+                             "the lower bounds and the simulator assume every package starts at "
+                             "the depot; not supported yet"));
+  CHECK_FALSE(fs::exists(out + "/bound.json"));
+}

@@ -16,6 +16,7 @@ namespace {
 
 int bound_command(const ScenarioArg& a) {
   const Scenario s = load_scenario_arg(a);
+  require_special_case("bound", "the lower bounds", a, s);
   // Without limits the output is the five bounds alone, as before limits existed.
   const std::optional<limits::LimitCertificate> certificate =
       s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "planner/core/error.hpp"
+#include "planner/core/scenario.hpp"
 #include "planner/io/bounds_json.hpp"
 #include "planner/io/csv.hpp"
 #include "planner/io/scenario_json.hpp"
@@ -73,6 +75,11 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   Scenario scenario = config.world_path.empty()
                           ? load_scenario_source(config.scenario_path, std::nullopt, "seed")
                           : sample_run_world(config);
+  // The lower bounds, the validator and the simulator compute with the depot and uniform robots.
+  if (const std::string why = unsupported_by(scenario, "the lower bounds and the simulator");
+      !why.empty()) {
+    throw InputError({config.scenario_path, 0, 0, ""}, "run: " + why);
+  }
   RunJobResult job;
   job.trial = make_trial(scenario.world, 0, std::move(scenario), config.world_path);
   const Scenario& s = job.trial.scenario;

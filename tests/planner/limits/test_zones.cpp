@@ -3,6 +3,7 @@
 
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
+#include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
 
@@ -42,4 +43,23 @@ TEST_CASE("zones: overlapping zones are found, zones sharing an edge are not", "
   REQUIRE(problems.size() == 1);
   CHECK(problems[0].key == "zones[1].polygon");
   CHECK(problems[0].message.find("overlaps zones[0] (2 m^2 in common)") != std::string::npos);
+}
+
+TEST_CASE("zones: the test that no method can serve claims nothing once packages have origins",
+          "[limits][general]") {
+  // Three strips; the middle one has no robot, so the east robot cannot reach the depot's zone.
+  Scenario s = testing::hand_scenario(testing::rectangle(90, 40), {10, 20}, {{20, 20}, {80, 20}},
+                                      {{5, 5}, {85, 5}}, 2);
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {30, 0}, {30, 40}, {0, 40}}, {0}},
+             {{{30, 0}, {60, 0}, {60, 40}, {30, 40}}, {}},
+             {{{60, 0}, {90, 0}, {90, 40}, {60, 40}}, {1}}};
+  REQUIRE(find_scenario_problems(s).empty());
+  REQUIRE(limits::stranded_zones(s).size() == 1);
+  // Package 1 waiting in the east strip is the east robot's to deliver: the proof, made from the
+  // depot's zone, would be false, so it is not made.
+  s.origins = {{10, 20}, {70, 20}};
+  REQUIRE(find_scenario_problems(s).empty());
+  CHECK(limits::stranded_zones(s).empty());
+  CHECK(limits::zone_infeasibility(s).empty());
 }
