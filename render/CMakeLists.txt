@@ -6,6 +6,7 @@ add_library(relayfleet_render STATIC
   scene_limits.cpp
   scene_handoffs.cpp
   scene_labels.cpp
+  scene_general.cpp
   labels.cpp
   text_metrics.cpp
   handoffs.cpp

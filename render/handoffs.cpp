@@ -18,9 +18,10 @@ std::vector<std::size_t> ordered_events(const sim::SimLog& log, Key key) {
   return order;
 }
 
-ChainStop place_stop(const Scenario& scenario, const Plan& plan, int relay, double t) {
+// A relay, or (relay -1) where package k waits from time 0: its origin, else the depot.
+ChainStop place_stop(const Scenario& scenario, const Plan& plan, int relay, int k, double t) {
   if (relay >= 0) return {StopKind::kRelay, relay, plan.relays[relay], t};
-  return {StopKind::kDepot, -1, scenario.depot, t};
+  return {StopKind::kOrigin, -1, scenario.origin_of(k), t};
 }
 
 }  // namespace
@@ -82,7 +83,7 @@ std::vector<PackageChain> extract_chains(const Scenario& scenario, const Plan& p
     for (const int k : e.packages) {
       std::vector<ChainLeg>& legs = chains[k].legs;
       if (e.kind == "pickup") {
-        const ChainStop from = place_stop(scenario, plan, e.relay, e.t_start);
+        const ChainStop from = place_stop(scenario, plan, e.relay, k, e.t_start);
         // A pickup while the package is on board (a log the simulator would not write): the
         // open leg ends where the new one starts.
         if (open[k]) legs.back().to = from;
@@ -92,7 +93,7 @@ std::vector<PackageChain> extract_chains(const Scenario& scenario, const Plan& p
                  legs.back().robot == e.robot) {
         legs.back().to = e.kind == "deliver"
                              ? ChainStop{StopKind::kGoal, -1, scenario.goals[k], e.t}
-                             : place_stop(scenario, plan, e.relay, e.t);
+                             : place_stop(scenario, plan, e.relay, k, e.t);
         open[k] = false;
       }
     }

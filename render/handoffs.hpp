@@ -1,6 +1,6 @@
 #pragma once
 // The handoffs of a logged run (docs/renderer.md): the deposits and pickups at relays over time,
-// and each package's chain of legs from the depot through handoff points to its goal. Plain data
+// and each package's chain of legs from its origin (the depot, unless it has one) through handoff points to its goal. Plain data
 // derived from a SimLog and its Plan, GL-free; the scene builder draws it. Works for any number
 // of handoff points, of legs per package and of robots sharing a point.
 
@@ -45,14 +45,14 @@ std::vector<int> relay_throughput(const Plan& plan, const std::vector<HandoffEve
 
 /// Where a leg starts or ends.
 enum class StopKind {
-  kDepot,
+  kOrigin,  // where the package waits from time 0: its origin, else the depot
   kRelay,
   kGoal,
   kOnBoard,  // the package is still on the robot when the log ends (its last pose)
 };
 
 struct ChainStop {
-  StopKind kind = StopKind::kDepot;
+  StopKind kind = StopKind::kOrigin;
   int relay = -1;  // for kRelay
   Vec2 pos;        // m
   double t = 0.0;  // s: a pickup's start where a leg starts, a deposit's or delivery's end
@@ -72,7 +72,7 @@ struct PackageChain {
 };
 
 /// Every package's chain (index = package id) from the log's pickups, deposits and deliveries,
-/// taken in order of their end times. Positions: the scenario's depot and goals, the plan's
+/// taken in order of their end times. Positions: the packages' origins (or the depot) and goals, the plan's
 /// relays, the carrier's last pose for a leg still open at the end.
 /// Precondition: check_log_matches(scenario, plan, log) passed.
 std::vector<PackageChain> extract_chains(const Scenario& scenario, const Plan& plan,

@@ -122,9 +122,12 @@ double SceneBuilder::add_compact_markers(double y, const HudInfo& hud) {
   const double a = hud_x_ + kSwatchA;
   const double b = hud_x_ + kSwatchB;
   const double s = kSwatchScale;
-  add_square({a, y}, kDepotHalf * 0.7, palette::kInk, kWhite, kLayerHud, Space::kScreen);
-  add_compact_label(&y, "depot");
+  if (!hud.no_depot) {
+    add_square({a, y}, kDepotHalf * 0.7, palette::kInk, kWhite, kLayerHud, Space::kScreen);
+    add_compact_label(&y, "depot");
+  }
   add_compact_goals(&y, hud.limits);
+  add_general_legend(&y, hud, a);
   if (!plan_.relays.empty()) {
     add_diamond({a, y}, kRelayHalf * s, kWhite, kLayerHud, -1, Space::kScreen);
     const bool live = hud.handoffs && !hud.summary;  // a replay frame of a run with handoffs

@@ -109,6 +109,14 @@ FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLo
     }
   }
   for (int& c : s.relay_count) c = std::max(c, 0);
+  if (!scenario.origins.empty()) {
+    // A package leaves its origin when a pickup away from any relay starts.
+    s.at_origin.assign(scenario.packages(), true);
+    for (const sim::SimEvent& e : log.events) {
+      if (e.kind != "pickup" || e.relay >= 0 || e.t_start > t) continue;
+      for (int p : e.packages) s.at_origin[p] = false;
+    }
+  }
   if (!cache.handoffs.empty()) s.relay_waiting = waiting_at(plan, cache, t);
   s.delivered = static_cast<int>(
       std::count_if(s.delivered_by.begin(), s.delivered_by.end(), [](int r) { return r >= 0; }));
@@ -241,15 +249,18 @@ Scene compose(const Scenario& scenario, const Plan& plan, const SceneCache& cach
   if (draw_cells(cache, options)) b.add_cells(cache.cells, cache.cell_color);
   if (!cache.zone_color.empty()) b.add_zones(cache.zone_color);
   b.add_trunk();
+  if (!scenario.transfer_points.empty()) b.add_transfer_points();
+  if (!state.at_origin.empty()) b.add_origins(state.at_origin);
   b.add_goals(state.delivered_by, cache.robot_color);
   b.add_goal_marks(state.late, state.undelivered);
   b.add_starts(cache.starts, cache.robot_color);
+  b.add_ends(cache.robot_color);
   if (chain != nullptr) b.add_chain(*chain, cache.robot_color);
   b.add_relays(state.relay_count, cache.relay_throughput, state.relay_waiting, cache.robot_color);
   add_pulses(plan, cache, state, &b);
-  b.add_depot();
+  if (scenario.has_depot) b.add_depot();
   const std::vector<Rgba> fill = robot_fill(cache, state);
-  b.add_robots(state.pos, fill);
+  b.add_robots(state.pos, fill, cache.robot_scale);
   if (!state.range_left.empty()) b.add_range_rings(state.pos, state.range_left, state.exhausted);
   b.add_scale_bar();
   b.add_map_labels(state.pos, state.load, fill, cache.robot_color);
@@ -292,6 +303,7 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   if (!log.poses.empty()) cache.end_time = log.poses.back().t;
   for (const sim::SimEvent& e : log.events) cache.end_time = std::max(cache.end_time, e.t);
   if (scenario.has_limits()) prepare_limits(scenario, log, &cache);
+  cache.kinds = robot_kinds(scenario, &cache.robot_scale);
   cache.handoffs = extract_handoffs(plan, log);
   if (!cache.handoffs.empty()) cache.relay_throughput = relay_throughput(plan, cache.handoffs);
   return cache;
@@ -327,6 +339,8 @@ Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog&
                                               std::to_string(scenario.fleet_size()) + " robots"});
     }
   }
+  set_general_hud(scenario, cache, &hud);
+  if (hud.compact && !scenario.has_limits()) hud.rows[2].progress = true;
   Scene scene = compose(scenario, plan, cache, state, options, hud);
   if (options.trail_seconds > 0.0 && !log.poses.empty()) {
     const double width = trail_width(scene);
@@ -385,6 +399,8 @@ Scene build_summary_scene(const Scenario& scenario, const Plan& plan, const sim:
     hud.range_use = final_range_use(scenario, log, cache);
     hud.robot_colour = cache.robot_color;
   }
+  set_general_hud(scenario, cache, &hud);
+  if (hud.compact && !scenario.has_limits()) hud.rows[3].progress = true;
   const std::vector<PackageChain> chains =
       hud.handoffs ? extract_chains(scenario, plan, log) : std::vector<PackageChain>{};
   const int chosen = pick_chain(chains);

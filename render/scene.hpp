@@ -79,10 +79,13 @@ enum Layer : int {
   kLayerCellEdges = 25,
   kLayerZoneEdges = 27,
   kLayerTrunk = 30,
+  kLayerTransferPoints = 32,  // the scenario's fixed transfer points (general form)
   kLayerTrails = 40,
+  kLayerOriginLinks = 42,  // a faint line from a package still at its origin to its goal
   kLayerChain = 45,  // the still's highlighted package chain and the ring at its end
   kLayerGoals = 50,
-  kLayerStarts = 52,     // each robot's start marker
+  kLayerOrigins = 51,    // packages still waiting at their origins
+  kLayerStarts = 52,     // each robot's start marker, and its end's
   kLayerGoalMarks = 55,  // late rings and never-delivered crosses on goals
   kLayerHandoffLinks = 58,  // a handoff's link line from the robot to the point
   kLayerRelays = 60,
@@ -203,6 +206,15 @@ struct SceneOptions {
   std::string footer;                // one extra HUD line (e.g. the playback speed)
 };
 
+/// Robots alike in capacity and speed (docs/design.md §1), drawn at one size.
+struct RobotKind {
+  int capacity = 1;
+  double speed = 1.0;  // m/s
+  int count = 0;       // robots of this kind
+  int first = -1;      // its lowest robot id
+  double scale = 1.0;  // disc radius / the standard robot's
+};
+
 /// What every frame of one run shares, computed once: cells, colours, odometry.
 struct SceneCache {
   std::vector<Vec2> workspace;           // ccw
@@ -223,6 +235,9 @@ struct SceneCache {
   // Handoffs (docs/renderer.md); empty for a run that hands nothing over.
   std::vector<HandoffEvent> handoffs;  // deposits and pickups at relays, by time on the map
   std::vector<int> relay_throughput;   // per relay: packages deposited at its point in the run
+  // The general form (docs/design.md §1); a mixed fleet has more than one kind.
+  std::vector<RobotKind> kinds;     // by increasing capacity, then speed
+  std::vector<double> robot_scale;  // per robot: its kind's scale (all 1 for one kind)
 };
 
 /// Precomputes a SceneCache. Precondition: check_log_matches(scenario, plan, log) passed.

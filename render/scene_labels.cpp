@@ -243,22 +243,31 @@ void SceneBuilder::add_scale_bar() {
   scene_.texts.push_back(std::move(label));
 }
 
+ScreenBox SceneBuilder::robot_box(Vec2 pos, double scale) const {
+  const double r =
+      kRobotRadius * scale + (scenario_.range.empty() ? 0.0 : kRingGap + kRingWidth);
+  const Vec2 f = fit_.to_frame(pos);
+  return {f.x - r, f.y - r, f.x + r, f.y + r};
+}
+
 void SceneBuilder::add_map_labels(const std::vector<Vec2>& pos, const std::vector<int>& load,
                                   const std::vector<Rgba>& fill, const std::vector<Rgba>& colour) {
   LabelPlacer placer(scene_.map_area);
   const bool scale = scale_label_.x1 > scale_label_.x0;
   if (scale) placer.reserve(scale_label_);
-  // A robot's marker: its disc, and its range ring where there is one.
-  const double r = kRobotRadius + (scenario_.range.empty() ? 0.0 : kRingGap + kRingWidth);
+  // A robot's marker: its disc (sized by its kind), and its range ring where there is one.
+  std::vector<double> disc_scale;
+  robot_kinds(scenario_, &disc_scale);
   std::vector<ScreenBox> discs;
-  for (const Vec2 p : pos) {
-    const Vec2 f = fit_.to_frame(p);
-    discs.push_back({f.x - r, f.y - r, f.x + r, f.y + r});
+  for (std::size_t m = 0; m < pos.size(); ++m) {
+    discs.push_back(robot_box(pos[m], disc_scale[m]));
     placer.add_marker(discs.back());
   }
-  const Vec2 depot = fit_.to_frame(scenario_.depot);
-  placer.add_marker(
-      {depot.x - kDepotHalf, depot.y - kDepotHalf, depot.x + kDepotHalf, depot.y + kDepotHalf});
+  if (scenario_.has_depot) {
+    const Vec2 depot = fit_.to_frame(scenario_.depot);
+    placer.add_marker(
+        {depot.x - kDepotHalf, depot.y - kDepotHalf, depot.x + kDepotHalf, depot.y + kDepotHalf});
+  }
   for (const RelayMark& mark : relay_marks_) placer.add_marker(mark.box);
   place_loads(pos, load, fill, &placer);
   place_relay_counts(&placer);

@@ -183,11 +183,12 @@ void SceneBuilder::add_depot() {
              Space::kWorld);
 }
 
-void SceneBuilder::add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour) {
+void SceneBuilder::add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour,
+                              const std::vector<double>& scale) {
   for (std::size_t m = 0; m < pos.size(); ++m) {
     const int ref = static_cast<int>(m);
     scene_.discs.push_back({.center = pos[m],
-                            .radius = metres(kRobotRadius),
+                            .radius = metres(kRobotRadius * (m < scale.size() ? scale[m] : 1.0)),
                             .fill = robot_colour[m],
                             .outline_width = metres(kOutline),
                             .outline = palette::kInk,

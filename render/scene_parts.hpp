@@ -122,6 +122,8 @@ struct FrameState {
   // Handoffs (docs/renderer.md); empty without them.
   std::vector<std::vector<WaitingPackage>> relay_waiting;  // per relay, in deposit order
   std::vector<HandoffPulse> pulses;
+  // The general form (docs/design.md §1); empty when every package starts at the depot.
+  std::vector<bool> at_origin;  // per package: still waiting at its origin
 };
 
 /// One HUD value under its label; `wide` rows take a whole line in the compact layout.
@@ -160,6 +162,12 @@ struct HudInfo {
   LimitLegend limits;
   std::vector<double> range_use;   // per robot: odometry / range (summary with ranges)
   std::vector<Rgba> robot_colour;  // per robot, for the range-use bars
+  // The general form (docs/design.md §1): the marks the legend explains; set_general_hud.
+  bool no_depot = false;
+  bool origins = false;
+  bool ends = false;
+  bool transfer_points = false;
+  std::vector<RobotKind> kinds;  // more than one only for a mixed fleet
 };
 
 /// A relay point's marker in one frame (its diamond and stack, frame units) and its count.
@@ -186,7 +194,16 @@ class SceneBuilder {
                   const std::vector<std::vector<WaitingPackage>>& waiting = {},
                   const std::vector<Rgba>& robot_colour = {});
   void add_depot();
-  void add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour);
+  /// A disc per robot, its radius the standard one times `scale` (per robot; empty = 1).
+  void add_robots(const std::vector<Vec2>& pos, const std::vector<Rgba>& robot_colour,
+                  const std::vector<double>& scale = {});
+  // The general form (scene_general.cpp).
+  /// Each fixed transfer point as a small hollow diamond.
+  void add_transfer_points();
+  /// A package still at its origin: a small grey square there and a faint line to its goal.
+  void add_origins(const std::vector<bool>& at_origin);
+  /// A hollow square in its robot's colour at each robot's end.
+  void add_ends(const std::vector<Rgba>& robot_colour);
   // Map labels and markers (scene_labels.cpp).
   /// A triangle at each robot's start in its colour.
   void add_starts(const std::vector<Vec2>& starts, const std::vector<Rgba>& robot_colour);
@@ -262,6 +279,11 @@ class SceneBuilder {
   void add_compact_robots(double* y, const HudInfo& hud);
   double add_compact_lines(double y, const HudInfo& hud, bool with_cells);
   void add_compact_label(double* y, const std::string& text);
+  /// The compact legend's rows for origins, transfer points, ends and robot kinds, at swatch
+  /// centre x `a` (scene_general.cpp).
+  void add_general_legend(double* y, const HudInfo& hud, double a);
+  /// The box (frame units) a robot's disc covers, with its range ring when there is one.
+  ScreenBox robot_box(Vec2 pos, double scale) const;
   /// The highlighted chain's swatch and caption lines from y; returns where the next row goes.
   double add_chain_caption(double y, const HudInfo& hud);
   void add_range_ring(Vec2 centre, double radius, double width, double left, Space space, int ref);
@@ -275,6 +297,16 @@ class SceneBuilder {
   ViewFit fit_;
   double hud_x_ = 0.0;  // frame units, left edge of the HUD text
 };
+
+// ---- The general form (scene_general.cpp) -----------------------------------------------------
+
+/// The fleet's kinds (robots alike in capacity and speed), by increasing capacity, each scaled so
+/// that the largest is kMaxScale times the smallest on a log scale of capacity; `robot_scale`,
+/// when given, gets each robot's kind's scale.
+std::vector<RobotKind> robot_kinds(const Scenario& scenario, std::vector<double>* robot_scale);
+
+/// The legend marks of the general form the scenario uses; the compact HUD when there are any.
+void set_general_hud(const Scenario& scenario, const SceneCache& cache, HudInfo* hud);
 
 /// Width of a trail in metres for this scene's scale.
 double trail_width(const Scene& scene);

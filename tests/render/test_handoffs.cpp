@@ -127,7 +127,7 @@ TEST_CASE("render handoffs: a package's chain lists its legs, robots and handoff
   CHECK(c0.legs[0].robot == 0);
   CHECK(c0.legs[1].robot == 1);
   CHECK(c0.legs[2].robot == 2);
-  CHECK(c0.legs[0].from.kind == StopKind::kDepot);
+  CHECK(c0.legs[0].from.kind == StopKind::kOrigin);
   CHECK(c0.legs[0].from.pos == s.depot);
   CHECK(c0.legs[0].from.t == 0.0);
   CHECK(c0.legs[0].to.kind == StopKind::kRelay);

@@ -42,7 +42,6 @@ int render_command(const RenderArgs& a) {
   render::RenderOptions options = a.options;
   options.frames_dir = a.frames;
   const Scenario s = load_scenario_arg(a.scenario);
-  require_special_case("render", "the replays", a.scenario, s);
   const Plan plan = io::load_plan_file(a.plan);
   require_plan_for_arg(a.scenario, s, plan, a.plan);
   const sim::SimLog log = sim::io::load_log_file(a.log);
