@@ -303,7 +303,8 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   if (!log.poses.empty()) cache.end_time = log.poses.back().t;
   for (const sim::SimEvent& e : log.events) cache.end_time = std::max(cache.end_time, e.t);
   if (scenario.has_limits()) prepare_limits(scenario, log, &cache);
-  cache.kinds = robot_kinds(scenario, &cache.robot_scale);
+  cache.kinds = robot_kinds(scenario);
+  cache.kind_scale = kind_scales(cache.kinds, robots, &cache.robot_scale);
   cache.handoffs = extract_handoffs(plan, log);
   if (!cache.handoffs.empty()) cache.relay_throughput = relay_throughput(plan, cache.handoffs);
   return cache;

@@ -206,15 +206,6 @@ struct SceneOptions {
   std::string footer;                // one extra HUD line (e.g. the playback speed)
 };
 
-/// Robots alike in capacity and speed (docs/design.md §1), drawn at one size.
-struct RobotKind {
-  int capacity = 1;
-  double speed = 1.0;  // m/s
-  int count = 0;       // robots of this kind
-  int first = -1;      // its lowest robot id
-  double scale = 1.0;  // disc radius / the standard robot's
-};
-
 /// What every frame of one run shares, computed once: cells, colours, odometry.
 struct SceneCache {
   std::vector<Vec2> workspace;           // ccw
@@ -236,7 +227,8 @@ struct SceneCache {
   std::vector<HandoffEvent> handoffs;  // deposits and pickups at relays, by time on the map
   std::vector<int> relay_throughput;   // per relay: packages deposited at its point in the run
   // The general form (docs/design.md §1); a mixed fleet has more than one kind.
-  std::vector<RobotKind> kinds;     // by increasing capacity, then speed
+  std::vector<RobotKind> kinds;     // robot_kinds(scenario)
+  std::vector<double> kind_scale;   // per kind: disc radius / the standard robot's
   std::vector<double> robot_scale;  // per robot: its kind's scale (all 1 for one kind)
 };
 

@@ -31,42 +31,23 @@ std::string speed_text(double v) {
 
 }  // namespace
 
-std::vector<RobotKind> robot_kinds(const Scenario& scenario, std::vector<double>* robot_scale) {
-  std::vector<RobotKind> kinds;
-  const int m = scenario.fleet_size();
-  std::vector<int> kind_of(m, -1);
-  for (int r = 0; r < m; ++r) {
-    const int c = scenario.capacity_of(r);
-    const double v = scenario.speed_of(r);
-    auto it = std::find_if(kinds.begin(), kinds.end(),
-                           [&](const RobotKind& k) { return k.capacity == c && k.speed == v; });
-    if (it == kinds.end()) {
-      kinds.push_back({.capacity = c, .speed = v, .count = 0, .first = r});
-      it = kinds.end() - 1;
-    }
-    ++it->count;
-  }
-  std::sort(kinds.begin(), kinds.end(), [](const RobotKind& a, const RobotKind& b) {
-    return a.capacity != b.capacity ? a.capacity < b.capacity : a.speed < b.speed;
-  });
+std::vector<double> kind_scales(const std::vector<RobotKind>& kinds, int robots,
+                                std::vector<double>* robot_scale) {
   // Area grows with capacity, on a log scale between the smallest and the largest kind.
   const double lo = kinds.empty() ? 1.0 : kinds.front().capacity;
   const double hi = kinds.empty() ? 1.0 : kinds.back().capacity;
-  for (RobotKind& k : kinds) {
-    k.scale = hi > lo ? 1.0 + (kMaxScale - 1.0) * std::log(k.capacity / lo) / std::log(hi / lo)
-                      : 1.0;
+  std::vector<double> scale;
+  for (const RobotKind& k : kinds) {
+    scale.push_back(hi > lo ? 1.0 + (kMaxScale - 1.0) * std::log(k.capacity / lo) / std::log(hi / lo)
+                            : 1.0);
   }
   if (robot_scale != nullptr) {
-    robot_scale->assign(m, 1.0);
-    for (int r = 0; r < m; ++r) {
-      for (const RobotKind& k : kinds) {
-        if (k.capacity == scenario.capacity_of(r) && k.speed == scenario.speed_of(r)) {
-          (*robot_scale)[r] = k.scale;
-        }
-      }
+    robot_scale->assign(robots, 1.0);
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      for (const int m : kinds[i].robots) (*robot_scale)[m] = scale[i];
     }
   }
-  return kinds;
+  return scale;
 }
 
 void set_general_hud(const Scenario& scenario, const SceneCache& cache, HudInfo* hud) {
@@ -76,6 +57,7 @@ void set_general_hud(const Scenario& scenario, const SceneCache& cache, HudInfo*
   hud->ends = false;
   for (int m = 0; m < scenario.fleet_size(); ++m) hud->ends |= scenario.end_of(m).has_value();
   hud->kinds = cache.kinds;
+  hud->kind_scale = cache.kind_scale;
   if (hud->origins || hud->transfer_points || hud->ends || hud->kinds.size() > 1) {
     hud->compact = true;  // the extra legend rows need the compact layout's room
   }
@@ -153,18 +135,19 @@ void SceneBuilder::add_general_legend(double* y, const HudInfo& hud, double a) {
     add_compact_label(y, "robot's end, in its colour");
   }
   if (hud.kinds.size() <= 1) return;
-  for (const RobotKind& k : hud.kinds) {
+  for (std::size_t i = 0; i < hud.kinds.size(); ++i) {
+    const RobotKind& k = hud.kinds[i];
+    const int n = static_cast<int>(k.robots.size());
     scene_.discs.push_back({.center = {a, *y},
-                            .radius = 0.8 * kRobotRadius * k.scale,
+                            .radius = 0.8 * kRobotRadius * hud.kind_scale[i],
                             .fill = palette::kMutedInk,
                             .outline_width = kOutline,
                             .outline = palette::kInk,
                             .layer = kLayerHud,
                             .space = Space::kScreen});
-    add_compact_label(y, std::to_string(k.count) + (k.count == 1 ? " robot" : " robots") +
-                             ": capacity " + std::to_string(k.capacity) + ", " +
-                             speed_text(k.speed));
-    if (k.scale > 1.3) *y += 0.3 * kCompactStep;  // room for the big disc
+    add_compact_label(y, std::to_string(n) + (n == 1 ? " robot" : " robots") + ": capacity " +
+                             std::to_string(k.capacity) + ", " + speed_text(k.speed));
+    if (hud.kind_scale[i] > 1.3) *y += 0.3 * kCompactStep;  // room for the big disc
   }
 }
 

@@ -257,7 +257,7 @@ void SceneBuilder::add_map_labels(const std::vector<Vec2>& pos, const std::vecto
   if (scale) placer.reserve(scale_label_);
   // A robot's marker: its disc (sized by its kind), and its range ring where there is one.
   std::vector<double> disc_scale;
-  robot_kinds(scenario_, &disc_scale);
+  kind_scales(robot_kinds(scenario_), scenario_.fleet_size(), &disc_scale);
   std::vector<ScreenBox> discs;
   for (std::size_t m = 0; m < pos.size(); ++m) {
     discs.push_back(robot_box(pos[m], disc_scale[m]));

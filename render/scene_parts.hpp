@@ -167,7 +167,8 @@ struct HudInfo {
   bool origins = false;
   bool ends = false;
   bool transfer_points = false;
-  std::vector<RobotKind> kinds;  // more than one only for a mixed fleet
+  std::vector<RobotKind> kinds;     // more than one only for a mixed fleet
+  std::vector<double> kind_scale;   // per kind: its discs' scale
 };
 
 /// A relay point's marker in one frame (its diamond and stack, frame units) and its count.
@@ -300,10 +301,11 @@ class SceneBuilder {
 
 // ---- The general form (scene_general.cpp) -----------------------------------------------------
 
-/// The fleet's kinds (robots alike in capacity and speed), by increasing capacity, each scaled so
-/// that the largest is kMaxScale times the smallest on a log scale of capacity; `robot_scale`,
-/// when given, gets each robot's kind's scale.
-std::vector<RobotKind> robot_kinds(const Scenario& scenario, std::vector<double>* robot_scale);
+/// The disc scale of each of the fleet's kinds (robot_kinds): the largest capacity's is kMaxScale
+/// times the smallest's, on a log scale of capacity; `robot_scale`, when given, gets each
+/// robot's kind's scale.
+std::vector<double> kind_scales(const std::vector<RobotKind>& kinds, int robots,
+                                std::vector<double>* robot_scale);
 
 /// The legend marks of the general form the scenario uses; the compact HUD when there are any.
 void set_general_hud(const Scenario& scenario, const SceneCache& cache, HudInfo* hud);

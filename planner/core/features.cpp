@@ -1,5 +1,6 @@
 // Which features of the general form a scenario uses (docs/design.md §1).
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -118,6 +119,25 @@ std::string unsupported_by(const Scenario& s, const std::string& subject) {
             (uses.size() == 2 ? "" : "s") + ": " + rest + ")";
   }
   return text;
+}
+
+std::vector<RobotKind> robot_kinds(const Scenario& s) {
+  std::vector<RobotKind> kinds;
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    const int c = s.capacity_of(m);
+    const double v = s.speed_of(m);
+    auto it = std::find_if(kinds.begin(), kinds.end(),
+                           [&](const RobotKind& k) { return k.capacity == c && k.speed == v; });
+    if (it == kinds.end()) {
+      kinds.push_back({c, v, {}});
+      it = kinds.end() - 1;
+    }
+    it->robots.push_back(m);
+  }
+  std::sort(kinds.begin(), kinds.end(), [](const RobotKind& a, const RobotKind& b) {
+    return a.capacity != b.capacity ? a.capacity < b.capacity : a.speed < b.speed;
+  });
+  return kinds;
 }
 
 }  // namespace relayfleet

@@ -104,6 +104,16 @@ std::vector<FeatureUse> find_features(const Scenario& scenario);
 /// every package starts at the depot; not supported yet (and 1 more feature: sizes)").
 std::string unsupported_by(const Scenario& scenario, const std::string& subject);
 
+/// Robots alike in capacity and speed. A mixed fleet has more than one kind.
+struct RobotKind {
+  int capacity = 1;
+  double speed = 1.0;       // m/s
+  std::vector<int> robots;  // its robots, increasing
+};
+
+/// The fleet's kinds, by increasing capacity, then speed.
+std::vector<RobotKind> robot_kinds(const Scenario& scenario);
+
 /// One reason a scenario cannot be planned: `key` is the scenario key at fault
 /// ("capacity", "goals[3]"), `message` says what was expected.
 struct ScenarioProblem {

@@ -283,8 +283,8 @@ TEST_CASE("batch: ends with the runs not ok by reason kind, recorded in the tabl
   }
   CHECK_THAT(err, Contains("\nbatch: 4 of 4 runs not ok: 4 range\n"));
   const std::string csv = read_file(dir + "/out/results.csv");
-  CHECK_THAT(csv.substr(0, csv.find('\n')), Catch::EndsWith(",reason,reason_kind"));
-  CHECK_THAT(csv, Contains(",range\n"));
+  CHECK_THAT(csv.substr(0, csv.find('\n')), Catch::EndsWith(",reason,reason_kind,robot_kinds,kind_distance,kind_delivered"));
+  CHECK_THAT(csv, Contains(",range,,,\n"));  // one robot kind: no kind columns
   // A resumed batch counts the rows it found as well.
   REQUIRE(sh(bin() + " batch " + file + " -o " + dir + "/out 2>" + dir + "/again.txt") == 0);
   CHECK_THAT(read_file(dir + "/again.txt"), Contains("batch: 4 of 4 runs not ok: 4 range\n"));

@@ -249,3 +249,28 @@ TEST_CASE(
     CHECK(fs::is_regular_file(moved + "/" + link));
   }
 }
+
+TEST_CASE("report: a mixed fleet's rows get a table of what each robot kind does", "[tools]") {
+  std::vector<ResultRow> rows;
+  for (int t = 0; t < 2; ++t) {
+    ResultRow r = report_row("campus", t, "hungarian", "ok", 1000.0, 4, 0.0, "pass");
+    r.robot_kinds = "2@1;20@2";
+    r.kind_distance = t == 0 ? "250;750" : "500;500";  // 25 % and 50 % of the distance
+    r.kind_delivered = "1;3";
+    rows.push_back(r);
+  }
+  // An infeasible plan's kinds are not counted.
+  ResultRow bad = report_row("campus", 2, "hungarian", "infeasible", 900.0, 2, 0.0, "pass");
+  bad.robot_kinds = "2@1;20@2";
+  bad.kind_distance = "900;0";
+  bad.kind_delivered = "2;0";
+  rows.push_back(bad);
+  rows.push_back(report_row("plain", 0, "hungarian", "ok", 800.0, 4, 0.0, "pass"));
+  const std::string dir = report_on("report-kinds", rows);
+  const std::string md = read_file(dir + "/report.md");
+  CHECK_THAT(md, Contains("| hungarian | capacity 2, 1 m/s | 2 | 37.5 | 25.0 | 0.38 |"));
+  CHECK_THAT(md, Contains("| hungarian | capacity 20, 2 m/s | 2 | 62.5 | 75.0 | 0.62 |"));
+  const auto kinds = read_table(dir + "/kinds.csv", 3);
+  REQUIRE(kinds.size() == 2);  // the world of one kind has none
+  CHECK(num(kinds.at("campus/hungarian/2@1"), "distance_share_mean") == Approx(37.5));
+}

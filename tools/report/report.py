@@ -90,12 +90,15 @@ def main():
     figs = draw_figures(rows, summary, worlds, methods, os.path.join(a.out, "figures"))
     extra = limits_extra(rows, worlds, methods, a.out)
     counts = stats.check_counts(rows, methods)
+    kinds = stats.kind_summary(rows, worlds, methods)
+    if kinds:
+        stats.write_csv(kinds, os.path.join(a.out, "kinds.csv"))
 
     blocks = sections.intro(meta, summary, worlds, methods, extra["relay"] if extra else [])
     if extra or any(c["failed"] for c in counts):
         blocks += sections.checks_blocks(counts)
     for w in worlds:
-        blocks += sections.world_blocks(w, summary, rows, methods, extra)
+        blocks += sections.world_blocks(w, summary, rows, methods, extra, kinds)
     blocks += claims.claims(rows, worlds, methods)
     blocks += sections.figure_blocks(figs)
     blocks += sections.replay_blocks(replays.collect(a.sources, worlds, methods, a.out), rows)

@@ -200,9 +200,31 @@ def limits_blocks(lim, comps, rows, w):
     return blocks
 
 
-def world_blocks(w, summary, rows, methods, extra):
+def kind_name(name):
+    """'20@2' as 'capacity 20, 2 m/s'."""
+    capacity, speed = name.split("@")
+    return f"capacity {capacity}, {speed} m/s"
+
+
+def kinds_blocks(kinds, w):
+    """A mixed-fleet world's table of what each robot kind does, or nothing."""
+    sel = [k for k in kinds if k["world"] == w]
+    if not sel:
+        return []
+    table = Table(["method", "robot kind", "ok plans", "share of fleet distance (%)",
+                   "share of deliveries (%)", "distance (km)"])
+    for k in sel:
+        table.rows.append([k["method"], kind_name(k["kind"]), k["ok"],
+                           f"{k['distance_share_mean']:.1f}", f"{k['delivered_share_mean']:.1f}",
+                           f"{k['distance_km_mean']:.2f}"])
+    return [Para("Mixed fleet: what each robot kind does, mean over the ok plans (planned "
+                 "distances and deliveries)."), table]
+
+
+def world_blocks(w, summary, rows, methods, extra, kinds=()):
     blocks = [Heading(2, w), summary_table(summary, rows, w)]
     blocks += baseline_table(summary, methods, w)
+    blocks += kinds_blocks(kinds, w)
     if extra:
         blocks += limits_blocks(extra["limits"], extra["relay"], rows, w)
         blocks.append(Figure(f"Fleet distance versus makespan: {w}",

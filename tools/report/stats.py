@@ -255,6 +255,39 @@ def relay_comparisons(rows, worlds, methods, relays):
     return out
 
 
+def kinds_of(r):
+    """A mixed-fleet row's robot kinds as (name, distance in m, packages delivered), by
+    increasing capacity; empty for a fleet of one kind (docs/batch.md, "Robot kinds")."""
+    if not r.get("robot_kinds"):
+        return []
+    names = r["robot_kinds"].split(";")
+    dist = [float(v) for v in r["kind_distance"].split(";")]
+    done = [int(v) for v in r["kind_delivered"].split(";")]
+    return list(zip(names, dist, done))
+
+
+def kind_summary(rows, worlds, methods):
+    """Per mixed-fleet world, method and robot kind, over the ok plans: the kind's share of the
+    fleet distance and of the deliveries (%, mean over trials) and its distance (km, mean)."""
+    out = []
+    for w, m, _, ok in groups(rows, worlds, methods):
+        per = {}
+        for r in ok:
+            total_d = sum(d for _, d, _ in kinds_of(r))
+            total_n = sum(n for _, _, n in kinds_of(r))
+            for name, d, n in kinds_of(r):
+                per.setdefault(name, []).append(
+                    (100 * d / total_d if total_d else 0.0, 100 * n / total_n if total_n else 0.0,
+                     d / 1000))
+        for name, v in per.items():
+            a = np.array(v)
+            out.append({"world": w, "method": m, "kind": name, "ok": len(v),
+                        "distance_share_mean": float(a[:, 0].mean()),
+                        "delivered_share_mean": float(a[:, 1].mean()),
+                        "distance_km_mean": float(a[:, 2].mean())})
+    return out
+
+
 def check_counts(rows, methods):
     """Per method entry: simulated runs, failed checks, and of those the ones whose status is ok
     and the ones whose plan has static violations (the `check` column is `fail` for either)."""

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/io/hashes.hpp"
+#include "planner/io/json_write.hpp"
 #include "planner/limits/zones.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"
@@ -67,6 +68,29 @@ double planned_range_use(const Scenario& s, const Plan& plan) {
   return worst;
 }
 
+// The robot-kind columns of a mixed fleet's row: per kind, its predicted distance and the
+// packages its robots deliver in the plan; all empty for a fleet of one kind.
+void set_kind_columns(const Scenario& s, const Plan& plan, ResultRow* row) {
+  const std::vector<RobotKind> kinds = robot_kinds(s);
+  if (kinds.size() < 2) return;
+  const auto& distance = plan.predicted.robot_distance;
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    double d = 0.0;
+    int delivered = 0;
+    for (const int m : kinds[i].robots) {
+      if (static_cast<std::size_t>(m) < distance.size()) d += distance[m];
+      if (static_cast<std::size_t>(m) >= plan.timelines.size()) continue;
+      for (const Action& a : plan.timelines[m].actions) {
+        if (a.kind == ActionKind::kDeliver) delivered += static_cast<int>(a.packages.size());
+      }
+    }
+    const std::string sep = i == 0 ? "" : ";";
+    row->robot_kinds += sep + std::to_string(kinds[i].capacity) + "@" + io::Json(kinds[i].speed).dump();
+    row->kind_distance += sep + io::Json(d).dump();
+    row->kind_delivered += sep + std::to_string(delivered);
+  }
+}
+
 ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& r) {
   const Scenario& s = trial.scenario;
   const bounds::LowerBounds& lb = trial.bounds;
@@ -95,6 +119,7 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
   row.reason = r.plan.reason;
   row.reason_kind = to_string(r.plan.reason_kind);
   row.range_use = planned_range_use(s, r.plan);
+  set_kind_columns(s, r.plan, &row);
   if (r.simulated) {
     row.delivered = r.log.summary.delivered;
     row.sim_fleet_distance = r.log.summary.fleet_distance;

@@ -47,6 +47,9 @@ io::Json row_json(const ResultRow& r) {
   j["range_use"] = r.range_use;
   j["reason"] = r.reason;
   j["reason_kind"] = r.reason_kind;
+  j["robot_kinds"] = r.robot_kinds;
+  j["kind_distance"] = r.kind_distance;
+  j["kind_delivered"] = r.kind_delivered;
   return j;
 }
 
@@ -84,6 +87,10 @@ ResultRow row_from_doc(const io::Document& doc) {
   r.range_use = f.number("range_use");
   r.reason = f.text("reason");
   f.read("reason_kind", &r.reason_kind);  // absent in journals written before reason kinds
+  // Absent in journals written before robot kinds were recorded.
+  f.read("robot_kinds", &r.robot_kinds);
+  f.read("kind_distance", &r.kind_distance);
+  f.read("kind_delivered", &r.kind_delivered);
   if (!is_ok_row(r)) r.gap.reset();
   return r;
 }
@@ -129,7 +136,10 @@ const std::vector<std::string>& result_columns() {
                                                     "unserved",
                                                     "range_use",
                                                     "reason",
-                                                    "reason_kind"};
+                                                    "reason_kind",
+                                                    "robot_kinds",
+                                                    "kind_distance",
+                                                    "kind_delivered"};
   return kColumns;
 }
 

@@ -44,6 +44,12 @@ struct ResultRow {
   double range_use = 0.0;         // largest planned distance / range over the robots; 0 = no range
   std::string reason;             // why the status is not ok ("" when it is)
   std::string reason_kind;        // what the reason is about (Plan::reason_kind; "" when ok)
+  // Mixed fleets (docs/batch.md, "Robot kinds"): one entry per kind (robot_kinds), joined by
+  // ';', all three empty for a fleet of one kind: "capacity@speed", the kind's predicted
+  // distance (m) and the packages its robots' plans deliver.
+  std::string robot_kinds;
+  std::string kind_distance;
+  std::string kind_delivered;
 
   std::tuple<std::string, int, std::string> key() const { return {world, trial, method}; }
 };
