@@ -18,6 +18,7 @@ add_library(relayfleet_planner STATIC
   geometry/polygon.cpp
   geometry/segment_search.cpp
   world/sampler.cpp
+  world/world_key.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp
   schedule/retime.cpp
@@ -76,6 +77,8 @@ add_library(relayfleet_io STATIC
   io/json_write.cpp
   io/bounds_json.cpp
   io/world_yaml.cpp
+  io/world_points.cpp
+  io/world_general.cpp
   io/limits_doc.cpp
   io/scenario_json.cpp
   io/plan_json.cpp

@@ -5,6 +5,7 @@ add_executable(relayfleet_tests
   planner/io/test_doc.cpp
   planner/io/test_input_limits.cpp
   planner/io/test_world_yaml.cpp
+  planner/io/test_world_general.cpp
   planner/io/test_scenario_json_v3.cpp
   planner/io/test_scenario_plan_json.cpp
   planner/io/test_hashes.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/world/world.hpp"
+#include "planner/world/world_key.hpp"
 
 namespace relayfleet::world {
 namespace {
@@ -61,14 +63,17 @@ Vec2 uniform_in_region(std::mt19937_64& rng, const Region& region, const World& 
            " draws (is the workspace degenerate?)");
 }
 
+// One of n choices (a mixture component, a pickup site, a size), uniformly from one draw.
+std::size_t draw_index(std::mt19937_64& rng, std::size_t n) {
+  return std::min(n - 1, static_cast<std::size_t>(uniform01(rng) * static_cast<double>(n)));
+}
+
 // One candidate point of `spec` before rounding: uniform in the bounding box, or a mixture
 // draw (component index first, then a standard normal pair scaled by the spread).
 Vec2 candidate(std::mt19937_64& rng, const Region& region, const PointSpec& spec,
                const std::vector<Vec2>& centres) {
   if (spec.placement == Placement::kUniform) return uniform_in_box(rng, region.box);
-  const std::size_t k =
-      std::min(centres.size() - 1,
-               static_cast<std::size_t>(uniform01(rng) * static_cast<double>(centres.size())));
+  const std::size_t k = draw_index(rng, centres.size());
   const Vec2 z = standard_normal2(rng);
   return centres[k] + spec.spread * z;
 }
@@ -147,32 +152,153 @@ Vec2 depot_of(std::mt19937_64& rng, const Region& region, const World& world) {
   fail(world, "depot", "could not draw a depot inside the workspace");
 }
 
-// The key of `world` a scenario drawn from it owes `scenario_key` to: "goals[9]" is
-// "goals.positions[9]" for explicit goals and "zones" for drawn ones (only the zones can be at
-// fault for a drawn point), "depot" is "depot.position" for a fixed depot, "zones[1].polygon"
-// stays itself for listed polygons and is "zones" for Voronoi or grid zones, "range[2]" is
-// "range"; other keys are the same in both.
-std::string world_key(const World& world, const std::string& scenario_key) {
-  const std::size_t end = scenario_key.find_first_of(".[");
-  const std::string top = scenario_key.substr(0, end);
-  const std::string rest = end == std::string::npos ? "" : scenario_key.substr(end);
-  if (top == "depot") {
-    return world.depot.placement == Placement::kExplicit ? "depot.position" : "depot";
+// The fleet as groups: the world's own, or one group made of `robots`, `capacity` and `speed`,
+// so that a world without `fleet` draws exactly as before groups existed.
+std::vector<FleetGroup> groups_of(const World& world) {
+  if (!world.fleet.empty()) return world.fleet;
+  FleetGroup all;
+  all.starts = world.robots;
+  all.capacity = world.capacity;
+  all.speed = world.speed;
+  return {all};
+}
+
+std::string group_key(const World& world, std::size_t g) {
+  return world.fleet.empty() ? "robots" : "fleet[" + std::to_string(g) + "]";
+}
+
+// One value per robot, written as one number when every robot has the same (docs/formats.md):
+// `*one` is the fleet's value (the first robot's), `*each` stays empty unless robots differ.
+template <typename T>
+void set_per_robot(const std::vector<T>& values, T* one, std::vector<T>* each) {
+  if (values.empty()) return;
+  *one = values.front();
+  if (std::any_of(values.begin(), values.end(), [&](T v) { return v != values.front(); })) {
+    *each = values;
   }
-  if (top == "robots" || top == "goals") {
-    const PointSpec& spec = top == "robots" ? world.robots : world.goals;
-    if (spec.placement == Placement::kExplicit && !rest.empty() && rest[0] == '[') {
-      return top + ".positions" + rest;
+}
+
+// Starts, capacities and speeds, group by group; returns how many robots each group has.
+std::vector<std::size_t> sample_fleet(std::mt19937_64& rng, const Region& region,
+                                      const World& world, const std::vector<FleetGroup>& groups,
+                                      Scenario* s) {
+  std::vector<std::size_t> sizes;
+  std::vector<int> capacities;
+  std::vector<double> speeds;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<Vec2> starts =
+        points_of(rng, region, groups[g].starts, world, group_key(world, g));
+    s->robots.insert(s->robots.end(), starts.begin(), starts.end());
+    capacities.insert(capacities.end(), starts.size(), groups[g].capacity);
+    speeds.insert(speeds.end(), starts.size(), groups[g].speed);
+    sizes.push_back(starts.size());
+  }
+  s->capacity = groups.front().capacity;
+  s->speed = groups.front().speed;
+  set_per_robot(capacities, &s->capacity, &s->capacities);
+  set_per_robot(speeds, &s->speed, &s->speeds);
+  return sizes;
+}
+
+// Step 6: a range drawn per robot when its group's (else the world's) is {min, max}.
+void sample_ranges(std::mt19937_64& rng, const World& world, const std::vector<FleetGroup>& groups,
+                   const std::vector<std::size_t>& sizes, Scenario* s) {
+  bool limited = false, unlimited = false;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const RangeSpec& r = groups[g].range.min < kUnlimited ? groups[g].range : world.range;
+    (r.min < kUnlimited ? limited : unlimited) = true;
+  }
+  if (!limited) return;
+  if (unlimited) {
+    fail(world, "fleet",
+         "expected a range for every robot or for none: give every group its 'range' (or the "
+         "world one for all)");
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const RangeSpec& r = groups[g].range.min < kUnlimited ? groups[g].range : world.range;
+    const double span = r.max - r.min;
+    for (std::size_t i = 0; i < sizes[g]; ++i) {
+      const double b = span > 0.0 ? r.min + span * uniform01(rng) : r.min;
+      s->range.push_back(span > 0.0 ? std::round(b * 1000.0) / 1000.0 : b);
     }
-    // A drawn point lies inside the workspace and apart from the others; what can be wrong
-    // with it is that the zones leave it uncovered.
-    if (!rest.empty() && world.zones.mode != ZoneMode::kNone) return "zones";
-    return top;
   }
-  // Listed polygons keep their order; Voronoi and grid zones are made from one key.
-  if (top == "zones") return world.zones.mode == ZoneMode::kPolygons ? scenario_key : top;
-  if (top == "range") return top;
-  return scenario_key;
+}
+
+// Robot ends consume no draws: a robot's start, the depot or a fixed point.
+void set_ends(const World& world, const std::vector<FleetGroup>& groups,
+              const std::vector<std::size_t>& sizes, Scenario* s) {
+  std::vector<std::optional<Vec2>> ends;
+  bool any = false;
+  std::size_t m = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const RobotEnd& end = groups[g].end;
+    if (end.mode == EndMode::kDepot && !world.has_depot) {
+      fail(world, group_key(world, g) + ".end",
+           "expected a point or 'start': the world has no depot");
+    }
+    for (std::size_t i = 0; i < sizes[g]; ++i, ++m) {
+      std::optional<Vec2> e;
+      if (end.mode == EndMode::kStart) e = s->robots[m];
+      if (end.mode == EndMode::kDepot) e = s->depot;
+      if (end.mode == EndMode::kPoint) e = end.point;
+      any = any || e.has_value();
+      ends.push_back(e);
+    }
+  }
+  if (any) s->ends = std::move(ends);
+}
+
+// Step 7: where each package waits. Uniform and clustered origins are a point set of one point
+// per package, drawn by the point rule; sites are drawn one index per package.
+void sample_origins(std::mt19937_64& rng, const Region& region, const World& world, Scenario* s) {
+  const OriginSpec& o = world.origins;
+  const std::size_t n = s->goals.size();
+  if (o.mode == OriginMode::kDepot) {
+    if (!world.has_depot)
+      fail(world, "origins", "expected origins for every package: the world has no depot");
+    return;
+  }
+  if (o.mode == OriginMode::kSites) {
+    if (o.sites.empty()) fail(world, "origins.positions", "expected at least one pickup site");
+    for (std::size_t k = 0; k < n; ++k)
+      s->origins.push_back(o.sites[draw_index(rng, o.sites.size())]);
+    return;
+  }
+  PointSpec spec = o.points;
+  if (spec.placement == Placement::kExplicit) {
+    if (spec.positions.size() != n) {
+      fail(world, "origins.positions",
+           "expected one origin per package (" + std::to_string(n) + "), got " +
+               std::to_string(spec.positions.size()));
+    }
+  } else {
+    spec.count = static_cast<int>(n);
+    check_spec(world, spec, "origins");
+  }
+  s->origins = points_of(rng, region, spec, world, "origins");
+}
+
+// Step 8: sizes, a constant, one integer in [min, max] drawn per package, or listed. All-ones
+// is today's scenario and is written without sizes.
+void sample_sizes(std::mt19937_64& rng, const World& world, Scenario* s) {
+  const SizeSpec& spec = world.sizes;
+  const std::size_t n = s->goals.size();
+  if (!spec.values.empty()) {
+    if (spec.values.size() != n) {
+      fail(world, "sizes",
+           "expected one size per package (" + std::to_string(n) + "), got " +
+               std::to_string(spec.values.size()));
+    }
+    s->sizes = spec.values;
+  } else if (spec.max > spec.min) {
+    const auto choices = static_cast<std::size_t>(spec.max - spec.min) + 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      s->sizes.push_back(spec.min + static_cast<int>(draw_index(rng, choices)));
+    }
+  } else if (spec.min != 1) {
+    s->sizes.assign(n, spec.min);
+  }
+  if (std::all_of(s->sizes.begin(), s->sizes.end(), [](int q) { return q == 1; })) s->sizes.clear();
 }
 
 }  // namespace
@@ -211,40 +337,43 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
   if (const std::string problem = workspace_problem(world.workspace); !problem.empty()) {
     fail(world, "workspace", problem);
   }
-  check_spec(world, world.robots, "robots");
+  const std::vector<FleetGroup> groups = groups_of(world);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    check_spec(world, groups[g].starts, group_key(world, g));
+  }
   check_spec(world, world.goals, "goals");
 
   Region region;
   region.ccw = geometry::counter_clockwise(world.workspace);
   region.box = geometry::bounding_box(region.ccw);
 
-  // One engine, one fixed order of draws: depot, robot centres, robots, goal centres, goals.
+  // One engine, one fixed order of draws: depot, robot centres and robots (group by group),
+  // goal centres, goals, ranges; then what only the general form draws: origins, sizes.
   std::mt19937_64 rng(seed);
   Scenario s;
   s.workspace = region.ccw;
-  s.depot = depot_of(rng, region, world);
-  s.robots = points_of(rng, region, world.robots, world, "robots");
+  s.has_depot = world.has_depot;
+  if (world.has_depot) s.depot = depot_of(rng, region, world);
+  const std::vector<std::size_t> sizes = sample_fleet(rng, region, world, groups, &s);
   s.goals = points_of(rng, region, world.goals, world, "goals");
-  s.capacity = world.capacity;
-  s.speed = world.speed;
   s.service_time = world.service_time;
   s.seed = seed;
   s.world = world.name;
 
   // Operating limits: ranges are drawn after every point, so a world without them samples the
   // same scenario as before they existed.
-  if (world.range.min < kUnlimited) {
-    const double span = world.range.max - world.range.min;
-    for (std::size_t r = 0; r < s.robots.size(); ++r) {
-      const double b = span > 0.0 ? world.range.min + span * uniform01(rng) : world.range.min;
-      s.range.push_back(span > 0.0 ? std::round(b * 1000.0) / 1000.0 : b);
-    }
-  }
+  sample_ranges(rng, world, groups, sizes, &s);
   s.deadline = world.deadline;
   s.zone_kind = world.zones.mode == ZoneMode::kNone      ? ZoneKind::kNone
                 : world.zones.mode == ZoneMode::kVoronoi ? ZoneKind::kVoronoi
                                                          : ZoneKind::kPolygons;
   s.zones = limits::resolve_zones(world.zones, s.robots, s.workspace);
+
+  // The general form draws last, so a world that does not use it samples as before it existed.
+  set_ends(world, groups, sizes, &s);
+  sample_origins(rng, region, world, &s);
+  sample_sizes(rng, world, &s);
+  s.transfer_points = world.transfer_points;
 
   const std::vector<ScenarioProblem> problems = find_scenario_problems(s);
   if (!problems.empty()) {
@@ -260,6 +389,17 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
     fail(world, key, message);
   }
   return s;
+}
+
+int robot_count(const World& world) {
+  const auto size = [](const PointSpec& spec) {
+    return spec.placement == Placement::kExplicit ? static_cast<int>(spec.positions.size())
+                                                  : spec.count;
+  };
+  if (world.fleet.empty()) return size(world.robots);
+  int n = 0;
+  for (const FleetGroup& g : world.fleet) n += size(g.starts);
+  return n;
 }
 
 }  // namespace relayfleet::world

@@ -1,6 +1,7 @@
 #pragma once
-// A world: the distributions a scenario is drawn from (docs/design.md §1, §2: world --sample(seed)-->
-// Scenario). The YAML form and the exact sampling procedure are in docs/worlds.md.
+// A world: the distributions a scenario is drawn from (docs/design.md §1, §2: world
+// --sample(seed)--> Scenario). The YAML form and the exact sampling procedure are in
+// docs/worlds.md.
 
 #include <cstdint>
 #include <random>
@@ -61,6 +62,53 @@ struct RangeSpec {
   double max = kUnlimited;  // m
 };
 
+// The general form (docs/design.md §1, docs/worlds.md "Packages, fleets and transfer points").
+// Every field below defaults to today's special case, which samples exactly as before.
+
+/// Where packages wait from time 0.
+enum class OriginMode {
+  kDepot,   // every package at the depot (today)
+  kPoints,  // one point per package: `points` uniform, clustered or explicit
+  kSites,   // each package at one of `sites`, drawn uniformly per package
+};
+
+struct OriginSpec {
+  OriginMode mode = OriginMode::kDepot;
+  PointSpec points;         // kPoints; count is the number of packages
+  std::vector<Vec2> sites;  // m, kSites: the pickup sites (shelf slots, stores)
+};
+
+/// Package sizes in capacity units: a constant (min == max), an integer drawn uniformly in
+/// [min, max] per package, or one value per package (`values`).
+struct SizeSpec {
+  int min = 1;
+  int max = 1;
+  std::vector<int> values;  // non-empty: package k has values[k]
+};
+
+/// Where a robot must finish.
+enum class EndMode {
+  kNone,   // anywhere (today)
+  kStart,  // back at its own start
+  kDepot,  // at the depot
+  kPoint,  // at `point`
+};
+
+struct RobotEnd {
+  EndMode mode = EndMode::kNone;
+  Vec2 point;  // m, kPoint only
+};
+
+/// A group of robots of one kind (`fleet:` in YAML).
+struct FleetGroup {
+  std::string label;   // for people and messages ("carts"); "" when not given
+  PointSpec starts;    // placement and count of the group's starts, as `robots`
+  int capacity = 1;    // size units each robot carries at once
+  double speed = 1.5;  // m/s
+  RangeSpec range;     // kUnlimited: the world's `range`
+  RobotEnd end;
+};
+
 struct World {
   std::string name;             // world name, copied into Scenario::world
   std::string description;      // free text, for people
@@ -74,9 +122,18 @@ struct World {
   double service_time = 0.0;  // s, every pickup, relay deposit/pickup and delivery
   // Operating limits (docs/design.md §9); absent = unlimited.
   ZoneSpec zones;
-  RangeSpec range;
+  RangeSpec range;               // every robot's, unless its fleet group has its own
   double deadline = kUnlimited;  // s
+  // The general form; the defaults are today's special case.
+  bool has_depot = true;              // false only when every package has an origin
+  std::vector<FleetGroup> fleet;      // non-empty: replaces robots, capacity and speed
+  OriginSpec origins;                 // where packages wait
+  SizeSpec sizes;                     // package sizes
+  std::vector<Vec2> transfer_points;  // m, the only places of handoffs; empty = anywhere
 };
+
+/// The robots a world samples: robots.count, or the sum of its fleet groups' counts.
+int robot_count(const World& world);
 
 /// Draws one concrete scenario from `world`, deterministically and portably: the same world
 /// and seed give bitwise the same scenario on every platform (docs/worlds.md, "Sampling").

@@ -47,7 +47,7 @@ void require_invariant(bool ok, const char* target, const std::string& what) {
 void fuzz_world_yaml(const std::string& data) {
   refusing_bad_input([&] {
     const world::World w = io::load_world(io::parse_yaml(data, "fuzz.yaml"));
-    if (w.robots.count > kMaxSampledPoints || w.goals.count > kMaxSampledPoints) return;
+    if (world::robot_count(w) > kMaxSampledPoints || w.goals.count > kMaxSampledPoints) return;
     const Scenario s = world::sample_scenario(w, 1);
     io::require_usable(s, nullptr, "fuzz.yaml");
   });

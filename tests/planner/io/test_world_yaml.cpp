@@ -15,6 +15,7 @@
 #include "planner/io/world_yaml.hpp"
 #include "planner/io/yaml_doc.hpp"
 #include "planner/world/world.hpp"
+#include "tests/support/world_errors.hpp"
 
 #ifndef RELAYFLEET_SOURCE_DIR
 #error "RELAYFLEET_SOURCE_DIR must name the source tree (the test locates worlds/ from it)"
@@ -60,30 +61,7 @@ std::string with_line(const std::string& prefix, const std::string& line) {
   return out;
 }
 
-// Loads `yaml`, expects an InputError, and checks its location and message.
-// The world's own rules fail in load_world, the sampled scenario's (points inside the workspace,
-// distinct goals, zones) in sample_world: either way at the world key's line and column.
-void require_error(const std::string& yaml, int line, int column, const std::string& key,
-                   const std::string& text) {
-  INFO(yaml);
-  try {
-    const Document doc = parse_yaml(yaml, "inline.yaml");
-    sample_world(doc, load_world(doc), 1);
-    FAIL("expected an InputError");
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    INFO(message);
-    REQUIRE(e.where().file == "inline.yaml");
-    REQUIRE(e.where().key == key);
-    REQUIRE(e.where().line == line);
-    REQUIRE(e.where().column == column);
-    const std::string expected_prefix =
-        "inline.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ":";
-    REQUIRE_THAT(message, Catch::StartsWith(expected_prefix));
-    REQUIRE_THAT(message, Catch::Contains(key));
-    REQUIRE_THAT(message, Catch::Contains(text));
-  }
-}
+using testing::require_world_error;
 
 std::vector<std::string> shipped_world_files() {
   const std::filesystem::path dir = std::filesystem::path(RELAYFLEET_SOURCE_DIR) / "worlds";
@@ -168,121 +146,126 @@ TEST_CASE("world yaml: explicit goals are honoured by the sampler", "[io][world]
 
 TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][world]") {
   SECTION("capacity < 1") {
-    require_error(with_line("capacity:", "capacity: 0"), 6, 11, "capacity",
-                  "expected an integer in [1, 1000000000], got 0");
+    require_world_error(with_line("capacity:", "capacity: 0"), 6, 11, "capacity",
+                        "expected an integer in [1, 1000000000], got 0");
   }
   SECTION("capacity not an integer") {
-    require_error(with_line("capacity:", "capacity: 2.5"), 6, 11, "capacity", "integer");
+    require_world_error(with_line("capacity:", "capacity: 2.5"), 6, 11, "capacity", "integer");
   }
-  SECTION("speed <= 0") { require_error(with_line("speed:", "speed: -1.5"), 7, 8, "speed", "> 0"); }
+  SECTION("speed <= 0") {
+    require_world_error(with_line("speed:", "speed: -1.5"), 7, 8, "speed", "> 0");
+  }
   SECTION("negative service time") {
-    require_error(with_line("service_time:", "service_time: -0.5"), 8, 15, "service_time", ">= 0");
+    require_world_error(with_line("service_time:", "service_time: -0.5"), 8, 15, "service_time",
+                        ">= 0");
   }
   SECTION("negative goal count") {
-    require_error(with_line("goals:", "goals: {count: -3}"), 5, 16, "goals.count", ">= 0");
+    require_world_error(with_line("goals:", "goals: {count: -3}"), 5, 16, "goals.count", ">= 0");
   }
   SECTION("no robots") {
-    require_error(with_line("robots:", "robots: {count: 0}"), 4, 17, "robots.count", ">= 1");
+    require_world_error(with_line("robots:", "robots: {count: 0}"), 4, 17, "robots.count", ">= 1");
   }
   SECTION("spread <= 0") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: clustered, count: 3, clusters: 2, spread: 0}"), 5,
         62, "goals.spread", "> 0");
   }
   SECTION("clusters < 1") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: clustered, count: 3, clusters: 0, spread: 1}"), 5,
         51, "goals.clusters", ">= 1");
   }
   SECTION("clustered without clusters or centres") {
-    require_error(with_line("goals:", "goals: {placement: clustered, count: 3, spread: 1}"), 5, 8,
-                  "goals.clusters", "'centres'");
+    require_world_error(with_line("goals:", "goals: {placement: clustered, count: 3, spread: 1}"),
+                        5, 8, "goals.clusters", "'centres'");
   }
   SECTION("clusters disagreeing with centres") {
-    require_error(with_line("goals:",
-                            "goals: {placement: clustered, count: 3, clusters: 3, spread: 1, "
-                            "centres: [[1, 1], [2, 2]]}"),
-                  5, 51, "goals.clusters", "expected 2 (the number of centres listed)");
+    require_world_error(with_line("goals:",
+                                  "goals: {placement: clustered, count: 3, clusters: 3, spread: 1, "
+                                  "centres: [[1, 1], [2, 2]]}"),
+                        5, 51, "goals.clusters", "expected 2 (the number of centres listed)");
   }
   SECTION("a non-convex workspace") {
-    require_error(
+    require_world_error(
         with_line("workspace:",
                   "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
         2, 22, "workspace.polygon", "turns the other way at vertex 2 (50, 10)");
     // The refusal says what is supported instead of the shape given.
-    require_error(
+    require_world_error(
         with_line("workspace:",
                   "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
         2, 22, "workspace.polygon", "split the floor into convex 'zones'");
   }
   SECTION("a degenerate workspace") {
-    require_error(with_line("workspace:", "workspace: {polygon: [[0, 0], [50, 0], [100, 0]]}"), 2,
-                  22, "workspace.polygon", "convex");
+    require_world_error(
+        with_line("workspace:", "workspace: {polygon: [[0, 0], [50, 0], [100, 0]]}"), 2, 22,
+        "workspace.polygon", "convex");
   }
   SECTION("a rectangle without area") {
-    require_error(with_line("workspace:", "workspace: {rectangle: {width: 100, height: 0}}"), 2, 45,
-                  "workspace.rectangle.height", "> 0");
+    require_world_error(with_line("workspace:", "workspace: {rectangle: {width: 100, height: 0}}"),
+                        2, 45, "workspace.rectangle.height", "> 0");
   }
   SECTION("both rectangle and polygon") {
-    require_error(with_line("workspace:",
-                            "workspace: {rectangle: {width: 1, height: 1}, polygon: [[0, 0], "
-                            "[1, 0], [0, 1]]}"),
-                  2, 12, "workspace", "exactly one");
+    require_world_error(with_line("workspace:",
+                                  "workspace: {rectangle: {width: 1, height: 1}, polygon: [[0, 0], "
+                                  "[1, 0], [0, 1]]}"),
+                        2, 12, "workspace", "exactly one");
   }
   SECTION("a depot outside the workspace") {
-    require_error(with_line("depot:", "depot: {position: [50, 80.5]}"), 3, 19, "depot.position",
-                  "outside the workspace");
+    require_world_error(with_line("depot:", "depot: {position: [50, 80.5]}"), 3, 19,
+                        "depot.position", "outside the workspace");
   }
   SECTION("an explicit robot outside the workspace") {
-    require_error(
+    require_world_error(
         with_line("robots:", "robots: {placement: explicit, positions: [[1, 1], [101, 1]]}"), 4, 51,
         "robots.positions[1]", "outside the workspace");
   }
   SECTION("a fixed centre outside the workspace") {
-    require_error(with_line("goals:",
-                            "goals: {placement: clustered, count: 3, spread: 1, centres: "
-                            "[[-1, 1]]}"),
-                  5, 62, "goals.centres[0]", "outside the workspace");
+    require_world_error(with_line("goals:",
+                                  "goals: {placement: clustered, count: 3, spread: 1, centres: "
+                                  "[[-1, 1]]}"),
+                        5, 62, "goals.centres[0]", "outside the workspace");
   }
   SECTION("repeated explicit goals") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 1]]}"), 5,
         58, "goals.positions[2]", "point (1, 1) repeats goal 0");
   }
   SECTION("explicit list and count disagree") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: explicit, count: 3, positions: [[1, 1], [2, 2]]}"),
         5, 37, "goals.count", "expected 2 (the number of positions listed), got 3");
   }
   SECTION("spread with uniform placement") {
-    require_error(with_line("robots:", "robots: {count: 4, spread: 3}"), 4, 20, "robots.spread",
-                  "applies only when 'robots.placement' is clustered");
+    require_world_error(with_line("robots:", "robots: {count: 4, spread: 3}"), 4, 20,
+                        "robots.spread", "applies only when 'robots.placement' is clustered");
   }
   SECTION("positions with clustered placement") {
-    require_error(with_line("goals:",
-                            "goals: {placement: clustered, count: 3, clusters: 1, spread: 1, "
-                            "positions: [[1, 1]]}"),
-                  5, 65, "goals.positions", "applies only when 'goals.placement' is explicit");
+    require_world_error(with_line("goals:",
+                                  "goals: {placement: clustered, count: 3, clusters: 1, spread: 1, "
+                                  "positions: [[1, 1]]}"),
+                        5, 65, "goals.positions",
+                        "applies only when 'goals.placement' is explicit");
   }
   SECTION("clusters with explicit placement") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: explicit, clusters: 2, positions: [[1, 1]]}"), 5,
         30, "goals.clusters", "is clustered");
   }
   SECTION("position with a uniform depot") {
-    require_error(with_line("depot:", "depot: {placement: uniform, position: [1, 1]}"), 3, 29,
-                  "depot.position", "applies only when 'depot.placement' is explicit");
+    require_world_error(with_line("depot:", "depot: {placement: uniform, position: [1, 1]}"), 3, 29,
+                        "depot.position", "applies only when 'depot.placement' is explicit");
   }
   SECTION("an unknown placement") {
-    require_error(with_line("robots:", "robots: {placement: clusterd, count: 4}"), 4, 21,
-                  "robots.placement", "did you mean 'clustered'");
+    require_world_error(with_line("robots:", "robots: {placement: clusterd, count: 4}"), 4, 21,
+                        "robots.placement", "did you mean 'clustered'");
   }
   SECTION("an unknown key") {
-    require_error(with_line("speed:", "sped: 1.5"), 7, 1, "sped", "speed");
+    require_world_error(with_line("speed:", "sped: 1.5"), 7, 1, "sped", "speed");
   }
   SECTION("an unknown nested key") {
-    require_error(with_line("goals:", "goals: {count: 3, cluster: 2}"), 5, 19, "goals.cluster",
-                  "clusters");
+    require_world_error(with_line("goals:", "goals: {count: 3, cluster: 2}"), 5, 19,
+                        "goals.cluster", "clusters");
   }
   SECTION("a missing required key") {
     std::string yaml = kValid;
@@ -297,7 +280,8 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
     }
   }
   SECTION("a point that is not [x, y]") {
-    require_error(with_line("depot:", "depot: {position: [50]}"), 3, 19, "depot.position", "");
+    require_world_error(with_line("depot:", "depot: {position: [50]}"), 3, 19, "depot.position",
+                        "");
   }
 }
 
@@ -342,43 +326,47 @@ TEST_CASE("world yaml: operating limits load in every form", "[io][world][limits
 TEST_CASE("world yaml: bad operating limits name file, line, column and key",
           "[io][world][limits]") {
   // kValid has 8 lines; each limit is appended as line 9.
-  SECTION("a negative range") { require_error(kValid + "range: -5\n", 9, 8, "range", "> 0"); }
+  SECTION("a negative range") { require_world_error(kValid + "range: -5\n", 9, 8, "range", "> 0"); }
   SECTION("a non-numeric range") {
-    require_error(kValid + "range: far\n", 9, 8, "range", "a number");
+    require_world_error(kValid + "range: far\n", 9, 8, "range", "a number");
   }
   SECTION("max below min") {
-    require_error(kValid + "range: {min: 500, max: 100}\n", 9, 24, "range.max", "max >= min");
+    require_world_error(kValid + "range: {min: 500, max: 100}\n", 9, 24, "range.max", "max >= min");
   }
-  SECTION("a deadline of 0") { require_error(kValid + "deadline: 0\n", 9, 11, "deadline", "> 0"); }
+  SECTION("a deadline of 0") {
+    require_world_error(kValid + "deadline: 0\n", 9, 11, "deadline", "> 0");
+  }
   SECTION("overlapping zone polygons") {
-    require_error(kValid +
-                      "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]]}, "
-                      "{polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]}]\n",
-                  9, 68, "zones[1].polygon", "overlaps zones[0]");
+    require_world_error(kValid +
+                            "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]]}, "
+                            "{polygon: [[50, 0], [100, 0], [100, 80], [50, 80]]}]\n",
+                        9, 68, "zones[1].polygon", "overlaps zones[0]");
   }
   SECTION("a non-convex zone polygon") {
-    require_error(kValid + "zones: [{polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}]\n",
-                  9, 19, "zones[0].polygon", "convex");
+    require_world_error(
+        kValid + "zones: [{polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}]\n", 9, 19,
+        "zones[0].polygon", "convex");
   }
   SECTION("an explicit goal in no zone") {
-    require_error(
+    require_world_error(
         with_line("goals:", "goals: {placement: explicit, positions: [[10, 10], [90, 70]]}") +
             "zones: [{polygon: [[0, 0], [60, 0], [60, 80], [0, 80]], robots: [0, 1, 2, 3]}]\n",
         5, 52, "goals.positions[1]", "point (90, 70) lies in no zone");
   }
   SECTION("a drawn goal in no zone is the zones' fault, named with its seed and point") {
     // 30 goals drawn around 3 centres: some land outside the one strip of a zone.
-    require_error(kValid + "zones: [{polygon: [[40, 0], [60, 0], [60, 80], [40, 80]]}]\n", 9, 8,
-                  "zones", "(seed 1): point (");
+    require_world_error(kValid + "zones: [{polygon: [[40, 0], [60, 0], [60, 80], [40, 80]]}]\n", 9,
+                        8, "zones", "(seed 1): point (");
   }
   SECTION("a grid of 0 columns") {
-    require_error(kValid + "zones: {grid: [0, 2]}\n", 9, 15, "zones.grid", "two integers >= 1");
+    require_world_error(kValid + "zones: {grid: [0, 2]}\n", 9, 15, "zones.grid",
+                        "two integers >= 1");
   }
   SECTION("an unknown zones word") {
-    require_error(kValid + "zones: vornoi\n", 9, 8, "zones", "expected voronoi");
+    require_world_error(kValid + "zones: vornoi\n", 9, 8, "zones", "expected voronoi");
   }
   SECTION("a misspelt limit key") {
-    require_error(kValid + "rnage: 100\n", 9, 1, "rnage", "did you mean 'range'");
+    require_world_error(kValid + "rnage: 100\n", 9, 1, "rnage", "did you mean 'range'");
   }
 }
 
@@ -413,14 +401,15 @@ TEST_CASE("world yaml: shipped worlds sample valid scenarios for 50 seeds",
       REQUIRE(s.world == w.name);
       REQUIRE(s.seed == seed);
       REQUIRE(s.goals.size() == static_cast<std::size_t>(w.goals.count));
-      REQUIRE(s.robots.size() == static_cast<std::size_t>(w.robots.count));
+      REQUIRE(s.robots.size() == static_cast<std::size_t>(world::robot_count(w)));
       std::set<std::pair<double, double>> seen;
       for (const Vec2& g : s.goals) {
         REQUIRE(geometry::convex_contains(ccw, g, 0.0));
         REQUIRE(seen.insert({g.x, g.y}).second);
       }
       for (const Vec2& r : s.robots) REQUIRE(geometry::convex_contains(ccw, r, 0.0));
-      REQUIRE(geometry::convex_contains(ccw, s.depot, 0.0));
+      REQUIRE(s.has_depot == w.has_depot);
+      if (s.has_depot) REQUIRE(geometry::convex_contains(ccw, s.depot, 0.0));
     }
   }
 }

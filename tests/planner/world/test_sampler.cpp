@@ -166,6 +166,66 @@ TEST_CASE("sampler: a rectangle world follows the documented draw order exactly"
   REQUIRE(s.depot == Vec2{125, 45});
 }
 
+TEST_CASE("sampler: sites and sizes are drawn after every older key, as documented",
+          "[world][sampler][general]") {
+  // As the rectangle world above, then step 7 (one site index per package) and step 8 (one
+  // size per package) from the engine outputs that follow the goals.
+  World w = uniform_world(250, 90, 3, 12);
+  w.origins.mode = OriginMode::kSites;
+  w.origins.sites = {{1, 1}, {2, 2}, {3, 3}};
+  w.sizes.min = 2;
+  w.sizes.max = 5;
+  w.capacity = 5;
+  const Scenario s = sample_scenario(w, 77);
+  const Scenario plain = sample_scenario(uniform_world(250, 90, 3, 12), 77);
+  REQUIRE(s.robots == plain.robots);
+  REQUIRE(s.goals == plain.goals);
+  std::mt19937_64 rng(77);
+  for (int i = 0; i < 2 * (3 + 12); ++i) rng();
+  for (const Vec2& o : s.origins) {
+    const auto k = std::min<std::size_t>(2, static_cast<std::size_t>(uniform01(rng) * 3.0));
+    REQUIRE(o == w.origins.sites[k]);
+  }
+  REQUIRE(s.sizes.size() == 12);
+  for (int q : s.sizes) REQUIRE(q == 2 + std::min(3, static_cast<int>(uniform01(rng) * 4.0)));
+  REQUIRE(find_scenario_problems(s).empty());
+}
+
+TEST_CASE("sampler: fleet groups draw their starts in turn and keep their kinds",
+          "[world][sampler][general]") {
+  World w = uniform_world(200, 100, 0, 20);
+  FleetGroup carts;
+  carts.starts.count = 2;
+  carts.capacity = 8;
+  carts.speed = 3.0;
+  carts.end.mode = EndMode::kPoint;
+  carts.end.point = {0, 0};
+  FleetGroup couriers;
+  couriers.starts.placement = Placement::kClustered;
+  couriers.starts.count = 5;
+  couriers.starts.centres = {{150, 50}};
+  couriers.starts.spread = 5.0;
+  couriers.capacity = 2;
+  couriers.speed = 1.5;
+  w.fleet = {carts, couriers};
+  REQUIRE(robot_count(w) == 7);
+  const Scenario s = sample_scenario(w, 3);
+  REQUIRE(find_scenario_problems(s).empty());
+  REQUIRE(s.robots.size() == 7);
+  REQUIRE(s.capacities == std::vector<int>{8, 8, 2, 2, 2, 2, 2});
+  REQUIRE(s.speeds == std::vector<double>{3, 3, 1.5, 1.5, 1.5, 1.5, 1.5});
+  REQUIRE(s.end_of(1) == Vec2{0, 0});
+  REQUIRE_FALSE(s.end_of(2).has_value());
+  for (std::size_t m = 2; m < 7; ++m) REQUIRE(distance(s.robots[m], {150, 50}) < 30.0);
+  // The first group draws first: its starts are the robots of a world with two uniform robots.
+  const Scenario two = sample_scenario(uniform_world(200, 100, 2, 0), 3);
+  REQUIRE(s.robots[0] == two.robots[0]);
+  REQUIRE(s.robots[1] == two.robots[1]);
+  // A range on one group only says nothing of the others' robots: an error naming the fleet.
+  w.fleet[0].range.min = w.fleet[0].range.max = 100.0;
+  REQUIRE_THROWS_AS(sample_scenario(w, 3), InputError);
+}
+
 TEST_CASE("sampler: golden scenario for a pinned seed", "[world][sampler]") {
   // Changes only when the sampling procedure changes on purpose (then update docs/worlds.md).
   const Scenario s = sample_scenario(clustered_world(), 2024);
