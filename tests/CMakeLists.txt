@@ -58,6 +58,7 @@ add_executable(relayfleet_tests
   sim/test_tampering.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
+  tools/test_batch_general.cpp
   tools/test_batch_faults.cpp
   tools/test_sim_cli.cpp
   tools/test_study_config.cpp

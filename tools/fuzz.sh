@@ -37,7 +37,7 @@ gen=$work/generated
 rm -rf "$gen" && mkdir -p "$gen"
 fixed=tests/fuzz/plan_sim_scenario.json
 cp "$fixed" "$seeds/scenario_json/"
-for w in small-sparse zoned-floors tight-battery deadline-rush; do
+for w in small-sparse zoned-floors tight-battery deadline-rush order-picking campus-couriers; do
   "$rf" sample "worlds/$w.yaml" --seed 1 -o "$seeds/scenario_json/$w.json" 2>/dev/null
 done
 methods=(hungarian hungarian-batched cvrp vcst-geo vcst-rcp gmm-lloyd relay)

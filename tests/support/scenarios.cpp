@@ -38,6 +38,19 @@ bool has_limits(const world::World& w) {
          w.deadline < kUnlimited;
 }
 
+// A world with a key of the general form (docs/worlds.md §1, "Packages, fleets and transfer
+// points"): its scenarios are version 3, which not every method plans yet.
+bool is_general(const world::World& w) {
+  return !w.fleet.empty() || w.origins.mode != world::OriginMode::kDepot || !w.has_depot ||
+         w.sizes.max != 1 || !w.sizes.values.empty() || !w.transfer_points.empty();
+}
+
+enum class Kind { kPlain, kLimited, kGeneral };
+
+Kind kind_of(const world::World& w) {
+  return is_general(w) ? Kind::kGeneral : has_limits(w) ? Kind::kLimited : Kind::kPlain;
+}
+
 // The world files of a folder, sorted by name.
 std::vector<std::string> yaml_files(const std::string& folder) {
   std::vector<std::string> files;
@@ -48,20 +61,22 @@ std::vector<std::string> yaml_files(const std::string& folder) {
   return files;
 }
 
-// The shipped worlds of worlds/ with (or without) operating limits, sorted by name.
-std::vector<std::string> shipped_worlds(bool limited) {
+// The shipped worlds of worlds/ of one kind, sorted by name.
+std::vector<std::string> shipped_worlds(Kind kind) {
   std::vector<std::string> files;
   for (const auto& f : yaml_files(RELAYFLEET_SOURCE_DIR "/worlds")) {
-    if (has_limits(io::load_world_file(f)) == limited) files.push_back(f);
+    if (kind_of(io::load_world_file(f)) == kind) files.push_back(f);
   }
   return files;
 }
 
 }  // namespace
 
-std::vector<std::string> world_files() { return shipped_worlds(false); }
+std::vector<std::string> world_files() { return shipped_worlds(Kind::kPlain); }
 
-std::vector<std::string> limit_world_files() { return shipped_worlds(true); }
+std::vector<std::string> limit_world_files() { return shipped_worlds(Kind::kLimited); }
+
+std::vector<std::string> general_world_files() { return shipped_worlds(Kind::kGeneral); }
 
 std::vector<std::string> scale_world_files() { return yaml_files(RELAYFLEET_SOURCE_DIR "/worlds/scale"); }
 

@@ -17,11 +17,16 @@ Scenario hand_scenario(std::vector<Vec2> workspace, Vec2 depot, std::vector<Vec2
                        std::vector<Vec2> robots, int capacity, double speed = 1.5,
                        double service_time = 2.0);
 
-/// The shipped world files without operating limits (the paper's seven), sorted by name.
+/// The shipped world files without operating limits or keys of the general form (the paper's
+/// seven), sorted by name.
 std::vector<std::string> world_files();
 
-/// The shipped world files with operating limits (zones, range or deadline), sorted by name.
+/// The shipped world files with operating limits (zones, range or deadline) and no key of the
+/// general form, sorted by name.
 std::vector<std::string> limit_world_files();
+/// The shipped world files with a key of the general form (fleet, origins, sizes, transfer
+/// points, no depot), sorted by name; kept out of world_files() and limit_world_files().
+std::vector<std::string> general_world_files();
 /// The large worlds of worlds/scale/, kept out of world_files() and limit_world_files().
 std::vector<std::string> scale_world_files();
 

@@ -1,17 +1,23 @@
 // World YAML keys of the general form (planner/io/world_general.cpp, schema in docs/worlds.md,
-// "Packages, fleets and transfer points").
+// "Packages, fleets and transfer points") and the worlds that use them (worlds/order-picking.yaml,
+// worlds/campus-couriers.yaml).
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "planner/check/validator.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/io/json_doc.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/world_yaml.hpp"
 #include "planner/io/yaml_doc.hpp"
+#include "planner/methods/registry.hpp"
 #include "planner/world/world.hpp"
+#include "tests/support/scenarios.hpp"
 #include "tests/support/world_errors.hpp"
 
 namespace relayfleet::io {
@@ -328,4 +334,81 @@ TEST_CASE("world yaml: bad keys of the general form name file, line, column and 
   }
 }
 
+TEST_CASE("world yaml: the worlds of the general form sample usable, repeatable scenarios",
+          "[io][world][general]") {
+  const std::vector<std::string> files = testing::general_world_files();
+  std::vector<std::string> names;
+  for (const std::string& f : files) names.push_back(std::filesystem::path(f).stem().string());
+  REQUIRE(names == std::vector<std::string>{"campus-couriers", "order-picking"});
+  for (const std::string& file : files) {
+    const world::World w = load_world_file(file);
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      INFO(file << " seed " << seed);
+      const Scenario s = sample_world_file(file, w, seed);
+      REQUIRE(find_scenario_problems(s).empty());
+      const std::string text = scenario_to_json(s);
+      CHECK(scenario_to_json(world::sample_scenario(w, seed)) == text);  // same seed, same bytes
+      CHECK_THAT(text, Catch::Contains("\"version\": 3"));
+      CHECK(scenario_to_json(scenario_from_doc(parse_json(text, "s.json"))) == text);
+      CHECK_FALSE(s.has_depot);
+      CHECK(s.origins.size() == s.goals.size());
+      CHECK(s.ends.size() == s.robots.size());
+    }
+    CHECK(scenario_to_json(world::sample_scenario(w, 1)) !=
+          scenario_to_json(world::sample_scenario(w, 2)));
+  }
+}
+
+TEST_CASE("world yaml: order-picking and campus-couriers use what their regimes say",
+          "[io][world][general]") {
+  const std::string dir = std::string(RELAYFLEET_SOURCE_DIR) + "/worlds/";
+  const Scenario picking = world::sample_scenario(load_world_file(dir + "order-picking.yaml"), 1);
+  std::set<std::pair<double, double>> slots;
+  for (const Vec2& o : picking.origins) slots.insert({o.x, o.y});
+  CHECK(slots.size() < picking.origins.size());  // packages share shelf slots
+  for (int m = 0; m < picking.fleet_size(); ++m) CHECK(picking.end_of(m) == picking.robots[m]);
+
+  const Scenario campus = world::sample_scenario(load_world_file(dir + "campus-couriers.yaml"), 1);
+  REQUIRE(campus.fleet_size() == 14);
+  CHECK(campus.capacity_of(0) == 12);
+  CHECK(campus.speed_of(1) == 3.0);
+  CHECK(campus.capacity_of(2) == 2);
+  CHECK(campus.speed_of(13) == 1.2);
+  CHECK(campus.end_of(0) == campus.robots[0]);
+  CHECK_FALSE(campus.end_of(5).has_value());
+  CHECK(campus.transfer_points.size() == 4);
+}
+
 }  // namespace relayfleet::io
+
+TEST_CASE("methods on the worlds of the general form: unsupported only where their features stop",
+          "[methods][general][world]") {
+  using namespace relayfleet;
+  for (const std::string& file : testing::general_world_files()) {
+    const Scenario s = world::sample_scenario(io::load_world_file(file), 1);
+    const std::vector<FeatureUse> uses = find_features(s);
+    REQUIRE_FALSE(uses.empty());
+    for (const auto& method : methods::all_methods()) {
+      INFO(file << ": " << method.name);
+      const bool covered = std::all_of(uses.begin(), uses.end(), [&](const FeatureUse& u) {
+        return std::find(method.features.begin(), method.features.end(), u.feature) !=
+               method.features.end();
+      });
+      ParamList given;
+      if (methods::find_param(method, "iterations") != nullptr)
+        given.emplace_back("iterations", 50LL);
+      std::vector<methods::ParamProblem> problems;
+      const auto params = methods::resolve_params(method, given, &problems);
+      REQUIRE(problems.empty());
+      const Plan plan = methods::run_method(method, s, params);
+      if (!covered) {
+        CHECK(plan.status == PlanStatus::kUnsupported);
+        CHECK_FALSE(plan.reason.empty());
+        continue;
+      }
+      // A method that plans every feature of the world plans it, and soundly.
+      CHECK(plan.status != PlanStatus::kUnsupported);
+      CHECK(check::validate_plan(s, plan).empty());
+    }
+  }
+}

@@ -372,10 +372,10 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key",
 
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
-      "capacity-constrained", "deadline-rush", "large-distribution",
-      "large-warehouse",      "long-haul",     "medium-balanced",
-      "medium-high-capacity", "small-dense",   "small-sparse",
-      "tight-battery",        "zoned-floors"};
+      "campus-couriers",      "capacity-constrained", "deadline-rush",   "large-distribution",
+      "large-warehouse",      "long-haul",            "medium-balanced", "medium-high-capacity",
+      "order-picking",        "small-dense",          "small-sparse",    "tight-battery",
+      "zoned-floors"};
   const auto files = shipped_world_files();
   std::vector<std::string> names;
   for (const std::string& file : files) {
