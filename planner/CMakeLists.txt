@@ -59,6 +59,12 @@ add_library(relayfleet_planner STATIC
   relay/rescue.cpp
   relay/repack.cpp
   relay/relay.cpp
+  pdp/problem.cpp
+  pdp/route.cpp
+  pdp/solution.cpp
+  pdp/ruin.cpp
+  pdp/search.cpp
+  pdp/pdp.cpp
 )
 target_include_directories(relayfleet_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relayfleet_planner PRIVATE Eigen3::Eigen)

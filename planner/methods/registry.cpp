@@ -8,6 +8,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/suggest.hpp"
 #include "planner/limits/trim.hpp"
+#include "planner/pdp/pdp.hpp"
 #include "planner/relay/relay.hpp"
 #include "planner/vcst/vcst.hpp"
 
@@ -138,6 +139,47 @@ MethodInfo relay_method() {
           }, "docs/relay.md", {}};
 }
 
+// The shorter of a pdp plan and hungarian-batched's, when that plans the scenario (its status
+// ok: every package delivered within the limits); the method's name and budget are stamped later.
+Plan shorter_than_batched(const Scenario& s, Plan plan) {
+  const MethodInfo* batched = find_method("hungarian-batched");
+  if (batched == nullptr) return plan;
+  Plan other = run_method(*batched, s, default_params(*batched));
+  if (other.status == PlanStatus::kOk &&
+      (plan.status != PlanStatus::kOk ||
+       other.predicted.fleet_distance < plan.predicted.fleet_distance)) {
+    plan.timelines = std::move(other.timelines);
+    plan.predicted = other.predicted;
+    plan.status = other.status;
+    plan.reason.clear();
+    plan.reason_kind = ReasonKind::kNone;
+    plan.unserved.clear();
+  }
+  return plan;
+}
+
+MethodInfo pdp_method() {
+  std::vector<ParamSpec> p = {
+      int_param("seed", 1, 0, 9007199254740992.0, "seed of the ruin and recreate search"),
+      int_param("iterations", pdp::kDefaultIterations, 1, 1e9,
+                "ruin and recreate iterations in all; given without time_limit, no time limit "
+                "applies (deterministic)"),
+      time_limit_spec(),
+  };
+  return {"pdp",
+          "pickup and delivery routes from each package's origin to its goal, no transfers "
+          "(adaptive ruin and recreate with local search); never longer than hungarian-batched",
+          std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
+            pdp::PdpParams d;
+            d.seed = static_cast<std::uint64_t>(v.get_int("seed"));
+            d.iterations = v.get_int("iterations");
+            return shorter_than_batched(s, pdp::plan_pdp(s, d, clock));
+          }, "docs/pdp.md",
+          // No handoffs at all, so transfer points (which only restrict handoffs) change nothing.
+          {Feature::kOrigins, Feature::kNoDepot, Feature::kSizes, Feature::kEnds,
+           Feature::kRobotCapacity, Feature::kRobotSpeed, Feature::kTransferPoints}};
+}
+
 std::vector<MethodInfo> make_methods() {
   std::vector<MethodInfo> m;
   m.push_back({"hungarian",
@@ -160,6 +202,7 @@ std::vector<MethodInfo> make_methods() {
   m.push_back(vcst_method("gmm-lloyd", "GMM-weighted Lloyd partition, geometric relays, Steiner trunk",
                           vcst::Variant::kGmmLloyd));
   m.push_back(relay_method());
+  m.push_back(pdp_method());
   return m;
 }
 

@@ -1,0 +1,100 @@
+#include "planner/pdp/problem.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "planner/limits/reach.hpp"
+#include "planner/limits/zones.hpp"
+
+namespace relayfleet::pdp {
+namespace {
+
+// Fleets up to this size try every servable robot for every insertion; larger ones only the
+// routes of nearby requests and the robots starting nearest (docs/pdp.md, "Candidates").
+constexpr int kAllRoutesFleet = 12;
+// Robots per request kept as start candidates in a large fleet.
+constexpr int kNearRobots = 4;
+
+std::vector<int> nearest(const std::vector<std::pair<double, int>>& all, int count) {
+  std::vector<std::pair<double, int>> keep = all;
+  const auto n = static_cast<std::ptrdiff_t>(std::min<std::size_t>(count, keep.size()));
+  std::partial_sort(keep.begin(), keep.begin() + n, keep.end());
+  std::vector<int> out;
+  for (std::ptrdiff_t i = 0; i < n; ++i) out.push_back(keep[i].second);
+  return out;
+}
+
+}  // namespace
+
+double relatedness(const Problem& p, int a, int b) {
+  const Request& x = p.requests[a];
+  const Request& y = p.requests[b];
+  return distance(x.pickup, y.pickup) + distance(x.delivery, y.delivery);
+}
+
+DirectTrip direct_trip(const Problem& p, int robot, int request) {
+  const Vehicle& v = p.vehicles[robot];
+  const Request& r = p.requests[request];
+  DirectTrip t;
+  const double loaded = distance(v.start, r.pickup) + distance(r.pickup, r.delivery);
+  t.delivered = loaded / v.speed + 2.0 * p.service_time;
+  t.distance = loaded + (v.has_end ? distance(r.delivery, v.end) : 0.0);
+  return t;
+}
+
+Problem make_problem(const Scenario& s, int neighbour_count) {
+  Problem p;
+  p.service_time = s.service_time;
+  p.deadline = s.deadline;
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    Vehicle v;
+    v.start = s.robots[m];
+    if (const auto end = s.end_of(m)) {
+      v.has_end = true;
+      v.end = *end;
+    }
+    v.capacity = s.capacity_of(m);
+    v.speed = s.speed_of(m);
+    v.range = s.range_of(m);
+    p.vehicles.push_back(v);
+  }
+  const int n = s.packages();
+  p.requests.resize(n);
+  for (int k = 0; k < n; ++k) {
+    Request& r = p.requests[k];
+    r.pickup = s.origin_of(k);
+    r.delivery = s.goals[k];
+    r.size = s.size_of(k);
+    for (int m = 0; m < s.fleet_size(); ++m) {
+      if (r.size > p.vehicles[m].capacity) continue;
+      if (!limits::robot_may_be_at(s, m, r.pickup) || !limits::robot_may_be_at(s, m, r.delivery)) {
+        continue;
+      }
+      const DirectTrip t = direct_trip(p, m, k);
+      if (!limits::within_limit(t.distance, p.vehicles[m].range) ||
+          !limits::within_limit(t.delivered, p.deadline)) {
+        continue;
+      }
+      r.robots.push_back(m);
+    }
+  }
+  p.all_routes = s.fleet_size() <= kAllRoutesFleet;
+  p.neighbours.resize(n);
+  p.near_robots.resize(n);
+  std::vector<std::pair<double, int>> row;
+  for (int a = 0; a < n; ++a) {
+    row.clear();
+    for (int b = 0; b < n; ++b) {
+      if (b != a) row.emplace_back(relatedness(p, a, b), b);
+    }
+    p.neighbours[a] = nearest(row, neighbour_count);
+    row.clear();
+    for (int m : p.requests[a].robots) {
+      row.emplace_back(distance(p.vehicles[m].start, p.requests[a].pickup), m);
+    }
+    p.near_robots[a] = nearest(row, kNearRobots);
+  }
+  return p;
+}
+
+}  // namespace relayfleet::pdp

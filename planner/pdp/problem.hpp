@@ -1,0 +1,57 @@
+#pragma once
+// Internal to the pdp method (docs/pdp.md): the scenario as pickup-and-delivery requests and
+// vehicles, read once through the Scenario accessors, with which robots may serve which request
+// and the nearest requests of each (the candidate lists of the search).
+
+#include <vector>
+
+#include "planner/core/scenario.hpp"
+#include "planner/geometry/vec2.hpp"
+
+namespace relayfleet::pdp {
+
+/// One package as a request: picked up at its origin, delivered at its goal.
+struct Request {
+  Vec2 pickup;              // m, origin_of(k)
+  Vec2 delivery;            // m, goal k
+  int size = 1;             // capacity units
+  std::vector<int> robots;  // robots that may serve it (zone, capacity, a direct trip within
+                            // range and deadline), increasing
+};
+
+/// One robot as a vehicle.
+struct Vehicle {
+  Vec2 start;                 // m
+  bool has_end = false;       // it must finish at `end`
+  Vec2 end;                   // m
+  int capacity = 1;           // size units
+  double speed = 1.0;         // m/s
+  double range = kUnlimited;  // m, route length including the drive to the end
+};
+
+struct Problem {
+  std::vector<Request> requests;              // by package id
+  std::vector<Vehicle> vehicles;              // by robot id
+  double service_time = 0.0;                  // s, at every pickup and delivery
+  double deadline = kUnlimited;               // s, every delivery by then
+  std::vector<std::vector<int>> neighbours;   // neighbours[r]: the nearest requests, nearest first
+  std::vector<std::vector<int>> near_robots;  // near_robots[r]: servable robots, nearest start
+                                              // to the pickup first (at most a few)
+  bool all_routes = true;  // small fleet: every servable robot is a candidate for every request
+};
+
+/// Relatedness distance of two requests (m): pickup to pickup plus delivery to delivery.
+double relatedness(const Problem& problem, int a, int b);
+
+/// The problem of a scenario; `neighbour_count` nearest requests per request.
+Problem make_problem(const Scenario& scenario, int neighbour_count);
+
+/// The distance (m) and last delivery time (s) of robot m serving request r alone, straight
+/// from its start (through its end when it has one: the distance counts the drive there).
+struct DirectTrip {
+  double distance = 0.0;
+  double delivered = 0.0;
+};
+DirectTrip direct_trip(const Problem& problem, int robot, int request);
+
+}  // namespace relayfleet::pdp

@@ -1,0 +1,160 @@
+#include "planner/pdp/route.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "planner/limits/reach.hpp"
+
+namespace relayfleet::pdp {
+namespace {
+
+// The point before position i (the start for i = 0).
+Vec2 before(const Problem& p, const Route& r, int i) {
+  return i == 0 ? p.vehicles[r.robot].start : stop_point(p, r.stops[i - 1]);
+}
+
+// The leg (m) from `a` to what follows position i: stop i, else the end, else nothing.
+double leg_to_next(const Problem& p, const Route& r, int i, Vec2 a) {
+  if (i < static_cast<int>(r.stops.size())) return distance(a, stop_point(p, r.stops[i]));
+  const Vehicle& v = p.vehicles[r.robot];
+  return v.has_end ? distance(a, v.end) : 0.0;
+}
+
+int load_before(const Route& r, int i) { return i == 0 ? 0 : r.load[i - 1]; }
+
+}  // namespace
+
+Vec2 stop_point(const Problem& p, Stop s) {
+  const Request& r = p.requests[s.request];
+  return s.pickup ? r.pickup : r.delivery;
+}
+
+void refresh(const Problem& p, Route* r) {
+  const Vehicle& v = p.vehicles[r->robot];
+  r->load.resize(r->stops.size());
+  Vec2 at = v.start;
+  double length = 0.0;
+  int load = 0;
+  for (std::size_t i = 0; i < r->stops.size(); ++i) {
+    const Stop s = r->stops[i];
+    const Vec2 q = stop_point(p, s);
+    length += distance(at, q);
+    at = q;
+    load += s.pickup ? p.requests[s.request].size : -p.requests[s.request].size;
+    r->load[i] = load;
+  }
+  r->to_last = length;
+  r->distance = length + (v.has_end ? distance(at, v.end) : 0.0);
+  r->duration = length / v.speed + static_cast<double>(r->stops.size()) * p.service_time;
+}
+
+Route empty_route(const Problem& p, int robot) {
+  Route r;
+  r.robot = robot;
+  refresh(p, &r);
+  return r;
+}
+
+bool within_limits(const Problem& p, const Route& r) {
+  const Vehicle& v = p.vehicles[r.robot];
+  return limits::within_limit(r.distance, v.range) &&
+         (r.stops.empty() || limits::within_limit(r.duration, p.deadline));
+}
+
+Insertion best_insertion(const Problem& p, const Route& r, int request) {
+  const Vehicle& v = p.vehicles[r.robot];
+  const Request& q = p.requests[request];
+  const int n = static_cast<int>(r.stops.size());
+  const int free = v.capacity - q.size;
+  if (free < 0) return {};
+  // Delivery cost before position j, for j > pickup position (independent of it).
+  thread_local std::vector<double> dd;
+  dd.resize(n + 1);
+  for (int j = 0; j <= n; ++j) {
+    const Vec2 a = before(p, r, j);
+    dd[j] = distance(a, q.delivery) + leg_to_next(p, r, j, q.delivery) - leg_to_next(p, r, j, a);
+  }
+  const double end_leg_new = v.has_end ? distance(q.delivery, v.end) : 0.0;
+  const double services = 2.0 * p.service_time;
+  const bool timed = p.deadline < kUnlimited;
+  // Two groups: the delivery last (the drive to the end changes) or not; within each group the
+  // duration grows with delta, so each group's cheapest position is the one to check.
+  Insertion best[2];
+  for (int i = 0; i <= n; ++i) {
+    if (load_before(r, i) > free) continue;
+    const Vec2 a = before(p, r, i);
+    const double direct = leg_to_next(p, r, i, a);
+    // Delivery right after the pickup.
+    const double adjacent = distance(a, q.pickup) + distance(q.pickup, q.delivery) +
+                            leg_to_next(p, r, i, q.delivery) - direct;
+    Insertion& g0 = best[i == n ? 1 : 0];
+    if (adjacent < g0.delta) g0 = {adjacent, i, i};
+    if (i == n) break;
+    const double pick = distance(a, q.pickup) + leg_to_next(p, r, i, q.pickup) - direct;
+    for (int j = i + 1; j <= n; ++j) {
+      if (r.load[j - 1] > free) break;
+      const double delta = pick + dd[j];
+      Insertion& g = best[j == n ? 1 : 0];
+      if (delta < g.delta) g = {delta, i, j};
+    }
+  }
+  Insertion out;
+  for (int g = 0; g < 2; ++g) {
+    const Insertion& c = best[g];
+    if (c.delta == kUnlimited) continue;
+    if (!limits::within_limit(r.distance + c.delta, v.range)) continue;
+    if (timed) {
+      // The drive to the end is not part of the duration: the delivery last replaces it.
+      const double to_last = g == 1 ? r.distance + c.delta - end_leg_new : r.to_last + c.delta;
+      const double duration =
+          to_last / v.speed + static_cast<double>(n) * p.service_time + services;
+      if (!limits::within_limit(duration, p.deadline)) continue;
+    }
+    if (c.delta < out.delta) out = c;
+  }
+  return out;
+}
+
+void insert_request(const Problem& p, int request, const Insertion& at, Route* r) {
+  // Delivery first: its index refers to the route before either insertion.
+  r->stops.insert(r->stops.begin() + at.delivery_at, Stop{request, false});
+  r->stops.insert(r->stops.begin() + at.pickup_at, Stop{request, true});
+  refresh(p, r);
+}
+
+bool remove_request(const Problem& p, int request, Route* r) {
+  const auto before_size = r->stops.size();
+  std::erase_if(r->stops, [request](const Stop& s) { return s.request == request; });
+  if (r->stops.size() == before_size) return false;
+  refresh(p, r);
+  return true;
+}
+
+std::vector<std::pair<int, double>> removal_savings(const Problem& p, const Route& r) {
+  const int n = static_cast<int>(r.stops.size());
+  std::vector<std::pair<int, double>> out;
+  // Position of each request's delivery, found by a forward scan from its pickup.
+  for (int a = 0; a < n; ++a) {
+    if (!r.stops[a].pickup) continue;
+    const int k = r.stops[a].request;
+    int b = a + 1;
+    while (r.stops[b].request != k) ++b;
+    const Vec2 pa = before(p, r, a);
+    const Vec2 pk = stop_point(p, r.stops[a]);
+    const Vec2 dk = stop_point(p, r.stops[b]);
+    double saving = 0.0;
+    if (b == a + 1) {
+      saving = distance(pa, pk) + distance(pk, dk) + leg_to_next(p, r, b + 1, dk) -
+               leg_to_next(p, r, b + 1, pa);
+    } else {
+      const Vec2 after_pick = stop_point(p, r.stops[a + 1]);
+      const Vec2 pb = stop_point(p, r.stops[b - 1]);
+      saving = distance(pa, pk) + distance(pk, after_pick) - distance(pa, after_pick) +
+               distance(pb, dk) + leg_to_next(p, r, b + 1, dk) - leg_to_next(p, r, b + 1, pb);
+    }
+    out.emplace_back(k, saving);
+  }
+  return out;
+}
+
+}  // namespace relayfleet::pdp

@@ -1,0 +1,148 @@
+#include "planner/pdp/search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+#include "planner/pdp/ruin.hpp"
+
+namespace relayfleet::pdp {
+namespace {
+
+// Requests taken out per iteration: uniform in [1, max], max = kRuinShare of the requests,
+// between kRuinMin and kRuinMax.
+constexpr double kRuinShare = 0.3;
+constexpr int kRuinMin = 4;
+constexpr int kRuinMax = 30;
+// The chance that recreate skips a candidate route for a request (Christiaens & Vanden Berghe's
+// blinks), for diversity.
+constexpr double kBlink = 0.02;
+// Simulated annealing: the temperature falls geometrically from kHot to kCold times the mean
+// distance per request of the first solution, over the iteration budget or the time limit.
+constexpr double kHot = 0.1;
+constexpr double kCold = 0.001;
+// Adaptive operator weights (Ropke & Pisinger 2006): scores for a new best, an accepted better
+// and an accepted worse solution; weights move by kReaction every kSegment iterations.
+constexpr double kScoreBest = 33.0, kScoreBetter = 9.0, kScoreAccepted = 13.0;
+constexpr double kReaction = 0.2;
+constexpr int kSegment = 100;
+// Progress reports: at most one per this many iterations.
+constexpr int kReportEvery = 200;
+
+struct Weights {
+  std::array<double, kRuins> weight{};
+  std::array<double, kRuins> score{};
+  std::array<int, kRuins> uses{};
+};
+
+Ruin draw_ruin(const Weights& w, Rng& rng) {
+  const double total = std::accumulate(w.weight.begin(), w.weight.end(), 0.0);
+  double u = rng.unit() * total;
+  for (int i = 0; i < kRuins; ++i) {
+    u -= w.weight[i];
+    if (u < 0.0) return static_cast<Ruin>(i);
+  }
+  return static_cast<Ruin>(kRuins - 1);
+}
+
+void update_weights(Weights* w) {
+  for (int i = 0; i < kRuins; ++i) {
+    if (w->uses[i] > 0) {
+      w->weight[i] = (1.0 - kReaction) * w->weight[i] + kReaction * w->score[i] / w->uses[i];
+      w->weight[i] = std::max(w->weight[i], 0.05);
+    }
+    w->score[i] = 0.0;
+    w->uses[i] = 0;
+  }
+}
+
+// Inserts every left-out request, in an order drawn from: random, the longest direct haul
+// first, or the fewest servable robots first.
+void recreate(const Problem& p, Rng& rng, Solution* s, double blink) {
+  std::vector<int> order;
+  order.swap(s->unassigned);
+  rng.shuffle(order);
+  const int how = rng.below(3);
+  if (how == 1) {
+    std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
+      return distance(p.requests[a].pickup, p.requests[a].delivery) >
+             distance(p.requests[b].pickup, p.requests[b].delivery);
+    });
+  } else if (how == 2) {
+    std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
+      return p.requests[a].robots.size() < p.requests[b].robots.size();
+    });
+  }
+  for (int r : order) insert_best(p, r, blink, rng, s);
+}
+
+Solution construct(const Problem& p, Rng& rng) {
+  Solution s = empty_solution(p);
+  recreate(p, rng, &s, 0.0);
+  return s;
+}
+
+// The fraction of the budget spent, in [0, 1]: of the iterations, or of the time limit.
+double spent(long long it, const SearchParams& params, const SearchClock& clock) {
+  double f = params.iterations > 0
+                 ? static_cast<double>(it) / static_cast<double>(params.iterations)
+                 : 0.0;
+  if (clock.limited()) f = std::max(f, clock.elapsed() / clock.time_limit());
+  return std::min(f, 1.0);
+}
+
+}  // namespace
+
+Solution search(const Problem& p, const SearchParams& params, SearchClock& clock) {
+  Rng rng(params.seed);
+  Solution current = construct(p, rng);
+  std::vector<int> all(p.requests.size());
+  std::iota(all.begin(), all.end(), 0);
+  local_search(p, all, rng, &current);
+  Solution best = current;
+  clock.report("pdp search", best.distance);
+  const int n = static_cast<int>(p.requests.size());
+  if (n == 0 || (params.iterations <= 0 && !clock.limited())) return best;
+  const int ruin_max =
+      std::min(n, std::clamp(static_cast<int>(kRuinShare * n), kRuinMin, kRuinMax));
+  const double scale = std::max(current.distance / n, 1e-9);
+  Weights w;
+  w.weight.fill(1.0);
+  for (long long it = 0; params.iterations <= 0 || it < params.iterations; ++it) {
+    if (clock.expired()) {
+      clock.note_stopped_by_time();
+      break;
+    }
+    const double f = spent(it, params, clock);
+    const double temperature = scale * kHot * std::pow(kCold / kHot, f);
+    const Ruin ruin = draw_ruin(w, rng);
+    Solution next = current;
+    const int count = 1 + rng.below(ruin_max);
+    std::vector<int> touched = apply_ruin(ruin, p, count, rng, &next);
+    recreate(p, rng, &next, kBlink);
+    local_search(p, touched, rng, &next);
+    double score = 0.0;
+    if (better(next, best)) {
+      best = next;
+      current = std::move(next);
+      score = kScoreBest;
+    } else if (better(next, current)) {
+      current = std::move(next);
+      score = kScoreBetter;
+    } else if (next.unassigned.size() == current.unassigned.size() &&
+               next.distance < current.distance - temperature * std::log(1.0 - rng.unit())) {
+      current = std::move(next);
+      score = kScoreAccepted;
+    }
+    const int o = static_cast<int>(ruin);
+    w.score[o] += score;
+    ++w.uses[o];
+    if ((it + 1) % kSegment == 0) update_weights(&w);
+    if ((it + 1) % kReportEvery == 0) clock.report("pdp search", best.distance);
+  }
+  update_distance(&best);
+  return best;
+}
+
+}  // namespace relayfleet::pdp
