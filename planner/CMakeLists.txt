@@ -62,6 +62,8 @@ add_library(relayfleet_planner STATIC
   pdp/problem.cpp
   pdp/route.cpp
   pdp/solution.cpp
+  pdp/two_opt.cpp
+  pdp/tail_swap.cpp
   pdp/ruin.cpp
   pdp/search.cpp
   pdp/pdp.cpp

@@ -11,7 +11,7 @@ namespace {
 
 // Fleets up to this size try every servable robot for every insertion; larger ones only the
 // routes of nearby requests and the robots starting nearest (docs/pdp.md, "Candidates").
-constexpr int kAllRoutesFleet = 12;
+constexpr int kAllRoutesFleet = 50;
 // Robots per request kept as start candidates in a large fleet.
 constexpr int kNearRobots = 4;
 
@@ -29,16 +29,16 @@ std::vector<int> nearest(const std::vector<std::pair<double, int>>& all, int cou
 double relatedness(const Problem& p, int a, int b) {
   const Request& x = p.requests[a];
   const Request& y = p.requests[b];
-  return distance(x.pickup, y.pickup) + distance(x.delivery, y.delivery);
+  return fast_distance(x.pickup, y.pickup) + fast_distance(x.delivery, y.delivery);
 }
 
 DirectTrip direct_trip(const Problem& p, int robot, int request) {
   const Vehicle& v = p.vehicles[robot];
   const Request& r = p.requests[request];
   DirectTrip t;
-  const double loaded = distance(v.start, r.pickup) + distance(r.pickup, r.delivery);
+  const double loaded = fast_distance(v.start, r.pickup) + fast_distance(r.pickup, r.delivery);
   t.delivered = loaded / v.speed + 2.0 * p.service_time;
-  t.distance = loaded + (v.has_end ? distance(r.delivery, v.end) : 0.0);
+  t.distance = loaded + (v.has_end ? fast_distance(r.delivery, v.end) : 0.0);
   return t;
 }
 
@@ -90,7 +90,7 @@ Problem make_problem(const Scenario& s, int neighbour_count) {
     p.neighbours[a] = nearest(row, neighbour_count);
     row.clear();
     for (int m : p.requests[a].robots) {
-      row.emplace_back(distance(p.vehicles[m].start, p.requests[a].pickup), m);
+      row.emplace_back(fast_distance(p.vehicles[m].start, p.requests[a].pickup), m);
     }
     p.near_robots[a] = nearest(row, kNearRobots);
   }

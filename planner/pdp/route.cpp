@@ -10,14 +10,19 @@ namespace {
 
 // The point before position i (the start for i = 0).
 Vec2 before(const Problem& p, const Route& r, int i) {
-  return i == 0 ? p.vehicles[r.robot].start : stop_point(p, r.stops[i - 1]);
+  return i == 0 ? p.vehicles[r.robot].start : r.point[i - 1];
 }
 
 // The leg (m) from `a` to what follows position i: stop i, else the end, else nothing.
 double leg_to_next(const Problem& p, const Route& r, int i, Vec2 a) {
-  if (i < static_cast<int>(r.stops.size())) return distance(a, stop_point(p, r.stops[i]));
+  if (i < static_cast<int>(r.stops.size())) return fast_distance(a, r.point[i]);
   const Vehicle& v = p.vehicles[r.robot];
-  return v.has_end ? distance(a, v.end) : 0.0;
+  return v.has_end ? fast_distance(a, v.end) : 0.0;
+}
+
+// The leg (m) into position i as the route is: into stop i, else the drive to the end (0 without).
+double leg_at(const Route& r, int i) {
+  return i < static_cast<int>(r.stops.size()) ? r.leg[i] : r.distance - r.to_last;
 }
 
 int load_before(const Route& r, int i) { return i == 0 ? 0 : r.load[i - 1]; }
@@ -32,19 +37,25 @@ Vec2 stop_point(const Problem& p, Stop s) {
 void refresh(const Problem& p, Route* r) {
   const Vehicle& v = p.vehicles[r->robot];
   r->load.resize(r->stops.size());
+  r->at.resize(r->stops.size());
+  r->leg.resize(r->stops.size());
+  r->point.resize(r->stops.size());
   Vec2 at = v.start;
   double length = 0.0;
   int load = 0;
   for (std::size_t i = 0; i < r->stops.size(); ++i) {
     const Stop s = r->stops[i];
     const Vec2 q = stop_point(p, s);
-    length += distance(at, q);
+    r->point[i] = q;
+    r->leg[i] = fast_distance(at, q);
+    length += r->leg[i];
     at = q;
     load += s.pickup ? p.requests[s.request].size : -p.requests[s.request].size;
     r->load[i] = load;
+    r->at[i] = length;
   }
   r->to_last = length;
-  r->distance = length + (v.has_end ? distance(at, v.end) : 0.0);
+  r->distance = length + (v.has_end ? fast_distance(at, v.end) : 0.0);
   r->duration = length / v.speed + static_cast<double>(r->stops.size()) * p.service_time;
 }
 
@@ -72,31 +83,45 @@ Insertion best_insertion(const Problem& p, const Route& r, int request) {
   dd.resize(n + 1);
   for (int j = 0; j <= n; ++j) {
     const Vec2 a = before(p, r, j);
-    dd[j] = distance(a, q.delivery) + leg_to_next(p, r, j, q.delivery) - leg_to_next(p, r, j, a);
+    dd[j] = fast_distance(a, q.delivery) + leg_to_next(p, r, j, q.delivery) - leg_at(r, j);
   }
-  const double end_leg_new = v.has_end ? distance(q.delivery, v.end) : 0.0;
+  const double end_leg_new = v.has_end ? fast_distance(q.delivery, v.end) : 0.0;
   const double services = 2.0 * p.service_time;
   const bool timed = p.deadline < kUnlimited;
   // Two groups: the delivery last (the drive to the end changes) or not; within each group the
   // duration grows with delta, so each group's cheapest position is the one to check.
   Insertion best[2];
-  for (int i = 0; i <= n; ++i) {
+  // From the last position down, the deliveries j > i that keep the load within capacity form
+  // a window (i, s], s the first stop from i on with no room; its cheapest entry before the last
+  // position and whether the last position is in it are carried from i + 1 to i.
+  double mid = kUnlimited;  // cheapest dd[j] in the window, j < n
+  int mid_at = -1;
+  bool last_in = false;  // j = n in the window
+  for (int i = n; i >= 0; --i) {
+    if (i < n) {
+      if (r.load[i] > free) {
+        mid = kUnlimited;
+        mid_at = -1;
+        last_in = false;
+      } else if (i + 1 == n) {
+        last_in = true;
+      } else if (dd[i + 1] < mid) {
+        mid = dd[i + 1];
+        mid_at = i + 1;
+      }
+    }
     if (load_before(r, i) > free) continue;
     const Vec2 a = before(p, r, i);
-    const double direct = leg_to_next(p, r, i, a);
+    const double direct = leg_at(r, i);
     // Delivery right after the pickup.
-    const double adjacent = distance(a, q.pickup) + distance(q.pickup, q.delivery) +
+    const double adjacent = fast_distance(a, q.pickup) + fast_distance(q.pickup, q.delivery) +
                             leg_to_next(p, r, i, q.delivery) - direct;
     Insertion& g0 = best[i == n ? 1 : 0];
-    if (adjacent < g0.delta) g0 = {adjacent, i, i};
-    if (i == n) break;
-    const double pick = distance(a, q.pickup) + leg_to_next(p, r, i, q.pickup) - direct;
-    for (int j = i + 1; j <= n; ++j) {
-      if (r.load[j - 1] > free) break;
-      const double delta = pick + dd[j];
-      Insertion& g = best[j == n ? 1 : 0];
-      if (delta < g.delta) g = {delta, i, j};
-    }
+    if (adjacent <= g0.delta) g0 = {adjacent, i, i};
+    if (i == n) continue;
+    const double pick = fast_distance(a, q.pickup) + leg_to_next(p, r, i, q.pickup) - direct;
+    if (mid_at >= 0 && pick + mid <= best[0].delta) best[0] = {pick + mid, i, mid_at};
+    if (last_in && pick + dd[n] <= best[1].delta) best[1] = {pick + dd[n], i, n};
   }
   Insertion out;
   for (int g = 0; g < 2; ++g) {
@@ -144,13 +169,14 @@ std::vector<std::pair<int, double>> removal_savings(const Problem& p, const Rout
     const Vec2 dk = stop_point(p, r.stops[b]);
     double saving = 0.0;
     if (b == a + 1) {
-      saving = distance(pa, pk) + distance(pk, dk) + leg_to_next(p, r, b + 1, dk) -
+      saving = fast_distance(pa, pk) + fast_distance(pk, dk) + leg_to_next(p, r, b + 1, dk) -
                leg_to_next(p, r, b + 1, pa);
     } else {
       const Vec2 after_pick = stop_point(p, r.stops[a + 1]);
       const Vec2 pb = stop_point(p, r.stops[b - 1]);
-      saving = distance(pa, pk) + distance(pk, after_pick) - distance(pa, after_pick) +
-               distance(pb, dk) + leg_to_next(p, r, b + 1, dk) - leg_to_next(p, r, b + 1, pb);
+      saving = fast_distance(pa, pk) + fast_distance(pk, after_pick) -
+               fast_distance(pa, after_pick) + fast_distance(pb, dk) +
+               leg_to_next(p, r, b + 1, dk) - leg_to_next(p, r, b + 1, pb);
     }
     out.emplace_back(k, saving);
   }

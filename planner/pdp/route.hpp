@@ -18,10 +18,13 @@ struct Route {
   int robot = -1;
   std::vector<Stop> stops;
   // Caches set by refresh():
-  std::vector<int> load;  // load[i]: size units on board after stop i
-  double distance = 0.0;  // m, start -> stops -> end (when the robot has one)
-  double to_last = 0.0;   // m, start -> the last stop (no drive to the end)
-  double duration = 0.0;  // s, end of the last stop's service
+  std::vector<int> load;    // load[i]: size units on board after stop i
+  std::vector<double> at;   // at[i]: m driven from the start to stop i
+  std::vector<Vec2> point;  // point[i]: where stop i happens, m
+  std::vector<double> leg;  // leg[i]: m from the stop before i (or the start) to stop i
+  double distance = 0.0;    // m, start -> stops -> end (when the robot has one)
+  double to_last = 0.0;     // m, start -> the last stop (no drive to the end)
+  double duration = 0.0;    // s, end of the last stop's service
 };
 
 /// Where a stop happens (m).

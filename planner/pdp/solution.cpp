@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "planner/pdp/tail_swap.hpp"
+#include "planner/pdp/two_opt.hpp"
+
 namespace relayfleet::pdp {
 namespace {
 
@@ -9,6 +12,11 @@ constexpr double kImprovement = 1e-9;  // m, the least a move must save to be ta
 
 // Neighbours tried for an exchange.
 constexpr int kExchangeNeighbours = 8;
+// Longest stretch of stops 2-opt reverses.
+constexpr int kTwoOptLength = 24;
+// Fleets up to this size try a tail swap of a touched route with every other route; larger ones
+// with the routes of its requests' candidates.
+constexpr int kAllPartnersFleet = 50;
 
 bool servable_by(const Problem& p, int request, int robot) {
   const auto& robots = p.requests[request].robots;
@@ -165,6 +173,32 @@ void update_distance(Solution* s) {
 void local_search(const Problem& p, const std::vector<int>& requests, Rng& rng, Solution* s) {
   for (int r : requests) relocate(p, r, rng, s);
   for (int r : requests) exchange(p, r, s);
+  // 2-opt on every route the moves touched, each once.
+  std::vector<int> routes;
+  for (int r : requests) {
+    if (s->route_of[r] >= 0) routes.push_back(s->route_of[r]);
+  }
+  std::sort(routes.begin(), routes.end());
+  routes.erase(std::unique(routes.begin(), routes.end()), routes.end());
+  for (int m : routes) s->distance -= two_opt(p, kTwoOptLength, &s->routes[m]);
+  std::vector<int> partners, near;
+  for (int m : routes) {
+    partners.clear();
+    if (static_cast<int>(p.vehicles.size()) <= kAllPartnersFleet) {
+      for (int o = 0; o < static_cast<int>(p.vehicles.size()); ++o) partners.push_back(o);
+    } else {
+      for (const Stop& stop : s->routes[m].stops) {
+        if (!stop.pickup) continue;
+        candidate_robots(p, *s, stop.request, &near);
+        partners.insert(partners.end(), near.begin(), near.end());
+      }
+      std::sort(partners.begin(), partners.end());
+      partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+    }
+    for (int o : partners) {
+      if (o != m) tail_swap(p, m, o, s);  // updates the distance itself
+    }
+  }
 }
 
 }  // namespace relayfleet::pdp
