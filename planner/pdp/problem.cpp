@@ -78,6 +78,7 @@ Problem make_problem(const Scenario& s, int neighbour_count) {
       r.robots.push_back(m);
     }
   }
+  p.zoned = s.has_zones();
   p.all_routes = s.fleet_size() <= kAllRoutesFleet;
   p.neighbours.resize(n);
   p.near_robots.resize(n);

@@ -37,6 +37,7 @@ struct Problem {
   std::vector<std::vector<int>> neighbours;   // neighbours[r]: the nearest requests, nearest first
   std::vector<std::vector<int>> near_robots;  // near_robots[r]: servable robots, nearest start
                                               // to the pickup first (at most a few)
+  bool zoned = false;      // robots are confined to zones: a request only on the robots listed
   bool all_routes = true;  // small fleet: every servable robot is a candidate for every request
 };
 

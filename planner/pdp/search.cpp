@@ -14,19 +14,21 @@ namespace {
 // between kRuinMin and kRuinMax.
 constexpr double kRuinShare = 0.3;
 constexpr int kRuinMin = 4;
-constexpr int kRuinMax = 30;
+constexpr int kRuinMax = 15;
 // The chance that recreate skips a candidate route for a request (Christiaens & Vanden Berghe's
 // blinks), for diversity.
 constexpr double kBlink = 0.02;
 // Simulated annealing: the temperature falls geometrically from kHot to kCold times the mean
 // distance per request of the first solution, over the iteration budget or the time limit.
-constexpr double kHot = 0.1;
+constexpr double kHot = 0.02;
 constexpr double kCold = 0.001;
 // Adaptive operator weights (Ropke & Pisinger 2006): scores for a new best, an accepted better
 // and an accepted worse solution; weights move by kReaction every kSegment iterations.
 constexpr double kScoreBest = 33.0, kScoreBetter = 9.0, kScoreAccepted = 13.0;
 constexpr double kReaction = 0.2;
 constexpr int kSegment = 100;
+// Local search runs on a recreated solution within this fraction above the current one.
+constexpr double kPolishWithin = 0.01;
 // Progress reports: at most one per this many iterations.
 constexpr int kReportEvery = 200;
 
@@ -121,7 +123,12 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
     const int count = 1 + rng.below(ruin_max);
     std::vector<int> touched = apply_ruin(ruin, p, count, rng, &next);
     recreate(p, rng, &next, kBlink);
-    local_search(p, touched, rng, &next);
+    // Local search only where it may lead somewhere: a recreated solution far above the current
+    // one is rejected anyway.
+    if (next.unassigned.size() <= current.unassigned.size() &&
+        next.distance < current.distance * (1.0 + kPolishWithin)) {
+      local_search(p, touched, rng, &next);
+    }
     double score = 0.0;
     if (better(next, best)) {
       best = next;

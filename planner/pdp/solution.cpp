@@ -84,7 +84,8 @@ void exchange(const Problem& p, int a, Solution* s) {
   for (int i = 0; i < kExchangeNeighbours && i < static_cast<int>(p.neighbours[a].size()); ++i) {
     const int b = p.neighbours[a][i];
     const int ra = s->route_of[a], rb = s->route_of[b];
-    if (ra < 0 || rb < 0 || ra == rb) continue;
+    // The same route too: between two of its trips when both are full.
+    if (ra < 0 || rb < 0) continue;
     if (!servable_by(p, a, rb) || !servable_by(p, b, ra)) continue;
     const Route keep_a = s->routes[ra], keep_b = s->routes[rb];
     const double before = s->distance;

@@ -69,6 +69,9 @@ double joined(const Problem& p, const Vehicle& v, const Cut& head, const Cut& ta
 std::vector<char> tail_servable(const Problem& p, const Route& r, int robot) {
   const int n = static_cast<int>(r.stops.size());
   std::vector<char> ok(n + 1, 1);
+  // Without zones a robot may serve any request its capacity, range and the deadline allow, and
+  // the joined routes are checked against those.
+  if (!p.zoned) return ok;
   for (int i = n - 1; i >= 0; --i) {
     const auto& robots = p.requests[r.stops[i].request].robots;
     ok[i] = ok[i + 1] && std::binary_search(robots.begin(), robots.end(), robot);
