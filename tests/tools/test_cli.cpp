@@ -71,7 +71,7 @@ TEST_CASE("plan, validate and bound every world for seeds 1-20", "[e2e][slow]") 
         INFO(world << " seed " << seed << " " << method);
         const std::string plan = relayfleet::testing::temp_path("p.json");
         // The route solver's default budget is for quality; a small one keeps this sweep quick.
-        const bool searches = method == "cvrp" || method == "relay";
+        const bool searches = method == "cvrp" || method == "relay" || method == "pdp";
         const std::string budget = searches ? " --set iterations=50" : "";
         REQUIRE(run_relayfleet("plan " + scen + " --method " + method + budget + " -o " + plan).exit_code == 0);
         const Result v = run_relayfleet("validate " + scen + " " + plan);

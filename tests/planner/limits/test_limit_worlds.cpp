@@ -115,6 +115,7 @@ world::World limited_world(world::ZoneMode zones) {
 methods::ParamValues quick_params(const methods::MethodInfo& m, ParamList given = {}) {
   if (m.name == "cvrp") given.emplace_back("iterations", 200LL);
   if (m.name == "relay") given.emplace_back("iterations", 50LL);
+  if (m.name == "pdp") given.emplace_back("iterations", 200LL);
   if (m.name == "gmm-lloyd") given.emplace_back("lloyd_samples", 1000LL);
   std::vector<methods::ParamProblem> problems;
   auto params = methods::resolve_params(m, given, &problems);
@@ -126,7 +127,7 @@ struct MethodCase {
   std::string label;
   const methods::MethodInfo* method;
   methods::ParamValues params;
-  bool within;  // plans within the limits (a direct baseline or relay); else it reports breaches
+  bool within;  // plans within the limits (a direct baseline, relay or pdp); else it reports breaches
 };
 
 // Every method; the direct baselines also with `return`.
@@ -140,7 +141,8 @@ std::vector<MethodCase> method_cases() {
       ParamList given;
       if (direct) given.emplace_back("return", ret);
       out.push_back(
-          {name + (ret ? " return" : ""), m, quick_params(*m, given), direct || name == "relay"});
+          {name + (ret ? " return" : ""), m, quick_params(*m, given),
+                     direct || name == "relay" || name == "pdp"});
     }
   }
   return out;

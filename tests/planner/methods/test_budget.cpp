@@ -53,7 +53,7 @@ TEST_CASE("budget: the methods that search take time_limit, auto by default", "[
   const Scenario s = uniform_scenario(40, 1);
   for (const auto& m : methods::all_methods()) {
     INFO(m.name);
-    const bool searches = m.name == "cvrp" || m.name == "relay";
+    const bool searches = m.name == "cvrp" || m.name == "relay" || m.name == "pdp";
     CHECK((methods::find_param(m, "time_limit") != nullptr) == searches);
     const double limit = methods::time_limit_of(m, s, methods::default_params(m));
     CHECK(limit == (searches ? methods::auto_time_limit(s) : 0.0));
@@ -62,7 +62,7 @@ TEST_CASE("budget: the methods that search take time_limit, auto by default", "[
 
 TEST_CASE("budget: an iteration budget without a time limit is a run without one",
           "[budget][methods]") {
-  for (const char* name : {"cvrp", "relay"}) {
+  for (const char* name : {"cvrp", "relay", "pdp"}) {
     INFO(name);
     const auto& m = method(name);
     CHECK(methods::default_params(m).is_word("time_limit", "auto"));

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "planner/io/json_doc.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/methods/registry.hpp"
@@ -58,6 +60,12 @@ TEST_CASE("every method refuses every feature of the general form it does not pl
     REQUIRE(find_scenario_problems(s).empty());
     for (const auto& method : methods::all_methods()) {
       INFO(method.name << ": " << text);
+      // A method that plans the case's feature is tested with its own method.
+      const auto& planned = method.features;
+      if (std::find(planned.begin(), planned.end(), find_features(s).front().feature) !=
+          planned.end()) {
+        continue;
+      }
       const Plan plan = methods::run_method(method, s, methods::default_params(method));
       CHECK(plan.status == PlanStatus::kUnsupported);
       CHECK_THAT(plan.reason, StartsWith(method.name + " "));
