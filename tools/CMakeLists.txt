@@ -32,6 +32,7 @@ add_library(relayfleet_cli STATIC
   relayfleet/bench_sim.cpp
   relayfleet/bench_render.cpp
   relayfleet/bench_cvrp.cpp
+  relayfleet/bench_pdp.cpp
   relayfleet/cmd_sim.cpp
   relayfleet/cmd_render.cpp
   relayfleet/cmd_batch.cpp

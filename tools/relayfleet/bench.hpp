@@ -1,11 +1,13 @@
 #pragma once
-// The measurements behind `relayfleet bench sim|render|cvrp` (docs/design.md §8; `planner` lives in
+// The measurements behind `relayfleet bench sim|render|cvrp|pdp` (docs/design.md §8; `planner` lives in
 // cmd_bench.cpp). Each prints one table to stdout and its progress to stderr; speed is measured
 // here, never asserted by tests.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "planner/core/scenario.hpp"
 #include "tools/relayfleet/commands.hpp"
 
 namespace relayfleet::cli {
@@ -49,5 +51,16 @@ struct CvrpBudget {
 /// missing or bad file.
 void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick,
                 bool with_generated);
+
+/// A general scenario of `requests` packages and `robots` robots in a square of 1,000 goals per
+/// square kilometre: origins and goals uniform, sizes 1-3, no depot; one robot in five a cart
+/// (capacity 8, 2.5 m/s), the others couriers (4, 1.5 m/s); every other robot ends at its start.
+Scenario general_bench_scenario(int requests, int robots, std::uint64_t seed);
+
+/// pdp beside hungarian-batched (distance, status, seconds) on general_bench_scenario at 1,000
+/// requests x 50 robots, and with `large` also 10,000 x 500, at their default time limits or
+/// `time_limit`; with `vs_cvrp` instead pdp against cvrp on the paper's seven worlds, seeds 1-3,
+/// at one time limit (`time_limit`, default 5 s), with the mean gap (docs/pdp.md).
+void bench_pdp(bool large, bool vs_cvrp, const std::string& time_limit);
 
 }  // namespace relayfleet::cli

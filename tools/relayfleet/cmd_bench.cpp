@@ -107,9 +107,11 @@ void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::string>> owner = {
       {"--method", "planner"}, {"--goals", "planner"},   {"--time-limit", "planner"},
       {"--seconds", "cvrp"},   {"--iterations", "cvrp"}, {"--data", "cvrp"},
-      {"--robots", "sim"}};
+      {"--robots", "sim"},     {"--large", "pdp"},       {"--vs-cvrp", "pdp"}};
   for (const auto& [option, only_for] : owner) {
-    if (what != only_for && sub.count(option) > 0) {
+    // --time-limit also sets the time limit of `bench pdp`.
+    const bool shared = option == "--time-limit" && what == "pdp";
+    if (what != only_for && !shared && sub.count(option) > 0) {
       throw InputError({"command line", 0, 0, option}, "applies to 'bench " + only_for + "' only");
     }
   }
@@ -126,6 +128,8 @@ struct BenchArgs {
   std::string data;      // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
   std::string markdown;  // a record of the figures to write there (tools/relayfleet/record.hpp)
   bool quick = false;
+  bool large = false;    // pdp: also 10,000 requests x 500 robots
+  bool vs_cvrp = false;  // pdp: against cvrp on the paper's worlds
 };
 
 // A stream buffer that passes everything to `out` and keeps a copy, so that the figures a bench
@@ -171,6 +175,8 @@ void run_bench(const BenchArgs& a, const CLI::App& sub) {
     bench_sim(a.quick, a.robots);
   } else if (a.what == "render") {
     bench_render(a.quick);
+  } else if (a.what == "pdp") {
+    bench_pdp(a.large, a.vs_cvrp, a.time_limit);
   } else if (a.what == "cvrp") {
     bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick,
                a.data.empty() && !a.quick);
@@ -223,16 +229,20 @@ Command add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "print speed and memory figures");
   sub->add_option("WHAT", a->what,
-                  "what to measure: planner, sim, render or cvrp; machine prints the description "
+                  "what to measure: planner, sim, render, cvrp or pdp; machine prints the description "
                   "of this machine that records carry")
-      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "machine"}));
+      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "machine"}));
   sub->add_option("--method", a->methods, "planner: only these methods (repeatable)");
   sub->add_option("--goals", a->goals,
                   "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "
                   "repeatable)");
   sub->add_option("--time-limit", a->time_limit,
-                  "planner: time limit of the methods that search instead of their default "
-                  "(seconds, auto, or 0 for none)");
+                  "planner, pdp: time limit of the methods that search instead of their "
+                  "default (seconds, auto, or 0 for none)");
+  sub->add_flag("--large", a->large, "pdp: also 10,000 requests x 500 robots");
+  sub->add_flag("--vs-cvrp", a->vs_cvrp,
+                "pdp: instead, pdp against cvrp on the paper's seven worlds, seeds 1-3, at one "
+                "time limit (--time-limit, default 5 s)");
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber & finite_non_negative());
