@@ -11,7 +11,7 @@ namespace {
 
 // Fleets up to this size try every servable robot for every insertion; larger ones only the
 // routes of nearby requests and the robots starting nearest (docs/pdp.md, "Candidates").
-constexpr int kAllRoutesFleet = 50;
+constexpr int kAllRoutesFleet = 24;
 // Robots per request kept as start candidates in a large fleet.
 constexpr int kNearRobots = 4;
 

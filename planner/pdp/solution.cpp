@@ -14,7 +14,8 @@ constexpr double kImprovement = 1e-9;  // m, the least a move must save to be ta
 constexpr int kExchangeNeighbours = 8;
 // Longest stretch of stops 2-opt reverses.
 constexpr int kTwoOptLength = 24;
-// Fleets up to this size try a tail swap of a touched route with every other route; larger ones
+// Fleets up to this size try a tail swap of a touched route with every other route (idle robots
+// included, which a one-depot scenario needs to spread its trips); larger ones
 // with the routes of its requests' candidates.
 constexpr int kAllPartnersFleet = 50;
 
