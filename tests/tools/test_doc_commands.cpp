@@ -78,6 +78,10 @@ const Rewrite kRewrites[] = {
     {"", R"(^(\S*relayfleet\s+bench\s+render)\b.*)", "$1 --quick", "as above"},
     {"", R"(^(\S*relayfleet\s+bench\s+cvrp)\b.*)",
      "$1 --data tests/data/cvrplib/X-n101-k25.vrp --iterations 50", "as above"},
+    {"", R"(^(\S*relayfleet\s+bench\s+pdp)\s+--vs-cvrp\b.*)", "$1 --vs-cvrp --time-limit 0.2",
+     "as above"},
+    {"", R"(^(\S*relayfleet\s+bench\s+pdp)\b(?!.*--vs-cvrp).*)", "$1 --time-limit 0.2",
+     "as above: 1,000 x 50 only (without --large)"},
     {"docs/cluster.md", R"(configs/paper\.yaml)", "configs/quick.yaml",
      "the paper's study is 700 runs; the quick study has the same form in 40"},
 };

@@ -56,7 +56,8 @@ ParamValue time_limit_arg(const std::string& text) {
 
 void add_time_limit_option(CLI::App* sub, std::string* value) {
   sub->add_option("--time-limit", *value,
-                  "planning time limit of every method that searches (cvrp, relay): seconds, "
+                  "planning time limit of every method that searches (cvrp, relay, pdp): "
+                  "seconds, "
                   "auto (5 s + 1 s per 400 goals, at most 50 s) or 0 for none; overrides the "
                   "config's and the methods' time_limit");
 }
