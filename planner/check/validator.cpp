@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -106,12 +107,40 @@ class Validator {
         }
         apply_package(r, i, a, k, at, &carried);
       }
-      if (static_cast<int>(carried.size()) > s_.capacity) {
-        add("over-capacity", r, i, -1,
-            "carries " + std::to_string(carried.size()) + " packages, capacity is " +
-                std::to_string(s_.capacity));
-      }
+      check_load(r, i, carried);
     }
+    check_end(r, at);
+  }
+
+  // The load is the sum of the carried packages' sizes (their count without sizes).
+  void check_load(int r, int i, const std::set<int>& carried) {
+    int load = 0;
+    for (int k : carried) load += s_.size_of(k);
+    const int capacity = s_.capacity_of(r);
+    if (load <= capacity) return;
+    if (s_.sizes.empty()) {
+      add("over-capacity", r, i, -1,
+          "carries " + std::to_string(carried.size()) + " packages, capacity is " +
+              std::to_string(capacity));
+      return;
+    }
+    std::string ids, sizes;
+    for (int k : carried) {
+      ids += (ids.empty() ? "" : ", ") + std::to_string(k);
+      sizes += (sizes.empty() ? "" : " + ") + std::to_string(s_.size_of(k));
+    }
+    add("over-capacity", r, i, -1,
+        "carries a load of " + sizes + " = " + std::to_string(load) + " (package(s) " + ids +
+            "), capacity is " + std::to_string(capacity));
+  }
+
+  // A robot with an end finishes there (docs/formats.md, "ends").
+  void check_end(int r, Vec2 at) {
+    const std::optional<Vec2> end = s_.end_of(r);
+    if (!end || near(at, *end)) return;
+    add("missed-end", r, -1, -1,
+        "robot " + std::to_string(r) + " finishes at " + point(at) + ", its end is " +
+            point(*end));
   }
 
   void check_timing(int r, int i, const Action& a, double now, Vec2 at) {
@@ -125,11 +154,12 @@ class Validator {
     }
     const double duration = a.t_end - a.t_start;
     if (a.kind == ActionKind::kTravel) {
-      const double need = distance(at, a.to) / s_.speed;
+      const double speed = s_.speed_of(r);
+      const double need = distance(at, a.to) / speed;
       if (duration < need - tol) {
         add("too-fast", r, i, -1,
             "travel of " + fmt(distance(at, a.to)) + " m in " + fmt(duration) +
-                " s exceeds the speed " + fmt(s_.speed) + " m/s");
+                " s exceeds the speed " + fmt(speed) + " m/s");
       }
     } else if (a.kind != ActionKind::kWait && duration < s_.service_time - tol) {
       add("short-service", r, i, -1,
@@ -150,13 +180,30 @@ class Validator {
       }
       if (a.kind == ActionKind::kDeliver) {
         add("relay-id", r, i, -1, "a delivery names relay " + std::to_string(a.relay));
+      } else if (a.kind != ActionKind::kWait) {
+        check_transfer_point(r, i, a);
       }
-    } else if (a.kind == ActionKind::kPickup && !near(at, s_.depot)) {
+    } else if (a.kind == ActionKind::kPickup && s_.origins.empty() && !near(at, s_.depot)) {
       add("off-position", r, i, -1, "depot pickup at " + point(at) + " away from the depot " +
                                         point(s_.depot));
     } else if (a.kind == ActionKind::kDeposit) {
       add("relay-id", r, i, -1, "a deposit must name its relay");
     }
+  }
+
+  // With fixed transfer points, every handoff (deposit, relay pickup) happens at one of them.
+  void check_transfer_point(int r, int i, const Action& a) {
+    if (s_.transfer_points.empty() || a.relay >= static_cast<int>(p_.relays.size())) return;
+    const Vec2 relay = p_.relays[a.relay];
+    const auto& points = s_.transfer_points;
+    if (std::any_of(points.begin(), points.end(), [&](Vec2 h) { return near(relay, h); })) return;
+    const auto closest = std::min_element(points.begin(), points.end(), [&](Vec2 x, Vec2 y) {
+      return distance(x, relay) < distance(y, relay);
+    });
+    add("off-transfer-point", r, i, a.packages.empty() ? -1 : a.packages.front(),
+        std::string(to_string(a.kind)) + " at relay " + std::to_string(a.relay) + " " +
+            point(relay) + ", which is no transfer point (the closest is " + point(*closest) +
+            ", " + fmt(distance(*closest, relay)) + " m away)");
   }
 
   void apply_package(int r, int i, const Action& a, int k, Vec2 at, std::set<int>* carried) {
@@ -169,6 +216,11 @@ class Validator {
       }
     }();
     if (a.kind == ActionKind::kWait) return;  // waiting moves nothing
+    if (kind == Custody::kDepotPickup && !s_.origins.empty() && !near(at, s_.origin_of(k))) {
+      add("wrong-origin", r, i, k,
+          "picks up package " + std::to_string(k) + " at " + point(at) + ", its origin is " +
+              point(s_.origin_of(k)));
+    }
     if (kind == Custody::kDepotPickup || kind == Custody::kRelayPickup) {
       if (!carried->insert(k).second) {
         add("pickup-carried", r, i, k, "picks up package " + std::to_string(k) + " it already carries");
@@ -208,7 +260,10 @@ class Validator {
     }
   }
 
-  // The package's custody chain, in time order: depot -> robot -> (relay -> robot)* -> goal.
+  // Where packages wait from time 0, for messages: "the depot" or "its origin".
+  std::string home() const { return s_.origins.empty() ? "the depot" : "its origin"; }
+
+  // The package's custody chain, in time order: origin -> robot -> (relay -> robot)* -> goal.
   void check_package(int k) {
     if (unserved_[k] && custody_[k].empty()) return;  // not served, by the plan's own account
     auto events = custody_[k];
@@ -224,7 +279,8 @@ class Validator {
       switch (e.kind) {
         case Custody::kDepotPickup:
           if (where != Where::kDepot) {
-            add("depot-twice", e.robot, e.action, k, name + " leaves the depot more than once");
+            add("depot-twice", e.robot, e.action, k,
+                name + " leaves " + home() + " more than once");
           }
           where = Where::kRobot;
           holder = e.robot;
@@ -271,7 +327,7 @@ class Validator {
       }
     }
     if (events.empty() || events.front().kind != Custody::kDepotPickup) {
-      add("never-picked", -1, -1, k, name + " never leaves the depot");
+      add("never-picked", -1, -1, k, name + " never leaves " + home());
     }
     if (where != Where::kGoal) add("undelivered", -1, -1, k, name + " is not delivered");
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Static plan check (`relayfleet validate`, docs/design.md §8; the rules in docs/formats.md):
-// custody of every package, capacity, relay order, time order, service durations, leg chaining,
-// predictions and the operating limits (zones, ranges, deadline). Violations are data.
+// custody of every package from its origin, capacity by size, relay order, time order, service
+// durations, each robot's speed and end, transfer points, leg chaining, predictions and the
+// operating limits (zones, ranges, deadline). Violations are data.
 
 #include <string>
 #include <vector>
@@ -12,8 +13,8 @@
 namespace relayfleet::check {
 
 struct Violation {
-  std::string kind;    // short code, e.g. "over-capacity", "wrong-goal", "prediction", "zone",
-                       // "range", "late"
+  std::string kind;    // short code, e.g. "over-capacity", "wrong-goal", "wrong-origin",
+                       // "missed-end", "off-transfer-point", "prediction", "zone", "range", "late"
   int robot = -1;      // -1 = not about one robot
   int action = -1;     // index into the robot's actions, -1 = none
   int package = -1;    // -1 = not about one package
