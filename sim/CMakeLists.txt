@@ -6,6 +6,7 @@ add_library(relayfleet_sim STATIC
   recorder.cpp
   motion.cpp
   executor.cpp
+  services.cpp
   limit_watch.cpp
   stand_off.cpp
   simulate.cpp

@@ -7,8 +7,11 @@
 
 namespace relayfleet::sim {
 
-Custody::Custody(int packages, int robots)
-    : state_(static_cast<std::size_t>(packages)), load_(static_cast<std::size_t>(robots), 0) {}
+Custody::Custody(const Scenario& scenario)
+    : state_(static_cast<std::size_t>(scenario.packages())),
+      load_(static_cast<std::size_t>(scenario.fleet_size()), 0),
+      weight_(static_cast<std::size_t>(scenario.fleet_size()), 0),
+      scenario_(scenario) {}
 
 bool Custody::available_at(int package, int place, double t) const {
   if (!exists(package)) return false;
@@ -47,12 +50,14 @@ void Custody::take(int package, int robot) {
   assert(exists(package) && state_[package].holder != Holder::kRobot);
   state_[package] = {Holder::kRobot, robot, 0.0};
   ++load_[robot];
+  weight_[robot] += scenario_.size_of(package);
 }
 
 void Custody::put(int package, int place, double t) {
   PackageState& s = state_[package];
   assert(s.holder == Holder::kRobot);
   --load_[s.index];
+  weight_[s.index] -= scenario_.size_of(package);
   s = place < 0 ? PackageState{Holder::kDepot, -1, t} : PackageState{Holder::kRelay, place, t};
 }
 
@@ -60,6 +65,7 @@ void Custody::deliver(int package) {
   PackageState& s = state_[package];
   assert(s.holder == Holder::kRobot);
   --load_[s.index];
+  weight_[s.index] -= scenario_.size_of(package);
   s = {Holder::kDelivered, -1, 0.0};
 }
 
@@ -68,7 +74,9 @@ std::string Custody::describe(int package) const {
   const PackageState& s = state_[package];
   switch (s.holder) {
     case Holder::kDepot:
-      return "at the depot";
+      if (scenario_.origins.empty()) return "at the depot";
+      return "at its origin (" + format_number(scenario_.origin_of(package).x) + ", " +
+             format_number(scenario_.origin_of(package).y) + ")";
     case Holder::kRelay:
       return "at relay " + std::to_string(s.index) +
              " (available from t = " + format_number(s.available) + " s)";

@@ -38,6 +38,7 @@ struct LegState {
   Vec2 dir;               // unit vector from `from` to `to`
   double begin = 0.0;     // s
   double length = 0.0;    // m, |to - from|
+  double speed = 1.0;     // m/s, the robot's own
   double stop = 0.0;      // m along the leg where the robot stops (<= length)
   double end_excess = 0.0;  // m outside its zone where the leg stops
   int version = 0;        // bumps with every leg, to drop stale queue entries
@@ -157,7 +158,8 @@ void EventRun::begin_leg(int robot) {
   leg.stop = std::min(leg.length, left);
   leg.active = true;
   ++leg.version;
-  const double speed = scenario_.speed;
+  leg.speed = scenario_.speed_of(robot);
+  const double speed = leg.speed;
   motion_.push({leg.begin + leg.stop / speed, robot, MotionKind::kEnd, leg.version});
   leg.end_excess = 0.0;
   if (watch_.has_zones()) {
@@ -167,7 +169,7 @@ void EventRun::begin_leg(int robot) {
 }
 
 double EventRun::covered(const LegState& leg, double t) const {
-  return std::clamp(scenario_.speed * (t - leg.begin), 0.0, leg.stop);
+  return std::clamp(leg.speed * (t - leg.begin), 0.0, leg.stop);
 }
 
 Vec2 EventRun::position_at(int robot, double t) const {

@@ -1,7 +1,7 @@
 #pragma once
 // The event-driven simulation loop (docs/simulator.md "Stepping"): with robot-robot contacts off,
 // no acceleration limit and no travel that meets a wall, every robot moves along straight legs at
-// the scenario's speed, so the loop advances time straight to the next arrival, service end,
+// its own speed, so the loop advances time straight to the next arrival, service end,
 // hand-over, empty battery, zone crossing or pose sample, without an integrator.
 
 #include "planner/core/plan.hpp"

@@ -9,10 +9,6 @@
 namespace relayfleet::sim {
 namespace {
 
-std::string place_name(int relay) {
-  return relay < 0 ? "the depot" : "relay " + std::to_string(relay);
-}
-
 /// s, slack on the plan's stated times: the validator's, since plans' times are rounded alike.
 double time_tolerance() { return check::ValidationOptions{}.time_tolerance; }
 
@@ -31,9 +27,10 @@ Executor::Executor(const Scenario& scenario, const Plan& plan, const SimConfig& 
       bodies_(bodies),
       recorder_(recorder),
       stand_off_(scenario, config),
-      custody_(scenario.packages(), scenario.fleet_size()),
+      custody_(scenario),
       timelines_(static_cast<std::size_t>(scenario.fleet_size()), nullptr),
       runs_(static_cast<std::size_t>(scenario.fleet_size())) {
+  off_transfer_ = find_off_transfer_relays();
   for (const Timeline& tl : plan.timelines) {
     if (tl.robot < 0 || tl.robot >= scenario.fleet_size() || timelines_[tl.robot] != nullptr) {
       violation(-1, 0.0, "bad-timeline",
@@ -187,158 +184,6 @@ void Executor::set_traveling(int robot, bool traveling) {
   }
 }
 
-std::optional<Vec2> Executor::place_of(int relay) const {
-  if (relay < 0) return scenario_.depot;
-  if (relay >= static_cast<int>(plan_.relays.size())) return std::nullopt;
-  return plan_.relays[relay];
-}
-
-double Executor::service_tolerance() const {
-  return config_.collisions ? config_.service_radius : config_.service_tolerance;
-}
-
-void Executor::start_service(int robot, double t) {
-  RobotRun& run = runs_[robot];
-  const Action& a = action_of(robot);
-  run.phase = Phase::kService;
-  run.since = t;
-  run.until = t + scenario_.service_time;
-  run.service_ok = true;
-  bodies_.set_resting(robot, true);
-  // A delivery's place is each package's own goal: checked per package when it ends.
-  if (a.kind != ActionKind::kDeliver) {
-    const Vec2 at = bodies_.position(robot);
-    const std::optional<Vec2> place = place_of(a.relay);
-    if (!place) {
-      run.service_ok = false;  // an unknown relay id, reported as such when the action began
-    } else if (const double d = distance(at, *place); d > service_tolerance()) {
-      violation(robot, t, "off-location",
-                "robot " + std::to_string(robot) + " starts a " + to_string(a.kind) + " " +
-                    format_number(d) + " m from " + place_name(a.relay) + " (tolerance " +
-                    format_number(service_tolerance()) + " m); nothing is transferred",
-                a.packages, a.relay);
-      run.service_ok = false;
-    }
-  }
-  schedule(robot, run.until);
-}
-
-void Executor::end_service(int robot) {
-  RobotRun& run = runs_[robot];
-  const Action& a = action_of(robot);
-  std::vector<int> moved;
-  if (run.service_ok) {
-    if (a.kind == ActionKind::kPickup) do_pickup(robot, a, &moved);
-    if (a.kind == ActionKind::kDeposit) do_deposit(robot, a, &moved);
-    if (a.kind == ActionKind::kDeliver) do_deliver(robot, a, &moved);
-  }
-  log(robot, run.until, run.since, to_string(a.kind), std::move(moved), a.relay);
-  const double t = run.until;
-  if (a.kind == ActionKind::kDeposit) {
-    for (int w : waiting_) {
-      if (action_of(w).relay == a.relay) schedule_wait_release(w);
-    }
-  }
-  advance(robot, t);
-}
-
-void Executor::do_pickup(int robot, const Action& a, std::vector<int>* moved) {
-  const RobotRun& run = runs_[robot];
-  std::vector<int> left;
-  for (int k : a.packages) {
-    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
-    // The package must have been there when the pickup started, within one step (the
-    // simulator's time resolution: float rounding moves arrivals by microseconds, which must
-    // not turn a planned back-to-back hand-over into a miss), and still be there now.
-    if (!custody_.available_at(k, a.relay, run.since + config_.dt)) {
-      violation(robot, run.until, "absent-package",
-                "package " + std::to_string(k) + " is not available at " + place_name(a.relay) +
-                    " for the pickup started at t = " + format_number(run.since) + " s: it is " +
-                    custody_.describe(k),
-                {k}, a.relay);
-    } else if (custody_.load(robot) >= scenario_.capacity) {
-      left.push_back(k);
-    } else {
-      custody_.take(k, robot);
-      recorder_.note_load_change(run.until, robot, +1);
-      moved->push_back(k);
-    }
-  }
-  if (!left.empty()) {
-    violation(robot, run.until, "over-capacity",
-              "robot " + std::to_string(robot) + " is full (capacity " +
-                  std::to_string(scenario_.capacity) + "): package(s) " + format_ids(left) +
-                  " stay at " + place_name(a.relay),
-              left, a.relay);
-  }
-}
-
-void Executor::do_deposit(int robot, const Action& a, std::vector<int>* moved) {
-  const RobotRun& run = runs_[robot];
-  for (int k : a.packages) {
-    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
-    if (!custody_.carried_by(k, robot)) {
-      violation(robot, run.until, "not-carried",
-                "robot " + std::to_string(robot) + " deposits package " + std::to_string(k) +
-                    ", which it does not carry: it is " + custody_.describe(k),
-                {k}, a.relay);
-      continue;
-    }
-    custody_.put(k, a.relay, run.until);
-    recorder_.note_load_change(run.until, robot, -1);
-    moved->push_back(k);
-  }
-}
-
-void Executor::do_deliver(int robot, const Action& a, std::vector<int>* moved) {
-  const RobotRun& run = runs_[robot];
-  const Vec2 at = bodies_.position(robot);
-  for (int k : a.packages) {
-    if (!custody_.exists(k)) continue;  // an unknown package id, reported when the action began
-    if (custody_.state(k).holder == Holder::kDelivered) {
-      violation(robot, run.until, "delivered-twice",
-                "robot " + std::to_string(robot) + " delivers package " + std::to_string(k) +
-                    ", which has been delivered already",
-                {k});
-      continue;
-    }
-    if (!custody_.carried_by(k, robot)) {
-      violation(robot, run.until, "not-carried",
-                "robot " + std::to_string(robot) + " delivers package " + std::to_string(k) +
-                    ", which it does not carry: it is " + custody_.describe(k),
-                {k});
-      continue;
-    }
-    const Vec2 goal = scenario_.goals[k];
-    if (const double d = distance(at, goal); d > service_tolerance()) {
-      violation(robot, run.until, "wrong-goal",
-                "robot " + std::to_string(robot) + " delivers package " + std::to_string(k) + " " +
-                    format_number(d) + " m from its goal (" + format_number(goal.x) + ", " +
-                    format_number(goal.y) + "); it stays on the robot",
-                {k});
-      continue;
-    }
-    custody_.deliver(k);
-    recorder_.note_load_change(run.until, robot, -1);
-    moved->push_back(k);
-    ++delivered_;
-    makespan_ = std::max(makespan_, run.until);
-    check_deadline(robot, k, run.until);
-  }
-}
-
-void Executor::check_deadline(int robot, int package, double t) {
-  // One step is the simulator's time resolution: rounding of Box2D positions shifts landing
-  // times by microseconds, which must not make a plan that meets the deadline exactly late.
-  if (t <= scenario_.deadline + config_.dt) return;
-  ++late_;
-  violation(robot, t, "late",
-            "robot " + std::to_string(robot) + " delivers package " + std::to_string(package) +
-                " at t = " + format_number(t) + " s, " + format_number(t - scenario_.deadline) +
-                " s after the deadline of " + format_number(scenario_.deadline) + " s",
-            {package});
-}
-
 double Executor::travel_slack() const {
   // Where a travel ends is known to the arrival tolerance only; with solid robots a blocked
   // travel may end anywhere within the service radius.
@@ -364,13 +209,14 @@ void Executor::check_statements(int robot, const Action& a, double t) {
   const double stated = a.t_end - a.t_start;
   if (a.kind == ActionKind::kTravel) {
     const double d = distance(bodies_.position(robot), a.to);
-    const double need = std::max(0.0, d - travel_slack()) / scenario_.speed;
+    const double speed = scenario_.speed_of(robot);
+    const double need = std::max(0.0, d - travel_slack()) / speed;
     if (stated < need - tol) {
       violation(robot, t, "too-fast",
                 "the plan gives " + name + " " + format_number(stated) + " s for " +
                     format_number(d) + " m from where the robot is, which takes at least " +
-                    format_number(d / scenario_.speed) + " s at " +
-                    format_number(scenario_.speed) + " m/s; it travels at that speed");
+                    format_number(d / speed) + " s at " + format_number(speed) +
+                    " m/s; it travels at that speed");
     }
   } else if (a.kind != ActionKind::kWait && stated < scenario_.service_time - tol) {
     violation(robot, t, "short-service",
@@ -489,6 +335,21 @@ void Executor::report_time_limit(double t, double limit) {
   violation(-1, t, "time-limit",
             "simulated time passed the limit of " + format_number(limit) + " s with " +
                 std::to_string(unfinished) + " robot(s) unfinished");
+}
+
+void Executor::report_missed_ends(double t) {
+  for (int r = 0; r < scenario_.fleet_size(); ++r) {
+    const std::optional<Vec2> end = scenario_.end_of(r);
+    if (!end) continue;
+    const Vec2 at = bodies_.position(r);
+    // Where a travel ends is known to its slack only (a blocked solid robot: the service radius).
+    if (const double d = distance(at, *end); d > travel_slack() + config_.arrival_tolerance) {
+      violation(r, t, "missed-end",
+                "robot " + std::to_string(r) + " ends at (" + format_number(at.x) + ", " +
+                    format_number(at.y) + "), " + format_number(d) + " m from its end (" +
+                    format_number(end->x) + ", " + format_number(end->y) + ")");
+    }
+  }
 }
 
 void Executor::report_undelivered(double t) {

@@ -1,6 +1,6 @@
 #pragma once
-// Runs every robot's timeline as a state machine (docs/design.md §5): services, waits for relay
-// packages, custody and the checks that are enforced, never assumed. Travel itself is driven
+// Runs every robot's timeline as a state machine (docs/design.md §5): services (sim/services.cpp),
+// waits for relay packages, custody and the checks that are enforced, never assumed. Travel itself is driven
 // by the simulation loop (simulate.cpp); the executor only starts and ends it.
 
 #include <limits>
@@ -81,6 +81,8 @@ class Executor {
   void report_deadlock(double t);
   void report_time_limit(double t, double limit);
   void report_undelivered(double t);
+  /// A "missed-end" for every robot with an end (Scenario::end_of) that is not there now.
+  void report_missed_ends(double t);
   /// Logs a violation event `name` (counted in violations() and violation_kinds()) at time t
   /// (s); with a robot, the event has its position and current action.
   void violation(int robot, double t, const std::string& name, const std::string& message,
@@ -128,6 +130,11 @@ class Executor {
 
   /// Where a pickup or deposit must happen, or nullopt for an unknown relay id.
   std::optional<Vec2> place_of(int relay) const;
+  /// "relay 2", or for -1 "the depot" (without origins) or "its origin", for messages.
+  std::string place_name(int relay) const;
+  /// Per relay of the plan: it lies on none of the scenario's transfer points (all false
+  /// when the scenario has none).
+  std::vector<bool> find_off_transfer_relays() const;
   double service_tolerance() const;
   void log(int robot, double t, double t_start, const std::string& kind, std::vector<int> packages,
            int relay);
@@ -143,6 +150,7 @@ class Executor {
   Custody custody_;
   std::vector<const Timeline*> timelines_;  // by robot, nullptr = no actions
   std::vector<RobotRun> runs_;
+  std::vector<bool> off_transfer_;  // per relay, see find_off_transfer_relays
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> queue_;
   std::vector<int> travelers_;
   bool track_departures_ = false;

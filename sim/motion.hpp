@@ -1,6 +1,6 @@
 #pragma once
 // Travel control for one physics step (docs/design.md §5): velocity towards the waypoint at most at
-// the scenario's speed, optional acceleration limit, and simple local avoidance for runs with
+// the robot's speed, optional acceleration limit, and simple local avoidance for runs with
 // robot-robot collisions on.
 
 #include <vector>

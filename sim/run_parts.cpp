@@ -31,6 +31,7 @@ double time_limit(const Plan& plan, const SimConfig& config) {
 SimLog finish_log(const Scenario& scenario, const Plan& plan, const SimConfig& config,
                   Executor& executor, Recorder& recorder, const LimitWatch& watch,
                   const RunEnd& end) {
+  executor.report_missed_ends(end.t);
   executor.report_undelivered(end.t);
   recorder.emit({end.t, end.positions, end.t, end.positions, &executor.custody().loads()}, true);
   recorder.flush_all();

@@ -67,7 +67,7 @@ class Run {
   Recorder recorder_;
   Executor executor_;
   LimitWatch watch_;
-  TravelLimits limits_;
+  TravelLimits limits_;             // the speed is each robot's own, set per command
   bool exact_control_;             // track the ideal leg (no acceleration limit, no contacts)
   std::vector<Vec2> pos_before_;   // m, every robot at the start of the last interval
   std::vector<Vec2> pos_after_;    // m, every robot now (Box2D)
@@ -159,11 +159,14 @@ void Run::command(int robot, double t0, TravelStep* plan) {
   RobotRun& run = executor_.run(robot);
   const Vec2 to = run.target;
   const Vec2 p = pos_after_[robot];
+  // Each robot at its own speed (Scenario::speed_of).
+  TravelLimits limits = limits_;
+  limits.speed = scenario_.speed_of(robot);
   if (exact_control_) {
-    *plan = track_leg({run.leg_start, to, run.since}, p, t0, config_.dt, limits_.speed);
+    *plan = track_leg({run.leg_start, to, run.since}, p, t0, config_.dt, limits.speed);
   } else {
     *plan =
-        plan_travel_step(p, to, run.velocity, t0, std::max(run.since, t0), config_.dt, limits_);
+        plan_travel_step(p, to, run.velocity, t0, std::max(run.since, t0), config_.dt, limits);
   }
   Vec2 v = plan->velocity;
   if (config_.collisions) {

@@ -8,8 +8,9 @@
 
 namespace relayfleet::sim {
 
-/// Executes every robot's timeline of `plan` on `scenario` (docs/design.md §5). Capacity,
-/// presence of packages, custody, goals and service places are enforced, and so are the
+/// Executes every robot's timeline of `plan` on `scenario` (docs/design.md §5). Capacity by size,
+/// presence of packages, custody, origins, goals, service places, transfer points and robot ends
+/// are enforced, and so are the
 /// operating limits (§9: a robot whose odometer reaches its range stops and abandons the rest of
 /// its timeline; leaving its zone and delivering late are reported): each breach is a
 /// "violation" event and the run continues where it can; a deadlock or the time limit
@@ -17,7 +18,7 @@ namespace relayfleet::sim {
 ///
 /// How time advances (docs/simulator.md "Stepping"): with robot-robot contacts off, no
 /// acceleration limit and every travel clear of the walls, robots move along straight legs at
-/// the scenario's speed and time goes straight from one event (arrival, service end, hand-over,
+/// their own speeds and time goes straight from one event (arrival, service end, hand-over,
 /// empty battery, zone crossing, pose sample) to the next (steps_by_events); otherwise, or with
 /// config.fixed_steps, Box2D is stepped every config.dt seconds while anyone travels, and time
 /// jumps to the next event while no one does.
