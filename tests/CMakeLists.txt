@@ -55,6 +55,7 @@ add_executable(relayfleet_tests
   sim/test_stand_off.cpp
   sim/test_solid_zones.cpp
   sim/test_tampering.cpp
+  sim/test_general_form.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_batch_faults.cpp
@@ -77,6 +78,8 @@ add_executable(relayfleet_tests
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp
+  support/tampering_general.cpp
+  support/general_case.cpp
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)

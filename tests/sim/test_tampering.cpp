@@ -15,6 +15,7 @@
 #include "planner/world/world.hpp"
 #include "sim/check.hpp"
 #include "sim/simulate.hpp"
+#include "tests/support/general_case.hpp"
 #include "tests/support/limit_cases.hpp"
 #include "tests/support/scenarios.hpp"
 #include "tests/support/tampering.hpp"
@@ -56,8 +57,9 @@ Scenario limit_scenario(const std::string& world_name) {
 }
 
 /// Every method's plan on a small world (vcst-geo, vcst-rcp and gmm-lloyd hand packages over
-/// at relays there; relay plans them direct), and plans of three methods for the zoned, ranged
-/// and deadline worlds (relay hands over at the zones' borders).
+/// at relays there; relay plans them direct), plans of three methods for the zoned, ranged
+/// and deadline worlds (relay hands over at the zones' borders) and a hand plan of a scenario of
+/// the general form.
 std::vector<Base> make_bases() {
   std::vector<Base> out;
   for (const Scenario& s : testing::sampled_scenarios(1, 1)) {
@@ -81,6 +83,10 @@ std::vector<Base> make_bases() {
       out.push_back({m + " on " + l.world, m, s, plan_with(m, s), l.needs});
     }
   }
+  // The general form: no method plans it yet, so a plan made by hand.
+  const Scenario general = testing::general_scenario();
+  out.push_back({"hand plan on general-case", "hand", general, testing::general_plan(general),
+                 TamperNeeds::kGeneral});
   return out;
 }
 
@@ -234,9 +240,10 @@ TEST_CASE("tampering: every corruption is caught by the validator, the simulator
       std::set<std::string> validator_kinds;  // every kind reported, for the summary line
       std::set<std::string> sim_kinds;
       for (const Base& b : bases()) {
-        // Limit corruptions go to the plans of their world, the others to every plan.
-        const bool fits =
-            t.needs == TamperNeeds::kAny || t.needs == TamperNeeds::kRelays || b.offers == t.needs;
+        // Limit and general-form corruptions go to the plans of their scenarios, the others to
+        // every plan of today's special case.
+        const bool special = t.needs == TamperNeeds::kAny || t.needs == TamperNeeds::kRelays;
+        const bool fits = special ? b.offers != TamperNeeds::kGeneral : b.offers == t.needs;
         if (!fits) continue;
         const std::optional<Plan> tampered = t.apply(b.scenario, b.plan);
         if (!tampered) continue;  // the plan lacks what the corruption changes

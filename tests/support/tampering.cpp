@@ -474,13 +474,16 @@ const char* to_string(TamperNeeds needs) {
       return "ranges";
     case TamperNeeds::kDeadline:
       return "deadline";
+    case TamperNeeds::kGeneral:
+      return "general";
   }
   return "";
 }
 
 const std::vector<Tampering>& tamperings() {
   using N = TamperNeeds;
-  static const std::vector<Tampering> all = {
+  static const std::vector<Tampering> all = [] {
+    std::vector<Tampering> special = {
       {"teleport", "a pickup where the robot never travelled to (the travel before it dropped)",
        N::kAny, "off-position", "off-location", teleport},
       {"speeding", "the last leg stated at 10x the speed, what follows moved earlier", N::kAny,
@@ -521,7 +524,10 @@ const std::vector<Tampering>& tamperings() {
        "package-id", unknown_package},
       {"unknown-relay", "a relay deposit naming a relay id past the plan's relays", N::kRelays,
        "relay-id", "relay-id", unknown_relay},
-  };
+    };
+    for (Tampering& t : general_form_tamperings()) special.push_back(std::move(t));
+    return special;
+  }();
   return all;
 }
 

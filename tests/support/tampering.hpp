@@ -13,7 +13,9 @@
 namespace relayfleet::testing {
 
 /// What a corruption needs in the plan or scenario it is applied to.
-enum class TamperNeeds { kAny, kRelays, kZones, kRanges, kDeadline };
+/// kGeneral: a scenario of the general form (origins, sizes, robot speeds, ends, transfer
+/// points); each such corruption applies only where the scenario uses what it lies about.
+enum class TamperNeeds { kAny, kRelays, kZones, kRanges, kDeadline, kGeneral };
 
 /// One kind of corruption of a valid plan.
 struct Tampering {
@@ -31,7 +33,11 @@ struct Tampering {
 /// Every corruption, in the order of docs/simulator.md.
 const std::vector<Tampering>& tamperings();
 
-/// "any", "relays", "zones", "ranges", "deadline".
+/// The corruptions about the general form (tests/support/tampering_general.cpp), the last of
+/// tamperings().
+std::vector<Tampering> general_form_tamperings();
+
+/// "any", "relays", "zones", "ranges", "deadline", "general".
 const char* to_string(TamperNeeds needs);
 
 }  // namespace relayfleet::testing
