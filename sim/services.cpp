@@ -60,9 +60,9 @@ void Executor::start_service(int robot, double t) {
   bodies_.set_resting(robot, true);
   // A delivery's place is each package's own goal, a pickup's with origins each package's own
   // origin: checked per package when it ends.
-  const bool per_package = a.kind == ActionKind::kDeliver ||
-                           (a.kind == ActionKind::kPickup && a.relay < 0 &&
-                            !scenario_.origins.empty());
+  const bool per_package =
+      a.kind == ActionKind::kDeliver ||
+      (a.kind == ActionKind::kPickup && a.relay < 0 && !scenario_.origins.empty());
   if (!per_package) {
     const Vec2 at = bodies_.position(robot);
     const std::optional<Vec2> place = place_of(a.relay);

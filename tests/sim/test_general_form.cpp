@@ -151,8 +151,9 @@ TEST_CASE("general form: the simulator holds sizes against each robot's own capa
   CHECK(log.summary.delivered == 1);
   bool named = false;
   for (const auto& e : log.events) {
-    named = named || e.message == "robot 0 carries 0 of its capacity 1: package(s) 0 (size 2) "
-                                  "stay at its origin";
+    named = named || e.message ==
+                         "robot 0 carries 0 of its capacity 1: package(s) 0 (size 2) "
+                         "stay at its origin";
   }
   CHECK(named);
   CHECK_FALSE(sim::check_run(plan, log.summary).passed);

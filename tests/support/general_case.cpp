@@ -29,19 +29,18 @@ Plan general_plan(const Scenario& s) {
   using K = ActionKind;
   std::vector<Timeline> skeleton(3);
   for (int m = 0; m < 3; ++m) skeleton[m].robot = m;
-  skeleton[0].actions = {
-      make_action(K::kTravel, {5, 5}),   make_action(K::kPickup, {5, 5}, {0}),
-      make_action(K::kTravel, {15, 5}),  make_action(K::kDeliver, {15, 5}, {0}),
-      make_action(K::kTravel, {5, 5}),   make_action(K::kPickup, {5, 5}, {1}),
-      make_action(K::kTravel, {15, 5}),  make_action(K::kDeliver, {15, 5}, {1}),
-      make_action(K::kTravel, {2, 18})};
-  skeleton[1].actions = {
-      make_action(K::kTravel, {10, 10}), make_action(K::kPickup, {10, 10}, {2}, 0),
-      make_action(K::kTravel, {5, 15}), make_action(K::kDeliver, {5, 15}, {2})};
-  skeleton[2].actions = {
-      make_action(K::kTravel, {10, 15}), make_action(K::kPickup, {10, 15}, {2}),
-      make_action(K::kTravel, {10, 10}), make_action(K::kDeposit, {10, 10}, {2}, 0),
-      make_action(K::kTravel, {18, 18})};
+  skeleton[0].actions = {make_action(K::kTravel, {5, 5}),  make_action(K::kPickup, {5, 5}, {0}),
+                         make_action(K::kTravel, {15, 5}), make_action(K::kDeliver, {15, 5}, {0}),
+                         make_action(K::kTravel, {5, 5}),  make_action(K::kPickup, {5, 5}, {1}),
+                         make_action(K::kTravel, {15, 5}), make_action(K::kDeliver, {15, 5}, {1}),
+                         make_action(K::kTravel, {2, 18})};
+  skeleton[1].actions = {make_action(K::kTravel, {10, 10}),
+                         make_action(K::kPickup, {10, 10}, {2}, 0),
+                         make_action(K::kTravel, {5, 15}), make_action(K::kDeliver, {5, 15}, {2})};
+  skeleton[2].actions = {make_action(K::kTravel, {10, 15}), make_action(K::kPickup, {10, 15}, {2}),
+                         make_action(K::kTravel, {10, 10}),
+                         make_action(K::kDeposit, {10, 10}, {2}, 0),
+                         make_action(K::kTravel, {18, 18})};
   Plan p;
   p.method = "hand";
   p.relays = {{10, 10}};

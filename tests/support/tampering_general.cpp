@@ -166,8 +166,10 @@ std::vector<Tampering> general_form_tamperings() {
   return {
       {"wrong-origin", "a pickup (and the travel to it) halfway to the package's origin",
        N::kGeneral, "wrong-origin", "wrong-origin", wrong_origin},
-      {"overweight", "two origin pickups at one point merged: within capacity by count, over it "
-       "by size", N::kGeneral, "over-capacity", "over-capacity", overweight},
+      {"overweight",
+       "two origin pickups at one point merged: within capacity by count, over it "
+       "by size",
+       N::kGeneral, "over-capacity", "over-capacity", overweight},
       {"missed-end", "the drive to the robot's end left out", N::kGeneral, "missed-end",
        "missed-end", missed_end},
       {"off-transfer-point", "a handoff moved 3 m off the fixed transfer points", N::kGeneral,
