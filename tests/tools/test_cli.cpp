@@ -543,7 +543,8 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(fs::exists(at("r.mp4")));
 }
 
-TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, naming its use",
+TEST_CASE("bound, render and run refuse a scenario with origins, naming its use; validate and "
+          "sim check it",
           "[e2e][cli][general]") {
   const std::string twin = R"({
   "format": "relayfleet-scenario", "version": 3,
@@ -575,8 +576,11 @@ TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, 
   const std::string plan =
       write_temp("any-plan.json", without_lines(read_file(made), "scenario_hash"));
   CHECK(run_relayfleet("validate " + special + " " + plan).exit_code == 0);
-  refused(run_relayfleet("validate " + scenario + " " + plan), "validate",
-          "the validator's checks assume");
+  // Checked as the general form: the depot pickup of package 3 is away from its origin.
+  const Result wrong = run_relayfleet("validate " + scenario + " " + plan);
+  CHECK(wrong.exit_code == 3);
+  CHECK_THAT(wrong.out, Contains("wrong-origin"));
+  CHECK_THAT(wrong.out, Contains("its origin is (12, 40)"));
 
   // The plan of the scenario itself has no action: validate still accepts it.
   const std::string unsupported = relayfleet::testing::temp_path("origins-unsupported.json");
@@ -586,11 +590,13 @@ TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, 
   CHECK_THAT(v.out,
              Contains("4 of 4 packages unserved, as the plan declares (status unsupported)"));
 
+  // The simulator runs it: nothing moves, every package stays at its origin as declared.
   const std::string log = relayfleet::testing::temp_path("origins-log.jsonl");
   fs::remove(log);
-  refused(run_relayfleet("sim " + scenario + " " + unsupported + " -o " + log), "sim",
-          "the simulator's robots assume");
-  CHECK_FALSE(fs::exists(log));
+  const Result simulated = run_relayfleet("sim " + scenario + " " + unsupported + " -o " + log);
+  INFO(simulated.err);
+  CHECK(simulated.exit_code == 0);
+  CHECK(fs::exists(log));
   const std::string mp4 = relayfleet::testing::temp_path("origins.mp4");
   refused(run_relayfleet("render " + scenario + " " + unsupported + " " + log + " -o " + mp4),
           "render", "the replays assume");

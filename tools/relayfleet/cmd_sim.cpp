@@ -79,7 +79,6 @@ struct SimArgs {
 
 int sim_command(const SimArgs& a) {
   const Scenario s = load_scenario_arg(a.scenario);
-  require_special_case("sim", "the simulator's robots", a.scenario, s);
   const Plan plan = io::load_plan_file(a.plan);
   require_plan_for_arg(a.scenario, s, plan, a.plan);
   if (static_cast<int>(plan.timelines.size()) != s.fleet_size()) {

@@ -23,11 +23,8 @@ int validate_command(const ValidateArgs& a) {
   const Scenario s = load_scenario_arg(a.scenario);
   const Plan plan = io::load_plan_file(a.plan);
   require_plan_for_arg(a.scenario, s, plan, a.plan);
-  // A plan with no action (status unsupported) needs no model of driving to be checked: it
-  // serves nothing and must declare every package unserved.
   std::size_t actions = 0;
   for (const auto& t : plan.timelines) actions += t.actions.size();
-  if (actions > 0) require_special_case("validate", "the validator's checks", a.scenario, s);
   const auto violations = check::validate_plan(s, plan);
   if (violations.empty()) {
     std::cout << a.plan << ": valid (" << plan.method << ", " << plan.timelines.size()
