@@ -23,6 +23,7 @@ add_executable(relayfleet_tests
   planner/check/test_validator.cpp
   planner/methods/test_budget.cpp
   planner/methods/test_unsupported.cpp
+  planner/methods/test_coincident_goals.cpp
   planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp

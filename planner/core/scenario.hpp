@@ -112,13 +112,14 @@ struct ScenarioProblem {
 };
 
 /// Every inconsistency of a scenario: capacity < 1, speed <= 0, negative service time,
-/// a workspace that is not a convex polygon, no robots, a point outside the workspace,
-/// repeated goals; a range list of the wrong length or a range or deadline <= 0; zones that are
+/// a workspace that is not a convex polygon, no robots, a point outside the workspace; a range
+/// list of the wrong length or a range or deadline <= 0; zones that are
 /// not convex, overlap, leave the depot or a goal uncovered, or do not hold their robots'
 /// starts (docs/design.md §9). Of the general form: a per-package or per-robot list of the wrong
 /// length, a size or robot capacity < 1, a package bigger than every robot's capacity, a robot
 /// speed <= 0, an origin, end or transfer point outside the workspace, no depot while some
-/// package has no origin. Empty when the scenario is usable.
+/// package has no origin. Empty when the scenario is usable. Coincident points are legal (two
+/// goals at one point, an origin on a goal): packages are told apart by their ids.
 std::vector<ScenarioProblem> find_scenario_problems(const Scenario& scenario);
 
 /// Why `workspace` cannot be one ("expected a convex polygon: it turns the other way at vertex 3

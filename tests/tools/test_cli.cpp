@@ -543,8 +543,8 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(fs::exists(at("r.mp4")));
 }
 
-TEST_CASE("bound, render and run refuse a scenario with origins, naming its use; validate and "
-          "sim check it",
+TEST_CASE("bound, render and run refuse a scenario with origins, naming its use (validate and "
+          "sim check it)",
           "[e2e][cli][general]") {
   const std::string twin = R"({
   "format": "relayfleet-scenario", "version": 3,

@@ -46,8 +46,8 @@ TEST_CASE("each kind of unusable scenario is named by its key", "[scenario]") {
   s.goals[1] = {11, 2};
   CHECK(has_problem(s, "goals[1]"));
   s = good;
-  s.goals[1] = s.goals[0];
-  CHECK(has_problem(s, "goals[1]"));
+  s.goals[1] = s.goals[0];  // coincident goals are legal: packages are told apart by id
+  CHECK(find_scenario_problems(s).empty());
   s = good;
   s.robots[0] = {NAN, 0};
   CHECK(has_problem(s, "robots[0]"));

@@ -62,7 +62,7 @@ std::string with_line(const std::string& prefix, const std::string& line) {
 
 // Loads `yaml`, expects an InputError, and checks its location and message.
 // The world's own rules fail in load_world, the sampled scenario's (points inside the workspace,
-// distinct goals, zones) in sample_world: either way at the world key's line and column.
+// zones) in sample_world: either way at the world key's line and column.
 void require_error(const std::string& yaml, int line, int column, const std::string& key,
                    const std::string& text) {
   INFO(yaml);
@@ -244,10 +244,11 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
                             "[[-1, 1]]}"),
                   5, 62, "goals.centres[0]", "outside the workspace");
   }
-  SECTION("repeated explicit goals") {
+  SECTION("an explicit goal outside the workspace") {
+    // Repeated goals are legal (two deliveries at one point); a goal off the floor is not.
     require_error(
-        with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 1]]}"), 5,
-        58, "goals.positions[2]", "point (1, 1) repeats goal 0");
+        with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 101]]}"),
+        5, 58, "goals.positions[2]", "point (1, 101) lies outside the workspace");
   }
   SECTION("explicit list and count disagree") {
     require_error(

@@ -355,7 +355,9 @@ TEST_CASE("sampler: unusable worlds throw InputError naming the world key", "[wo
   REQUIRE(key_of(w) == "goals.clusters");
   w = good;
   w.goals.placement = Placement::kExplicit;
-  w.goals.positions = {{1, 1}, {2, 2}, {1, 1}};
+  w.goals.positions = {{1, 1}, {2, 2}, {1, 1}};  // repeated goals are legal
+  REQUIRE(key_of(w) == "(no error)");
+  w.goals.positions = {{1, 1}, {2, 2}, {1, 500}};
   REQUIRE(key_of(w) == "goals.positions[2]");
   w = good;
   w.robots.placement = Placement::kExplicit;
