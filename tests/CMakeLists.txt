@@ -24,6 +24,7 @@ add_executable(relayfleet_tests
   planner/check/test_validator.cpp
   planner/methods/test_budget.cpp
   planner/methods/test_unsupported.cpp
+  planner/methods/test_coincident_goals.cpp
   planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp
@@ -59,6 +60,7 @@ add_executable(relayfleet_tests
   sim/test_stand_off.cpp
   sim/test_solid_zones.cpp
   sim/test_tampering.cpp
+  sim/test_general_form.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_batch_general.cpp
@@ -82,6 +84,8 @@ add_executable(relayfleet_tests
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp
+  support/tampering_general.cpp
+  support/general_case.cpp
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)

@@ -226,10 +226,11 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
                                   "[[-1, 1]]}"),
                         5, 62, "goals.centres[0]", "outside the workspace");
   }
-  SECTION("repeated explicit goals") {
+  SECTION("an explicit goal outside the workspace") {
+    // Repeated goals are legal (two deliveries at one point); a goal off the floor is not.
     require_world_error(
-        with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 1]]}"), 5,
-        58, "goals.positions[2]", "point (1, 1) repeats goal 0");
+        with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 101]]}"),
+        5, 58, "goals.positions[2]", "point (1, 101) lies outside the workspace");
   }
   SECTION("explicit list and count disagree") {
     require_world_error(
