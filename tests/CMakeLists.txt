@@ -20,6 +20,7 @@ add_executable(relayfleet_tests
   planner/baselines/test_hungarian.cpp
   planner/baselines/test_cvrp_method.cpp
   planner/baselines/test_unserved.cpp
+  planner/baselines/test_general_baselines.cpp
   planner/check/test_validator.cpp
   planner/methods/test_budget.cpp
   planner/methods/test_unsupported.cpp
@@ -74,6 +75,7 @@ add_executable(relayfleet_tests
   support/process.cpp
   support/cvrp_problems.cpp
   support/doc_commands.cpp
+  support/general_checks.cpp
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp

@@ -27,16 +27,18 @@ double excess(double used, double limit) {
 // which is *kind; kMethod when it lacks nothing).
 std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool ret,
                              ReasonKind* kind) {
-  const double haul = distance(s.depot, s.goals[k]);
+  const Vec2 origin = s.origin_of(k);
+  const double haul = distance(origin, s.goals[k]);
   int best = -1;
   double best_score = kUnlimited, best_used = 0.0, best_extra = 0.0, best_time = 0.0;
   for (int m = 0; m < s.fleet_size(); ++m) {
     if (!limits::may_serve(s, m, k)) continue;
     const Vec2 end = end_position(s, plan, m);
     const double used = plan.predicted.robot_distance[m];
-    const double extra = distance(end, s.depot) + haul + (ret ? haul : 0.0);
-    const double t = plan.predicted.robot_finish[m] + (distance(end, s.depot) + haul) / s.speed +
-                     2.0 * s.service_time;
+    // One more trip from where it stops (its end, when it has one, and back there).
+    const double extra = distance(end, origin) + haul + limits::final_drive(s, m, s.goals[k], ret);
+    const double t = plan.predicted.robot_finish[m] +
+                     (distance(end, origin) + haul) / s.speed_of(m) + 2.0 * s.service_time;
     const double score = std::max(excess(used + extra, s.range_of(m)), excess(t, s.deadline));
     if (best < 0 || score < best_score) {
       best = m, best_score = score, best_used = used, best_extra = extra, best_time = t;
@@ -44,7 +46,11 @@ std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool re
   }
   const std::string head = "goal " + std::to_string(k) + " is left undelivered";
   *kind = ReasonKind::kZone;
-  if (best < 0) return head + ": no robot may serve it from the depot";
+  if (best < 0) {
+    const bool depot = s.has_depot && origin == s.depot;
+    return head + (depot ? ": no robot may serve it from the depot"
+                         : ": no robot may serve it from its origin");
+  }
   const std::string who = "robot " + std::to_string(best);
   std::vector<std::string> lacks;
   const bool out_of_range = excess(best_used + best_extra, s.range_of(best)) > 0.0;

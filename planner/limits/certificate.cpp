@@ -16,16 +16,42 @@ double LimitCertificate::handoff_share() const {
 
 double RangeBudget::share() const { return needed > 0.0 ? carriable / needed : 1.0; }
 
+namespace {
+
+// True when every package waits at the depot: the radial argument from the depot applies.
+bool all_at_depot(const Scenario& s) {
+  if (!s.has_depot) return false;
+  for (int k = 0; k < s.packages(); ++k) {
+    if (!(s.origin_of(k) == s.depot)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
   RangeBudget b;
+  if (!all_at_depot(s)) {
+    // Package k must move |o_k - g_k| while on board; a robot carries at most its capacity in
+    // size units over at most its range, handoffs or not.
+    for (int k = 0; k < s.packages(); ++k) {
+      b.needed += s.size_of(k) * distance(s.origin_of(k), s.goals[k]);
+    }
+    for (int m : robots) {
+      assert(s.range_of(m) < kUnlimited);
+      b.carriable += s.capacity_of(m) * s.range_of(m);
+    }
+    return b;
+  }
   double reach = 0.0;  // R, m
-  for (const Vec2& g : s.goals) {
-    b.needed += distance(g, s.depot);
-    reach = std::max(reach, distance(g, s.depot));
+  for (int k = 0; k < s.packages(); ++k) {
+    const double d = distance(s.goals[k], s.depot);
+    b.needed += s.size_of(k) * d;
+    reach = std::max(reach, d);
   }
   for (int m : robots) {
     assert(s.range_of(m) < kUnlimited);
-    b.carriable += 0.5 * s.capacity *
+    b.carriable += 0.5 * s.capacity_of(m) *
                    (s.range_of(m) + reach - std::min(distance(s.robots[m], s.depot), reach));
   }
   return b;

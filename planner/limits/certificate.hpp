@@ -13,9 +13,12 @@ namespace relayfleet::limits {
 inline constexpr int kListedReasons = 5;  // direct-reach reasons kept in a certificate
 
 /// What a set of robots can carry within their ranges (docs/bounds.md, "Under operating limits").
+/// With every package at the depot, the radial argument; with origins, a weaker one (below).
 struct RangeBudget {
-  double needed = 0.0;     // m, sum_k |S - g_k|: how far the packages must move away from S
-  double carriable = 0.0;  // m, C sum_m (B_m + R - min(|p_m - S|, R)) / 2 over the robots
+  double needed = 0.0;     // m, sum_k w_k |S - g_k| (w_k: size): how far the packages must move
+                           // away from S; with origins sum_k w_k |o_k - g_k|
+  double carriable = 0.0;  // m, sum_m C_m (B_m + R - min(|p_m - S|, R)) / 2 over the robots;
+                           // with origins sum_m C_m B_m
   /// carriable / needed (1 without packages): below 1, these robots cannot deliver every
   /// package by any plan, with or without handoffs.
   double share() const;
@@ -33,8 +36,12 @@ struct LimitCertificate {
 };
 
 /// The range budget of `robots` (indices into the scenario's robots; every robot's range must
-/// be finite): R = max_k |S - g_k|, and robot m can raise the packages' capped distance from S by
-/// at most C (B_m + R - min(|p_m - S|, R)) / 2, the radial bound's argument read backwards.
+/// be finite): R = max_k |S - g_k|, and robot m can raise the packages' capped distance from S
+/// (weighted by size) by at most C_m (B_m + R - min(|p_m - S|, R)) / 2, the radial bound's
+/// argument read backwards. When some package has an origin away from the depot (or there is no
+/// depot), the distance between origin and goal, weighted by size, shrinks by at most C_m per
+/// metre robot m drives, loaded or not: the budget is C_m B_m. Either way valid with handoffs and
+/// robot ends (an end only adds driving).
 RangeBudget range_budget(const Scenario& scenario, const std::vector<int>& robots);
 
 /// Runs direct_reach and zone_infeasibility on `scenario`, keeping at most `listed_reasons`

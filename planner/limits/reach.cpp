@@ -3,27 +3,42 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "planner/core/point_text.hpp"
 #include "planner/geometry/vec2.hpp"
 #include "planner/limits/zones.hpp"
 
 namespace relayfleet::limits {
 namespace {
 
-// Robot m carrying package k alone: from its start to the depot, pickup, to the goal, delivery.
+// True when some robot's zone holds package k's origin and goal (whatever its capacity).
+bool some_zone_holds(const Scenario& s, int k) {
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    if (robot_may_be_at(s, m, s.origin_of(k)) && robot_may_be_at(s, m, s.goals[k])) return true;
+  }
+  return false;
+}
+
+// Robot m carrying package k alone: from its start to the package's origin, pickup, to the
+// goal, delivery, then to its end when it has one.
 struct DirectTrip {
-  double one_way = 0.0;    // m, |p_m - S| + |S - g_k|
+  double one_way = 0.0;    // m, |p_m - o_k| + |o_k - g_k| + |g_k - e_m| (the last with an end)
   double back = 0.0;       // m, the drive back |g_k - S| when the robot must return, else 0
-  double delivered = 0.0;  // s, the end of the delivery
+  double delivered = 0.0;  // s, the end of the delivery at the robot's own speed
 };
 
 DirectTrip direct_trip(const Scenario& s, int robot, int package, bool ret) {
-  const double haul = distance(s.depot, s.goals[package]);
+  const Vec2 origin = s.origin_of(package);
+  const Vec2 goal = s.goals[package];
   DirectTrip t;
-  t.one_way = distance(s.robots[robot], s.depot) + haul;
-  t.back = ret ? haul : 0.0;
-  t.delivered = t.one_way / s.speed + 2.0 * s.service_time;
+  const double to_goal = distance(s.robots[robot], origin) + distance(origin, goal);
+  t.one_way = to_goal + final_drive(s, robot, goal, false);
+  t.back = final_drive(s, robot, goal, ret) - final_drive(s, robot, goal, false);
+  t.delivered = to_goal / s.speed_of(robot) + 2.0 * s.service_time;
   return t;
 }
+
+// True when package k waits at the depot (today's special case), so reasons say "the depot".
+bool at_depot(const Scenario& s, int k) { return s.has_depot && s.origin_of(k) == s.depot; }
 
 // Why no robot can deliver package k alone, from what the search found: the handoff reasons
 // (no zone, no range one way), then the drive back, then the deadline (the earliest delivery of
@@ -31,21 +46,32 @@ DirectTrip direct_trip(const Scenario& s, int robot, int package, bool ret) {
 std::string lone_trip_reason(const Scenario& s, int k, const PackageReach& r, bool one_way,
                              int fastest, double earliest, ReasonKind* kind) {
   const std::string goal = "goal " + std::to_string(k);
+  const bool depot = at_depot(s, k);
   *kind = ReasonKind::kZone;
   if (r.best_robot < 0) {
-    return goal + " lies in no zone that also holds the depot: it needs a handoff between zones";
+    if (some_zone_holds(s, k)) {
+      return "package " + std::to_string(k) + " (size " + std::to_string(s.size_of(k)) +
+             ") is larger than the capacity of every robot whose zone holds its origin and goal";
+    }
+    return goal + " lies in no zone that also holds " +
+           (depot ? std::string("the depot") : "its origin " + point_text(s.origin_of(k))) +
+           ": it needs a handoff between zones";
   }
   *kind = ReasonKind::kRange;
-  const double haul = distance(s.depot, s.goals[k]);
-  const std::string head = goal + " is " + metres_text(haul) + " from the depot";
+  const double haul = distance(s.origin_of(k), s.goals[k]);
+  const std::string head = goal + " is " + metres_text(haul) + " from " +
+                           (depot ? std::string("the depot") : "its origin " + point_text(s.origin_of(k)));
   const std::string best =
       "; robot " + std::to_string(r.best_robot) + ", the best placed, would need at least ";
   if (!one_way) {
+    const bool end = s.end_of(r.best_robot).has_value();
     return head + best + metres_text(r.needed) + " of its " + metres_text(r.available) +
-           " range to deliver it without a handoff";
+           (end ? " range to deliver it and reach its end without a handoff"
+                : " range to deliver it without a handoff");
   }
   if (fastest < 0) {
-    return head + best + metres_text(r.needed + haul) + " of its " + metres_text(r.available) +
+    const double back = distance(s.goals[k], s.depot);
+    return head + best + metres_text(r.needed + back) + " of its " + metres_text(r.available) +
            " range to deliver it and drive back to the depot";
   }
   *kind = ReasonKind::kDeadline;
@@ -73,7 +99,14 @@ bool within_limit(double used, double limit) {
 }
 
 bool may_serve(const Scenario& s, int robot, int package) {
-  return robot_may_be_at(s, robot, s.depot) && robot_may_be_at(s, robot, s.goals[package]);
+  return s.size_of(package) <= s.capacity_of(robot) &&
+         robot_may_be_at(s, robot, s.origin_of(package)) &&
+         robot_may_be_at(s, robot, s.goals[package]);
+}
+
+double final_drive(const Scenario& s, int robot, Vec2 from, bool return_to_depot) {
+  if (const auto end = s.end_of(robot)) return distance(from, *end);
+  return return_to_depot && s.has_depot ? distance(from, s.depot) : 0.0;
 }
 
 bool can_deliver_alone(const Scenario& s, int robot, int package, bool ret) {

@@ -25,7 +25,16 @@ ParamSpec make_time_limit_param() {
 }
 
 ParamSpec return_param() {
-  return bool_param("return", false, "after its last delivery each robot drives back to the depot");
+  return bool_param("return", false,
+                    "after its last delivery each robot without an end drives back to the depot");
+}
+
+// Every feature of the general form: the direct baselines plan them all (no handoffs, so transfer
+// points change nothing).
+std::vector<Feature> all_features() {
+  return {Feature::kOrigins,   Feature::kNoDepot,       Feature::kSizes,
+          Feature::kEnds,      Feature::kRobotCapacity, Feature::kRobotSpeed,
+          Feature::kTransferPoints};
 }
 
 baselines::HungarianParams hungarian_params(const ParamValues& v) {
@@ -145,13 +154,13 @@ std::vector<MethodInfo> make_methods() {
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
-               }, "docs/baselines.md", {}});
+               }, "docs/baselines.md", all_features()});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
-               }, "docs/baselines.md", {}});
+               }, "docs/baselines.md", all_features()});
   m.push_back(cvrp_method());
   m.push_back(vcst_method("vcst-geo", "Voronoi relays at the geometric min-max point, Steiner trunk",
                           vcst::Variant::kGeo));

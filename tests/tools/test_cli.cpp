@@ -580,7 +580,7 @@ TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, 
 
   // The plan of the scenario itself has no action: validate still accepts it.
   const std::string unsupported = relayfleet::testing::temp_path("origins-unsupported.json");
-  REQUIRE(run_relayfleet("plan " + scenario + " -m hungarian -o " + unsupported).exit_code == 3);
+  REQUIRE(run_relayfleet("plan " + scenario + " -m vcst-rcp -o " + unsupported).exit_code == 3);
   const Result v = run_relayfleet("validate " + scenario + " " + unsupported);
   CHECK(v.exit_code == 0);
   CHECK_THAT(v.out,

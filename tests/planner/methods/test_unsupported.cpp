@@ -59,6 +59,12 @@ TEST_CASE("every method refuses every feature of the general form it does not pl
     for (const auto& method : methods::all_methods()) {
       INFO(method.name << ": " << text);
       const Plan plan = methods::run_method(method, s, methods::default_params(method));
+      if (methods::unsupported_reason(method, s).empty()) {
+        // It plans every feature the scenario uses (tests/planner/baselines/
+        // test_general_baselines.cpp checks how).
+        CHECK(plan.status != PlanStatus::kUnsupported);
+        continue;
+      }
       CHECK(plan.status == PlanStatus::kUnsupported);
       CHECK_THAT(plan.reason, StartsWith(method.name + " "));
       CHECK_THAT(plan.reason, Contains(text));
@@ -118,5 +124,20 @@ TEST_CASE("plan JSON refuses an unknown status and names the known ones", "[io][
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Contains("'status'"));
     CHECK_THAT(e.what(), Contains("unsupported"));
+  }
+}
+
+TEST_CASE("each method lists the features of the general form it plans", "[methods][general]") {
+  const std::vector<Feature> all = {Feature::kOrigins,       Feature::kNoDepot,
+                                    Feature::kSizes,         Feature::kEnds,
+                                    Feature::kRobotCapacity, Feature::kRobotSpeed,
+                                    Feature::kTransferPoints};
+  for (const auto& method : methods::all_methods()) {
+    INFO(method.name);
+    if (method.name == "hungarian" || method.name == "hungarian-batched") {
+      CHECK(method.features == all);
+    } else {
+      CHECK(method.features.empty());
+    }
   }
 }

@@ -1,0 +1,111 @@
+// The direct baselines and cvrp on the general form (docs/baselines.md "The general form",
+// docs/cvrp.md "Mixed fleets and ends"): small hand-built scenarios with origins, sizes, ends and
+// mixed fleets, checked on the timelines themselves (tests/support/general_checks).
+
+#include <catch2/catch.hpp>
+
+#include "planner/baselines/hungarian.hpp"
+#include "planner/methods/registry.hpp"
+#include "tests/support/general_checks.hpp"
+#include "tests/support/scenarios.hpp"
+
+using namespace relayfleet;
+
+namespace {
+
+Plan run(const std::string& name, const Scenario& s, ParamList given = {}) {
+  const methods::MethodInfo* method = methods::find_method(name);
+  REQUIRE(method != nullptr);
+  std::vector<methods::ParamProblem> problems;
+  const auto params = methods::resolve_params(*method, given, &problems);
+  REQUIRE(problems.empty());
+  return methods::run_method(*method, s, params);
+}
+
+// Two stores, four packages, a cart (capacity 4, 2 m/s) and a courier (capacity 1, 1 m/s) that
+// both end at (0, 0); package 3 (size 3) fits only the cart.
+Scenario two_stores() {
+  Scenario s = testing::hand_scenario(testing::rectangle(30, 30), {15, 15},
+                                      {{25, 5}, {26, 6}, {5, 25}, {24, 4}}, {{2, 2}, {28, 28}}, 1,
+                                      1.0, 1.0);
+  s.has_depot = false;
+  s.origins = {{10, 10}, {10, 10}, {20, 20}, {10, 10}};
+  s.sizes = {1, 1, 1, 3};
+  s.capacities = {4, 1};
+  s.speeds = {2.0, 1.0};
+  s.ends = {Vec2{0, 0}, Vec2{0, 0}};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("hungarian baselines plan the general form: origins, sizes, ends, mixed fleets",
+          "[hungarian][general]") {
+  for (const char* name : {"hungarian", "hungarian-batched"}) {
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+      const Scenario s = testing::general_scenario(seed, seed % 2 == 0);
+      REQUIRE(find_scenario_problems(s).empty());
+      for (const char* ret : {"false", "true"}) {
+        INFO(name << " seed " << seed << " return=" << ret);
+        const Plan plan = run(name, s, {{"return", std::string(ret) == "true"}});
+        CHECK(plan.status == PlanStatus::kOk);
+        CHECK(plan.unserved.empty());
+        CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+      }
+    }
+  }
+}
+
+TEST_CASE("hungarian-batched carries packages sharing an origin together, within capacity",
+          "[hungarian][general]") {
+  const Scenario s = two_stores();
+  REQUIRE(find_scenario_problems(s).empty());
+  const Plan plan = run("hungarian-batched", s);
+  REQUIRE(plan.status == PlanStatus::kOk);
+  CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+  // Package 3 (size 3) rides only on robot 0; the courier never carries more than one package.
+  for (const Timeline& t : plan.timelines) {
+    for (const Action& a : t.actions) {
+      if (a.kind != ActionKind::kPickup) continue;
+      for (int k : a.packages) CHECK(s.origin_of(k) == s.origin_of(a.packages.front()));
+      if (t.robot == 1) CHECK(a.packages.size() == 1);
+      if (t.robot == 1) CHECK(a.packages.front() != 3);
+    }
+  }
+  // Some pickup takes two packages at the store (10, 10): the batch.
+  bool shared = false;
+  for (const Action& a : plan.timelines[0].actions) {
+    if (a.kind == ActionKind::kPickup && a.packages.size() > 1) shared = true;
+  }
+  CHECK(shared);
+  // Each robot's last action is its drive to (0, 0), and the cart's times follow its 2 m/s.
+  for (const Timeline& t : plan.timelines) {
+    REQUIRE(!t.actions.empty());
+    CHECK(t.actions.back().kind == ActionKind::kTravel);
+    CHECK(t.actions.back().to == Vec2{0, 0});
+  }
+  const Action& first = plan.timelines[0].actions.front();
+  CHECK(first.t_end == Approx(distance(s.robots[0], first.to) / 2.0));
+}
+
+TEST_CASE("a robot with an end that serves nothing drives from its start to its end",
+          "[hungarian][general]") {
+  Scenario s = two_stores();
+  s.goals = {{25, 5}};
+  s.origins = {{10, 10}};
+  s.sizes = {1};
+  for (const char* name : {"hungarian", "hungarian-batched"}) {
+    INFO(name);
+    const Plan plan = run(name, s);
+    REQUIRE(plan.status == PlanStatus::kOk);
+    CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+    const Timeline& idle = plan.timelines[1];  // the cart at (2, 2) is nearer the store
+    REQUIRE(idle.actions.size() == 1);
+    CHECK(idle.actions[0].to == Vec2{0, 0});
+    CHECK(plan.predicted.robot_distance[1] == Approx(distance({28, 28}, {0, 0})));
+    // The fleet distance counts both drives to the end.
+    const double served = plan.predicted.robot_distance[0];
+    CHECK(served == Approx(distance({2, 2}, {10, 10}) + distance({10, 10}, {25, 5}) +
+                           distance({25, 5}, {0, 0})));
+  }
+}
