@@ -19,7 +19,10 @@ namespace relayfleet::limits {
 /// lost actions drops the travel after its last remaining service. Predictions are
 /// recomputed, the dropped packages merged into `unserved` (sorted), an ok status becomes
 /// kInfeasible and the reason names the first original breach, how many more there were and
-/// how many packages are left unserved. Returns whether the plan was cut; a plan without
+/// how many packages are left unserved. A robot with an end (Scenario::end_of) is cut early
+/// enough that it keeps the range to drive from there to its end, and then drives there: a
+/// trimmed plan still ends every such robot at its end. Packages picked up at their origins are
+/// cut as any other: they stay there, unserved. Returns whether the plan was cut; a plan without
 /// limits or breaches is left exactly as it is. Precondition: the plan is consistent (every
 /// relay pickup has its deposit, as the validator checks).
 bool trim_to_limits(const Scenario& scenario, Plan* plan);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "planner/baselines/hungarian.hpp"
+#include "planner/limits/breaches.hpp"
 #include "planner/methods/registry.hpp"
 #include "tests/support/general_checks.hpp"
 #include "tests/support/scenarios.hpp"
@@ -108,4 +109,34 @@ TEST_CASE("a robot with an end that serves nothing drives from its start to its 
     CHECK(served == Approx(distance({2, 2}, {10, 10}) + distance({10, 10}, {25, 5}) +
                            distance({25, 5}, {0, 0})));
   }
+}
+
+TEST_CASE("hungarian baselines keep range (with the drive to the end) and deadline in the general "
+          "form", "[hungarian][general][limits]") {
+  int cut_short = 0;
+  for (const char* name : {"hungarian", "hungarian-batched"}) {
+    for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+      Scenario s = testing::general_scenario(seed, seed % 2 == 1);
+      // Enough for the drive to the end, not always for every trip.
+      for (int m = 0; m < s.fleet_size(); ++m) {
+        s.range.push_back(distance(s.robots[m], *s.end_of(m)) + 60.0 + 10.0 * m);
+      }
+      s.deadline = seed % 3 == 0 ? 60.0 : kUnlimited;
+      REQUIRE(find_scenario_problems(s).empty());
+      INFO(name << " seed " << seed);
+      const Plan plan = run(name, s);
+      CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+      CHECK(limits::find_limit_breaches(s, plan).empty());
+      for (int m = 0; m < s.fleet_size(); ++m) {
+        CHECK(plan.predicted.robot_distance[m] <= s.range_of(m) + 1e-9);
+      }
+      if (plan.status != PlanStatus::kOk) {
+        CHECK(plan.status == PlanStatus::kInfeasible);
+        CHECK_FALSE(plan.unserved.empty());
+        CHECK_FALSE(plan.reason.empty());
+        ++cut_short;
+      }
+    }
+  }
+  CHECK(cut_short > 0);  // the limits bind somewhere
 }

@@ -282,3 +282,92 @@ TEST_CASE("trim: a trimmed plan simulates as predicted and passes the check",
     CHECK(report.passed);
   }
 }
+
+namespace {
+
+// A 50 x 10 m strip without a depot: packages 0 and 1 wait at (10, 5) for (20, 5) and (40, 5);
+// robot 0 starts and ends at (0, 5) at 2 m/s, no service time. Its plan takes both and delivers
+// in order: 80 m, package 1 delivered at 20 s.
+Scenario strip_with_end() {
+  Scenario s = testing::hand_scenario(testing::rectangle(50, 10), {25, 5}, {{20, 5}, {40, 5}},
+                                      {{0, 5}}, 2, 1.0, 0.0);
+  s.has_depot = false;
+  s.origins = {{10, 5}, {10, 5}};
+  s.speeds = {2.0};
+  s.ends = {Vec2{0, 5}};
+  return s;
+}
+
+Plan strip_plan(const Scenario& s) {
+  schedule::TimelineBuilder b(0, s.robots[0], s.speed_of(0), s.service_time);
+  b.travel({10, 5});
+  b.service(ActionKind::kPickup, {0, 1});
+  b.travel({20, 5});
+  b.service(ActionKind::kDeliver, {0});
+  b.travel({40, 5});
+  b.service(ActionKind::kDeliver, {1});
+  b.travel({0, 5});
+  Plan plan;
+  plan.timelines.push_back(b.take());
+  plan.predicted = schedule::predict(s, plan.timelines);
+  return plan;
+}
+
+// What the cut keeps in both cases below: package 0 from its origin, then the drive to the end.
+void check_kept_to_end(const Scenario& s, const Plan& plan) {
+  CHECK(plan.status == PlanStatus::kInfeasible);
+  CHECK(plan.unserved == std::vector<int>{1});
+  const auto& actions = plan.timelines[0].actions;
+  REQUIRE(actions.size() == 5);
+  CHECK(actions[1].kind == ActionKind::kPickup);
+  CHECK(actions[1].packages == std::vector<int>{0});
+  CHECK(actions[1].to == Vec2{10, 5});
+  CHECK(actions[3].kind == ActionKind::kDeliver);
+  CHECK(actions.back().kind == ActionKind::kTravel);
+  CHECK(actions.back().to == Vec2{0, 5});
+  CHECK(plan.predicted.fleet_distance == Approx(40.0));
+  CHECK(actions[3].t_end == Approx(10.0));  // 20 m at the robot's 2 m/s
+  CHECK(limits::find_limit_breaches(s, plan).empty());
+}
+
+}  // namespace
+
+TEST_CASE("trim: a robot with an end keeps the range to drive there and still ends there",
+          "[limits][trim][general]") {
+  Scenario s = strip_with_end();
+  s.range = {50.0};
+  REQUIRE(find_scenario_problems(s).empty());
+  Plan plan = strip_plan(s);
+  REQUIRE_FALSE(limits::find_limit_breaches(s, plan).empty());
+  // Cutting at the breach alone (before the drive home, at 40 m) would leave 40 m to the end.
+  REQUIRE(limits::trim_to_limits(s, &plan));
+  check_kept_to_end(s, plan);
+  CHECK_THAT(plan.reason, Contains("beyond its range of 50.00 m"));
+}
+
+TEST_CASE("trim: a late delivery at the robot's own speed is cut and the robot drives to its end",
+          "[limits][trim][general]") {
+  Scenario s = strip_with_end();
+  s.deadline = 15.0;  // package 1 arrives at 20 s at 2 m/s (it would at 40 s at the fleet's 1 m/s)
+  Plan plan = strip_plan(s);
+  REQUIRE(limits::trim_to_limits(s, &plan));
+  check_kept_to_end(s, plan);
+  CHECK_THAT(plan.reason, Contains("after the deadline"));
+}
+
+TEST_CASE("trim: a robot whose drive from start to end alone breaks its range stays in breach",
+          "[limits][trim][general]") {
+  Scenario s = strip_with_end();
+  s.ends = {Vec2{50, 5}};
+  s.range = {30.0};
+  Plan plan = strip_plan(s);
+  plan.timelines[0].actions.back().to = Vec2{50, 5};
+  plan.timelines[0] = schedule::retime(s, plan.timelines).front();
+  plan.predicted = schedule::predict(s, plan.timelines);
+  REQUIRE(limits::trim_to_limits(s, &plan));  // ends: no round can help
+  CHECK(plan.status == PlanStatus::kInfeasible);
+  CHECK(plan.unserved == std::vector<int>{0, 1});
+  REQUIRE(plan.timelines[0].actions.size() == 1);
+  CHECK(plan.timelines[0].actions[0].to == Vec2{50, 5});
+  CHECK_FALSE(limits::find_limit_breaches(s, plan).empty());
+}
