@@ -52,6 +52,7 @@ add_library(relayfleet_planner STATIC
   cvrp/swap_star.cpp
   baselines/cvrp_method.cpp
   baselines/cvrp_limits.cpp
+  baselines/cvrp_general.cpp
   baselines/trip_repair.cpp
   relay/handoff_span.cpp
   relay/zone_tree.cpp

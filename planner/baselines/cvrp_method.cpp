@@ -256,6 +256,7 @@ Plan build_trip_plan(const Scenario& s, const std::vector<Trip>& trips, const Sc
 }
 
 Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
+  if (!find_features(s).empty()) return plan_cvrp_general(s, p);
   if (s.has_limits()) return plan_cvrp_within_limits(s, p);
   if (s.goals.empty()) {
     Plan plan;

@@ -35,7 +35,10 @@ struct CvrpMethodParams {
   SearchClock* clock = nullptr;
 };
 
-/// Multi-trip capacitated routing from the depot. Status is kInfeasible when max_makespan cannot
+/// Multi-trip capacitated routing from the depot, or from the one point every package waits at
+/// (docs/cvrp.md, "Mixed fleets and ends": sizes, robot capacities, speeds and ends, without
+/// operating limits; the method refuses several origins, and the general form under limits,
+/// through methods::MethodInfo::refuses). Status is kInfeasible when max_makespan cannot
 /// be met even with every robot (the plan is still the one with the most robots tried), or when
 /// some packages cannot be served within zones, range and deadline (docs/cvrp.md, "Operating
 /// limits"): they are in Plan::unserved, the reason names the first.

@@ -82,6 +82,10 @@ std::vector<int> repair_schedule(const Scenario& scenario, bool ret, std::vector
 /// The reason of a plan whose makespan (s) stays above max_makespan (s) with every robot.
 std::string makespan_reason(double makespan, double max_makespan);
 
+/// plan_cvrp for a one-origin scenario of the general form without operating limits (docs/cvrp.md,
+/// "Mixed fleets and ends"): sizes, robot capacities and speeds, robot ends, no depot.
+Plan plan_cvrp_general(const Scenario& scenario, const CvrpMethodParams& params);
+
 /// plan_cvrp for a scenario with operating limits (docs/cvrp.md, "Operating limits").
 Plan plan_cvrp_within_limits(const Scenario& scenario, const CvrpMethodParams& params);
 

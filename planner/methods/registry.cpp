@@ -6,6 +6,7 @@
 
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/baselines/hungarian.hpp"
+#include "planner/core/point_text.hpp"
 #include "planner/core/suggest.hpp"
 #include "planner/limits/trim.hpp"
 #include "planner/relay/relay.hpp"
@@ -85,6 +86,23 @@ vcst::VcstParams vcst_params(vcst::Variant variant, const ParamValues& v) {
   return p;
 }
 
+// cvrp's refusals beyond its features (docs/cvrp.md, "Mixed fleets and ends"): packages waiting
+// at more than one point, and the general form under operating limits.
+std::string cvrp_refuses(const Scenario& s) {
+  for (int k = 1; k < s.packages(); ++k) {
+    if (!(s.origin_of(k) == s.origin_of(0))) {
+      return "cvrp needs one origin for every package: package " + std::to_string(k) +
+             " starts at " + point_text(s.origin_of(k)) + ", package 0 at " +
+             point_text(s.origin_of(0));
+    }
+  }
+  const std::vector<FeatureUse> uses = find_features(s);
+  if (s.has_limits() && !uses.empty()) {
+    return "cvrp plans the general form only without zones, range or deadline: " + uses[0].what;
+  }
+  return "";
+}
+
 MethodInfo cvrp_method() {
   std::vector<ParamSpec> p = {
       bool_param("return", false, "every robot's last trip also returns to the depot"),
@@ -112,14 +130,14 @@ MethodInfo cvrp_method() {
             c.iterations = v.get_int("iterations");
             c.clock = &clock;
             return baselines::plan_cvrp(s, c);
-          }, "docs/cvrp.md", {}};
+          }, "docs/cvrp.md", all_features(), cvrp_refuses};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
   return {name, summary, vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }, "docs/method.md", {}};
+          }, "docs/method.md", {}, {}};
 }
 
 MethodInfo relay_method() {
@@ -144,7 +162,7 @@ MethodInfo relay_method() {
             r.iterations = v.get_int("iterations");
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
             return relay::plan_relay(s, r, clock);
-          }, "docs/relay.md", {}};
+          }, "docs/relay.md", {}, {}};
 }
 
 std::vector<MethodInfo> make_methods() {
@@ -154,13 +172,13 @@ std::vector<MethodInfo> make_methods() {
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
-               }, "docs/baselines.md", all_features()});
+               }, "docs/baselines.md", all_features(), {}});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
-               }, "docs/baselines.md", all_features()});
+               }, "docs/baselines.md", all_features(), {}});
   m.push_back(cvrp_method());
   m.push_back(vcst_method("vcst-geo", "Voronoi relays at the geometric min-max point, Steiner trunk",
                           vcst::Variant::kGeo));
@@ -304,7 +322,7 @@ std::string unsupported_reason(const MethodInfo& method, const Scenario& scenari
       missing.push_back(std::move(use));
     }
   }
-  if (missing.empty()) return "";
+  if (missing.empty()) return method.refuses ? method.refuses(scenario) : "";
   std::string reason =
       method.name + " " + feature_need(missing[0].feature) + ": " + missing[0].what;
   if (missing.size() > 1) {

@@ -22,6 +22,9 @@ struct MethodInfo {
   // The features of the general form it plans (docs/design.md §1); a scenario using any other
   // gets a plan with status unsupported.
   std::vector<Feature> features;
+  // Why it cannot plan a scenario all of whose features it lists ("" when it can), in the words
+  // of unsupported_reason; empty = it plans every such scenario.
+  std::function<std::string(const Scenario&)> refuses;
 };
 
 /// All methods, in the order they are reported.
@@ -65,7 +68,8 @@ double time_limit_of(const MethodInfo& method, const Scenario& scenario, const P
 
 /// Why `method` cannot plan `scenario`: its name, what it needs and the first package or robot
 /// using the first feature it does not plan ("vcst-rcp needs one origin for every package:
-/// package 3 starts at (12, 40)"), and how many more features. "" when it plans the scenario.
+/// package 3 starts at (12, 40)"), and how many more features; else what its `refuses` says.
+/// "" when it plans the scenario.
 std::string unsupported_reason(const MethodInfo& method, const Scenario& scenario);
 
 /// Solves the scenario, stamping method name, resolved parameters, budget and planner_seconds.

@@ -140,3 +140,67 @@ TEST_CASE("hungarian baselines keep range (with the drive to the end) and deadli
   }
   CHECK(cut_short > 0);  // the limits bind somewhere
 }
+
+namespace {
+
+// general_scenario with every package at one point: the depot, or a store without a depot.
+Scenario one_origin(std::uint64_t seed) {
+  Scenario s = testing::general_scenario(seed, seed % 2 == 0);
+  const Vec2 at = s.has_depot ? s.depot : Vec2{8, 30};
+  for (Vec2& o : s.origins) o = at;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("cvrp plans one-origin scenarios with mixed fleets, sizes and ends", "[cvrp][general]") {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Scenario s = one_origin(seed);
+    REQUIRE(find_scenario_problems(s).empty());
+    for (const char* fleet : {"min", "all"}) {
+      INFO("seed " << seed << " fleet=" << fleet);
+      const Plan plan = run("cvrp", s, {{"iterations", 200LL}, {"fleet", std::string(fleet)}});
+      CHECK(plan.status == PlanStatus::kOk);
+      CHECK(plan.unserved.empty());
+      CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+    }
+  }
+}
+
+TEST_CASE("cvrp gives a trip only to a robot that can carry it and ends robots at their ends",
+          "[cvrp][general]") {
+  Scenario s = two_stores();
+  s.origins.assign(4, Vec2{10, 10});
+  const Plan plan = run("cvrp", s, {{"iterations", 200LL}, {"fleet", std::string("all")}});
+  REQUIRE(plan.status == PlanStatus::kOk);
+  CHECK(testing::general_form_problems(s, plan) == std::vector<std::string>{});
+  for (const Timeline& t : plan.timelines) {
+    REQUIRE(!t.actions.empty());
+    CHECK(t.actions.back().to == Vec2{0, 0});
+  }
+  // The courier (capacity 1) never takes package 3 (size 3) nor two packages at once.
+  for (const Action& a : plan.timelines[1].actions) {
+    if (a.kind == ActionKind::kPickup) CHECK(a.packages.size() == 1);
+    for (int k : a.packages) CHECK(k != 3);
+  }
+  // Never longer than carrying one package per trip.
+  CHECK(plan.predicted.fleet_distance <= run("hungarian", s).predicted.fleet_distance + 1e-9);
+}
+
+TEST_CASE("cvrp refuses several origins and the general form under limits, naming the use",
+          "[cvrp][general]") {
+  Scenario s = two_stores();  // packages at (10, 10) and (20, 20)
+  const Plan several = run("cvrp", s, {{"iterations", 200LL}});
+  CHECK(several.status == PlanStatus::kUnsupported);
+  CHECK(several.reason ==
+        "cvrp needs one origin for every package: package 2 starts at (20, 20), package 0 at "
+        "(10, 10)");
+  CHECK(several.unserved == std::vector<int>{0, 1, 2, 3});
+  s.origins.assign(4, Vec2{10, 10});
+  s.deadline = 500.0;
+  const Plan limited = run("cvrp", s, {{"iterations", 200LL}});
+  CHECK(limited.status == PlanStatus::kUnsupported);
+  CHECK(limited.reason ==
+        "cvrp plans the general form only without zones, range or deadline: package 0 starts at "
+        "(10, 10)");
+}

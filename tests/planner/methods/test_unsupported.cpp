@@ -134,7 +134,8 @@ TEST_CASE("each method lists the features of the general form it plans", "[metho
                                     Feature::kTransferPoints};
   for (const auto& method : methods::all_methods()) {
     INFO(method.name);
-    if (method.name == "hungarian" || method.name == "hungarian-batched") {
+    if (method.name == "hungarian" || method.name == "hungarian-batched" ||
+        method.name == "cvrp") {
       CHECK(method.features == all);
     } else {
       CHECK(method.features.empty());
