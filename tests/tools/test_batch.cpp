@@ -12,6 +12,8 @@
 
 #include "tests/support/process.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/general_checks.hpp"
+#include "tools/study/pipeline.hpp"
 #include "tools/study/results.hpp"
 #include "tools/study/text.hpp"
 
@@ -258,6 +260,59 @@ TEST_CASE("batch: the outcome lines count runs not ok by reason kind and failed 
         "delivered\n"
         "3 of 10 runs failed their check: 1 out of tolerance, 1 with plan violations, "
         "1 with simulation violations\n");
+}
+
+TEST_CASE("batch: unsupported runs are counted apart from the runs not ok, by method",
+          "[batch][text][general]") {
+  using relayfleet::study::ResultRow;
+  auto row = [](const std::string& status, const std::string& method) {
+    ResultRow r;
+    r.status = status;
+    r.method = method;
+    r.check = status == "unsupported" ? "" : "pass";
+    r.packages = 3;
+    r.delivered = status == "unsupported" ? 0 : 3;
+    r.unserved = status == "unsupported" ? 3 : 0;
+    return r;
+  };
+  std::vector<ResultRow> rows = {row("ok", "hungarian"), row("unsupported", "vcst-rcp"),
+                                 row("unsupported", "vcst-rcp"), row("unsupported", "relay")};
+  CHECK_FALSE(relayfleet::study::is_ok_row(rows[1]));
+  CHECK(relayfleet::study::is_unsupported_row(rows[1]));
+  CHECK_FALSE(relayfleet::study::is_unsupported_row(rows[0]));
+  CHECK(relayfleet::study::batch_outcome_text(rows) ==
+        "all 1 runs ok\n"
+        "3 of 4 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 relay\n");
+  ResultRow late = row("infeasible", "hungarian");
+  late.reason_kind = "deadline";
+  rows.push_back(late);
+  CHECK(relayfleet::study::batch_outcome_text(rows) ==
+        "1 of 2 runs not ok: 1 deadline\n"
+        "3 of 5 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 relay\n");
+}
+
+TEST_CASE("batch: a method's unsupported plan is an unsupported row, not simulated",
+          "[batch][general]") {
+  using namespace relayfleet;
+  const study::Trial trial = study::make_trial("general", 0, testing::general_scenario(3, true));
+  study::PipelineOptions options;
+  options.simulate = true;
+  for (const char* name : {"vcst-rcp", "relay"}) {
+    INFO(name);
+    const study::MethodRun method{name, methods::find_method(name),
+                                  methods::default_params(*methods::find_method(name))};
+    const study::PipelineResult r = study::run_pipeline(trial, method, options);
+    CHECK(r.plan.status == PlanStatus::kUnsupported);
+    CHECK_FALSE(r.simulated);
+    CHECK(r.passed());
+    const study::ResultRow row = study::make_row(trial, method, r);
+    CHECK(row.status == "unsupported");
+    CHECK(row.reason == r.plan.reason);
+    CHECK_FALSE(row.reason.empty());
+    CHECK(row.check.empty());
+    CHECK(study::is_unsupported_row(row));
+    CHECK_FALSE(row.gap.has_value());
+  }
 }
 
 TEST_CASE("batch: ends with the runs not ok by reason kind, recorded in the table", "[batch]") {

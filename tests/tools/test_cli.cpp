@@ -543,7 +543,7 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(fs::exists(at("r.mp4")));
 }
 
-TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, naming its use",
+TEST_CASE("bound, validate, sim and render refuse a scenario with origins, naming its use; run plans it only",
           "[e2e][cli][general]") {
   const std::string twin = R"({
   "format": "relayfleet-scenario", "version": 3,
@@ -599,13 +599,24 @@ TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, 
   const std::string out = relayfleet::testing::temp_path("origins-run");
   fs::remove_all(out);
   const std::string config = write_temp(
-      "origins-run.yaml", "scenario: " + scenario + "\nmethods: [hungarian]\noutput: " + out +
-                              "\n");
-  const Result r = run_relayfleet("run " + config + " --no-render");
+      "origins-run.yaml", "scenario: " + scenario + "\nmethods: [hungarian, vcst-rcp]\noutput: " +
+                              out + "\n");
+  // run plans with every method and stops there: hungarian plans the origins, vcst-rcp's row is
+  // unsupported (no failure); nothing is bounded, validated, simulated or rendered yet.
+  const Result r = run_relayfleet("run " + config);
   INFO(r.err);
-  CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains(scenario + ": run: " + use +
-                             "the lower bounds and the simulator assume every package starts at "
-                             "the depot; not supported yet"));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Contains("run: planned only, not bounded, validated, simulated or rendered: " +
+                             use +
+                             "the lower bounds, the validator and the simulator assume every "
+                             "package starts at the depot; not supported yet"));
   CHECK_FALSE(fs::exists(out + "/bound.json"));
+  CHECK(fs::exists(out + "/hungarian/plan.json"));
+  CHECK_FALSE(fs::exists(out + "/hungarian/log.jsonl"));
+  CHECK_FALSE(fs::exists(out + "/hungarian/replay.mp4"));
+  const std::string table = read_file(out + "/comparison.csv");
+  CHECK_THAT(table, Contains("\nhungarian,ok,"));
+  CHECK_THAT(table, Contains("\nvcst-rcp,unsupported,"));
+  CHECK_THAT(r.out, Contains("vcst-rcp needs one origin for every package: package 3 starts at "
+                             "(12, 40)"));
 }

@@ -32,7 +32,10 @@ study::RunJobHooks progress_hooks(bool render) {
     const Scenario& s = t.scenario;
     std::cerr << "scenario: " << (s.world.empty() ? "(scenario file)" : s.world) << " seed " << s.seed
               << ", " << s.packages() << " packages, " << s.fleet_size() << " robots, capacity "
-              << s.capacity << "; lower bound " << fixed(t.bounds.lower_bound, 1) << " m\n";
+              << s.capacity << "; "
+              << (find_features(s).empty() ? "lower bound " + fixed(t.bounds.lower_bound, 1) + " m"
+                                                 : std::string("no lower bound (general form)"))
+              << "\n";
   };
   h.planning = [](const std::string& label) { std::cerr << label << ": planning" << std::flush; };
   // One progress line per method, redrawn in place on a terminal while a long plan searches.
@@ -51,6 +54,12 @@ study::RunJobHooks progress_hooks(bool render) {
   };
   h.finished = [tty, render, line](const study::MethodOutcome& o, const std::string& dir) {
     const std::string budget = budget_text(o.run.plan.budget);
+    if (!o.run.simulated) {
+      std::cerr << " " << fixed(o.run.plan.planner_seconds, 3) << " s" << budget
+                << (o.run.plan.status == PlanStatus::kUnsupported ? ", unsupported" : "")
+                << ", not simulated\n";
+      return;
+    }
     if (!render || !tty) {
       const long long steps = o.run.log.summary.steps;
       std::cerr << " " << fixed(o.run.plan.planner_seconds, 3) << " s" << budget << ", simulated "
@@ -73,10 +82,15 @@ int run_command(const RunArgs& a) {
   const std::string out = a.out.empty() ? config.output : a.out;
   const bool render = !a.no_render && config.sections.render.enabled;
   const study::RunJobResult job = study::run_job(config, out, render, progress_hooks(render));
+  if (!job.planned_only.empty()) {
+    std::cerr << "run: planned only, not bounded, validated, simulated or rendered: "
+              << job.planned_only << "\n";
+  }
   std::cout << format_table(job.comparison);
   for (const study::MethodOutcome& o : job.outcomes) std::cout << plan_problem_text(o.label, o.run.plan);
   std::cout << "outputs in " << out << "/"
-            << (render ? " (replays: <method>/replay.mp4, comparison.png)" : "") << "\n";
+            << (render && job.planned_only.empty() ? " (replays: <method>/replay.mp4, comparison.png)" : "")
+            << "\n";
   return job.passed ? kExitOk : kExitCheckFailed;
 }
 

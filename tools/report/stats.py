@@ -42,9 +42,19 @@ def is_ok(r):
             and r["plan_violations"] == 0 and r["check"] != "fail")
 
 
+def is_unsupported(r):
+    """A run whose method does not plan the scenario (status unsupported): never ok, and
+    counted apart from the runs that are not ok (the same rule as is_unsupported_row in
+    tools/study/results.cpp)."""
+    return r["status"] == "unsupported"
+
+
 def not_ok_causes(r):
     """What makes a row not ok, each cause as (its category, for counting; its words, with the
     row's own numbers); empty when the row is ok."""
+    if is_unsupported(r):
+        # The method does not plan the scenario: nothing else about the row is a finding.
+        return [("unsupported", "unsupported: " + (r.get("reason") or "no reason given"))]
     causes = []
     if r["status"] != "ok":
         kind = r.get("reason_kind") or ""

@@ -45,8 +45,13 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
                : unplannable(scenario, method, trial.zone_problems);
   io::record_source(scenario, trial.world_file, &r.plan);
   if (options.on_planned) options.on_planned();
-  r.plan_violations = check::validate_plan(scenario, r.plan);
-  if (options.simulate) {
+  // An unsupported plan holds no action: nothing to validate or simulate.
+  const bool unsupported = r.plan.status == PlanStatus::kUnsupported;
+  if (options.validate && !unsupported) {
+    r.plan_violations = check::validate_plan(scenario, r.plan);
+    r.validated = true;
+  }
+  if (options.simulate && !unsupported) {
     r.simulated = true;
     sim::DropLines drop;
     r.log = sim::io::stamped(

@@ -18,6 +18,7 @@
 namespace relayfleet::study {
 
 struct PipelineOptions {
+  bool validate = true;  // false: the validator is not run (`run` on the general form)
   bool simulate = false;
   sim::SimConfig sim;
   sim::CheckTolerances check;  // plan-vs-sim tolerances
@@ -42,6 +43,7 @@ Trial make_trial(std::string world, int index, Scenario scenario, std::string wo
 struct PipelineResult {
   Plan plan;
   std::vector<check::Violation> plan_violations;
+  bool validated = false;  // the validator ran
   bool simulated = false;
   sim::SimLog log;         // when simulated; stamped with the scenario and plan hashes; no
                            // poses unless PipelineOptions::keep_poses
@@ -51,8 +53,10 @@ struct PipelineResult {
   bool passed() const { return plan_violations.empty() && (!simulated || check.passed); }
 };
 
-/// Plans the trial's scenario (the plan records it: io::record_source), validates and (with
-/// options.simulate) simulates and checks. A scenario whose zones make it infeasible for every
+/// Plans the trial's scenario (the plan records it: io::record_source), validates (unless
+/// !options.validate) and (with options.simulate) simulates and checks. A plan of status
+/// unsupported (the method does not plan the scenario) is neither validated nor simulated: its
+/// row says unsupported, with the reason, and is no failure. A scenario whose zones make it infeasible for every
 /// method (Trial::zone_problems) is not planned: the result is an `infeasible` plan with the reason
 /// and every package unserved.
 PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,

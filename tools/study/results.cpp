@@ -133,6 +133,8 @@ const std::vector<std::string>& result_columns() {
   return kColumns;
 }
 
+bool is_unsupported_row(const ResultRow& r) { return r.status == "unsupported"; }
+
 bool is_ok_row(const ResultRow& r) {
   return r.status == "ok" && r.unserved == 0 && r.delivered == r.packages &&
          r.plan_violations == 0 && r.check != "fail";

@@ -54,6 +54,10 @@ struct ResultRow {
 /// distance is not that of a solution of its scenario. tools/report/stats.py applies the same
 /// rule to the columns of results.csv.
 bool is_ok_row(const ResultRow& row);
+/// True for a run whose method does not plan the scenario (status unsupported): never ok, and
+/// counted apart from the runs that are not ok (batch's closing lines, the report). The same
+/// rule as is_unsupported in tools/report/stats.py.
+bool is_unsupported_row(const ResultRow& row);
 
 /// An output that cannot be written (disk full, file too large, read-only or forbidden folder):
 /// what() names the file and the OS reason. Not bad input: the same command succeeds once the

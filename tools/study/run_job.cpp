@@ -23,10 +23,11 @@ namespace {
 double pct(double a, double b) { return b != 0.0 ? 100.0 * (a - b) / b : 0.0; }
 
 // The comparison table; with operating limits it also shows deliveries, late packages and the
-// largest range use, so an infeasible plan reads as what it is.
+// largest range use, so an infeasible plan reads as what it is. What was not computed (no bound
+// on the general form, a run not validated or simulated) reads "-".
 std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOutcome>& outcomes,
                                                       const std::vector<MethodRun>& methods,
-                                                      const Trial& trial) {
+                                                      const Trial& trial, bool bounded) {
   const bounds::LowerBounds& lb = trial.bounds;
   const bool limits = trial.scenario.has_limits();
   std::vector<std::string> header = {
@@ -41,20 +42,26 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
     const Predictions& p = o.run.plan.predicted;
     const auto& sum = o.run.log.summary;
     const std::size_t bad = o.run.plan_violations.size();
+    const bool sim = o.run.simulated;
+    const auto simulated = [sim](std::string text) { return sim ? text : std::string("-"); };
     std::vector<std::string> row = {
         o.label, to_string(o.run.plan.status), fixed(p.fleet_distance, 1),
-        fixed(sum.fleet_distance, 1), fixed(pct(sum.fleet_distance, p.fleet_distance), 2),
-        fixed(p.makespan, 1), fixed(sum.makespan, 1), fixed(p.packages_per_km, 3),
-        fixed(lb.lower_bound, 1),
+        simulated(fixed(sum.fleet_distance, 1)),
+        simulated(fixed(pct(sum.fleet_distance, p.fleet_distance), 2)), fixed(p.makespan, 1),
+        simulated(fixed(sum.makespan, 1)), fixed(p.packages_per_km, 3),
+        bounded ? fixed(lb.lower_bound, 1) : "-",
         // The bound is for solutions: a plan that is not ok (partial, infeasible, failed its
         // check) has no gap to it, as in the batch's table.
-        ok ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-", std::to_string(p.handoffs),
-        fixed(o.run.plan.planner_seconds, 3), bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
-        o.run.check.passed ? "pass" : "FAIL (" + std::to_string(sum.violations) + " violations)"};
+        ok && bounded ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
+        std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
+        !o.run.validated ? "-" : bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
+        !sim                ? "-"
+        : o.run.check.passed ? "pass"
+                             : "FAIL (" + std::to_string(sum.violations) + " violations)"};
     if (limits) {
       row.insert(row.begin() + 2,
-                 {std::to_string(sum.delivered) + "/" + std::to_string(sum.packages),
-                  std::to_string(sum.late),
+                 {simulated(std::to_string(sum.delivered) + "/" + std::to_string(sum.packages)),
+                  simulated(std::to_string(sum.late)),
                   trial.scenario.range.empty() ? "-" : fixed(100.0 * planned_range_use(trial.scenario, o.run.plan), 1)});
     }
     rows.push_back(std::move(row));
@@ -75,27 +82,30 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   Scenario scenario = config.world_path.empty()
                           ? load_scenario_source(config.scenario_path, std::nullopt, "seed")
                           : sample_run_world(config);
-  // The lower bounds, the validator and the simulator compute with the depot and uniform robots.
-  if (const std::string why = unsupported_by(scenario, "the lower bounds and the simulator");
-      !why.empty()) {
-    throw InputError({config.scenario_path, 0, 0, ""}, "run: " + why);
-  }
+  // The lower bounds, the validator, the simulator and the replays still compute with the depot
+  // and uniform robots: on the general form `run` plans with every method and stops there.
   RunJobResult job;
+  job.planned_only = unsupported_by(scenario, "the lower bounds, the validator and the simulator");
+  const bool general = !job.planned_only.empty();
   job.trial = make_trial(scenario.world, 0, std::move(scenario), config.world_path);
+  if (general) job.trial.bounds = {};
   const Scenario& s = job.trial.scenario;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
   io::write_file(path("scenario.json"), io::scenario_to_json(s));
-  // As `relayfleet bound` prints it: the limits' certificate only when there are limits.
-  const std::optional<limits::LimitCertificate> certificate =
-      s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;
-  io::write_file(path("bound.json"),
-                 io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
+  if (!general) {
+    // As `relayfleet bound` prints it: the limits' certificate only when there are limits.
+    const std::optional<limits::LimitCertificate> certificate =
+        s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;
+    io::write_file(path("bound.json"),
+                   io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
+  }
   if (hooks.started) hooks.started(job.trial);
 
-  render = render && config.sections.render.enabled;
+  render = render && config.sections.render.enabled && !general;
   const render::RenderOptions& options = config.sections.render.options;
   PipelineOptions pipeline;
-  pipeline.simulate = true;
+  pipeline.validate = !general;
+  pipeline.simulate = !general;
   pipeline.sim = config.sections.sim;
   pipeline.check = config.sections.check;
   for (const MethodRun& m : config.methods) {
@@ -120,7 +130,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
     for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
     render::render_comparison(s, panels, path("comparison.png"), options);
   }
-  job.comparison = comparison_rows(job.outcomes, config.methods, job.trial);
+  job.comparison = comparison_rows(job.outcomes, config.methods, job.trial, !general);
   std::string csv;
   for (const auto& row : job.comparison) csv += io::csv_record(row);
   io::write_file(path("comparison.csv"), csv);

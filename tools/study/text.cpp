@@ -111,9 +111,15 @@ std::string batch_outcome_text(const std::vector<ResultRow>& rows) {
   const std::string total = std::to_string(rows.size());
   std::map<std::string, std::size_t> kinds;
   std::map<std::string, std::size_t> failures;
+  std::map<std::string, std::size_t> unsupported;  // by method
   std::size_t not_ok = 0;
   std::size_t failed = 0;
   for (const ResultRow& r : rows) {
+    // A method that does not plan the scenario is no failure of the run: counted apart.
+    if (is_unsupported_row(r)) {
+      ++unsupported[r.method];
+      continue;
+    }
     // Not ok by the rule the table and the report use (is_ok_row); a plan whose status is not
     // ok counts under its reason's kind, any other under what makes it no solution.
     if (!is_ok_row(r)) {
@@ -137,9 +143,18 @@ std::string batch_outcome_text(const std::vector<ResultRow>& rows) {
     if (sim_violations) ++failures["with simulation violations"];
     if (r.plan_violations == 0 && !sim_violations) ++failures["out of tolerance"];
   }
-  std::string out = not_ok == 0 ? "all " + total + " runs ok\n"
-                                : std::to_string(not_ok) + " of " + total +
+  std::size_t refused = 0;
+  for (const auto& [method, n] : unsupported) refused += n;
+  // The runs a method planned: "not ok" is out of them.
+  const std::string planned = std::to_string(rows.size() - refused);
+  std::string out = not_ok == 0 ? "all " + planned + " runs ok\n"
+                                : std::to_string(not_ok) + " of " + planned +
                                       " runs not ok: " + counts_text(kinds) + "\n";
+  if (refused > 0) {
+    out += std::to_string(refused) + " of " + total +
+           " runs unsupported (the method does not plan the scenario): " +
+           counts_text(unsupported) + "\n";
+  }
   if (failed > 0) {
     out += std::to_string(failed) + " of " + total +
            " runs failed their check: " + counts_text(failures) + "\n";
