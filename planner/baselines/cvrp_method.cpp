@@ -255,8 +255,16 @@ Plan build_trip_plan(const Scenario& s, const std::vector<Trip>& trips, const Sc
   return plan;
 }
 
+bool uses_general_form(const Scenario& s) {
+  // Transfer points alone change nothing for a method without handoffs.
+  for (const FeatureUse& use : find_features(s)) {
+    if (use.feature != Feature::kTransferPoints) return true;
+  }
+  return false;
+}
+
 Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {
-  if (!find_features(s).empty()) return plan_cvrp_general(s, p);
+  if (uses_general_form(s)) return plan_cvrp_general(s, p);
   if (s.has_limits()) return plan_cvrp_within_limits(s, p);
   if (s.goals.empty()) {
     Plan plan;

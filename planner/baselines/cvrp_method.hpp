@@ -35,6 +35,10 @@ struct CvrpMethodParams {
   SearchClock* clock = nullptr;
 };
 
+/// True when the scenario uses a feature of the general form that changes a cvrp plan: any but
+/// transfer points (it makes no handoffs).
+bool uses_general_form(const Scenario& scenario);
+
 /// Multi-trip capacitated routing from the depot, or from the one point every package waits at
 /// (docs/cvrp.md, "Mixed fleets and ends": sizes, robot capacities, speeds and ends, without
 /// operating limits; the method refuses several origins, and the general form under limits,

@@ -96,9 +96,11 @@ std::string cvrp_refuses(const Scenario& s) {
              point_text(s.origin_of(0));
     }
   }
-  const std::vector<FeatureUse> uses = find_features(s);
-  if (s.has_limits() && !uses.empty()) {
-    return "cvrp plans the general form only without zones, range or deadline: " + uses[0].what;
+  if (s.has_limits() && baselines::uses_general_form(s)) {
+    for (const FeatureUse& use : find_features(s)) {
+      if (use.feature == Feature::kTransferPoints) continue;
+      return "cvrp plans the general form only without zones, range or deadline: " + use.what;
+    }
   }
   return "";
 }

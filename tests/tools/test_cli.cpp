@@ -543,7 +543,7 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(fs::exists(at("r.mp4")));
 }
 
-TEST_CASE("bound, validate, sim and render refuse a scenario with origins, naming its use; run plans it only",
+TEST_CASE("bound, validate, sim and render refuse a scenario with origins, naming its use, and run plans it only",
           "[e2e][cli][general]") {
   const std::string twin = R"({
   "format": "relayfleet-scenario", "version": 3,

@@ -204,3 +204,23 @@ TEST_CASE("cvrp refuses several origins and the general form under limits, namin
         "cvrp plans the general form only without zones, range or deadline: package 0 starts at "
         "(10, 10)");
 }
+
+TEST_CASE("cvrp plans transfer points alone as the special case, limits or not", "[cvrp][general]") {
+  Scenario plain = testing::hand_scenario(testing::rectangle(30, 30), {15, 15},
+                                          {{25, 5}, {26, 6}, {5, 25}, {24, 4}}, {{2, 2}, {28, 28}},
+                                          2);
+  plain.deadline = 400.0;
+  Scenario points = plain;
+  points.transfer_points = {{15, 0}};
+  Plan a = run("cvrp", plain, {{"iterations", 200LL}});
+  Plan b = run("cvrp", points, {{"iterations", 200LL}});
+  REQUIRE(b.status == PlanStatus::kOk);
+  REQUIRE(a.timelines.size() == b.timelines.size());
+  for (std::size_t r = 0; r < a.timelines.size(); ++r) {
+    REQUIRE(a.timelines[r].actions.size() == b.timelines[r].actions.size());
+    for (std::size_t i = 0; i < a.timelines[r].actions.size(); ++i) {
+      CHECK(a.timelines[r].actions[i].to == b.timelines[r].actions[i].to);
+      CHECK(a.timelines[r].actions[i].t_end == b.timelines[r].actions[i].t_end);
+    }
+  }
+}

@@ -194,7 +194,7 @@ TEST_CASE("limits: run_method cuts an ok plan that breaks a limit and marks it i
                                        p.predicted = schedule::predict(sc, p.timelines);
                                        return p;
                                      },
-                                     "docs/design.md", {}};
+                                     "docs/design.md", {}, {}};
   const Plan free = methods::run_method(careless, s, methods::default_params(careless));
   CHECK(free.status == PlanStatus::kOk);
   CHECK(free.reason.empty());
