@@ -6,6 +6,7 @@
 
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/baselines/hungarian.hpp"
+#include "planner/core/point_text.hpp"
 #include "planner/core/suggest.hpp"
 #include "planner/limits/trim.hpp"
 #include "planner/pdp/pdp.hpp"
@@ -26,7 +27,16 @@ ParamSpec make_time_limit_param() {
 }
 
 ParamSpec return_param() {
-  return bool_param("return", false, "after its last delivery each robot drives back to the depot");
+  return bool_param("return", false,
+                    "after its last delivery each robot without an end drives back to the depot");
+}
+
+// Every feature of the general form: the direct baselines plan them all (no handoffs, so transfer
+// points change nothing).
+std::vector<Feature> all_features() {
+  return {Feature::kOrigins,   Feature::kNoDepot,       Feature::kSizes,
+          Feature::kEnds,      Feature::kRobotCapacity, Feature::kRobotSpeed,
+          Feature::kTransferPoints};
 }
 
 baselines::HungarianParams hungarian_params(const ParamValues& v) {
@@ -77,6 +87,25 @@ vcst::VcstParams vcst_params(vcst::Variant variant, const ParamValues& v) {
   return p;
 }
 
+// cvrp's refusals beyond its features (docs/cvrp.md, "Mixed fleets and ends"): packages waiting
+// at more than one point, and the general form under operating limits.
+std::string cvrp_refuses(const Scenario& s) {
+  for (int k = 1; k < s.packages(); ++k) {
+    if (!(s.origin_of(k) == s.origin_of(0))) {
+      return "cvrp needs one origin for every package: package " + std::to_string(k) +
+             " starts at " + point_text(s.origin_of(k)) + ", package 0 at " +
+             point_text(s.origin_of(0));
+    }
+  }
+  if (s.has_limits() && baselines::uses_general_form(s)) {
+    for (const FeatureUse& use : find_features(s)) {
+      if (use.feature == Feature::kTransferPoints) continue;
+      return "cvrp plans the general form only without zones, range or deadline: " + use.what;
+    }
+  }
+  return "";
+}
+
 MethodInfo cvrp_method() {
   std::vector<ParamSpec> p = {
       bool_param("return", false, "every robot's last trip also returns to the depot"),
@@ -104,14 +133,14 @@ MethodInfo cvrp_method() {
             c.iterations = v.get_int("iterations");
             c.clock = &clock;
             return baselines::plan_cvrp(s, c);
-          }, "docs/cvrp.md", {}};
+          }, "docs/cvrp.md", all_features(), cvrp_refuses};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
   return {name, summary, vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }, "docs/method.md", {}};
+          }, "docs/method.md", {}, {}};
 }
 
 MethodInfo relay_method() {
@@ -136,7 +165,7 @@ MethodInfo relay_method() {
             r.iterations = v.get_int("iterations");
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
             return relay::plan_relay(s, r, clock);
-          }, "docs/relay.md", {}};
+          }, "docs/relay.md", {}, {}};
 }
 
 // The shorter of a pdp plan and hungarian-batched's, when that plans the scenario (its status
@@ -187,13 +216,13 @@ std::vector<MethodInfo> make_methods() {
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian(s, hungarian_params(v));
-               }, "docs/baselines.md", {}});
+               }, "docs/baselines.md", all_features(), {}});
   m.push_back({"hungarian-batched",
                "direct delivery, up to C nearby packages per trip, successive assignments",
                {return_param()},
                [](const Scenario& s, const ParamValues& v, SearchClock&) {
                  return baselines::plan_hungarian_batched(s, hungarian_params(v));
-               }, "docs/baselines.md", {}});
+               }, "docs/baselines.md", all_features(), {}});
   m.push_back(cvrp_method());
   m.push_back(vcst_method("vcst-geo", "Voronoi relays at the geometric min-max point, Steiner trunk",
                           vcst::Variant::kGeo));
@@ -338,7 +367,7 @@ std::string unsupported_reason(const MethodInfo& method, const Scenario& scenari
       missing.push_back(std::move(use));
     }
   }
-  if (missing.empty()) return "";
+  if (missing.empty()) return method.refuses ? method.refuses(scenario) : "";
   std::string reason =
       method.name + " " + feature_need(missing[0].feature) + ": " + missing[0].what;
   if (missing.size() > 1) {
