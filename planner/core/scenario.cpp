@@ -126,22 +126,6 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
   for (std::size_t i = 0; i < s.robots.size(); ++i) check_point(indexed("robots", i), s.robots[i]);
   add_general_problems(s, check_point, add);
 
-  // Goals are distinct: package k is identified by where it goes.
-  std::vector<std::size_t> order(s.goals.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto less = [&](std::size_t a, std::size_t b) {
-    const Vec2 p = s.goals[a], q = s.goals[b];
-    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && a < b)));
-  };
-  std::sort(order.begin(), order.end(), less);
-  for (std::size_t i = 1; i < order.size(); ++i) {
-    if (s.goals[order[i]] == s.goals[order[i - 1]]) {
-      add(indexed("goals", order[i]), "point " + point_text(s.goals[order[i]]) + " repeats goal " +
-                                          std::to_string(order[i - 1]) +
-                                          "; goals must be distinct");
-    }
-  }
-
   // Operating limits (docs/design.md §9).
   if (!s.range.empty() && s.range.size() != s.robots.size()) {
     add("range", "expected one number for the fleet or one per robot (" +

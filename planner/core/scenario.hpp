@@ -112,8 +112,8 @@ struct ScenarioProblem {
 };
 
 /// Every inconsistency of a scenario: capacity < 1, speed <= 0, negative service time,
-/// a workspace that is not a convex polygon, no robots, a point outside the workspace,
-/// repeated goals; a range list of the wrong length or a range or deadline <= 0; zones that are
+/// a workspace that is not a convex polygon, no robots, a point outside the workspace (points
+/// may coincide: two goals at one point are two packages); a range list of the wrong length or a range or deadline <= 0; zones that are
 /// not convex, overlap, leave the depot or a goal uncovered, or do not hold their robots'
 /// starts (docs/design.md §9). Of the general form: a per-package or per-robot list of the wrong
 /// length, a size or robot capacity < 1, a package bigger than every robot's capacity, a robot

@@ -244,11 +244,6 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
                             "[[-1, 1]]}"),
                   5, 62, "goals.centres[0]", "outside the workspace");
   }
-  SECTION("repeated explicit goals") {
-    require_error(
-        with_line("goals:", "goals: {placement: explicit, positions: [[1, 1], [2, 2], [1, 1]]}"), 5,
-        58, "goals.positions[2]", "point (1, 1) repeats goal 0");
-  }
   SECTION("explicit list and count disagree") {
     require_error(
         with_line("goals:", "goals: {placement: explicit, count: 3, positions: [[1, 1], [2, 2]]}"),
