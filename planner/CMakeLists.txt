@@ -81,6 +81,7 @@ add_library(relayfleet_io STATIC
   io/plan_json.cpp
   io/hashes.cpp
   io/method_params.cpp
+  io/text_lines.cpp
   io/cvrplib.cpp
 )
 target_link_libraries(relayfleet_io PUBLIC relayfleet_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
