@@ -83,5 +83,6 @@ add_library(relayfleet_io STATIC
   io/method_params.cpp
   io/text_lines.cpp
   io/cvrplib.cpp
+  io/pdpt.cpp
 )
 target_link_libraries(relayfleet_io PUBLIC relayfleet_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

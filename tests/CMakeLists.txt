@@ -10,6 +10,7 @@ add_executable(relayfleet_tests
   planner/io/test_hashes.cpp
   planner/io/test_method_params.cpp
   planner/io/test_csv_jsonl.cpp
+  planner/io/test_pdpt.cpp
   planner/world/test_sampler.cpp
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
@@ -77,6 +78,7 @@ add_executable(relayfleet_tests
   support/scenarios.cpp
   support/steiner_reference.cpp
   support/tampering.cpp
+  support/pdpt_data.cpp
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)

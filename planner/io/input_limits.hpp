@@ -24,6 +24,7 @@ inline constexpr FileLimit kScenarioFileLimit{"a scenario", 64 * kMiB};
 inline constexpr FileLimit kPlanFileLimit{"a plan", 512 * kMiB};
 inline constexpr FileLimit kSummaryFileLimit{"a summary", 16 * kMiB};
 inline constexpr FileLimit kCvrplibFileLimit{"a CVRPLIB file", 64 * kMiB};
+inline constexpr FileLimit kPdptFileLimit{"a PDPT file", 64 * kMiB};
 inline constexpr FileLimit kJournalFileLimit{"a results journal", 4096 * kMiB};
 
 /// A simulation log is read as a stream, one line at a time, so it has no file size limit; a
