@@ -79,6 +79,8 @@ add_executable(relayfleet_tests
   support/steiner_reference.cpp
   support/tampering.cpp
   support/pdpt_data.cpp
+  support/pdp_oracle.cpp
+  support/test_pdp_oracle.cpp
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)
