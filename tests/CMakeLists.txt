@@ -18,6 +18,7 @@ add_executable(relayfleet_tests
   planner/limits/test_zones.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
+  planner/bounds/test_general_bound.cpp
   planner/baselines/test_hungarian.cpp
   planner/baselines/test_cvrp_method.cpp
   planner/baselines/test_unserved.cpp

@@ -2,8 +2,80 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 namespace relayfleet::bounds {
+namespace {
+
+// The `radial` argument about a centre c with sign +1 (packages carried away from c) or -1
+// (towards c): f(x) = sign * min(|x - c|, R), D >= 2 L_f - sum_m slack_m (docs/bounds.md). `cap`
+// is R; the special case is c = S, sign +1, R = max_k |S - g_k|.
+double radial_about(const Scenario& s, Vec2 c, double sign, double cap, int largest_capacity) {
+  const auto f = [&](Vec2 x) { return sign * std::min(distance(x, c), cap); };
+  double rise = 0.0;
+  for (int k = 0; k < s.packages(); ++k) {
+    rise += s.size_of(k) * std::max(0.0, f(s.goals[k]) - f(s.origin_of(k)));
+  }
+  const double highest = sign > 0 ? cap : 0.0;  // the most f reaches
+  double slack = 0.0;  // how far robots may end higher than they start
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    const std::optional<Vec2> end = s.end_of(m);
+    slack += (end ? f(*end) : highest) - f(s.robots[m]);
+  }
+  return 2.0 * (rise / largest_capacity) - slack;
+}
+
+// The best `radial` over the centres tried: the depot, and with few packages every origin and
+// goal, each with both signs.
+double best_radial(const Scenario& s, int largest_capacity) {
+  std::vector<Vec2> centres;
+  if (s.has_depot) centres.push_back(s.depot);
+  if (s.packages() <= kRadialCentreLimit) {
+    for (int k = 0; k < s.packages(); ++k) {
+      centres.push_back(s.origin_of(k));
+      centres.push_back(s.goals[k]);
+    }
+  }
+  double best = 0.0;
+  for (const Vec2 c : centres) {
+    double away = 0.0, towards = 0.0;  // R for each sign: the farthest goal, the farthest origin
+    for (int k = 0; k < s.packages(); ++k) {
+      away = std::max(away, distance(s.goals[k], c));
+      towards = std::max(towards, distance(s.origin_of(k), c));
+    }
+    best = std::max({best, radial_about(s, c, 1.0, away, largest_capacity),
+                     radial_about(s, c, -1.0, towards, largest_capacity)});
+  }
+  return best;
+}
+
+// The one point every package starts at, if there is one.
+std::optional<Vec2> common_origin(const Scenario& s) {
+  if (s.packages() == 0) return s.has_depot ? std::optional(s.depot) : std::nullopt;
+  for (int k = 1; k < s.packages(); ++k) {
+    if (!(s.origin_of(k) == s.origin_of(0))) return std::nullopt;
+  }
+  return s.origin_of(0);
+}
+
+// max_k of: the nearest start of a robot that can carry k to o_k, |o_k - g_k|, and g_k to the
+// nearest end of such a robot (0 when one has no end).
+double worst_package(const Scenario& s) {
+  double worst = 0.0;
+  for (int k = 0; k < s.packages(); ++k) {
+    double to_origin = std::numeric_limits<double>::infinity(), to_end = to_origin;
+    for (int m = 0; m < s.fleet_size(); ++m) {
+      if (s.capacity_of(m) < s.size_of(k)) continue;
+      to_origin = std::min(to_origin, distance(s.robots[m], s.origin_of(k)));
+      const std::optional<Vec2> end = s.end_of(m);
+      to_end = std::min(to_end, end ? distance(s.goals[k], *end) : 0.0);
+    }
+    worst = std::max(worst, to_origin + distance(s.origin_of(k), s.goals[k]) + to_end);
+  }
+  return worst;
+}
+
+}  // namespace
 
 double euclidean_mst_length(const std::vector<Vec2>& points) {
   const std::size_t n = points.size();
@@ -36,24 +108,49 @@ double euclidean_mst_length(const std::vector<Vec2>& points) {
 
 LowerBounds compute_lower_bounds(const Scenario& s) {
   LowerBounds b;
+  b.general = !find_features(s).empty();
+  // steiner: with one common origin, the Steiner tree of it and the goals; otherwise of every
+  // origin, goal, start and end, less the MST of the starts that joins the robots' paths.
+  const std::optional<Vec2> origin = common_origin(s);
   std::vector<Vec2> terminals;
-  terminals.reserve(s.goals.size() + 1);
-  terminals.push_back(s.depot);
-  terminals.insert(terminals.end(), s.goals.begin(), s.goals.end());
-  b.emst = euclidean_mst_length(terminals);
-  b.steiner = b.emst / kSteinerRatioDivisor;
-
-  double radial_sum = 0.0, farthest = 0.0;
-  for (const Vec2& g : s.goals) {
-    const double r = distance(s.depot, g);
-    radial_sum += r;
-    farthest = std::max(farthest, r);
+  if (origin) terminals.push_back(*origin);
+  if (!origin) {
+    for (int k = 0; k < s.packages(); ++k) terminals.push_back(s.origin_of(k));
   }
-  b.capacity = radial_sum / s.capacity;
-  double slack = 0.0;  // how far robots may end farther out than they start, capped at R
-  for (const Vec2& p : s.robots) slack += farthest - std::min(distance(p, s.depot), farthest);
-  b.radial = 2.0 * b.capacity - slack;
-  b.lower_bound = std::max({b.steiner, b.capacity, b.radial, 0.0});
+  terminals.insert(terminals.end(), s.goals.begin(), s.goals.end());
+  double joining = 0.0;
+  if (!origin) {
+    terminals.insert(terminals.end(), s.robots.begin(), s.robots.end());
+    for (int m = 0; m < s.fleet_size(); ++m) {
+      if (const std::optional<Vec2> end = s.end_of(m)) terminals.push_back(*end);
+    }
+    joining = euclidean_mst_length(s.robots);
+  }
+  b.emst = euclidean_mst_length(terminals);
+  b.steiner = b.emst / kSteinerRatioDivisor - joining;
+
+  const int largest_capacity = s.capacities.empty()
+                                   ? s.capacity
+                                   : *std::max_element(s.capacities.begin(), s.capacities.end());
+  double carried = 0.0;  // sum_k s_k |o_k - g_k|
+  for (int k = 0; k < s.packages(); ++k) {
+    carried += s.size_of(k) * distance(s.origin_of(k), s.goals[k]);
+  }
+  b.capacity = carried / largest_capacity;
+  if (!b.general) {
+    // The special case: the centre S alone (the value the tests pin).
+    double farthest = 0.0;
+    for (const Vec2& g : s.goals) farthest = std::max(farthest, distance(s.depot, g));
+    b.radial = radial_about(s, s.depot, 1.0, farthest, largest_capacity);
+    b.lower_bound = std::max({b.steiner, b.capacity, b.radial, 0.0});
+    return b;
+  }
+  b.radial = best_radial(s, largest_capacity);
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += distance(s.robots[m], *end);
+  }
+  b.package = worst_package(s);
+  b.lower_bound = std::max({b.steiner, b.capacity, b.radial, b.drives, b.package, 0.0});
   return b;
 }
 

@@ -11,6 +11,10 @@ std::string bounds_to_json(const bounds::LowerBounds& b, const limits::LimitCert
   j["radial"] = b.radial;
   j["lower_bound"] = b.lower_bound;
   j["emst"] = b.emst;
+  if (b.general) {
+    j["drives"] = b.drives;
+    j["package"] = b.package;
+  }
   if (limits != nullptr) {
     j["direct_reach"] = {{"packages", limits->packages},
                          {"needing_handoff", limits->needing_handoff.size()},

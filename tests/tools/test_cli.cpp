@@ -543,7 +543,7 @@ TEST_CASE("render takes a log with the scenario and plan it was made from",
   CHECK(fs::exists(at("r.mp4")));
 }
 
-TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, naming its use",
+TEST_CASE("validate, sim, render and run refuse a scenario with origins, naming its use",
           "[e2e][cli][general]") {
   const std::string twin = R"({
   "format": "relayfleet-scenario", "version": 3,
@@ -564,8 +564,13 @@ TEST_CASE("bound, validate, sim, render and run refuse a scenario with origins, 
     CHECK_THAT(r.err, Contains("error: " + scenario + ": " + tool + ": " + use + subject +
                                " every package starts at the depot; not supported yet"));
   };
-  refused(run_relayfleet("bound " + scenario), "bound", "the lower bounds assume");
-  REQUIRE(run_relayfleet("bound " + special).exit_code == 0);
+  // bound handles the general form: its terms for origins join the special case's.
+  const Result general_bound = run_relayfleet("bound " + scenario);
+  CHECK(general_bound.exit_code == 0);
+  CHECK_THAT(general_bound.out, Contains("\"package\":"));
+  const Result special_bound = run_relayfleet("bound " + special);
+  REQUIRE(special_bound.exit_code == 0);
+  CHECK_THAT(special_bound.out, !Contains("\"package\":"));
 
   // A plan with actions, made for the special case and with no recorded scenario hash, so that
   // only the origin tells the two scenarios apart.

@@ -16,12 +16,12 @@ namespace {
 
 int bound_command(const ScenarioArg& a) {
   const Scenario s = load_scenario_arg(a);
-  require_special_case("bound", "the lower bounds", a, s);
-  // Without limits the output is the five bounds alone, as before limits existed.
+  const bounds::LowerBounds b = bounds::compute_lower_bounds(s);
+  // Without limits the output is the five bounds alone, as before limits existed. The limits'
+  // certificate reasons from the depot, so a scenario of the general form prints the bounds only.
   const std::optional<limits::LimitCertificate> certificate =
-      s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;
-  std::cout << io::bounds_to_json(bounds::compute_lower_bounds(s),
-                                  certificate ? &*certificate : nullptr);
+      s.has_limits() && !b.general ? std::optional(limits::certify_limits(s)) : std::nullopt;
+  std::cout << io::bounds_to_json(b, certificate ? &*certificate : nullptr);
   return kExitOk;
 }
 
