@@ -37,6 +37,8 @@ add_library(relayfleet_cli STATIC
   relayfleet/cmd_batch.cpp
   relayfleet/cmd_report.cpp
   relayfleet/cmd_cvrplib.cpp
+  relayfleet/cmd_pdpt.cpp
+  relayfleet/bench_pdpt.cpp
 )
 target_include_directories(relayfleet_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # A record of figures names the build type and the source tree's commit (tools/relayfleet/record.hpp).
@@ -60,7 +62,8 @@ add_custom_target(relayfleet_share ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/worlds ${RELAYFLEET_SHARE_BUILD}/worlds
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/configs ${RELAYFLEET_SHARE_BUILD}/configs
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/tests/data/cvrplib ${RELAYFLEET_SHARE_BUILD}/cvrplib
-  COMMENT "Copying the report script, worlds, configs and CVRPLIB instances into share/relayfleet"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/tests/data/pdpt ${RELAYFLEET_SHARE_BUILD}/pdpt
+  COMMENT "Copying the report script, worlds, configs, CVRPLIB and PDPT instances into share/relayfleet"
   VERBATIM)
 add_dependencies(relayfleet relayfleet_share)
 
@@ -71,3 +74,4 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/report/ DESTINATION ${CMAKE_INSTAL
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/worlds)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/configs)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/cvrplib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/cvrplib)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/pdpt/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/pdpt)

@@ -614,3 +614,58 @@ TEST_CASE("validate, sim, render and run refuse a scenario with origins, naming 
                              "the depot; not supported yet"));
   CHECK_FALSE(fs::exists(out + "/bound.json"));
 }
+
+TEST_CASE("pdpt writes a PDPT instance as a version-3 scenario; a bad file writes nothing",
+          "[e2e][pdpt]") {
+  const std::string instance = "tests/data/pdpt/instances/PDPT-R5-K2-T1-Q100-0.txt";
+  const std::string out = relayfleet::testing::temp_path("pdpt-r5.json");
+  fs::remove(out);
+  const Result r = run_relayfleet("pdpt " + instance + " -o " + out);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Contains("5 requests, 2 vehicles, 1 transfer points"));
+  const std::string json = read_file(out);
+  CHECK_THAT(json, Contains("\"version\": 3"));
+  for (const char* key : {"\"origins\"", "\"sizes\"", "\"ends\"", "\"transfer_points\""}) {
+    CHECK_THAT(json, Contains(key));
+  }
+  CHECK_THAT(json, !Contains("\"depot\""));
+  // The scenario reads back as the reader built it, and bound takes it.
+  const relayfleet::Scenario s = relayfleet::io::load_scenario_file(out);
+  CHECK(s.packages() == 5);
+  CHECK(s.size_of(0) == 14);
+  CHECK(s.end_of(1) == relayfleet::Vec2{90, 4});
+  const Result bound = run_relayfleet("bound " + out);
+  CHECK(bound.exit_code == 0);
+  CHECK_THAT(bound.out, Contains("\"drives\":"));
+
+  const std::string bad = write_temp(
+      "bad-pdpt.txt", replaced(read_file(std::string(RELAYFLEET_SOURCE_DIR) + "/" + instance),
+                               "p3\t87\t11\t0\t999\t74", "p3\t87\t11\t0\t999\t174"));
+  const std::string not_written = relayfleet::testing::temp_path("bad-pdpt.json");
+  fs::remove(not_written);
+  const Result refused = run_relayfleet("pdpt " + bad + " -o " + not_written);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Contains(bad + ":8:"));
+  CHECK_THAT(refused.err, Contains("expected a pickup load from 1 to the capacity 100"));
+  CHECK_FALSE(fs::exists(not_written));
+}
+
+TEST_CASE("bench pdpt lists every instance of the filter with its best published value",
+          "[e2e][pdpt]") {
+  // No method plans transfer points yet unless one is registered for them: the rows are then
+  // unsupported, not failures.
+  const Result r = run_relayfleet("bench pdpt --filter R5-K2-T1-Q100-0 --time-limit 1");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("PDPT-R5-K2-T1-Q100-0.txt"));
+  CHECK_THAT(r.out, Contains("512.7915"));
+  CHECK_THAT(r.out, Contains("mean_gap_pct"));
+  CHECK_THAT(r.out, !Contains("PDPT-R5-K2-T1-Q100-1.txt"));
+  const Result none = run_relayfleet("bench pdpt --filter no-such-instance");
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.err, Contains("no instance"));
+  const Result wrong = run_relayfleet("bench sim --filter R5");
+  CHECK(wrong.exit_code == 2);
+  CHECK_THAT(wrong.err, Contains("applies to 'bench pdpt' only"));
+}

@@ -1,5 +1,5 @@
 #pragma once
-// The measurements behind `relayfleet bench sim|render|cvrp` (docs/design.md §8; `planner` lives in
+// The measurements behind `relayfleet bench sim|render|cvrp|pdpt` (docs/design.md §8; `planner` lives in
 // cmd_bench.cpp). Each prints one table to stdout and its progress to stderr; speed is measured
 // here, never asserted by tests.
 
@@ -49,5 +49,15 @@ struct CvrpBudget {
 /// missing or bad file.
 void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_dir, bool quick,
                 bool with_generated);
+
+/// Every PDPT instance in `data_dir`/instances whose name contains `filter` ("R10-" keeps the
+/// 10-request ones) planned by each method of `methods` at `time_limit` (seconds or auto; empty
+/// `methods`: pdp when it exists, else every method that plans the instance): per instance and
+/// method the status, fleet distance, the best published value of `data_dir`/
+/// results-lyu-yu-2023.tsv, the gap to it in % and whether it is a proven optimum; then per
+/// method and request count the mean gap over the instances with a proven optimum and how many
+/// plans were unsupported or infeasible. Throws InputError for a missing or bad file.
+void bench_pdpt(const std::vector<std::string>& methods, const std::string& time_limit,
+                const std::string& filter, const std::string& data_dir);
 
 }  // namespace relayfleet::cli

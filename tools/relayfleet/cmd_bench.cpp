@@ -104,13 +104,17 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
 
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
-  const std::vector<std::pair<std::string, std::string>> owner = {
-      {"--method", "planner"}, {"--goals", "planner"},   {"--time-limit", "planner"},
-      {"--seconds", "cvrp"},   {"--iterations", "cvrp"}, {"--data", "cvrp"},
-      {"--robots", "sim"}};
-  for (const auto& [option, only_for] : owner) {
-    if (what != only_for && sub.count(option) > 0) {
-      throw InputError({"command line", 0, 0, option}, "applies to 'bench " + only_for + "' only");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> owners = {
+      {"--method", {"planner", "pdpt"}}, {"--goals", {"planner"}},
+      {"--time-limit", {"planner", "pdpt"}}, {"--seconds", {"cvrp"}},
+      {"--iterations", {"cvrp"}}, {"--data", {"cvrp", "pdpt"}},
+      {"--filter", {"pdpt"}}, {"--robots", {"sim"}}};
+  for (const auto& [option, only_for] : owners) {
+    if (std::find(only_for.begin(), only_for.end(), what) == only_for.end() &&
+        sub.count(option) > 0) {
+      std::string names;
+      for (const std::string& w : only_for) names += (names.empty() ? "'bench " : " and 'bench ") + w + "'";
+      throw InputError({"command line", 0, 0, option}, "applies to " + names + " only");
     }
   }
 }
@@ -123,7 +127,8 @@ struct BenchArgs {
   std::vector<double> seconds;
   std::vector<long long> iterations;
   std::vector<int> robots;
-  std::string data;      // default: the CVRPLIB instances shipped in share/relayfleet/cvrplib
+  std::string filter;    // pdpt: only the instances whose name contains it
+  std::string data;      // default: the CVRPLIB (PDPT) instances shipped in share/relayfleet
   std::string markdown;  // a record of the figures to write there (tools/relayfleet/record.hpp)
   bool quick = false;
 };
@@ -174,6 +179,9 @@ void run_bench(const BenchArgs& a, const CLI::App& sub) {
   } else if (a.what == "cvrp") {
     bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick,
                a.data.empty() && !a.quick);
+  } else if (a.what == "pdpt") {
+    bench_pdpt(a.methods, a.time_limit.empty() ? "5" : a.time_limit, a.filter,
+               a.data.empty() ? share_path("pdpt") : a.data);
   } else {
     bench_planner(a.methods, a.goals, a.time_limit, a.quick);
   }
@@ -223,16 +231,22 @@ Command add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "print speed and memory figures");
   sub->add_option("WHAT", a->what,
-                  "what to measure: planner, sim, render or cvrp; machine prints the description "
-                  "of this machine that records carry")
-      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "machine"}));
-  sub->add_option("--method", a->methods, "planner: only these methods (repeatable)");
+                  "what to measure: planner, sim, render, cvrp or pdpt; machine prints the "
+                  "description of this machine that records carry")
+      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdpt", "machine"}));
+  sub->add_option("--method,--methods", a->methods,
+                  "planner: only these methods; pdpt: these methods (default pdp, or every "
+                  "method that plans the instance without it); repeatable or comma separated")
+      ->delimiter(',');
   sub->add_option("--goals", a->goals,
                   "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "
                   "repeatable)");
   sub->add_option("--time-limit", a->time_limit,
-                  "planner: time limit of the methods that search instead of their default "
-                  "(seconds, auto, or 0 for none)");
+                  "planner: time limit of the methods that search instead of their default; "
+                  "pdpt: per instance and method, default 5 (seconds, auto, or 0 for none)");
+  sub->add_option("--filter", a->filter,
+                  "pdpt: only the instances whose name contains this text (R10- keeps those of "
+                  "10 requests, K3 those of 3 vehicles)");
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber & finite_non_negative());
@@ -246,7 +260,8 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--data", a->data,
                   "cvrp: directory of CVRPLIB .vrp files and bks.csv, one .vrp file (bks.csv "
                   "beside it), or generated:N (N uniform customers; default: the bundled X "
-                  "instances and generated:10000 at the largest budget)");
+                  "instances and generated:10000 at the largest budget); pdpt: a folder of "
+                  "instances/*.txt and results-lyu-yu-2023.tsv (default: the bundled PDPT set)");
   sub->add_option("--markdown", a->markdown,
                   "also write the figures to this Markdown file (atomically), headed by the exact "
                   "command line, the date (UTC) and the machine");

@@ -42,5 +42,6 @@ Command add_render_command(CLI::App& app);
 Command add_batch_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_cvrplib_command(CLI::App& app);
+Command add_pdpt_command(CLI::App& app);
 
 }  // namespace relayfleet::cli

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
       add_sample_command(app), add_plan_command(app),  add_bound_command(app),
       add_validate_command(app), add_sim_command(app), add_check_command(app),
       add_render_command(app), add_run_command(app),   add_batch_command(app),
-      add_report_command(app), add_cvrplib_command(app), add_bench_command(app),
+      add_report_command(app), add_cvrplib_command(app), add_pdpt_command(app),
+      add_bench_command(app),
   };
 
   // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
