@@ -75,6 +75,56 @@ double worst_package(const Scenario& s) {
   return worst;
 }
 
+// The length of an MST of `points` and one more node that stands for every start together: an
+// edge from it to a point is as long as the nearest start. Prim from that node.
+double mst_with_starts(const std::vector<Vec2>& points, const std::vector<Vec2>& starts) {
+  const std::size_t n = points.size();
+  std::vector<double> best(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Vec2 p : starts) best[i] = std::min(best[i], distance(p, points[i]));
+  }
+  std::vector<char> in_tree(n, 0);
+  double total = 0.0;
+  for (std::size_t added = 0; added < n; ++added) {
+    std::size_t next = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!in_tree[i] && (next == n || best[i] < best[next])) next = i;
+    }
+    in_tree[next] = 1;
+    total += best[next];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!in_tree[i]) best[i] = std::min(best[i], distance(points[next], points[i]));
+    }
+  }
+  return total;
+}
+
+// `stops`: with fixed transfer points every stop of every robot is at a start, an origin, a goal,
+// an end or a transfer point, so the robots' segments form a connected graph once the starts are
+// one node; it holds every origin, goal and end and some of the transfer points, so it is no
+// shorter than the least MST over the subsets of transfer points it could use.
+double stops_tree(const Scenario& s) {
+  const int points = static_cast<int>(s.transfer_points.size());
+  if (points == 0 || points > kStopsTransferPointLimit) return 0.0;
+  std::vector<Vec2> required;
+  for (int k = 0; k < s.packages(); ++k) {
+    required.push_back(s.origin_of(k));
+    required.push_back(s.goals[k]);
+  }
+  for (int m = 0; m < s.fleet_size(); ++m) {
+    if (const std::optional<Vec2> end = s.end_of(m)) required.push_back(*end);
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (unsigned subset = 0; subset < (1u << points); ++subset) {
+    std::vector<Vec2> nodes = required;
+    for (int t = 0; t < points; ++t) {
+      if (subset >> t & 1) nodes.push_back(s.transfer_points[t]);
+    }
+    least = std::min(least, mst_with_starts(nodes, s.robots));
+  }
+  return least;
+}
+
 }  // namespace
 
 double euclidean_mst_length(const std::vector<Vec2>& points) {
@@ -150,7 +200,8 @@ LowerBounds compute_lower_bounds(const Scenario& s) {
     if (const std::optional<Vec2> end = s.end_of(m)) b.drives += distance(s.robots[m], *end);
   }
   b.package = worst_package(s);
-  b.lower_bound = std::max({b.steiner, b.capacity, b.radial, b.drives, b.package, 0.0});
+  b.stops = stops_tree(s);
+  b.lower_bound = std::max({b.steiner, b.capacity, b.radial, b.drives, b.package, b.stops, 0.0});
   return b;
 }
 

@@ -14,6 +14,7 @@ std::string bounds_to_json(const bounds::LowerBounds& b, const limits::LimitCert
   if (b.general) {
     j["drives"] = b.drives;
     j["package"] = b.package;
+    j["stops"] = b.stops;
   }
   if (limits != nullptr) {
     j["direct_reach"] = {{"packages", limits->packages},

@@ -55,7 +55,7 @@ TEST_CASE("general bound: never above the exact no-transfer optimum of tiny scen
     general += b.general ? 1 : 0;
     INFO("trial " << trial << ": optimum " << optimum.distance << ", steiner " << b.steiner
                   << ", capacity " << b.capacity << ", radial " << b.radial << ", drives "
-                  << b.drives << ", package " << b.package);
+                  << b.drives << ", package " << b.package << ", stops " << b.stops);
     REQUIRE(b.lower_bound <= optimum.distance * (1 + 1e-12) + 1e-9);
     REQUIRE(b.lower_bound > 0.0);
   }
@@ -103,6 +103,14 @@ TEST_CASE("general bound: hand cases of drives, the worst package and the flow t
   const double optimum = testing::exact_no_transfer_optimum(s).distance;
   CHECK(optimum == Approx(10.0 + 40.0 + std::sqrt(90.0 * 90.0 + 40.0 * 40.0)));
   CHECK(b.lower_bound <= optimum);
+  CHECK(b.stops == 0.0);  // handoffs anywhere: no graph of stops
+  // With a transfer point, the stops' MST with the starts as one node: start (0, 0) to the origin
+  // 10, start (0, 50) to the goal sqrt(200), the origin to end (100, 0) 90, end (0, 50) at a
+  // start 0; the far transfer point is better left out.
+  s.transfer_points = {{50, 100}};
+  const bounds::LowerBounds with_point = bounds::compute_lower_bounds(s);
+  CHECK(with_point.stops == Approx(10.0 + std::sqrt(200.0) + 90.0));
+  CHECK(with_point.lower_bound <= optimum);
 }
 
 }  // namespace
