@@ -17,7 +17,8 @@ double radial_about(const Scenario& s, Vec2 c, double sign, double cap, int larg
     rise += s.size_of(k) * std::max(0.0, f(s.goals[k]) - f(s.origin_of(k)));
   }
   const double highest = sign > 0 ? cap : 0.0;  // the most f reaches
-  double slack = 0.0;  // how far robots may end higher than they start
+  // How far the robots may end higher than they start.
+  double slack = 0.0;
   for (int m = 0; m < s.fleet_size(); ++m) {
     const std::optional<Vec2> end = s.end_of(m);
     slack += (end ? f(*end) : highest) - f(s.robots[m]);

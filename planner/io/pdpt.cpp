@@ -59,7 +59,8 @@ std::vector<Token> PdptParser::next_tokens(int* line, const std::string& expecte
     *line = static_cast<int>(++next_);
     return tokens;
   }
-  fail(static_cast<int>(lines_.size()), 0, "", "expected " + expected + " before the end of the file");
+  fail(static_cast<int>(lines_.size()), 0, "",
+       "expected " + expected + " before the end of the file");
 }
 
 void PdptParser::expect_header(const std::vector<std::string>& names, const std::string& key) {
@@ -88,8 +89,9 @@ void PdptParser::read_counts() {
                          std::to_string(highest[i]) + ", found '" + std::string(tokens[i].text) +
                          "'";
       if (i == 2 && v && *v == 0) {
-        what += " (relayfleet reads no transfer points as handoffs anywhere, so a file without "
-                "transfer stations cannot be read as a PDPT instance)";
+        what +=
+            " (relayfleet reads no transfer points as handoffs anywhere, so a file without "
+            "transfer stations cannot be read as a PDPT instance)";
       }
       fail(line, tokens[i].column, keys[i], what);
     }
@@ -112,14 +114,13 @@ void PdptParser::read_node(int line, const std::vector<Token>& tokens) {
   if (!index || *index < 0 || *index >= static_cast<long long>(rows->size())) {
     fail(line, tokens[0].column, name,
          "expected a node p0..p" + std::to_string(requests_ - 1) + ", d0..d" +
-             std::to_string(requests_ - 1) + ", o0..o" + std::to_string(vehicles_ - 1) +
-             ", e0..e" + std::to_string(vehicles_ - 1) + " or t0..t" +
-             std::to_string(stations_ - 1));
+             std::to_string(requests_ - 1) + ", o0..o" + std::to_string(vehicles_ - 1) + ", e0..e" +
+             std::to_string(vehicles_ - 1) + " or t0..t" + std::to_string(stations_ - 1));
   }
   NodeRow& row = (*rows)[*index];
   if (row.line != 0) {
-    fail(line, tokens[0].column, name, "node appears twice (first on line " +
-                                           std::to_string(row.line) + ")");
+    fail(line, tokens[0].column, name,
+         "node appears twice (first on line " + std::to_string(row.line) + ")");
   }
   double xy[2] = {0.0, 0.0};
   for (int i = 0; i < 2; ++i) {
@@ -144,8 +145,8 @@ void PdptParser::read_node(int line, const std::vector<Token>& tokens) {
   const char k = name[0];
   if (k == 'p' && (*load < 1 || *load > capacity_)) {
     fail(line, tokens[5].column, name,
-         "expected a pickup load from 1 to the capacity " + std::to_string(capacity_) +
-             ", found " + std::to_string(*load));
+         "expected a pickup load from 1 to the capacity " + std::to_string(capacity_) + ", found " +
+             std::to_string(*load));
   }
   if ((k == 'o' || k == 'e' || k == 't') && *load != 0) {
     fail(line, tokens[5].column, name,
@@ -161,9 +162,9 @@ PdptInstance PdptParser::parse() {
   const long long nodes = 2 * requests_ + 2 * vehicles_ + stations_;
   for (long long read = 0; read < nodes; ++read) {
     int line = 0;
-    const std::vector<Token> tokens = next_tokens(
-        &line, std::to_string(nodes) + " node rows (2 nr + 2 nv + nt), found " +
-                   std::to_string(read));
+    const std::vector<Token> tokens =
+        next_tokens(&line, std::to_string(nodes) + " node rows (2 nr + 2 nv + nt), found " +
+                               std::to_string(read));
     read_node(line, tokens);
   }
   for (; next_ < lines_.size(); ++next_) {
@@ -233,7 +234,8 @@ void read_result_row(const std::vector<std::string_view>& fields, int line, cons
   const auto value = [&](std::string_view text, const std::string& key) {
     if (text == "inf") return kUnlimited;
     const std::optional<double> v = to_number(text);
-    if (!v || *v < 0.0) fail(key, "expected a number >= 0 or inf, found '" + std::string(text) + "'");
+    if (!v || *v < 0.0)
+      fail(key, "expected a number >= 0 or inf, found '" + std::string(text) + "'");
     return *v;
   };
   const std::string_view status = fields[1];

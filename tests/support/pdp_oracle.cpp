@@ -14,8 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // stop). Stop s < N is the pickup of package s, stop N + k the delivery of package k.
 struct RobotTable {
   int n = 0;
-  std::vector<double> cost;  // cost[state * 2N + last]: start -> ... -> last, m
-  std::vector<int> parent;   // the previous (state * 2N + last), -1 from the start
+  std::vector<double> cost;         // cost[state * 2N + last]: start -> ... -> last, m
+  std::vector<int> parent;          // the previous (state * 2N + last), -1 from the start
   std::vector<double> subset_cost;  // subset_cost[mask]: serving exactly `mask`, end included
   std::vector<int> subset_last;     // the final cell of that route, -1 for the empty set
 };

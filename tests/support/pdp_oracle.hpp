@@ -32,6 +32,7 @@ struct PdpOptimum {
 PdpOptimum exact_no_transfer_optimum(const Scenario& scenario);
 
 /// The fleet distance of `routes` driven in `scenario` (start, stops, end), to check a route set.
-double routes_distance(const Scenario& scenario, const std::vector<std::vector<OracleStop>>& routes);
+double routes_distance(const Scenario& scenario,
+                       const std::vector<std::vector<OracleStop>>& routes);
 
 }  // namespace relayfleet::testing

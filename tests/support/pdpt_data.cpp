@@ -1,12 +1,11 @@
 #include "tests/support/pdpt_data.hpp"
 
 #include <algorithm>
-#include <filesystem>
+#include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <catch2/catch.hpp>
 
 namespace relayfleet::testing {
 
@@ -41,8 +40,8 @@ std::map<std::string, double> pdpt_no_transfer_optima() {
 
 PdptClass pdpt_class(const std::string& name) {
   PdptClass c;
-  REQUIRE(std::sscanf(name.c_str(), "PDPT-R%d-K%d-T%d-", &c.requests, &c.vehicles,
-                      &c.stations) == 3);
+  REQUIRE(std::sscanf(name.c_str(), "PDPT-R%d-K%d-T%d-", &c.requests, &c.vehicles, &c.stations) ==
+          3);
   return c;
 }
 

@@ -64,10 +64,10 @@ std::vector<const methods::MethodInfo*> pdpt_methods(const std::vector<std::stri
 struct PdptTally {
   int instances = 0;
   int ok = 0;
-  int proven = 0;          // ok plans of instances with a proven optimum
-  double gap_sum = 0.0;    // %, over those
+  int proven = 0;        // ok plans of instances with a proven optimum
+  double gap_sum = 0.0;  // %, over those
   int unsupported = 0;
-  int not_solved = 0;      // infeasible or timeout
+  int not_solved = 0;  // infeasible or timeout
 };
 
 }  // namespace
@@ -88,7 +88,8 @@ void bench_pdpt(const std::vector<std::string>& method_names, const std::string&
     const auto known = best.find(inst.name);
     const io::PdptBest published = known == best.end() ? io::PdptBest{} : known->second;
     for (const methods::MethodInfo* method : pdpt_methods(method_names, s)) {
-      const methods::ParamValues params = methods::default_params(*method).with("time_limit", limit);
+      const methods::ParamValues params =
+          methods::default_params(*method).with("time_limit", limit);
       const Plan plan = methods::run_method(*method, s, params);
       PdptTally& t = tallies[{method->name, s.packages()}];
       ++t.instances;
@@ -110,13 +111,12 @@ void bench_pdpt(const std::vector<std::string>& method_names, const std::string&
       } else {
         ++t.not_solved;
       }
-      rows.push_back({inst.name, std::to_string(s.packages()), method->name,
-                      plan.status == PlanStatus::kOk && !plan.unserved.empty()
-                          ? "unserved"
-                          : to_string(plan.status),
-                      distance,
-                      published.objective < kUnlimited ? fixed(published.objective, 4) : "-", gap,
-                      published.proven ? "yes" : "no"});
+      rows.push_back(
+          {inst.name, std::to_string(s.packages()), method->name,
+           plan.status == PlanStatus::kOk && !plan.unserved.empty() ? "unserved"
+                                                                    : to_string(plan.status),
+           distance, published.objective < kUnlimited ? fixed(published.objective, 4) : "-", gap,
+           published.proven ? "yes" : "no"});
       std::cerr << "  " << inst.name << " " << method->name << ": " << to_string(plan.status)
                 << (distance == "-" ? "" : " " + distance) << "\n";
     }

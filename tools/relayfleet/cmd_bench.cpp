@@ -105,15 +105,21 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> owners = {
-      {"--method", {"planner", "pdpt"}}, {"--goals", {"planner"}},
-      {"--time-limit", {"planner", "pdpt"}}, {"--seconds", {"cvrp"}},
-      {"--iterations", {"cvrp"}}, {"--data", {"cvrp", "pdpt"}},
-      {"--filter", {"pdpt"}}, {"--robots", {"sim"}}};
+      {"--method", {"planner", "pdpt"}},
+      {"--goals", {"planner"}},
+      {"--time-limit", {"planner", "pdpt"}},
+      {"--seconds", {"cvrp"}},
+      {"--iterations", {"cvrp"}},
+      {"--data", {"cvrp", "pdpt"}},
+      {"--filter", {"pdpt"}},
+      {"--robots", {"sim"}}};
   for (const auto& [option, only_for] : owners) {
     if (std::find(only_for.begin(), only_for.end(), what) == only_for.end() &&
         sub.count(option) > 0) {
       std::string names;
-      for (const std::string& w : only_for) names += (names.empty() ? "'bench " : " and 'bench ") + w + "'";
+      for (const std::string& w : only_for) {
+        names += (names.empty() ? "'bench " : " and 'bench ") + w + "'";
+      }
       throw InputError({"command line", 0, 0, option}, "applies to " + names + " only");
     }
   }

@@ -31,8 +31,8 @@ int pdpt_command(const PdptArgs& a) {
   } else {
     io::write_file(a.out, json);
     std::cerr << "wrote " << a.out << ": " << inst.scenario.packages() << " requests, "
-              << inst.scenario.fleet_size() << " vehicles, "
-              << inst.scenario.transfer_points.size() << " transfer points\n";
+              << inst.scenario.fleet_size() << " vehicles, " << inst.scenario.transfer_points.size()
+              << " transfer points\n";
   }
   return kExitOk;
 }

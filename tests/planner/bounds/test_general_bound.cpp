@@ -2,9 +2,8 @@
 // the optimum is the no-transfer one of the test oracle on random tiny scenarios or the
 // published optimum with transfers of the PDPT benchmark.
 
-#include <random>
-
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/io/pdpt.hpp"
@@ -29,7 +28,8 @@ Scenario random_tiny_scenario(std::mt19937_64& rng, int trial) {
   s.capacity = 1 + static_cast<int>(rng() % 3);
   if (trial % 4 == 0) return s;
   s.has_depot = rng() % 2 == 0;
-  for (int k = 0; k < packages; ++k) s.origins.push_back(rng() % 5 == 0 && s.has_depot ? s.depot : point());
+  for (int k = 0; k < packages; ++k)
+    s.origins.push_back(rng() % 5 == 0 && s.has_depot ? s.depot : point());
   int largest = 0;
   for (int m = 0; m < robots; ++m) {
     s.capacities.push_back(1 + static_cast<int>(rng() % 5));

@@ -1,10 +1,9 @@
 // The PDPT reader (planner/io/pdpt.hpp): the bundled instances, the mapping of one small file,
 // the errors of malformed files, and the results table.
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "planner/core/scenario.hpp"
 #include "planner/io/pdpt.hpp"
@@ -72,8 +71,7 @@ TEST_CASE("pdpt: every bundled instance loads as a usable scenario of its class"
   }
 }
 
-TEST_CASE("pdpt: malformed files are refused at their line with what was expected",
-          "[pdpt][io]") {
+TEST_CASE("pdpt: malformed files are refused at their line with what was expected", "[pdpt][io]") {
   const auto error_for = [](const std::string& from, const std::string& to) {
     std::string text = kSmall;
     const std::size_t at = text.find(from);
