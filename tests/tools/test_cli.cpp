@@ -615,7 +615,7 @@ TEST_CASE("validate, sim, render and run refuse a scenario with origins, naming 
   CHECK_FALSE(fs::exists(out + "/bound.json"));
 }
 
-TEST_CASE("pdpt writes a PDPT instance as a version-3 scenario; a bad file writes nothing",
+TEST_CASE("pdpt writes a PDPT instance as a version-3 scenario, and nothing for a bad file",
           "[e2e][pdpt]") {
   const std::string instance = "tests/data/pdpt/instances/PDPT-R5-K2-T1-Q100-0.txt";
   const std::string out = relayfleet::testing::temp_path("pdpt-r5.json");

@@ -46,8 +46,8 @@ TEST_CASE("each kind of unusable scenario is named by its key", "[scenario]") {
   s.goals[1] = {11, 2};
   CHECK(has_problem(s, "goals[1]"));
   s = good;
-  s.goals[1] = s.goals[0];
-  CHECK(has_problem(s, "goals[1]"));
+  s.goals[1] = s.goals[0];  // two packages may go to one point
+  CHECK_FALSE(has_problem(s, "goals[1]"));
   s = good;
   s.robots[0] = {NAN, 0};
   CHECK(has_problem(s, "robots[0]"));

@@ -75,7 +75,6 @@ TEST_CASE("bad scenario JSON names file, line, column and key", "[io][json]") {
   fails_with(replace(kGood, R"("speed": 1.5)", R"("speed": -1)"), "'speed'");
   fails_with(replace(kGood, R"("service_time": 2)", R"("service_time": -2)"), "'service_time'");
   fails_with(replace(kGood, R"([9, 1]])", R"([19, 1]])"), "'goals[1]'");
-  fails_with(replace(kGood, R"([9, 1]])", R"([1, 1]])"), "'goals[1]'");
   fails_with(replace(kGood, R"("robots": [[0, 0], [10, 10]])", R"("robots": [])"), "'robots'");
   fails_with(replace(kGood, R"([[0, 0], [10, 0], [10, 10], [0, 10]])", R"([[0, 0], [10, 10], [10, 0], [0, 10]])"),
              "'workspace'");

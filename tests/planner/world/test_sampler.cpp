@@ -355,8 +355,8 @@ TEST_CASE("sampler: unusable worlds throw InputError naming the world key", "[wo
   REQUIRE(key_of(w) == "goals.clusters");
   w = good;
   w.goals.placement = Placement::kExplicit;
-  w.goals.positions = {{1, 1}, {2, 2}, {1, 1}};
-  REQUIRE(key_of(w) == "goals.positions[2]");
+  w.goals.positions = {{1, 1}, {2, 2}, {1, 1}};  // two packages may go to one point
+  REQUIRE(key_of(w) == "(no error)");
   w = good;
   w.robots.placement = Placement::kExplicit;
   w.robots.positions = {{1, 1}, {200, 2}};
