@@ -11,6 +11,7 @@ add_executable(relayfleet_tests
   planner/io/test_hashes.cpp
   planner/io/test_method_params.cpp
   planner/io/test_csv_jsonl.cpp
+  planner/io/test_pdpt.cpp
   planner/world/test_sampler.cpp
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
@@ -18,6 +19,7 @@ add_executable(relayfleet_tests
   planner/limits/test_zones.cpp
   planner/assign/test_lap.cpp
   planner/bounds/test_lower_bound.cpp
+  planner/bounds/test_general_bound.cpp
   planner/baselines/test_hungarian.cpp
   planner/baselines/test_cvrp_method.cpp
   planner/baselines/test_unserved.cpp
@@ -88,6 +90,9 @@ add_executable(relayfleet_tests
   support/tampering.cpp
   support/tampering_general.cpp
   support/general_case.cpp
+  support/pdpt_data.cpp
+  support/pdp_oracle.cpp
+  support/test_pdp_oracle.cpp
   fuzz/test_regression.cpp
 )
 add_subdirectory(fuzz)
