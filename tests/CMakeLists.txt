@@ -42,7 +42,6 @@ add_executable(relayfleet_tests
   planner/relay/test_handoff_span.cpp
   planner/relay/test_relay.cpp
   planner/pdp/test_pdp.cpp
-  planner/pdp/pdp_oracle.cpp
   planner/cvrp/test_cvrp.cpp
   planner/cvrp/test_ruin_recreate.cpp
   render/test_render_gl.cpp

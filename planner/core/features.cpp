@@ -26,20 +26,6 @@ int first_origin_away(const Scenario& s) {
   return -1;
 }
 
-// What a tool of today's special case takes for granted that `feature` denies.
-const char* assumption(Feature feature) {
-  switch (feature) {
-    case Feature::kOrigins: return "every package starts at the depot";
-    case Feature::kNoDepot: return "a depot";
-    case Feature::kSizes: return "every package has size 1";
-    case Feature::kEnds: return "robots may stop anywhere";
-    case Feature::kRobotCapacity: return "every robot has the fleet's capacity";
-    case Feature::kRobotSpeed: return "every robot drives at the fleet's speed";
-    case Feature::kTransferPoints: return "handoffs may happen anywhere";
-  }
-  return "today's special case";
-}
-
 }  // namespace
 
 const char* to_string(Feature feature) {
@@ -103,22 +89,6 @@ std::vector<FeatureUse> find_features(const Scenario& s) {
                         " transfer points, the first at " + point_text(s.transfer_points[0])});
   }
   return uses;
-}
-
-std::string unsupported_by(const Scenario& s, const std::string& subject) {
-  const std::vector<FeatureUse> uses = find_features(s);
-  if (uses.empty()) return "";
-  std::string text = uses[0].what + ": " + subject + " assume " + assumption(uses[0].feature) +
-                     "; not supported yet";
-  if (uses.size() > 1) {
-    std::string rest;
-    for (std::size_t i = 1; i < uses.size(); ++i) {
-      rest += (i == 1 ? "" : ", ") + std::string(to_string(uses[i].feature));
-    }
-    text += " (and " + std::to_string(uses.size() - 1) + " more feature" +
-            (uses.size() == 2 ? "" : "s") + ": " + rest + ")";
-  }
-  return text;
 }
 
 std::vector<RobotKind> robot_kinds(const Scenario& s) {

@@ -98,12 +98,6 @@ const char* to_string(Feature feature);
 /// (find_scenario_problems is empty).
 std::vector<FeatureUse> find_features(const Scenario& scenario);
 
-/// What a tool that computes with the depot and uniform robots does not support yet: "" when
-/// the scenario uses no feature of the general form, else its first use, what `subject` assumes
-/// and how many more features it uses ("package 3 starts at (12, 40): the lower bounds assume
-/// every package starts at the depot; not supported yet (and 1 more feature: sizes)").
-std::string unsupported_by(const Scenario& scenario, const std::string& subject);
-
 /// Robots alike in capacity and speed. A mixed fleet has more than one kind.
 struct RobotKind {
   int capacity = 1;

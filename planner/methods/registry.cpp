@@ -205,8 +205,7 @@ MethodInfo pdp_method() {
             return shorter_than_batched(s, pdp::plan_pdp(s, d, clock));
           }, "docs/pdp.md",
           // No handoffs at all, so transfer points (which only restrict handoffs) change nothing.
-          {Feature::kOrigins, Feature::kNoDepot, Feature::kSizes, Feature::kEnds,
-           Feature::kRobotCapacity, Feature::kRobotSpeed, Feature::kTransferPoints}};
+          all_features(), {}};
 }
 
 std::vector<MethodInfo> make_methods() {

@@ -98,7 +98,7 @@ TEST_CASE("render: a package waits at its origin with a line to its goal until p
   CHECK(has_text(at0, "package at its origin; line to goal"));
 }
 
-TEST_CASE("render: no depot marker without a depot; ends and transfer points are drawn",
+TEST_CASE("render: no depot marker without a depot, and ends and transfer points are drawn",
           "[render]") {
   const Scene scene = general_scene_at(0.0);
   CHECK(in_layer(scene.polygons, kLayerDepot).empty());

@@ -1,5 +1,6 @@
 #include "tests/support/general_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -21,7 +22,7 @@ double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* pi
   const int m = t.robot;
   const std::string who = "robot " + std::to_string(m) + ": ";
   Vec2 at = s.robots[m];
-  double now = 0.0, travelled = 0.0;
+  double now = 0.0, travelled = 0.0, last_delivery = 0.0;
   int load = 0;
   std::vector<char> aboard(s.goals.size(), 0);
   for (std::size_t i = 0; i < t.actions.size(); ++i) {
@@ -62,6 +63,7 @@ double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* pi
         aboard[k] = 0;
         load -= s.size_of(k);
         ++(*delivered)[k];
+        last_delivery = std::max(last_delivery, a.t_end);
       }
     }
     if (load > s.capacity_of(m)) {
@@ -70,6 +72,13 @@ double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* pi
     }
   }
   if (load != 0) out->push_back(who + "finishes with packages on board");
+  if (travelled > s.range_of(m) * (1.0 + 1e-9)) {
+    out->push_back(who + "travels " + std::to_string(travelled) + " m, beyond its range " +
+                   std::to_string(s.range_of(m)) + " m");
+  }
+  if (last_delivery > s.deadline * (1.0 + 1e-9)) {
+    out->push_back(who + "delivers at " + std::to_string(last_delivery) + " s, after the deadline");
+  }
   if (const auto end = s.end_of(m); end && distance(at, *end) > kEps) {
     out->push_back(who + "finishes at " + at_text(at) + ", not at its end " + at_text(*end));
   }

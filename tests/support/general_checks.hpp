@@ -18,7 +18,8 @@ namespace relayfleet::testing {
 /// other package is picked up at its origin first (relay -1, at origin_of(k)) and delivered once
 /// at its goal; no handoffs; the load never exceeds capacity_of(m); every action starts where
 /// and when the previous one ended; a travel of d m takes at least d / speed_of(m) s; a robot
-/// with an end finishes there; predicted distances are the sums of the legs.
+/// with an end finishes there; no robot travels beyond its range or delivers after the
+/// deadline; predicted distances are the sums of the legs.
 std::vector<std::string> general_form_problems(const Scenario& scenario, const Plan& plan);
 
 /// A small general scenario in a 40 m x 40 m square drawn from `seed`: 6-12 packages at a few

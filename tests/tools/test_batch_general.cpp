@@ -26,17 +26,14 @@ int sh(const std::string& cmd) {
 }
 
 // Every feature `scenario` uses is one `method` plans.
+// Its features cover the scenario's, and it refuses nothing else of it (cvrp: one origin).
 bool plans_all(const methods::MethodInfo& method, const Scenario& scenario) {
-  const std::vector<FeatureUse> uses = find_features(scenario);
-  return std::all_of(uses.begin(), uses.end(), [&](const FeatureUse& u) {
-    return std::find(method.features.begin(), method.features.end(), u.feature) !=
-           method.features.end();
-  });
+  return methods::unsupported_reason(method, scenario).empty();
 }
 
 }  // namespace
 
-TEST_CASE("batch: the general worlds' study records unsupported rows only where methods stop",
+TEST_CASE("batch: the general worlds' study: unsupported rows only where methods say so, every other plan ok and checked",
           "[batch][e2e][general]") {
   const std::string out = testing::temp_path("general");
   REQUIRE(sh(std::string(RELAYFLEET_BINARY) + " batch configs/general.yaml -o " + out +
@@ -55,8 +52,18 @@ TEST_CASE("batch: the general worlds' study records unsupported rows only where 
     const Scenario s = world::sample_scenario(
         io::load_world_file(RELAYFLEET_SOURCE_DIR "/worlds/" + world + ".yaml"), seed);
     CHECK((status == "unsupported") == !plans_all(*method, s));
-    if (status == "unsupported") CHECK_FALSE(doc.root.find("reason")->text.empty());
+    if (status == "unsupported") {
+      CHECK_FALSE(doc.root.find("reason")->text.empty());
+    } else {
+      // Every plan of a method that plans the world is valid, delivers every package in the
+      // simulator with no violation, and passes its check.
+      CHECK(status == "ok");
+      CHECK(doc.root.find("plan_violations")->number == 0);
+      CHECK(doc.root.find("violations")->number == 0);
+      CHECK(doc.root.find("delivered")->number == doc.root.find("packages")->number);
+      CHECK(doc.root.find("check")->text == "pass");
+    }
     ++count;
   }
-  CHECK(count == 2 * 7 * 3);  // worlds x methods x trials of configs/general.yaml
+  CHECK(count == 2 * 8 * 3);  // worlds x methods x trials of configs/general.yaml
 }

@@ -558,13 +558,6 @@ TEST_CASE("a scenario with origins: every command takes it, and a method that do
   const std::string special = write_temp("origins-at-depot.json", twin);
   const std::string scenario =
       write_temp("origins-away.json", replaced(twin, "[50, 50]]", "[12, 40]]"));
-  const std::string use = "package 3 starts at (12, 40): ";
-  const auto refused = [&](const Result& r, const std::string& tool, const std::string& subject) {
-    INFO(r.err);
-    CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Contains("error: " + scenario + ": " + tool + ": " + use + subject +
-                               " every package starts at the depot; not supported yet"));
-  };
   // bound handles the general form: its terms for origins join the special case's.
   const Result general_bound = run_relayfleet("bound " + scenario);
   CHECK(general_bound.exit_code == 0);
@@ -602,31 +595,39 @@ TEST_CASE("a scenario with origins: every command takes it, and a method that do
   INFO(simulated.err);
   CHECK(simulated.exit_code == 0);
   CHECK(fs::exists(log));
-  const std::string mp4 = relayfleet::testing::temp_path("origins.mp4");
-  refused(run_relayfleet("render " + scenario + " " + unsupported + " " + log + " -o " + mp4),
-          "render", "the replays assume");
-  CHECK_FALSE(fs::exists(mp4));
+  // The plan of a method that plans origins goes through validate, sim and render.
+  const std::string planned = relayfleet::testing::temp_path("origins-hungarian.json");
+  REQUIRE(run_relayfleet("plan " + scenario + " -m hungarian -o " + planned).exit_code == 0);
+  REQUIRE(run_relayfleet("validate " + scenario + " " + planned).exit_code == 0);
+  const std::string planned_log = relayfleet::testing::temp_path("origins-hungarian.jsonl");
+  REQUIRE(run_relayfleet("sim " + scenario + " " + planned + " -o " + planned_log).exit_code == 0);
+  const std::string still = relayfleet::testing::temp_path("origins.png");
+  fs::remove(still);
+  const Result drawn = run_relayfleet("render " + scenario + " " + planned + " " + planned_log +
+                                      " -o " + relayfleet::testing::temp_path("origins.mp4") +
+                                      " --still " + still +
+                                      " --width 160 --height 96 --fps 5 --speed 200 --hold-seconds 0");
+  INFO(drawn.err);
+  CHECK(drawn.exit_code == 0);
+  CHECK(fs::exists(still));
 
   const std::string out = relayfleet::testing::temp_path("origins-run");
   fs::remove_all(out);
   const std::string config = write_temp(
       "origins-run.yaml", "scenario: " + scenario + "\nmethods: [hungarian, vcst-rcp]\noutput: " +
                               out + "\n");
-  // run plans with every method and stops there: hungarian plans the origins, vcst-rcp's row is
-  // unsupported (no failure); nothing is bounded, validated, simulated or rendered yet.
-  const Result r = run_relayfleet("run " + config);
+  // run bounds, plans, validates, simulates and checks with every method: hungarian plans the
+  // origins, vcst-rcp's row is unsupported (not simulated, no failure).
+  const Result r = run_relayfleet("run " + config + " --no-render");
   INFO(r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.err, Contains("run: planned only, not bounded, validated, simulated or rendered: " +
-                             use +
-                             "the lower bounds, the validator and the simulator assume every "
-                             "package starts at the depot; not supported yet"));
-  CHECK_FALSE(fs::exists(out + "/bound.json"));
+  CHECK(fs::exists(out + "/bound.json"));
   CHECK(fs::exists(out + "/hungarian/plan.json"));
-  CHECK_FALSE(fs::exists(out + "/hungarian/log.jsonl"));
-  CHECK_FALSE(fs::exists(out + "/hungarian/replay.mp4"));
+  CHECK(fs::exists(out + "/hungarian/log.jsonl"));
+  CHECK_FALSE(fs::exists(out + "/vcst-rcp/log.jsonl"));
   const std::string table = read_file(out + "/comparison.csv");
   CHECK_THAT(table, Contains("\nhungarian,ok,"));
+  CHECK_THAT(table, Contains(",yes,pass\n"));
   CHECK_THAT(table, Contains("\nvcst-rcp,unsupported,"));
   CHECK_THAT(r.out, Contains("vcst-rcp needs one origin for every package: package 3 starts at "
                              "(12, 40)"));

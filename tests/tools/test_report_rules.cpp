@@ -274,3 +274,22 @@ TEST_CASE("report: a mixed fleet's rows get a table of what each robot kind does
   REQUIRE(kinds.size() == 2);  // the world of one kind has none
   CHECK(num(kinds.at("campus/hungarian/2@1"), "distance_share_mean") == Approx(37.5));
 }
+
+TEST_CASE("report: a method that does not plan a world reads unsupported, not as a failure",
+          "[tools]") {
+  std::vector<ResultRow> rows;
+  for (int t = 0; t < 2; ++t) {
+    rows.push_back(report_row("shelves", t, "hungarian", "ok", 1000.0 + t, 4, 0.0, "pass"));
+    ResultRow r = report_row("shelves", t, "vcst-rcp", "unsupported", 0.0, 0, 0.0, "");
+    r.reason = "vcst-rcp needs one origin for every package: package 1 starts at (3, 4)";
+    r.reason_kind.clear();
+    r.packages_per_km = 0.0;  // an unsupported plan drives nothing
+    r.simulated = false;
+    rows.push_back(r);
+  }
+  const std::string md = read_file(report_on("report-unsupported", rows) + "/report.md");
+  CHECK_THAT(md, Contains("| vcst-rcp | 0 / 2 | unsupported: the method does not plan this world |"));
+  CHECK_THAT(md, Contains("| vcst-rcp | unsupported |"));
+  // Unsupported rows alone show no operating limit at work.
+  CHECK_THAT(md, !Contains("Operating limits"));
+}

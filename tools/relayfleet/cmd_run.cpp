@@ -30,12 +30,13 @@ study::RunJobHooks progress_hooks(bool render) {
   study::RunJobHooks h;
   h.started = [](const study::Trial& t) {
     const Scenario& s = t.scenario;
+    const std::vector<RobotKind> kinds = robot_kinds(s);
+    const std::string capacity = kinds.size() > 1 ? std::to_string(kinds.front().capacity) + "-" +
+                                                        std::to_string(kinds.back().capacity)
+                                                  : std::to_string(s.capacity);
     std::cerr << "scenario: " << (s.world.empty() ? "(scenario file)" : s.world) << " seed " << s.seed
               << ", " << s.packages() << " packages, " << s.fleet_size() << " robots, capacity "
-              << s.capacity << "; "
-              << (find_features(s).empty() ? "lower bound " + fixed(t.bounds.lower_bound, 1) + " m"
-                                                 : std::string("no lower bound (general form)"))
-              << "\n";
+              << capacity << "; lower bound " << fixed(t.bounds.lower_bound, 1) << " m\n";
   };
   h.planning = [](const std::string& label) { std::cerr << label << ": planning" << std::flush; };
   // One progress line per method, redrawn in place on a terminal while a long plan searches.
@@ -82,14 +83,10 @@ int run_command(const RunArgs& a) {
   const std::string out = a.out.empty() ? config.output : a.out;
   const bool render = !a.no_render && config.sections.render.enabled;
   const study::RunJobResult job = study::run_job(config, out, render, progress_hooks(render));
-  if (!job.planned_only.empty()) {
-    std::cerr << "run: planned only, not bounded, validated, simulated or rendered: "
-              << job.planned_only << "\n";
-  }
   std::cout << format_table(job.comparison);
   for (const study::MethodOutcome& o : job.outcomes) std::cout << plan_problem_text(o.label, o.run.plan);
   std::cout << "outputs in " << out << "/"
-            << (render && job.planned_only.empty() ? " (replays: <method>/replay.mp4, comparison.png)" : "")
+            << (render ? " (replays: <method>/replay.mp4, comparison.png)" : "")
             << "\n";
   return job.passed ? kExitOk : kExitCheckFailed;
 }

@@ -31,12 +31,6 @@ void require_plan_for_arg(const ScenarioArg& arg, const Scenario& scenario, cons
   io::require_plan_for(scenario, scenario_arg_name(arg), plan, plan_file);
 }
 
-void require_special_case(const std::string& tool, const std::string& subject,
-                          const ScenarioArg& arg, const Scenario& scenario) {
-  const std::string why = unsupported_by(scenario, subject);
-  if (!why.empty()) throw InputError({scenario_arg_name(arg), 0, 0, ""}, tool + ": " + why);
-}
-
 const methods::MethodInfo& method_from_args(const std::string& name,
                                             const std::vector<std::string>& sets,
                                             methods::ParamValues* params) {

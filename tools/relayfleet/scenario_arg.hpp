@@ -37,13 +37,6 @@ void record_scenario_arg(const ScenarioArg& arg, const Scenario& scenario, Plan*
 void require_plan_for_arg(const ScenarioArg& arg, const Scenario& scenario, const Plan& plan,
                           const std::string& plan_file);
 
-/// Throws InputError (exit 2) when the scenario uses a feature of the general form that `tool`
-/// does not support yet, naming the feature's first use and what `subject` assumes
-/// (unsupported_by): "bound: package 3 starts at (12, 40): the lower bounds assume every
-/// package starts at the depot; not supported yet".
-void require_special_case(const std::string& tool, const std::string& subject,
-                          const ScenarioArg& arg, const Scenario& scenario);
-
 /// The method of that name with its --set parameters read as a config file's `params:` would
 /// be; InputError otherwise.
 const methods::MethodInfo& method_from_args(const std::string& name,

@@ -27,6 +27,12 @@ def claims(rows, worlds, methods):
     bases = [b for b in DIRECT if b in methods]
     if not need <= set(methods) or not bases:
         return []
+    # The claims are about ok plans: a study whose vcst-rcp planned nothing (its worlds are of a
+    # form it does not plan, or no plan was ok) has nothing to hold against them.
+    if not any(r["ok"] and r["method"] == "vcst-rcp" for r in rows):
+        return [Heading(2, "Against the paper's claims"), Para(
+            "Not measured: `vcst-rcp` has no ok plan in this study (its rows are unsupported or "
+            "not ok), so none of the paper's claims can be held against it here.")]
 
     def reduction(method, base, w):
         x, y = paired(rows, w, method, base)

@@ -117,6 +117,8 @@ def summary_table(summary, rows, w):
                      mean_pm(s["packages_per_km_mean"], s["packages_per_km_std"], 2),
                      mean_pm(s["makespan_mean"] * k, s["makespan_std"] * k, d),
                      mean_pm(s["gap_mean"], s["gap_std"], 1)]
+        elif s["unsupported"] == s["n"]:
+            cells = ["unsupported: the method does not plan this world"] + ["–"] * 3
         else:
             cells = ["no ok plan"] + ["–"] * 3
         d = units.time_decimals(plan, fine=True)
@@ -136,7 +138,11 @@ def baseline_table(summary, methods, w):
         cells = []
         for b in bases:
             if f"reduction_vs_{b}" not in s:
-                cells.append("–" if b == s["method"] else "no ok pair")
+                base = next((t for t in summary if t["world"] == w and t["method"] == b), None)
+                unsupported = s["unsupported"] == s["n"] or (
+                    base is not None and base["unsupported"] == base["n"])
+                cells.append("–" if b == s["method"] else "unsupported" if unsupported
+                             else "no ok pair")
                 continue
             cells.append(f"{100 * s[f'reduction_vs_{b}']:+.1f}% " +
                          significance(s[f"p_t_vs_{b}"], s[f"p_w_vs_{b}"], s[f"n_vs_{b}"]))

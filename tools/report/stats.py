@@ -184,7 +184,8 @@ def summarise(rows, worlds, methods):
     violations, and against each baseline the paired comparison over trials where both are ok."""
     out = []
     for w, m, sel, ok in groups(rows, worlds, methods):
-        rec = {"world": w, "method": m, "n": len(sel), "ok": len(ok)}
+        rec = {"world": w, "method": m, "n": len(sel), "ok": len(ok),
+               "unsupported": sum(1 for r in sel if is_unsupported(r))}
         for col, scale in SUMMARY:
             rec[col + "_mean"], rec[col + "_std"] = mean_std(
                 [r[col] * scale for r in ok if r[col] is not None])
@@ -207,14 +208,15 @@ def summarise(rows, worlds, methods):
 
 
 def has_limits(rows):
-    """True when some row shows an operating limit at work, or a plan that is not ok."""
-    return any(not r["ok"] or r["range_use"] > 0 for r in rows)
+    """True when some row shows an operating limit at work, or a plan that is not ok (an
+    unsupported row is neither: its method did not plan the scenario)."""
+    return any((not r["ok"] and not is_unsupported(r)) or r["range_use"] > 0 for r in rows)
 
 
 def relay_labels(rows, methods):
     """The method entries (labels) that run the relay planner."""
     return [m for m in methods if any(r["method"] == m and r.get("method_name", m) == RELAY
-                                      for r in rows)]
+                                      and not is_unsupported(r) for r in rows)]
 
 
 def limits_summary(rows, worlds, methods):

@@ -23,11 +23,11 @@ namespace {
 double pct(double a, double b) { return b != 0.0 ? 100.0 * (a - b) / b : 0.0; }
 
 // The comparison table; with operating limits it also shows deliveries, late packages and the
-// largest range use, so an infeasible plan reads as what it is. What was not computed (no bound
-// on the general form, a run not validated or simulated) reads "-".
+// largest range use, so an infeasible plan reads as what it is. What was not computed (a run not
+// validated or simulated, such as an unsupported plan) reads "-".
 std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOutcome>& outcomes,
                                                       const std::vector<MethodRun>& methods,
-                                                      const Trial& trial, bool bounded) {
+                                                      const Trial& trial) {
   const bounds::LowerBounds& lb = trial.bounds;
   const bool limits = trial.scenario.has_limits();
   std::vector<std::string> header = {
@@ -49,10 +49,10 @@ std::vector<std::vector<std::string>> comparison_rows(const std::vector<MethodOu
         simulated(fixed(sum.fleet_distance, 1)),
         simulated(fixed(pct(sum.fleet_distance, p.fleet_distance), 2)), fixed(p.makespan, 1),
         simulated(fixed(sum.makespan, 1)), fixed(p.packages_per_km, 3),
-        bounded ? fixed(lb.lower_bound, 1) : "-",
+        fixed(lb.lower_bound, 1),
         // The bound is for solutions: a plan that is not ok (partial, infeasible, failed its
         // check) has no gap to it, as in the batch's table.
-        ok && bounded ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
+        ok ? fixed(pct(p.fleet_distance, lb.lower_bound), 1) : "-",
         std::to_string(p.handoffs), fixed(o.run.plan.planner_seconds, 3),
         !o.run.validated ? "-" : bad == 0 ? "yes" : "NO (" + std::to_string(bad) + ")",
         !sim                ? "-"
@@ -82,30 +82,25 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   Scenario scenario = config.world_path.empty()
                           ? load_scenario_source(config.scenario_path, std::nullopt, "seed")
                           : sample_run_world(config);
-  // The lower bounds, the validator, the simulator and the replays still compute with the depot
-  // and uniform robots: on the general form `run` plans with every method and stops there.
   RunJobResult job;
-  job.planned_only = unsupported_by(scenario, "the lower bounds, the validator and the simulator");
-  const bool general = !job.planned_only.empty();
   job.trial = make_trial(scenario.world, 0, std::move(scenario), config.world_path);
-  if (general) job.trial.bounds = {};
   const Scenario& s = job.trial.scenario;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
   io::write_file(path("scenario.json"), io::scenario_to_json(s));
-  if (!general) {
-    // As `relayfleet bound` prints it: the limits' certificate only when there are limits.
-    const std::optional<limits::LimitCertificate> certificate =
-        s.has_limits() ? std::optional(limits::certify_limits(s)) : std::nullopt;
-    io::write_file(path("bound.json"),
-                   io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
-  }
+  // As `relayfleet bound` prints it: the limits' certificate only when there are limits, and
+  // not for the general form, where it would reason from a depot.
+  const std::optional<limits::LimitCertificate> certificate =
+      s.has_limits() && !job.trial.bounds.general ? std::optional(limits::certify_limits(s))
+                                                  : std::nullopt;
+  io::write_file(path("bound.json"),
+                 io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
   if (hooks.started) hooks.started(job.trial);
 
-  render = render && config.sections.render.enabled && !general;
+  render = render && config.sections.render.enabled;
   const render::RenderOptions& options = config.sections.render.options;
   PipelineOptions pipeline;
-  pipeline.validate = !general;
-  pipeline.simulate = !general;
+  pipeline.validate = true;
+  pipeline.simulate = true;
   pipeline.sim = config.sections.sim;
   pipeline.check = config.sections.check;
   for (const MethodRun& m : config.methods) {
@@ -130,7 +125,7 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
     for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
     render::render_comparison(s, panels, path("comparison.png"), options);
   }
-  job.comparison = comparison_rows(job.outcomes, config.methods, job.trial, !general);
+  job.comparison = comparison_rows(job.outcomes, config.methods, job.trial);
   std::string csv;
   for (const auto& row : job.comparison) csv += io::csv_record(row);
   io::write_file(path("comparison.csv"), csv);

@@ -33,10 +33,6 @@ struct RunJobResult {
   std::vector<MethodOutcome> outcomes;  // in config order
   std::vector<std::vector<std::string>> comparison;  // header row first (comparison.csv)
   bool passed = true;                   // every plan valid and every check passed
-  // Why the job only planned ("" when it did everything): the scenario uses a feature of the
-  // general form the lower bounds, validator, simulator and replays do not handle yet; then
-  // there is no bound.json, no log, no replay, and "-" in their columns.
-  std::string planned_only;
 };
 
 /// Runs the job into `out`: scenario.json, bound.json, <label>/{plan.json, log.jsonl,

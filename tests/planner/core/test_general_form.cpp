@@ -140,17 +140,3 @@ TEST_CASE("each kind of bad general key is named by its key", "[scenario][genera
   CHECK(problem_keys(s) == std::vector<std::string>{"transfer_points[1]"});
 }
 
-TEST_CASE("unsupported_by names the first use, what the tool assumes, and the other features",
-          "[scenario][general]") {
-  Scenario s = two_robots();
-  CHECK(unsupported_by(s, "the lower bounds") == "");
-  s.sizes = {1, 3, 2};
-  CHECK(unsupported_by(s, "the lower bounds") ==
-        "package 1 has size 3: the lower bounds assume every package has size 1; not supported "
-        "yet");
-  s.origins = {{5, 5}, {5, 5}, {8, 1}};
-  s.speeds = {1.5, 2.0};
-  CHECK(unsupported_by(s, "the replays") ==
-        "package 2 starts at (8, 1): the replays assume every package starts at the depot; not "
-        "supported yet (and 2 more features: sizes, robot speed)");
-}

@@ -381,7 +381,7 @@ TEST_CASE("world yaml: order-picking and campus-couriers use what their regimes 
 
 }  // namespace relayfleet::io
 
-TEST_CASE("methods on the worlds of the general form: unsupported only where their features stop",
+TEST_CASE("methods on the worlds of the general form: unsupported only where they say so",
           "[methods][general][world]") {
   using namespace relayfleet;
   for (const std::string& file : testing::general_world_files()) {
@@ -390,10 +390,8 @@ TEST_CASE("methods on the worlds of the general form: unsupported only where the
     REQUIRE_FALSE(uses.empty());
     for (const auto& method : methods::all_methods()) {
       INFO(file << ": " << method.name);
-      const bool covered = std::all_of(uses.begin(), uses.end(), [&](const FeatureUse& u) {
-        return std::find(method.features.begin(), method.features.end(), u.feature) !=
-               method.features.end();
-      });
+      // Its features cover the world's, and it refuses nothing else of it (cvrp: one origin).
+      const bool covered = methods::unsupported_reason(method, s).empty();
       ParamList given;
       if (methods::find_param(method, "iterations") != nullptr)
         given.emplace_back("iterations", 50LL);

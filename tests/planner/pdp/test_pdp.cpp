@@ -4,7 +4,8 @@
 #include "planner/check/validator.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/methods/registry.hpp"
-#include "tests/planner/pdp/pdp_oracle.hpp"
+#include "tests/support/general_checks.hpp"
+#include "tests/support/pdp_oracle.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -47,7 +48,7 @@ Plan plan_pdp(const Scenario& s, long long iterations, long long seed = 1) {
 }
 
 void require_rules_kept(const Scenario& s, const Plan& p) {
-  const auto breaches = testing::general_rule_breaches(s, p);
+  const auto breaches = testing::general_form_problems(s, p);
   for (const auto& b : breaches) UNSCOPED_INFO(b);
   REQUIRE(breaches.empty());
 }
@@ -64,7 +65,7 @@ TEST_CASE("pdp finds the exact optimum of tiny general scenarios", "[pdp]") {
     REQUIRE(p.status == PlanStatus::kOk);
     require_rules_kept(s, p);
     CHECK(p.predicted.fleet_distance ==
-          Approx(testing::exact_no_transfer_optimum(s)).epsilon(1e-9).margin(1e-6));
+          Approx(testing::exact_no_transfer_optimum(s).distance).epsilon(1e-9).margin(1e-6));
   }
 }
 
