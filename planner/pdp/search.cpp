@@ -106,8 +106,11 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
   clock.report("pdp search", best.distance);
   const int n = static_cast<int>(p.requests.size());
   if (n == 0 || (params.iterations <= 0 && !clock.limited())) return best;
-  const int ruin_max =
-      std::min(n, std::clamp(static_cast<int>(kRuinShare * n), kRuinMin, kRuinMax));
+  // A small instance may be ruined whole: its few requests are then recreated in a fresh order,
+  // which gets a search out of a local optimum that no partial ruin leaves.
+  const int ruin_max = n <= 2 * kRuinMin ? n
+                                         : std::min(n, std::clamp(static_cast<int>(kRuinShare * n),
+                                                                  kRuinMin, kRuinMax));
   const double scale = std::max(current.distance / n, 1e-9);
   Weights w;
   w.weight.fill(1.0);

@@ -1,11 +1,15 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
 #include <random>
 
 #include "planner/check/validator.hpp"
+#include "planner/io/pdpt.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/methods/registry.hpp"
 #include "tests/support/general_checks.hpp"
 #include "tests/support/pdp_oracle.hpp"
+#include "tests/support/pdpt_data.hpp"
 #include "tests/support/scenarios.hpp"
 
 using namespace relayfleet;
@@ -151,4 +155,22 @@ TEST_CASE("pdp plans a one-depot world close to cvrp and validates", "[pdp]") {
   INFO(s.world << ": pdp " << p.predicted.fleet_distance << " m, cvrp "
                << c.predicted.fleet_distance);
   CHECK(p.predicted.fleet_distance <= 1.03 * c.predicted.fleet_distance);
+}
+
+TEST_CASE("pdp equals the exact no-transfer optimum of every 5- and 7-request PDPT instance",
+          "[pdp][pdpt]") {
+  // The oracle (tests/support/pdp_oracle) decides the optimum; pdp searches at a fixed budget.
+  const std::map<std::string, double> optima = testing::pdpt_no_transfer_optima();
+  REQUIRE(optima.size() == 42);
+  for (const auto& [name, published] : optima) {
+    INFO(name);
+    const io::PdptInstance inst =
+        io::read_pdpt_instance(testing::pdpt_dir() + "/instances/" + name);
+    const testing::PdpOptimum optimum = testing::exact_no_transfer_optimum(inst.scenario);
+    REQUIRE(optimum.feasible);
+    const Plan p = plan_pdp(inst.scenario, 5000);
+    REQUIRE(p.status == PlanStatus::kOk);
+    require_rules_kept(inst.scenario, p);
+    CHECK(std::abs(p.predicted.fleet_distance - optimum.distance) <= 1e-6);
+  }
 }
