@@ -29,6 +29,10 @@ constexpr double kReaction = 0.2;
 constexpr int kSegment = 100;
 // Local search runs on a recreated solution within this fraction above the current one.
 constexpr double kPolishWithin = 0.01;
+// A search whose best has not improved for this many iterations starts again from a fresh
+// construction (keeping its best): on small instances a deep local optimum otherwise holds it
+// for the rest of the budget.
+constexpr long long kStagnation = 5000;
 // Progress reports: at most one per this many iterations.
 constexpr int kReportEvery = 200;
 
@@ -114,10 +118,16 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
   const double scale = std::max(current.distance / n, 1e-9);
   Weights w;
   w.weight.fill(1.0);
+  long long last_best = 0;
   for (long long it = 0; params.iterations <= 0 || it < params.iterations; ++it) {
     if (clock.expired()) {
       clock.note_stopped_by_time();
       break;
+    }
+    if (it - last_best >= kStagnation) {
+      current = construct(p, rng);
+      local_search(p, all, rng, &current);
+      last_best = it;
     }
     const double f = spent(it, params, clock);
     const double temperature = scale * kHot * std::pow(kCold / kHot, f);
@@ -137,6 +147,7 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
       best = next;
       current = std::move(next);
       score = kScoreBest;
+      last_best = it;
     } else if (better(next, current)) {
       current = std::move(next);
       score = kScoreBetter;
