@@ -15,9 +15,12 @@
 #include "render/replay.hpp"
 #include "render/scene.hpp"
 #include "tests/support/limit_cases.hpp"
+#include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+using relayfleet::testing::has_text;
+using relayfleet::testing::in_layer;
 
 using relayfleet::testing::log_event;
 
@@ -90,21 +93,7 @@ sim::SimLog direct_log() {
   return log;
 }
 
-template <typename T>
-std::vector<const T*> in_layer(const std::vector<T>& items, int layer) {
-  std::vector<const T*> out;
-  for (const T& item : items) {
-    if (item.layer == layer) out.push_back(&item);
-  }
-  return out;
-}
-
 bool same_colour(Rgba a, Rgba b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-
-bool has_text(const Scene& scene, const std::string& text) {
-  return std::any_of(scene.texts.begin(), scene.texts.end(),
-                     [&](const TextItem& t) { return t.text == text; });
-}
 
 // Half diagonal of relay r's diamond: its polygon's first point is (c.x + h, c.y).
 double diamond_half(const Scene& scene, const Plan& plan, int r) {

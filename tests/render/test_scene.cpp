@@ -13,9 +13,12 @@
 #include "render/scene.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "tests/support/limit_cases.hpp"
+#include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+using relayfleet::testing::has_text;
+using relayfleet::testing::in_layer;
 
 using relayfleet::testing::log_event;
 
@@ -74,15 +77,6 @@ sim::SimLog hand_log() {
   return log;
 }
 
-template <typename T>
-std::vector<const T*> in_layer(const std::vector<T>& items, int layer) {
-  std::vector<const T*> out;
-  for (const T& item : items) {
-    if (item.layer == layer) out.push_back(&item);
-  }
-  return out;
-}
-
 const Disc* goal_disc(const Scene& scene, int goal) {
   for (const Disc* d : in_layer(scene.discs, kLayerGoals)) {
     if (d->ref == goal) return d;
@@ -91,11 +85,6 @@ const Disc* goal_disc(const Scene& scene, int goal) {
 }
 
 bool same_colour(Rgba a, Rgba b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
-
-bool has_text(const Scene& scene, const std::string& text) {
-  return std::any_of(scene.texts.begin(), scene.texts.end(),
-                     [&](const TextItem& t) { return t.text == text; });
-}
 
 // The count label of relay 0 ("" when there is none): world text with a halo, in the labels
 // layer (robot loads have no halo).

@@ -9,9 +9,12 @@
 
 #include "render/scene.hpp"
 #include "tests/support/limit_cases.hpp"
+#include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+using relayfleet::testing::has_text;
+using relayfleet::testing::in_layer;
 
 using relayfleet::testing::log_event;
 
@@ -59,20 +62,6 @@ sim::SimLog general_log() {
   log.summary.delivered = 2;
   log.summary.packages = 2;
   return log;
-}
-
-template <typename T>
-std::vector<const T*> in_layer(const std::vector<T>& items, int layer) {
-  std::vector<const T*> out;
-  for (const T& item : items) {
-    if (item.layer == layer) out.push_back(&item);
-  }
-  return out;
-}
-
-bool has_text(const Scene& scene, const std::string& text) {
-  return std::any_of(scene.texts.begin(), scene.texts.end(),
-                     [&](const TextItem& t) { return t.text == text; });
 }
 
 Scene general_scene_at(double t) {

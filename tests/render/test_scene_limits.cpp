@@ -12,9 +12,12 @@
 #include "planner/limits/zones.hpp"
 #include "render/scene.hpp"
 #include "tests/support/limit_cases.hpp"
+#include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;
 using namespace relayfleet::render;
+using relayfleet::testing::has_text;
+using relayfleet::testing::in_layer;
 
 using relayfleet::testing::log_event;
 
@@ -96,15 +99,6 @@ sim::SimLog limited_log() {
 
 Scene scene_at(double t, const Scenario& scenario = limited_scenario()) {
   return build_scene(scenario, limited_plan(), limited_log(), t, SceneOptions{});
-}
-
-template <typename T>
-std::vector<const T*> in_layer(const std::vector<T>& items, int layer, int ref = -2) {
-  std::vector<const T*> out;
-  for (const T& item : items) {
-    if (item.layer == layer && (ref == -2 || item.ref == ref)) out.push_back(&item);
-  }
-  return out;
 }
 
 bool same_rgb(Rgba a, Rgba b) { return a.r == b.r && a.g == b.g && a.b == b.b; }

@@ -430,9 +430,11 @@ TEST_CASE("sim: every method's plans simulate cleanly across the worlds", "[sim]
     const methods::MethodInfo* m = methods::find_method(name);
     REQUIRE(m != nullptr);
     std::vector<methods::ParamProblem> problems;
-    // The route solver's default budget is for quality; a small one keeps the sweep quick.
+    // The route solvers' default budgets are for quality; small ones keep the sweep quick.
     const ParamList given =
-        name == "cvrp" ? ParamList{{"iterations", 50LL}, {"fleet", std::string("all")}} : ParamList{};
+        name == "cvrp"  ? ParamList{{"iterations", 50LL}, {"fleet", std::string("all")}}
+        : name == "pdp" ? ParamList{{"iterations", 500LL}}
+                        : ParamList{};
     const auto params = methods::resolve_params(*m, given, &problems);
     REQUIRE(problems.empty());
     double worst = 0.0;

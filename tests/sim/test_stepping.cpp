@@ -28,7 +28,9 @@ Plan plan_of(const std::string& name, const Scenario& s) {
   REQUIRE(m != nullptr);
   std::vector<methods::ParamProblem> problems;
   // The route solver's default budget is for quality; a small one keeps the sweep quick.
-  const ParamList given = name == "cvrp" ? ParamList{{"iterations", 30LL}} : ParamList{};
+  const ParamList given = name == "cvrp"  ? ParamList{{"iterations", 30LL}}
+                          : name == "pdp" ? ParamList{{"iterations", 500LL}}
+                                          : ParamList{};
   const auto params = methods::resolve_params(*m, given, &problems);
   REQUIRE(problems.empty());
   return methods::run_method(*m, s, params);

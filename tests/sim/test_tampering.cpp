@@ -40,7 +40,9 @@ Plan plan_with(const std::string& method, const Scenario& s) {
   const methods::MethodInfo* m = methods::find_method(method);
   REQUIRE(m != nullptr);
   // The route solver's default budget is for quality; a small one keeps the test quick.
-  const ParamList given = method == "cvrp" ? ParamList{{"iterations", 50LL}} : ParamList{};
+  const ParamList given = method == "cvrp"  ? ParamList{{"iterations", 50LL}}
+                          : method == "pdp" ? ParamList{{"iterations", 500LL}}
+                                            : ParamList{};
   std::vector<methods::ParamProblem> problems;
   const auto params = methods::resolve_params(*m, given, &problems);
   REQUIRE(problems.empty());

@@ -57,7 +57,7 @@ void bench_cvrp(const std::vector<CvrpBudget>& budgets, const std::string& data_
 /// (capacity 8, 2.5 m/s), the others couriers (4, 1.5 m/s); every other robot ends at its start.
 Scenario general_bench_scenario(int requests, int robots, std::uint64_t seed);
 
-/// pdp beside hungarian-batched (distance, status, seconds) on general_bench_scenario at 1,000
+/// pdp beside every other method (status, distance, seconds) on general_bench_scenario at 1,000
 /// requests x 50 robots, and with `large` also 10,000 x 500, at their default time limits or
 /// `time_limit`; with `vs_cvrp` instead pdp against cvrp on the paper's seven worlds, seeds 1-3,
 /// at one time limit (`time_limit`, default 5 s), with the mean gap (docs/pdp.md).

@@ -1,4 +1,4 @@
-// relayfleet bench pdp: the pdp method on generated general scenarios beside hungarian-batched,
+// relayfleet bench pdp: the pdp method on generated general scenarios beside every other method,
 // and against cvrp on the paper's one-origin worlds.
 
 #include <chrono>
@@ -83,7 +83,13 @@ void bench_general(bool large, const std::string& time_limit) {
                                                  "fleet_distance_km", "unserved"}};
   for (const auto& [n, m] : sizes) {
     const Scenario s = general_bench_scenario(n, m, 1);
-    for (const std::string name : {"pdp", "hungarian-batched"}) {
+    // pdp first, then every other method: those that plan the general form with their time,
+    // the others with their refusal (status unsupported, no distance).
+    std::vector<std::string> names = {"pdp"};
+    for (const std::string& other : methods::method_names()) {
+      if (other != "pdp") names.push_back(other);
+    }
+    for (const std::string& name : names) {
       double seconds = 0.0;
       const Plan plan = timed_run(name, s, time_limit, &seconds);
       const bool planned = plan.status != PlanStatus::kUnsupported;
