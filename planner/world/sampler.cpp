@@ -108,7 +108,7 @@ std::vector<Vec2> place_points(std::mt19937_64& rng, const Region& region, const
 
 // Checks what sampling itself relies on; the rest is left to find_scenario_problems.
 void check_spec(const World& world, const PointSpec& spec, const std::string& key) {
-  // Explicit points (distinct goals, inside the workspace) are the scenario's points.
+  // Explicit points (inside the workspace; two may coincide) are the scenario's points.
   if (spec.placement == Placement::kExplicit) return;
   if (spec.count < 0) fail(world, key + ".count", "expected an integer >= 0");
   if (spec.placement == Placement::kClustered) {
