@@ -109,10 +109,10 @@ double tail_swap(const Problem& p, int a, int b, Solution* s) {
     }
   }
   if (best_i < -1) return 0.0;
-  std::vector<Stop> new_a(ra.stops.begin(), ra.stops.begin() + best_i + 1);
-  new_a.insert(new_a.end(), rb.stops.begin() + best_j + 1, rb.stops.end());
-  std::vector<Stop> new_b(rb.stops.begin(), rb.stops.begin() + best_j + 1);
-  new_b.insert(new_b.end(), ra.stops.begin() + best_i + 1, ra.stops.end());
+  std::vector<Stop> new_a(ra.stops.begin(), ra.stops.begin() + (best_i + 1));
+  new_a.insert(new_a.end(), rb.stops.begin() + (best_j + 1), rb.stops.end());
+  std::vector<Stop> new_b(rb.stops.begin(), rb.stops.begin() + (best_j + 1));
+  new_b.insert(new_b.end(), ra.stops.begin() + (best_i + 1), ra.stops.end());
   ra.stops = std::move(new_a);
   rb.stops = std::move(new_b);
   refresh(p, &ra);
