@@ -80,10 +80,12 @@ TEST_CASE("render: a package waits at its origin with a line to its goal until p
   CHECK(links[0]->points.back() == Vec2{40, 50});
   CHECK(links[0]->color.a < 0.5F);  // faint
   // Package 0 is taken at 10 s, package 1 at 30 s.
-  const auto links20 = in_layer(general_scene_at(20.0).polylines, kLayerOriginLinks);
+  const Scene at20 = general_scene_at(20.0);  // the scene outlives the pointers into it
+  const auto links20 = in_layer(at20.polylines, kLayerOriginLinks);
   REQUIRE(links20.size() == 1);
   CHECK(links20[0]->ref == 1);
-  CHECK(in_layer(general_scene_at(40.0).polylines, kLayerOriginLinks).empty());
+  const Scene at40 = general_scene_at(40.0);
+  CHECK(in_layer(at40.polylines, kLayerOriginLinks).empty());
   CHECK(has_text(at0, "package at its origin; line to goal"));
 }
 
