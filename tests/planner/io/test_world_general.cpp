@@ -35,15 +35,7 @@ Scenario sample_text(const std::string& yaml, std::uint64_t seed = 1) {
 }
 
 // A world of today's keys; the general keys are appended to it, from line 9 on.
-const std::string kPlain =
-    "name: inline\n"
-    "workspace: {rectangle: {width: 100, height: 80}}\n"
-    "depot: {position: [50, 40]}\n"
-    "robots: {count: 4}\n"
-    "goals: {placement: clustered, count: 30, clusters: 3, spread: 5}\n"
-    "capacity: 3\n"
-    "speed: 1.5\n"
-    "service_time: 2\n";
+const std::string& kPlain = testing::kInlineWorld;
 
 // kPlain with its robots as a fleet of two groups (lines 4-6), without capacity and speed.
 const std::string kFleet =

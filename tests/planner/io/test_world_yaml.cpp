@@ -31,15 +31,7 @@ world::World load_text(const std::string& yaml) {
 }
 
 // A valid world; tests replace one line of it to make it invalid.
-const std::string kValid =
-    "name: inline\n"
-    "workspace: {rectangle: {width: 100, height: 80}}\n"
-    "depot: {position: [50, 40]}\n"
-    "robots: {count: 4}\n"
-    "goals: {placement: clustered, count: 30, clusters: 3, spread: 5}\n"
-    "capacity: 3\n"
-    "speed: 1.5\n"
-    "service_time: 2\n";
+const std::string& kValid = testing::kInlineWorld;
 
 // kValid with the line starting with `prefix` replaced by `line` (appended when absent).
 std::string with_line(const std::string& prefix, const std::string& line) {
