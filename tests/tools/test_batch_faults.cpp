@@ -203,6 +203,49 @@ TEST_CASE("batch: a full disk (ulimit -f) stops with the file and the reason, an
   check_resume_exact(out);
 }
 
+TEST_CASE("journal: after a failed append every later append reports the first cause",
+          "[batch]") {
+  // With two threads, the thread that meets the full disk and the one that tries next race to
+  // report; either way the user must read the cause, not "an earlier append failed".
+  const std::string path = temp_path("journal-limit") + ".jsonl";
+  study::ResultRow row;
+  row.world = "w";
+  row.method = "m";
+  row.status = "ok";
+  rlimit saved{};
+  REQUIRE(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
+  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  std::string first, second;
+  {
+    study::Journal journal(path);
+    const rlimit small{2000, saved.rlim_max};
+    REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    for (int k = 0; k < 1000 && first.empty(); ++k) {
+      row.trial = k;
+      try {
+        journal.append(row);
+      } catch (const study::OutputError& e) {
+        first = e.what();
+      }
+    }
+    try {
+      journal.append(row);
+    } catch (const study::OutputError& e) {
+      second = e.what();
+    }
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+  }
+  ::signal(SIGXFSZ, old_handler);
+  CHECK_THAT(first, Contains("cannot append to " + path + ": File too large"));
+  CHECK(second == first);
+  // Whole rows only, within the limit.
+  const std::string text = read_file(path);
+  CHECK(text.size() <= 2000);
+  CHECK((!text.empty() && text.back() == '\n'));
+  CHECK(study::read_journal(path).size() ==
+        static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
+}
+
 TEST_CASE("batch: a partial last row left in the journal is cut off and redone", "[batch][slow]") {
   const std::string whole = temp_path("whole");
   REQUIRE(sh(kBin + " batch " + kQuick + " -o " + whole + " --threads 2 2>/dev/null") == 0);

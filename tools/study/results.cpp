@@ -181,7 +181,7 @@ Journal::~Journal() {
 }
 
 void Journal::append(const ResultRow& row) {
-  if (broken_) throw OutputError("cannot append to " + path_ + ": an earlier append failed");
+  if (!broken_.empty()) throw OutputError(broken_);
   const std::string line = row_to_jsonl(row);
   // Where the row starts: a failed write is cut back to here, so that the file never holds a
   // partial row followed by complete ones (a resume would read that as a malformed line).
@@ -199,12 +199,11 @@ void Journal::append(const ResultRow& row) {
   }
   if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
   if (error != 0) {
-    broken_ = true;
-    std::string what = "cannot append to " + path_ + ": " + std::strerror(error);
+    broken_ = "cannot append to " + path_ + ": " + std::strerror(error);
     if (done > 0 && done < line.size() && ::ftruncate(fd_, start) != 0) {
-      what += " (the partial row left at its end is cut off on resume)";
+      broken_ += " (the partial row left at its end is cut off on resume)";
     }
-    throw OutputError(what);
+    throw OutputError(broken_);
   }
   rows_.push_back(row);
 }

@@ -99,7 +99,10 @@ class Journal {
  private:
   std::string path_;
   int fd_ = -1;
-  bool broken_ = false;  // an append failed: the journal takes no more rows
+  // The first failed append's message, empty while appends succeed. A journal that failed takes
+  // no more rows, and every later append reports that first cause: with several threads the one
+  // whose error reaches the user may not be the one that met the full disk.
+  std::string broken_;
   std::vector<ResultRow> rows_;
 };
 
