@@ -52,8 +52,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# The renderer uses OpenCV for text on frames and PNG files (docs/renderer.md); the planner uses none.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# The renderer uses OpenCV for text on frames and colour conversion, and libpng for PNG files
+# (docs/renderer.md); the planner uses neither. OpenCV's image codecs are not linked: they load
+# some 120 shared libraries, which cost every command about 0.1 s at start.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(PNG REQUIRED)
 find_package(box2d REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -24,7 +24,7 @@ target_include_directories(relayfleet_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relayfleet_render PUBLIC relayfleet_planner relayfleet_sim)
 # OSMesa only: linking libGL / OpenGL::GL as well makes GL_VERSION null and every frame black
 # (docs/design.md §6). libOSMesa exports every gl* entry point, so no loader is needed.
-target_link_libraries(relayfleet_render PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
+target_link_libraries(relayfleet_render PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS} PNG::PNG)
 target_include_directories(relayfleet_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(relayfleet_render PRIVATE GL_GLEXT_PROTOTYPES)
 

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <png.h>
 #include <sstream>
 #include <system_error>
 
@@ -88,19 +88,17 @@ void write_png(const std::string& path, const Image& image) {
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3U) {
     throw RenderError("write_png: image buffer does not match its size");
   }
-  const cv::Mat rgb(image.height, image.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  // The temporary name ends in ".png", which is how cv::imwrite picks its encoder.
+  // libpng's simplified writer: 8-bit RGB rows, top to bottom, as the image holds them.
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
   const std::string temp = temp_name(path, ".png");
-  bool ok = false;
-  std::string why;
-  try {
-    ok = cv::imwrite(temp, bgr);
-  } catch (const cv::Exception& e) {
-    why = std::string(": ") + e.what();
-  }
+  const bool ok = png_image_write_to_file(&png, temp.c_str(), 0, image.rgb.data(),
+                                          image.width * 3, nullptr) != 0;
+  const std::string why = ok ? "" : std::string(": ") + png.message;
+  png_image_free(&png);
   if (!ok) {
     std::error_code ec;
     fs::remove(temp, ec);

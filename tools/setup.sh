@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
+  libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libpng-dev libyaml-cpp-dev
   libboost-dev catch2 libcli11-dev nlohmann-json3-dev
   ffmpeg parallel
   bsdutils util-linux  # script and setpriv, which the CLI and batch tests run
