@@ -82,6 +82,8 @@ const Rewrite kRewrites[] = {
      "as above"},
     {"", R"(^(\S*relayfleet\s+bench\s+pdp)\b(?!.*--vs-cvrp).*)", "$1 --time-limit 0.2",
      "as above: 1,000 x 50 only (without --large)"},
+    {"", R"(^(\S*relayfleet\s+bench\s+pdpt\b.*)$)", "$1 --filter R5-",
+     "as above: the 5-request instances only (the --time-limit rewrite applies first)"},
     {"docs/cluster.md", R"(configs/paper\.yaml)", "configs/quick.yaml",
      "the paper's study is 700 runs; the quick study has the same form in 40"},
 };
