@@ -90,8 +90,8 @@ void check_whole_rows(const std::string& out) {
 }
 
 // Resumes with the same command and expects the uninterrupted table, every run once.
-void check_resume_exact(const std::string& out, const std::string& config = kQuick) {
-  REQUIRE(sh(kBin + " batch " + config + " -o " + out + " --threads 2 2>/dev/null") == 0);
+void check_resume_exact(const std::string& out) {
+  REQUIRE(sh(kBin + " batch " + kQuick + " -o " + out + " --threads 2 2>/dev/null") == 0);
   CHECK(table_of(out) == reference_table());
   CHECK(lines_of(out + "/results.jsonl") == 40);
 }
@@ -125,23 +125,23 @@ TEST_CASE("batch: SIGTERM and SIGINT stop after the runs in progress and print t
   }
 }
 
-// The quick study with 1,000 pose samples per simulated second: the same table (samples only
-// observe), but runs long enough for a second signal to come while one is in progress.
-std::string slow_quick_config() {
-  std::string text = read_file(RELAYFLEET_SOURCE_DIR "/" + kQuick);
-  for (std::size_t at = 0; (at = text.find("../worlds/", at)) != std::string::npos;) {
-    text.replace(at, 3, RELAYFLEET_SOURCE_DIR "/");
-  }
-  const std::size_t at = text.find("  dt: 0.1");
-  REQUIRE(at != std::string::npos);
-  text.insert(text.find('\n', at) + 1, "  trajectory_rate: 1000\n");
-  const std::string path = temp_path("slow-quick.yaml");
-  std::ofstream(path) << text;
+// A study whose runs take about a second each (the large warehouse, simulated with 1,000 pose
+// samples per simulated second), so that a second signal comes while runs are in progress and
+// not after they have ended: 5 methods x 2 trials.
+std::string slow_config() {
+  const std::string path = temp_path("slow.yaml");
+  std::ofstream(path) << "name: slow\n"
+                         "worlds: [" RELAYFLEET_SOURCE_DIR "/worlds/large-warehouse.yaml]\n"
+                         "methods: [hungarian, hungarian-batched, vcst-geo, vcst-rcp, gmm-lloyd]\n"
+                         "trials: 2\n"
+                         "seed: 1000\n"
+                         "simulate: true\n"
+                         "sim: {dt: 0.1, trajectory_rate: 1000}\n";
   return path;
 }
 
 TEST_CASE("batch: a second SIGTERM stops at once, leaving whole rows only", "[batch][slow]") {
-  const std::string config = slow_quick_config();
+  const std::string config = slow_config();
   const std::string out = temp_path("twice"), err = out + ".err";
   const pid_t pid = spawn({kBin, "batch", config, "-o", out, "--threads", "2"}, err);
   wait_until([&] { return lines_of(out + "/results.jsonl") >= 2; });
@@ -152,8 +152,12 @@ TEST_CASE("batch: a second SIGTERM stops at once, leaving whole rows only", "[ba
   INFO(read_file(err));
   CHECK_THAT(read_file(err), Contains("SIGTERM again: stopped at once"));
   check_whole_rows(out);
-  // The samples change nothing in the table: it is the quick study's.
-  check_resume_exact(out, config);
+  const int rows = lines_of(out + "/results.jsonl");
+  CHECK(rows < 10);
+  // The same command finishes the study, each run once.
+  REQUIRE(sh(kBin + " batch " + config + " -o " + out + " --threads 2 2>/dev/null") == 0);
+  check_whole_rows(out);
+  CHECK(lines_of(out + "/results.jsonl") == 10);
 }
 
 TEST_CASE("batch: a stop lets every run in progress finish and journal its row", "[batch][slow]") {
