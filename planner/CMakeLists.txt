@@ -61,6 +61,8 @@ add_library(relayfleet_planner STATIC
   relay/rescue.cpp
   relay/repack.cpp
   relay/relay.cpp
+  relay/legs.cpp
+  relay/leg_search.cpp
   pdp/problem.cpp
   pdp/route.cpp
   pdp/solution.cpp

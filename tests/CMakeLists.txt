@@ -41,6 +41,7 @@ add_executable(relayfleet_tests
   planner/schedule/test_retime.cpp
   planner/relay/test_handoff_span.cpp
   planner/relay/test_relay.cpp
+  planner/relay/test_legs.cpp
   planner/pdp/test_pdp.cpp
   planner/cvrp/test_cvrp.cpp
   planner/cvrp/test_ruin_recreate.cpp

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "planner/assign/lap.hpp"
+#include "planner/core/point_text.hpp"
 #include "planner/baselines/cvrp_trips.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/schedule/timeline_builder.hpp"
@@ -261,6 +262,23 @@ bool uses_general_form(const Scenario& s) {
     if (use.feature != Feature::kTransferPoints) return true;
   }
   return false;
+}
+
+std::string cvrp_refusal(const Scenario& s) {
+  for (int k = 1; k < s.packages(); ++k) {
+    if (!(s.origin_of(k) == s.origin_of(0))) {
+      return "cvrp needs one origin for every package: package " + std::to_string(k) +
+             " starts at " + point_text(s.origin_of(k)) + ", package 0 at " +
+             point_text(s.origin_of(0));
+    }
+  }
+  if (s.has_limits() && uses_general_form(s)) {
+    for (const FeatureUse& use : find_features(s)) {
+      if (use.feature == Feature::kTransferPoints) continue;
+      return "cvrp plans the general form only without zones, range or deadline: " + use.what;
+    }
+  }
+  return "";
 }
 
 Plan plan_cvrp(const Scenario& s, const CvrpMethodParams& p) {

@@ -3,6 +3,7 @@
 // trips assigned to robots that start at their own positions.
 
 #include <cstdint>
+#include <string>
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
@@ -38,6 +39,12 @@ struct CvrpMethodParams {
 /// True when the scenario uses a feature of the general form that changes a cvrp plan: any but
 /// transfer points (it makes no handoffs).
 bool uses_general_form(const Scenario& scenario);
+
+/// Why plan_cvrp does not plan a scenario whose features it otherwise takes, "" when it does
+/// (docs/cvrp.md, "Mixed fleets and ends"): packages waiting at more than one point, and the
+/// general form under operating limits. The cvrp method's refusal, and the relay method's test of
+/// whether to start from cvrp.
+std::string cvrp_refusal(const Scenario& scenario);
 
 /// Multi-trip capacitated routing from the depot, or from the one point every package waits at
 /// (docs/cvrp.md, "Mixed fleets and ends": sizes, robot capacities, speeds and ends, without

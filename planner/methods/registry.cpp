@@ -87,25 +87,6 @@ vcst::VcstParams vcst_params(vcst::Variant variant, const ParamValues& v) {
   return p;
 }
 
-// cvrp's refusals beyond its features (docs/cvrp.md, "Mixed fleets and ends"): packages waiting
-// at more than one point, and the general form under operating limits.
-std::string cvrp_refuses(const Scenario& s) {
-  for (int k = 1; k < s.packages(); ++k) {
-    if (!(s.origin_of(k) == s.origin_of(0))) {
-      return "cvrp needs one origin for every package: package " + std::to_string(k) +
-             " starts at " + point_text(s.origin_of(k)) + ", package 0 at " +
-             point_text(s.origin_of(0));
-    }
-  }
-  if (s.has_limits() && baselines::uses_general_form(s)) {
-    for (const FeatureUse& use : find_features(s)) {
-      if (use.feature == Feature::kTransferPoints) continue;
-      return "cvrp plans the general form only without zones, range or deadline: " + use.what;
-    }
-  }
-  return "";
-}
-
 MethodInfo cvrp_method() {
   std::vector<ParamSpec> p = {
       bool_param("return", false, "every robot's last trip also returns to the depot"),
@@ -133,7 +114,7 @@ MethodInfo cvrp_method() {
             c.iterations = v.get_int("iterations");
             c.clock = &clock;
             return baselines::plan_cvrp(s, c);
-          }, "docs/cvrp.md", all_features(), cvrp_refuses};
+          }, "docs/cvrp.md", all_features(), baselines::cvrp_refusal};
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
@@ -148,24 +129,30 @@ MethodInfo relay_method() {
       int_param("seed", 1, 0, 9007199254740992.0,
                 "seed of the route solver and of the GMM, as cvrp's and vcst-rcp's seed"),
       int_param("iterations", baselines::kDefaultCvrpIterations, 1, 1e9,
-                "route solver: stop after this many iterations without improvement, in every "
-                "routing solve (cvrp's iterations); given without time_limit, no time limit "
-                "applies (deterministic)"),
+                "the method's budget: route solver iterations without improvement in every "
+                "routing solve (cvrp's iterations), 10 times as many pdp iterations for its pdp "
+                "candidate and 8 times as many leg search iterations (stopping after twice as "
+                "many without a new best); given without time_limit, no time limit applies "
+                "(deterministic)"),
       time_limit_spec(),
       int_param("balance_rounds", 8, 1, 1000,
                 "without zones but with ranges: rounds that reweight the robots' virtual zones "
                 "until every robot is within its range"),
   };
   return {"relay",
-          "handoffs wherever they help under zones, range and deadline; never worse than cvrp "
-          "or vcst-rcp",
+          "requests carried whole or in two legs through transfer points, by a search over "
+          "legs from the best of cvrp, pdp, hungarian-batched and vcst-rcp; zone trees under "
+          "zones, range and deadline; never longer than those",
           std::move(p), [](const Scenario& s, const ParamValues& v, SearchClock& clock) {
             relay::RelayParams r;
             r.seed = static_cast<std::uint64_t>(v.get_int("seed"));
             r.iterations = v.get_int("iterations");
+            r.pdp_iterations = relay::kPdpIterationsPer * r.iterations;
+            r.leg_iterations = relay::kLegIterationsPer * r.iterations;
+            r.leg_patience = relay::kLegPatiencePer * r.iterations;
             r.balance_rounds = static_cast<int>(v.get_int("balance_rounds"));
             return relay::plan_relay(s, r, clock);
-          }, "docs/relay.md", {}, {}};
+          }, "docs/relay.md", all_features(), {}, 3.0};
 }
 
 // The shorter of a pdp plan and hungarian-batched's, when that plans the scenario (its status
@@ -354,7 +341,7 @@ double auto_time_limit(const Scenario& scenario) {
 
 double time_limit_of(const MethodInfo& method, const Scenario& scenario, const ParamValues& params) {
   if (find_param(method, kTimeLimit) == nullptr) return 0.0;
-  if (params.is_word(kTimeLimit, kAuto)) return auto_time_limit(scenario);
+  if (params.is_word(kTimeLimit, kAuto)) return method.auto_scale * auto_time_limit(scenario);
   return params.get_double(kTimeLimit);
 }
 

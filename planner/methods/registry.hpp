@@ -25,6 +25,9 @@ struct MethodInfo {
   // Why it cannot plan a scenario all of whose features it lists ("" when it can), in the words
   // of unsupported_reason; empty = it plans every such scenario.
   std::function<std::string(const Scenario&)> refuses;
+  // Its `auto` time limit is this many times auto_time_limit (relay: it runs cvrp and pdp at
+  // theirs, then searches).
+  double auto_scale = 1.0;
 };
 
 /// All methods, in the order they are reported.

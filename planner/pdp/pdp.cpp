@@ -68,21 +68,26 @@ limits::PackageReach reach_of(const Scenario& s, const Problem& p, int k) {
   return out;
 }
 
-// One robot's route as untimed actions: a pickup (relay -1) at each origin, consecutive pickups
-// at one point merged into one action, a delivery at each goal, then the drive to its end.
-Timeline route_actions(const Problem& p, const Route& route) {
+// One robot's route as untimed actions: a pickup at each origin (relay -1) or at a leg's hub,
+// consecutive pickups at one place merged into one action, a delivery at each goal, a deposit at
+// the hub that ends a first leg, then the drive to its end. relay_of[h]: hub h's relay id.
+Timeline route_actions(const Problem& p, const Route& route, const std::vector<int>& relay_of) {
   Timeline t;
   t.robot = route.robot;
   for (const Stop& stop : route.stops) {
     const Vec2 at = stop_point(p, stop);
-    const ActionKind kind = stop.pickup ? ActionKind::kPickup : ActionKind::kDeliver;
+    const bool at_hub = (stop.leg == 1 && !stop.pickup) || (stop.leg == 2 && stop.pickup);
+    const int relay = at_hub ? relay_of[stop.hub] : -1;
+    const ActionKind kind = stop.pickup  ? ActionKind::kPickup
+                            : at_hub     ? ActionKind::kDeposit
+                                         : ActionKind::kDeliver;
     if (stop.pickup && !t.actions.empty() && t.actions.back().kind == ActionKind::kPickup &&
-        t.actions.back().to == at) {
+        t.actions.back().to == at && t.actions.back().relay == relay) {
       t.actions.back().packages.push_back(stop.request);
       continue;
     }
     t.actions.push_back(make_action(ActionKind::kTravel, at));
-    t.actions.push_back(make_action(kind, at, {stop.request}));
+    t.actions.push_back(make_action(kind, at, {stop.request}, relay));
   }
   const Vehicle& v = p.vehicles[route.robot];
   if (v.has_end) t.actions.push_back(make_action(ActionKind::kTravel, v.end));
@@ -91,23 +96,40 @@ Timeline route_actions(const Problem& p, const Route& route) {
 
 }  // namespace
 
+Plan plan_of(const Scenario& s, const Problem& problem, const Solution& solution) {
+  // The hubs some leg uses become the plan's relays, in hub order.
+  std::vector<int> relay_of(problem.hubs.size(), -1);
+  for (const Route& route : solution.routes) {
+    for (const Stop& stop : route.stops) {
+      if (stop.leg != 0) relay_of[stop.hub] = 0;
+    }
+  }
+  Plan plan;
+  for (std::size_t h = 0; h < relay_of.size(); ++h) {
+    if (relay_of[h] < 0) continue;
+    relay_of[h] = static_cast<int>(plan.relays.size());
+    plan.relays.push_back(problem.hubs[h]);
+  }
+  std::vector<Timeline> skeleton;
+  for (const Route& route : solution.routes) {
+    skeleton.push_back(route_actions(problem, route, relay_of));
+  }
+  plan.timelines = schedule::retime(s, skeleton);
+  plan.predicted = schedule::predict(s, plan.timelines);
+  if (!solution.unassigned.empty()) {
+    std::vector<limits::PackageReach> reach;
+    for (int k = 0; k < s.packages(); ++k) reach.push_back(reach_of(s, problem, k));
+    baselines::report_unserved(s, solution.unassigned, reach, false, &plan);
+  }
+  return plan;
+}
+
 Plan plan_pdp(const Scenario& s, const PdpParams& params, SearchClock& clock) {
   const Problem problem = make_problem(s, params.neighbours);
   SearchParams sp;
   sp.seed = params.seed;
   sp.iterations = params.iterations;
-  const Solution best = search(problem, sp, clock);
-  std::vector<Timeline> skeleton;
-  for (const Route& route : best.routes) skeleton.push_back(route_actions(problem, route));
-  Plan plan;
-  plan.timelines = schedule::retime(s, skeleton);
-  plan.predicted = schedule::predict(s, plan.timelines);
-  if (!best.unassigned.empty()) {
-    std::vector<limits::PackageReach> reach;
-    for (int k = 0; k < s.packages(); ++k) reach.push_back(reach_of(s, problem, k));
-    baselines::report_unserved(s, best.unassigned, reach, false, &plan);
-  }
-  return plan;
+  return plan_of(s, problem, search(problem, sp, clock));
 }
 
 }  // namespace relayfleet::pdp

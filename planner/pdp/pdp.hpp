@@ -29,4 +29,12 @@ struct PdpParams {
 /// clock has no limit.
 Plan plan_pdp(const Scenario& scenario, const PdpParams& params, SearchClock& clock);
 
+struct Problem;
+struct Solution;
+
+/// The plan of a solution of `problem` (made from `scenario`): each route as timed actions,
+/// a request carried in two legs deposited at its hub and picked up there (the hubs used are
+/// the plan's relays, in hub order), the requests left out reported as unserved.
+Plan plan_of(const Scenario& scenario, const Problem& problem, const Solution& solution);
+
 }  // namespace relayfleet::pdp

@@ -42,8 +42,15 @@ DirectTrip direct_trip(const Problem& p, int robot, int request) {
   return t;
 }
 
-Problem make_problem(const Scenario& s, int neighbour_count) {
+bool may_carry_leg(const Problem& p, int request, int leg, int hub, int robot) {
+  const std::size_t m = p.vehicles.size();
+  const auto& end = leg == 1 ? p.may_pickup : p.may_deliver;
+  return end[request * m + robot] && p.may_hub[hub * m + robot];
+}
+
+Problem make_problem(const Scenario& s, int neighbour_count, const std::vector<Vec2>& hubs) {
   Problem p;
+  p.hubs = hubs;
   p.service_time = s.service_time;
   p.deadline = s.deadline;
   for (int m = 0; m < s.fleet_size(); ++m) {
@@ -59,7 +66,18 @@ Problem make_problem(const Scenario& s, int neighbour_count) {
     p.vehicles.push_back(v);
   }
   const int n = s.packages();
+  const auto robots = static_cast<std::size_t>(s.fleet_size());
   p.requests.resize(n);
+  if (!hubs.empty()) {
+    p.may_pickup.assign(n * robots, 0);
+    p.may_deliver.assign(n * robots, 0);
+    p.may_hub.assign(hubs.size() * robots, 0);
+    for (std::size_t h = 0; h < hubs.size(); ++h) {
+      for (std::size_t m = 0; m < robots; ++m) {
+        p.may_hub[h * robots + m] = limits::robot_may_be_at(s, static_cast<int>(m), hubs[h]);
+      }
+    }
+  }
   for (int k = 0; k < n; ++k) {
     Request& r = p.requests[k];
     r.pickup = s.origin_of(k);
@@ -67,9 +85,13 @@ Problem make_problem(const Scenario& s, int neighbour_count) {
     r.size = s.size_of(k);
     for (int m = 0; m < s.fleet_size(); ++m) {
       if (r.size > p.vehicles[m].capacity) continue;
-      if (!limits::robot_may_be_at(s, m, r.pickup) || !limits::robot_may_be_at(s, m, r.delivery)) {
-        continue;
+      const bool at_pickup = limits::robot_may_be_at(s, m, r.pickup);
+      const bool at_delivery = limits::robot_may_be_at(s, m, r.delivery);
+      if (!hubs.empty()) {
+        p.may_pickup[k * robots + m] = at_pickup;
+        p.may_deliver[k * robots + m] = at_delivery;
       }
+      if (!at_pickup || !at_delivery) continue;
       const DirectTrip t = direct_trip(p, m, k);
       if (!limits::within_limit(t.distance, p.vehicles[m].range) ||
           !limits::within_limit(t.delivered, p.deadline)) {

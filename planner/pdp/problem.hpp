@@ -39,13 +39,25 @@ struct Problem {
                                               // to the pickup first (at most a few)
   bool zoned = false;      // robots are confined to zones: a request only on the robots listed
   bool all_routes = true;  // small fleet: every servable robot is a candidate for every request
+  // Transfer points (the relay method's legs, docs/relay.md "The leg search"); empty for pdp.
+  // With them, which robots may be at each request's two points and at each hub, by size and
+  // zone: may_pickup[r * M + m], may_deliver[r * M + m], may_hub[h * M + m] (M robots).
+  std::vector<Vec2> hubs;  // m
+  std::vector<char> may_pickup, may_deliver, may_hub;
 };
 
 /// Relatedness distance of two requests (m): pickup to pickup plus delivery to delivery.
 double relatedness(const Problem& problem, int a, int b);
 
-/// The problem of a scenario; `neighbour_count` nearest requests per request.
-Problem make_problem(const Scenario& scenario, int neighbour_count);
+/// The problem of a scenario; `neighbour_count` nearest requests per request. With `hubs`, a
+/// request may also be carried in two legs through one of them (the relay method).
+Problem make_problem(const Scenario& scenario, int neighbour_count,
+                     const std::vector<Vec2>& hubs = {});
+
+/// True when robot m may carry leg `leg` (1: origin to hub, 2: hub to goal) of request r through
+/// hub h: its size fits and the robot's zone holds both of the leg's points. Range and the
+/// deadline are the insertion's to check.
+bool may_carry_leg(const Problem& problem, int request, int leg, int hub, int robot);
 
 /// The distance (m) and last delivery time (s) of robot m serving request r alone, straight
 /// from its start (through its end when it has one: the distance counts the drive there).

@@ -31,7 +31,24 @@ int load_before(const Route& r, int i) { return i == 0 ? 0 : r.load[i - 1]; }
 
 Vec2 stop_point(const Problem& p, Stop s) {
   const Request& r = p.requests[s.request];
+  if (s.leg == 1 && !s.pickup) return p.hubs[s.hub];
+  if (s.leg == 2 && s.pickup) return p.hubs[s.hub];
   return s.pickup ? r.pickup : r.delivery;
+}
+
+Carry whole(const Problem& p, int request) {
+  const Request& r = p.requests[request];
+  return {Stop{request, true}, Stop{request, false}, r.pickup, r.delivery, r.size};
+}
+
+Carry leg_of(const Problem& p, int request, int leg, int hub) {
+  Carry c;
+  c.pickup = Stop{request, true, leg, hub};
+  c.delivery = Stop{request, false, leg, hub};
+  c.from = stop_point(p, c.pickup);
+  c.to = stop_point(p, c.delivery);
+  c.size = p.requests[request].size;
+  return c;
 }
 
 void refresh(const Problem& p, Route* r) {
@@ -73,8 +90,11 @@ bool within_limits(const Problem& p, const Route& r) {
 }
 
 Insertion best_insertion(const Problem& p, const Route& r, int request) {
+  return best_insertion(p, r, whole(p, request));
+}
+
+Insertion best_insertion(const Problem& p, const Route& r, const Carry& q) {
   const Vehicle& v = p.vehicles[r.robot];
-  const Request& q = p.requests[request];
   const int n = static_cast<int>(r.stops.size());
   const int free = v.capacity - q.size;
   if (free < 0) return {};
@@ -83,9 +103,9 @@ Insertion best_insertion(const Problem& p, const Route& r, int request) {
   dd.resize(n + 1);
   for (int j = 0; j <= n; ++j) {
     const Vec2 a = before(p, r, j);
-    dd[j] = fast_distance(a, q.delivery) + leg_to_next(p, r, j, q.delivery) - leg_at(r, j);
+    dd[j] = fast_distance(a, q.to) + leg_to_next(p, r, j, q.to) - leg_at(r, j);
   }
-  const double end_leg_new = v.has_end ? fast_distance(q.delivery, v.end) : 0.0;
+  const double end_leg_new = v.has_end ? fast_distance(q.to, v.end) : 0.0;
   const double services = 2.0 * p.service_time;
   const bool timed = p.deadline < kUnlimited;
   // Two groups: the delivery last (the drive to the end changes) or not; within each group the
@@ -114,12 +134,12 @@ Insertion best_insertion(const Problem& p, const Route& r, int request) {
     const Vec2 a = before(p, r, i);
     const double direct = leg_at(r, i);
     // Delivery right after the pickup.
-    const double adjacent = fast_distance(a, q.pickup) + fast_distance(q.pickup, q.delivery) +
-                            leg_to_next(p, r, i, q.delivery) - direct;
+    const double adjacent = fast_distance(a, q.from) + fast_distance(q.from, q.to) +
+                            leg_to_next(p, r, i, q.to) - direct;
     Insertion& g0 = best[i == n ? 1 : 0];
     if (adjacent <= g0.delta) g0 = {adjacent, i, i};
     if (i == n) continue;
-    const double pick = fast_distance(a, q.pickup) + leg_to_next(p, r, i, q.pickup) - direct;
+    const double pick = fast_distance(a, q.from) + leg_to_next(p, r, i, q.from) - direct;
     if (mid_at >= 0 && pick + mid <= best[0].delta) best[0] = {pick + mid, i, mid_at};
     if (last_in && pick + dd[n] <= best[1].delta) best[1] = {pick + dd[n], i, n};
   }
@@ -141,9 +161,13 @@ Insertion best_insertion(const Problem& p, const Route& r, int request) {
 }
 
 void insert_request(const Problem& p, int request, const Insertion& at, Route* r) {
+  insert_carry(p, whole(p, request), at, r);
+}
+
+void insert_carry(const Problem& p, const Carry& c, const Insertion& at, Route* r) {
   // Delivery first: its index refers to the route before either insertion.
-  r->stops.insert(r->stops.begin() + at.delivery_at, Stop{request, false});
-  r->stops.insert(r->stops.begin() + at.pickup_at, Stop{request, true});
+  r->stops.insert(r->stops.begin() + at.delivery_at, c.delivery);
+  r->stops.insert(r->stops.begin() + at.pickup_at, c.pickup);
   refresh(p, r);
 }
 

@@ -11,8 +11,25 @@ namespace relayfleet::pdp {
 
 struct Stop {
   int request = -1;
-  bool pickup = true;  // false: the delivery
+  bool pickup = true;  // false: the delivery (of a first leg: the drop at its hub)
+  int leg = 0;         // 0: the whole request; 1: origin to hub; 2: hub to goal (relay's legs)
+  int hub = -1;        // problem.hubs index of a leg's transfer point
 };
+
+/// What an insertion places: a pickup and a delivery stop of one request (or of one of its
+/// legs), the points they happen at and the size carried between them.
+struct Carry {
+  Stop pickup;
+  Stop delivery;
+  Vec2 from;  // m
+  Vec2 to;    // m
+  int size = 1;
+};
+
+/// The whole request r, origin to goal.
+Carry whole(const Problem& problem, int request);
+/// Leg 1 (origin to hub h) or leg 2 (hub h to goal) of request r.
+Carry leg_of(const Problem& problem, int request, int leg, int hub);
 
 struct Route {
   int robot = -1;
@@ -50,9 +67,12 @@ struct Insertion {
   int delivery_at = -1;
 };
 Insertion best_insertion(const Problem& problem, const Route& route, int request);
+/// The same for any carry (a whole request or one leg).
+Insertion best_insertion(const Problem& problem, const Route& route, const Carry& carry);
 
 /// Applies an insertion found by best_insertion and refreshes the route.
 void insert_request(const Problem& problem, int request, const Insertion& at, Route* route);
+void insert_carry(const Problem& problem, const Carry& carry, const Insertion& at, Route* route);
 
 /// Takes a request out of the route (both its stops) and refreshes it; false when absent.
 bool remove_request(const Problem& problem, int request, Route* route);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "planner/pdp/adaptive.hpp"
 #include "planner/pdp/ruin.hpp"
 
 namespace relayfleet::pdp {
@@ -18,15 +19,6 @@ constexpr int kRuinMax = 15;
 // The chance that recreate skips a candidate route for a request (Christiaens & Vanden Berghe's
 // blinks), for diversity.
 constexpr double kBlink = 0.02;
-// Simulated annealing: the temperature falls geometrically from kHot to kCold times the mean
-// distance per request of the first solution, over the iteration budget or the time limit.
-constexpr double kHot = 0.02;
-constexpr double kCold = 0.001;
-// Adaptive operator weights (Ropke & Pisinger 2006): scores for a new best, an accepted better
-// and an accepted worse solution; weights move by kReaction every kSegment iterations.
-constexpr double kScoreBest = 33.0, kScoreBetter = 9.0, kScoreAccepted = 13.0;
-constexpr double kReaction = 0.2;
-constexpr int kSegment = 100;
 // Local search runs on a recreated solution within this fraction above the current one.
 constexpr double kPolishWithin = 0.01;
 // A search whose best has not improved for this many iterations starts again from a fresh
@@ -35,33 +27,6 @@ constexpr double kPolishWithin = 0.01;
 constexpr long long kStagnation = 5000;
 // Progress reports: at most one per this many iterations.
 constexpr int kReportEvery = 200;
-
-struct Weights {
-  std::array<double, kRuins> weight{};
-  std::array<double, kRuins> score{};
-  std::array<int, kRuins> uses{};
-};
-
-Ruin draw_ruin(const Weights& w, Rng& rng) {
-  const double total = std::accumulate(w.weight.begin(), w.weight.end(), 0.0);
-  double u = rng.unit() * total;
-  for (int i = 0; i < kRuins; ++i) {
-    u -= w.weight[i];
-    if (u < 0.0) return static_cast<Ruin>(i);
-  }
-  return static_cast<Ruin>(kRuins - 1);
-}
-
-void update_weights(Weights* w) {
-  for (int i = 0; i < kRuins; ++i) {
-    if (w->uses[i] > 0) {
-      w->weight[i] = (1.0 - kReaction) * w->weight[i] + kReaction * w->score[i] / w->uses[i];
-      w->weight[i] = std::max(w->weight[i], 0.05);
-    }
-    w->score[i] = 0.0;
-    w->uses[i] = 0;
-  }
-}
 
 // Inserts every left-out request, in an order drawn from: random, the longest direct haul
 // first, or the fewest servable robots first.
@@ -116,8 +81,7 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
                                          : std::min(n, std::clamp(static_cast<int>(kRuinShare * n),
                                                                   kRuinMin, kRuinMax));
   const double scale = std::max(current.distance / n, 1e-9);
-  Weights w;
-  w.weight.fill(1.0);
+  OperatorWeights<kRuins> w;
   long long last_best = 0;
   for (long long it = 0; params.iterations <= 0 || it < params.iterations; ++it) {
     if (clock.expired()) {
@@ -130,8 +94,8 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
       last_best = it;
     }
     const double f = spent(it, params, clock);
-    const double temperature = scale * kHot * std::pow(kCold / kHot, f);
-    const Ruin ruin = draw_ruin(w, rng);
+    const double t = temperature(scale, f);
+    const Ruin ruin = static_cast<Ruin>(w.draw(rng));
     Solution next = current;
     const int count = 1 + rng.below(ruin_max);
     std::vector<int> touched = apply_ruin(ruin, p, count, rng, &next);
@@ -152,14 +116,11 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
       current = std::move(next);
       score = kScoreBetter;
     } else if (next.unassigned.size() == current.unassigned.size() &&
-               next.distance < current.distance - temperature * std::log(1.0 - rng.unit())) {
+               next.distance < current.distance - t * std::log(1.0 - rng.unit())) {
       current = std::move(next);
       score = kScoreAccepted;
     }
-    const int o = static_cast<int>(ruin);
-    w.score[o] += score;
-    ++w.uses[o];
-    if ((it + 1) % kSegment == 0) update_weights(&w);
+    w.credit(static_cast<int>(ruin), score);
     if ((it + 1) % kReportEvery == 0) clock.report("pdp search", best.distance);
   }
   update_distance(&best);

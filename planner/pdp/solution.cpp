@@ -34,13 +34,17 @@ bool insert_into(const Problem& p, int r, int m, Solution* s) {
   return true;
 }
 
-// Takes r out of its route without listing it as left out.
+// Takes r out of its route (or both of its legs' routes) without listing it as left out.
 void take_out(const Problem& p, int r, Solution* s) {
-  Route& route = s->routes[s->route_of[r]];
-  const double before = route.distance;
-  remove_request(p, r, &route);
-  s->distance += route.distance - before;
+  for (int m : {s->route_of[r], is_split(*s, r) ? s->second_of[r] : -1}) {
+    if (m < 0) continue;
+    Route& route = s->routes[m];
+    const double before = route.distance;
+    remove_request(p, r, &route);
+    s->distance += route.distance - before;
+  }
   s->route_of[r] = -1;
+  if (!s->second_of.empty()) s->second_of[r] = -1;
 }
 
 // The cheapest insertion of r among its candidates: robot and place; robot -1 when none.
@@ -61,7 +65,7 @@ int cheapest_robot(const Problem& p, const Solution& s, int r, const std::vector
 
 void relocate(const Problem& p, int r, Rng& rng, Solution* s) {
   const int from = s->route_of[r];
-  if (from < 0) return;
+  if (from < 0 || is_split(*s, r)) return;
   const Route kept = s->routes[from];
   const double before = s->distance;
   take_out(p, r, s);
@@ -86,7 +90,7 @@ void exchange(const Problem& p, int a, Solution* s) {
     const int b = p.neighbours[a][i];
     const int ra = s->route_of[a], rb = s->route_of[b];
     // The same route too: between two of its trips when both are full.
-    if (ra < 0 || rb < 0) continue;
+    if (ra < 0 || rb < 0 || is_split(*s, a) || is_split(*s, b)) continue;
     if (!servable_by(p, a, rb) || !servable_by(p, b, ra)) continue;
     const Route keep_a = s->routes[ra], keep_b = s->routes[rb];
     const double before = s->distance;
@@ -110,6 +114,7 @@ Solution empty_solution(const Problem& p) {
     s.routes.push_back(empty_route(p, m));
   }
   s.route_of.assign(p.requests.size(), -1);
+  if (!p.hubs.empty()) s.second_of.assign(p.requests.size(), -1);
   for (int r = 0; r < static_cast<int>(p.requests.size()); ++r) s.unassigned.push_back(r);
   update_distance(&s);
   return s;
@@ -165,6 +170,12 @@ void remove(const Problem& p, int r, Solution* s) {
   if (s->route_of[r] < 0) return;
   take_out(p, r, s);
   s->unassigned.push_back(r);
+}
+
+bool is_split(const Solution& s, int r) { return !s.second_of.empty() && s.second_of[r] >= 0; }
+
+void assign_stop(const Stop& stop, int m, Solution* s) {
+  (stop.leg == 2 ? s->second_of : s->route_of)[stop.request] = m;
 }
 
 void update_distance(Solution* s) {

@@ -15,7 +15,10 @@ using cvrp::Rng;
 
 struct Solution {
   std::vector<Route> routes;    // routes[m] is robot m's
-  std::vector<int> route_of;    // route_of[r]: the robot serving request r, -1 = left out
+  std::vector<int> route_of;    // route_of[r]: the robot serving request r (its first leg when
+                                // it is carried in two), -1 = left out
+  std::vector<int> second_of;   // second_of[r]: the robot carrying r's second leg, -1 = none
+                                // (r is carried whole); empty when no request can be split
   std::vector<int> unassigned;  // requests left out, in no particular order
   double distance = 0.0;        // m, sum of the routes' distances
 };
@@ -36,8 +39,15 @@ void candidate_robots(const Problem& problem, const Solution& solution, int requ
 /// `blink` is the chance of skipping a candidate route (0 = none), for diversity.
 bool insert_best(const Problem& problem, int request, double blink, Rng& rng, Solution* solution);
 
-/// Takes request r out of its route and lists it as left out.
+/// Takes request r out of its route (both routes when it is carried in two legs) and lists it
+/// as left out.
 void remove(const Problem& problem, int request, Solution* solution);
+
+/// True when request r is carried in two legs.
+bool is_split(const Solution& solution, int request);
+
+/// Records that `stop` is now on robot m's route (route_of or second_of).
+void assign_stop(const Stop& stop, int robot, Solution* solution);
 
 /// Sums the routes' distances into solution->distance.
 void update_distance(Solution* solution);
@@ -45,7 +55,9 @@ void update_distance(Solution* solution);
 /// One pass of local search over `requests`: relocate each request (its pickup and delivery
 /// together) to its cheapest place within or between routes, which also covers moving one of its
 /// stops alone within its route, then exchange it with a near request of another route; a move
-/// is taken when it shortens the plan by more than 1e-9 m and keeps every limit.
+/// is taken when it shortens the plan by more than 1e-9 m and keeps every limit. Requests carried
+/// in two legs are not moved (the relay method's leg search moves those); the routes' timing
+/// across robots is the caller's to check when some are.
 void local_search(const Problem& problem, const std::vector<int>& requests, Rng& rng,
                   Solution* solution);
 

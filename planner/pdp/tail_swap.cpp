@@ -73,8 +73,11 @@ std::vector<char> tail_servable(const Problem& p, const Route& r, int robot) {
   // the joined routes are checked against those.
   if (!p.zoned) return ok;
   for (int i = n - 1; i >= 0; --i) {
-    const auto& robots = p.requests[r.stops[i].request].robots;
-    ok[i] = ok[i + 1] && std::binary_search(robots.begin(), robots.end(), robot);
+    const Stop& stop = r.stops[i];
+    const auto& robots = p.requests[stop.request].robots;
+    ok[i] = ok[i + 1] && (stop.leg == 0
+                              ? std::binary_search(robots.begin(), robots.end(), robot)
+                              : may_carry_leg(p, stop.request, stop.leg, stop.hub, robot));
   }
   return ok;
 }
@@ -117,8 +120,8 @@ double tail_swap(const Problem& p, int a, int b, Solution* s) {
   rb.stops = std::move(new_b);
   refresh(p, &ra);
   refresh(p, &rb);
-  for (const Stop& stop : ra.stops) s->route_of[stop.request] = a;
-  for (const Stop& stop : rb.stops) s->route_of[stop.request] = b;
+  for (const Stop& stop : ra.stops) assign_stop(stop, a, s);
+  for (const Stop& stop : rb.stops) assign_stop(stop, b, s);
   const double saved = before - (ra.distance + rb.distance);
   s->distance -= saved;
   return saved;

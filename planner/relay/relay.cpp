@@ -1,12 +1,19 @@
 #include "planner/relay/relay.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <iterator>
 #include <tuple>
 #include <utility>
 
 #include "planner/baselines/cvrp_method.hpp"
+#include "planner/baselines/hungarian.hpp"
 #include "planner/limits/breaches.hpp"
+#include "planner/pdp/pdp.hpp"
+#include "planner/pdp/problem.hpp"
+#include "planner/pdp/search.hpp"
+#include "planner/relay/leg_search.hpp"
+#include "planner/relay/legs.hpp"
 #include "planner/relay/handoff_span.hpp"
 #include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
@@ -16,6 +23,9 @@
 
 namespace relayfleet::relay {
 namespace {
+
+// At the defaults the pdp candidate is pdp's plan at its own default.
+static_assert(kPdpIterationsPer * baselines::kDefaultCvrpIterations == pdp::kDefaultIterations);
 
 // How good a plan is: feasible (ok, serving everything, breaking no limit) before infeasible;
 // among infeasible ones those that break no limit, then the fewest unserved; then the fleet
@@ -45,21 +55,51 @@ constexpr double kBalanceHandoffWeight = 1.5;
 
 class Search {
  public:
-  Search(const Scenario& s, const RelayParams& p, SearchClock& clock) : s_(s), p_(p), clock_(clock) {}
+  Search(const Scenario& s, const RelayParams& p, SearchClock& clock)
+      : s_(s),
+        p_(p),
+        clock_(clock),
+        special_(!baselines::uses_general_form(s)),
+        problem_(pdp::make_problem(s, pdp::PdpParams{}.neighbours, s.transfer_points)) {}
 
   Plan run() {
-    baselines::CvrpMethodParams cp;
-    cp.seed = p_.seed;
-    cp.iterations = p_.iterations;
-    cp.clock = &clock_;
-    // Without limits the cvrp plan is the one to beat: it is cvrp's own search with the whole
-    // time limit, so relay at its defaults is never longer than cvrp at its own. With limits the
-    // zone-tree plans get the larger part (docs/budgets.md).
-    if (clock_.limited() && s_.has_limits()) cp.time_limit = clock_.remaining() * 0.4;
-    offer(baselines::plan_cvrp(s_, cp));
-    vcst::VcstParams vp;
-    vp.seed = p_.seed;
-    offer(vcst::plan_vcst(s_, vcst::Variant::kRcp, vp));
+    // The candidates (docs/relay.md, "Candidates"): cvrp's plan where cvrp plans the scenario,
+    // pdp's and hungarian-batched's, and vcst-rcp's in the special case, each as that method
+    // makes it at its defaults; the leg search then starts from the best of those it can read.
+    // The method's `auto` limit is three of the others' (docs/budgets.md): a third for cvrp, half
+    // of what is left for pdp, the rest for the leg search and, under operating limits in the
+    // special case, the zone-tree and virtual-zone plans.
+    std::vector<pdp::Solution> seeds;
+    if (baselines::cvrp_refusal(s_).empty()) {
+      baselines::CvrpMethodParams cp;
+      cp.seed = p_.seed;
+      cp.iterations = p_.iterations;
+      cp.clock = &clock_;
+      if (clock_.limited()) cp.time_limit = clock_.remaining() / 3.0;
+      Plan plan = baselines::plan_cvrp(s_, cp);
+      if (auto seed = solution_of(problem_, plan)) seeds.push_back(std::move(*seed));
+      offer(std::move(plan));
+    }
+    {
+      pdp::SearchParams pp;
+      pp.seed = p_.seed;
+      pp.iterations = p_.pdp_iterations;
+      pdp::Solution pdp_best = within(clock_.remaining() / 2.0, [&](SearchClock& sub) {
+        return pdp::search(problem_, pp, sub);
+      });
+      offer(pdp::plan_of(s_, problem_, pdp_best));
+      seeds.push_back(std::move(pdp_best));
+      Plan batched = baselines::plan_hungarian_batched(s_, {});
+      if (auto seed = solution_of(problem_, batched)) seeds.push_back(std::move(*seed));
+      offer(std::move(batched));
+    }
+    if (special_) {
+      vcst::VcstParams vp;
+      vp.seed = p_.seed;
+      offer(vcst::plan_vcst(s_, vcst::Variant::kRcp, vp));
+    }
+    search_legs(std::move(seeds));
+    if (!special_) return std::move(best_);
     if (s_.has_zones()) {
       int left = static_cast<int>(std::size(kZoneTreeVariants));
       for (const auto& [weight, side] : kZoneTreeVariants) {
@@ -77,6 +117,35 @@ class Search {
   }
 
  private:
+  // Runs f on a clock of its own with `seconds` of the method's time (none without a limit), its
+  // progress passed on and a stop by time noted on the method's clock.
+  pdp::Solution within(double seconds, const std::function<pdp::Solution(SearchClock&)>& f) {
+    SearchClock sub(clock_.limited() ? std::max(seconds, 1e-3) : 0.0,
+                    [this](const SearchProgress& p) { clock_.report(p.stage, p.best_cost); });
+    pdp::Solution out = f(sub);
+    if (sub.stopped_by_time()) clock_.note_stopped_by_time();
+    return out;
+  }
+
+  // The leg search from the best seed, with what the time leaves (40 % of it when zone-tree or
+  // virtual-zone plans follow).
+  void search_legs(std::vector<pdp::Solution> seeds) {
+    if (seeds.empty() || p_.leg_iterations <= 0 || out_of_time()) return;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < seeds.size(); ++i) {
+      if (pdp::better(seeds[i], seeds[best])) best = i;
+    }
+    LegSearchParams lp;
+    lp.seed = p_.seed;
+    lp.iterations = p_.leg_iterations;
+    lp.patience = p_.leg_patience;
+    const double share = special_ && s_.has_limits() ? 0.4 : 1.0;
+    pdp::Solution found = within(clock_.remaining() * share, [&](SearchClock& sub) {
+      return leg_search(problem_, std::move(seeds[best]), lp, sub);
+    });
+    offer(pdp::plan_of(s_, problem_, found));
+  }
+
   TreeOptions options(double handoff_weight) const {
     TreeOptions o;
     o.seed = p_.seed;
@@ -191,7 +260,7 @@ class Search {
   // Keeps the best of the plan, the plan with rescue chains when it leaves packages out, and
   // its trips repacked onto fewer robots when it is a direct plan under a deadline or ranges.
   void offer(Plan plan) {
-    if (!s_.has_zones()) {
+    if (special_ && !s_.has_zones()) {
       if (!plan.unserved.empty()) {
         keep(rescue_unserved(s_, plan));
       } else if (s_.has_limits()) {
@@ -213,6 +282,8 @@ class Search {
   const Scenario& s_;
   RelayParams p_;
   SearchClock& clock_;
+  bool special_;  // the special case: one depot, unit packages, one kind of robot, no ends
+  pdp::Problem problem_;  // the scenario as requests, the transfer points its hubs
   Plan best_;
   Rank best_rank_;
   bool have_ = false;

@@ -13,11 +13,21 @@
 
 namespace relayfleet::relay {
 
+inline constexpr long long kPdpIterationsPer = 10;
+inline constexpr long long kLegIterationsPer = 8;
+inline constexpr long long kLegPatiencePer = 2;
+
 struct RelayParams {
   std::uint64_t seed = 1;      // route solver and GMM seed, as cvrp's and vcst-rcp's `seed`
   // Route solver iterations without improvement in every routing solve; cvrp's default.
   long long iterations = baselines::kDefaultCvrpIterations;
   int balance_rounds = 8;      // range balancing rounds of the virtual zones (docs/relay.md)
+  // The pdp candidate's iterations and the leg search's, per route solver iteration: at the
+  // defaults pdp's own default and kDefaultLegIterations.
+  long long pdp_iterations = kPdpIterationsPer * baselines::kDefaultCvrpIterations;
+  long long leg_iterations = kLegIterationsPer * baselines::kDefaultCvrpIterations;  // 0 = none
+  long long leg_patience = kLegPatiencePer * baselines::kDefaultCvrpIterations;  // without a new
+                                                                                // best, it stops
 };
 
 /// Plans the scenario within the clock's time limit (docs/budgets.md). Precondition:

@@ -434,6 +434,7 @@ TEST_CASE("sim: every method's plans simulate cleanly across the worlds", "[sim]
     const ParamList given =
         name == "cvrp"  ? ParamList{{"iterations", 50LL}, {"fleet", std::string("all")}}
         : name == "pdp" ? ParamList{{"iterations", 500LL}}
+        : name == "relay" ? ParamList{{"iterations", 50LL}}
                         : ParamList{};
     const auto params = methods::resolve_params(*m, given, &problems);
     REQUIRE(problems.empty());

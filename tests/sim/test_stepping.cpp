@@ -30,6 +30,7 @@ Plan plan_of(const std::string& name, const Scenario& s) {
   // The route solver's default budget is for quality; a small one keeps the sweep quick.
   const ParamList given = name == "cvrp"  ? ParamList{{"iterations", 30LL}}
                           : name == "pdp" ? ParamList{{"iterations", 500LL}}
+                          : name == "relay" ? ParamList{{"iterations", 50LL}}
                                           : ParamList{};
   const auto params = methods::resolve_params(*m, given, &problems);
   REQUIRE(problems.empty());

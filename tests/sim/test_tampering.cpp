@@ -42,6 +42,7 @@ Plan plan_with(const std::string& method, const Scenario& s) {
   // The route solver's default budget is for quality; a small one keeps the test quick.
   const ParamList given = method == "cvrp"  ? ParamList{{"iterations", 50LL}}
                           : method == "pdp" ? ParamList{{"iterations", 500LL}}
+                          : method == "relay" ? ParamList{{"iterations", 50LL}}
                                             : ParamList{};
   std::vector<methods::ParamProblem> problems;
   const auto params = methods::resolve_params(*m, given, &problems);

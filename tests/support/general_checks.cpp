@@ -15,9 +15,33 @@ std::string at_text(Vec2 p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
 }
 
-// The problems of one robot's timeline; `delivered` and `picked` count per package. Returns the
-// distance it travels (m).
-double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* picked,
+// Where and when each package was deposited at a relay (one deposit each): relay -1 = never.
+struct Deposit {
+  int relay = -1;
+  double at = 0.0;  // s, end of the deposit
+  int count = 0;
+};
+
+std::vector<Deposit> deposits_of(const Scenario& s, const Plan& plan) {
+  std::vector<Deposit> out(s.goals.size());
+  for (const Timeline& t : plan.timelines) {
+    for (const Action& a : t.actions) {
+      if (a.kind != ActionKind::kDeposit) continue;
+      for (int k : a.packages) {
+        if (k < 0 || k >= s.packages()) continue;
+        out[k].relay = a.relay;
+        out[k].at = a.t_end;
+        ++out[k].count;
+      }
+    }
+  }
+  return out;
+}
+
+// The problems of one robot's timeline; `delivered` and `picked` count per package (pickups at
+// the origin). Returns the distance it travels (m).
+double check_timeline(const Scenario& s, const Plan& plan, const Timeline& t, Handoffs handoffs,
+                      const std::vector<Deposit>& deposits, std::vector<int>* picked,
                       std::vector<int>* delivered, std::vector<std::string>* out) {
   const int m = t.robot;
   const std::string who = "robot " + std::to_string(m) + ": ";
@@ -41,8 +65,49 @@ double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* pi
       continue;
     }
     if (distance(at, a.to) > kEps) out->push_back(where + "happens away from the robot");
-    if (a.kind == ActionKind::kDeposit || a.kind == ActionKind::kWait || a.relay != -1) {
-      out->push_back(where + "is a handoff, which a direct plan has none of");
+    if (a.kind == ActionKind::kWait) continue;
+    if (a.kind == ActionKind::kDeposit || a.relay != -1) {
+      if (handoffs == Handoffs::kNone) {
+        out->push_back(where + "is a handoff, which a direct plan has none of");
+        continue;
+      }
+      // A handoff at a transfer point: a deposit of a package on board, or a pickup of one
+      // deposited there, after its deposit ended.
+      const bool known = a.relay >= 0 && a.relay < static_cast<int>(plan.relays.size());
+      if (!known || distance(a.to, plan.relays[a.relay]) > kEps) {
+        out->push_back(where + "is a handoff away from its relay");
+        continue;
+      }
+      const bool at_point = std::any_of(s.transfer_points.begin(), s.transfer_points.end(),
+                                        [&](Vec2 q) { return distance(q, a.to) <= kEps; });
+      if (!s.transfer_points.empty() && !at_point) {
+        out->push_back(where + "is a handoff off the transfer points");
+      }
+      for (int k : a.packages) {
+        const Deposit& d = deposits[k];
+        if (a.kind == ActionKind::kDeposit) {
+          if (!aboard[k]) out->push_back(where + "deposits a package not on board");
+          if (d.count != 1) out->push_back(where + "package " + std::to_string(k) + " is deposited more than once");
+          aboard[k] = 0;
+          load -= s.size_of(k);
+        } else if (a.kind == ActionKind::kPickup) {
+          if (d.relay != a.relay) {
+            out->push_back(where + "picks up package " + std::to_string(k) + " where it was not deposited");
+          }
+          if (a.t_start < d.at - kEps) {
+            out->push_back(where + "picks up package " + std::to_string(k) + " before its deposit ends");
+          }
+          if (aboard[k]) out->push_back(where + "picks up a package already on board");
+          aboard[k] = 1;
+          load += s.size_of(k);
+        } else {
+          out->push_back(where + "delivers at a relay");
+        }
+      }
+      if (load > s.capacity_of(m)) {
+        out->push_back(where + "carries " + std::to_string(load) + " size units, above capacity " +
+                       std::to_string(s.capacity_of(m)));
+      }
       continue;
     }
     for (int k : a.packages) {
@@ -87,8 +152,10 @@ double check_timeline(const Scenario& s, const Timeline& t, std::vector<int>* pi
 
 }  // namespace
 
-std::vector<std::string> general_form_problems(const Scenario& s, const Plan& plan) {
+std::vector<std::string> general_form_problems(const Scenario& s, const Plan& plan,
+                                               Handoffs handoffs) {
   std::vector<std::string> out;
+  const std::vector<Deposit> deposits = deposits_of(s, plan);
   std::vector<int> picked(s.goals.size(), 0), delivered(s.goals.size(), 0);
   if (plan.timelines.size() != s.robots.size()) out.push_back("not one timeline per robot");
   double fleet = 0.0;
@@ -98,7 +165,7 @@ std::vector<std::string> general_form_problems(const Scenario& s, const Plan& pl
       out.push_back("timeline " + std::to_string(r) + " is not robot " + std::to_string(r) + "'s");
       continue;
     }
-    const double d = check_timeline(s, t, &picked, &delivered, &out);
+    const double d = check_timeline(s, plan, t, handoffs, deposits, &picked, &delivered, &out);
     fleet += d;
     if (r >= plan.predicted.robot_distance.size() ||
         std::abs(plan.predicted.robot_distance[r] - d) > kEps) {

@@ -19,8 +19,12 @@ namespace relayfleet::testing {
 /// at its goal; no handoffs; the load never exceeds capacity_of(m); every action starts where
 /// and when the previous one ended; a travel of d m takes at least d / speed_of(m) s; a robot
 /// with an end finishes there; no robot travels beyond its range or delivers after the
-/// deadline; predicted distances are the sums of the legs.
-std::vector<std::string> general_form_problems(const Scenario& scenario, const Plan& plan);
+/// deadline; predicted distances are the sums of the legs. With Handoffs::kAtTransferPoints a
+/// package may also be deposited once at a relay (at a transfer point, when the scenario lists
+/// some) and picked up there by another robot after the deposit ends.
+enum class Handoffs { kNone, kAtTransferPoints };
+std::vector<std::string> general_form_problems(const Scenario& scenario, const Plan& plan,
+                                               Handoffs handoffs = Handoffs::kNone);
 
 /// A small general scenario in a 40 m x 40 m square drawn from `seed`: 6-12 packages at a few
 /// origins (some shared), sizes 1-3, 3-5 robots with capacities 3-6 and speeds 0.5-2 m/s, each

@@ -78,6 +78,8 @@ std::vector<std::string> limit_world_files() { return shipped_worlds(Kind::kLimi
 
 std::vector<std::string> general_world_files() { return shipped_worlds(Kind::kGeneral); }
 
+std::vector<std::string> shipped_world_files() { return yaml_files(RELAYFLEET_SOURCE_DIR "/worlds"); }
+
 std::vector<std::string> scale_world_files() { return yaml_files(RELAYFLEET_SOURCE_DIR "/worlds/scale"); }
 
 std::vector<Scenario> sampled_scenarios(int per_world, std::uint64_t first_seed) {

@@ -276,19 +276,19 @@ TEST_CASE("batch: unsupported runs are counted apart from the runs not ok, by me
     return r;
   };
   std::vector<ResultRow> rows = {row("ok", "hungarian"), row("unsupported", "vcst-rcp"),
-                                 row("unsupported", "vcst-rcp"), row("unsupported", "relay")};
+                                 row("unsupported", "vcst-rcp"), row("unsupported", "gmm-lloyd")};
   CHECK_FALSE(relayfleet::study::is_ok_row(rows[1]));
   CHECK(relayfleet::study::is_unsupported_row(rows[1]));
   CHECK_FALSE(relayfleet::study::is_unsupported_row(rows[0]));
   CHECK(relayfleet::study::batch_outcome_text(rows) ==
         "all 1 runs ok\n"
-        "3 of 4 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 relay\n");
+        "3 of 4 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 gmm-lloyd\n");
   ResultRow late = row("infeasible", "hungarian");
   late.reason_kind = "deadline";
   rows.push_back(late);
   CHECK(relayfleet::study::batch_outcome_text(rows) ==
         "1 of 2 runs not ok: 1 deadline\n"
-        "3 of 5 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 relay\n");
+        "3 of 5 runs unsupported (the method does not plan the scenario): 2 vcst-rcp, 1 gmm-lloyd\n");
 }
 
 TEST_CASE("batch: a method's unsupported plan is an unsupported row, not simulated",
@@ -297,7 +297,7 @@ TEST_CASE("batch: a method's unsupported plan is an unsupported row, not simulat
   const study::Trial trial = study::make_trial("general", 0, testing::general_scenario(3, true));
   study::PipelineOptions options;
   options.simulate = true;
-  for (const char* name : {"vcst-rcp", "relay"}) {
+  for (const char* name : {"vcst-rcp", "vcst-geo", "gmm-lloyd"}) {
     INFO(name);
     const study::MethodRun method{name, methods::find_method(name),
                                   methods::default_params(*methods::find_method(name))};

@@ -162,10 +162,10 @@ TEST_CASE("batch: a second SIGTERM stops at once, leaving whole rows only", "[ba
 
 TEST_CASE("batch: a stop lets every run in progress finish and journal its row", "[batch][slow]") {
   const study::BatchConfig config = study::load_batch_config(RELAYFLEET_SOURCE_DIR "/" + kQuick);
-  // With two threads the other thread is most often in a run when the stop comes; that run
-  // must be journalled. Try a few times so that this case is seen.
+  // With two threads the other thread is often in a run when the stop comes; that run must be
+  // journalled. Runs of the quick study take milliseconds, so try until this case is seen.
   int with_one_running = 0;
-  for (int attempt = 0; attempt < 6; ++attempt) {
+  for (int attempt = 0; attempt < 100 && with_one_running < 2; ++attempt) {
     const std::string out = temp_path("control");
     study::BatchControl control;
     std::size_t in_progress = 0;

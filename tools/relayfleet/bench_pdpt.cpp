@@ -43,32 +43,53 @@ std::vector<std::string> pdpt_files(const std::string& data_dir, const std::stri
   return files;
 }
 
-// The methods to run on one scenario: those asked for, else pdp when it exists, else every
-// method that plans the scenario (every method, shown unsupported, when none does).
-std::vector<const methods::MethodInfo*> pdpt_methods(const std::vector<std::string>& asked,
-                                                     const Scenario& s) {
+// The methods to run: those asked for, else pdp and relay.
+std::vector<const methods::MethodInfo*> pdpt_methods(const std::vector<std::string>& asked) {
   std::vector<const methods::MethodInfo*> chosen;
   for (const std::string& name : asked) chosen.push_back(methods::find_method(name));
-  if (!chosen.empty()) return chosen;
-  if (const methods::MethodInfo* pdp = methods::find_method("pdp")) return {pdp};
-  for (const methods::MethodInfo& m : methods::all_methods()) {
-    if (methods::unsupported_reason(m, s).empty()) chosen.push_back(&m);
-  }
   if (chosen.empty()) {
-    for (const methods::MethodInfo& m : methods::all_methods()) chosen.push_back(&m);
+    for (const char* name : {"pdp", "relay"}) chosen.push_back(methods::find_method(name));
   }
   return chosen;
 }
 
-// What the summary keeps of one method on the instances of one request count.
+// A plan's gap to a published value closer than this (%) is the value itself.
+constexpr double kAtOptimumPct = 0.01;
+
+// What the summary keeps of one method on the instances of one request count (or all).
 struct PdptTally {
   int instances = 0;
   int ok = 0;
-  int proven = 0;        // ok plans of instances with a proven optimum
-  double gap_sum = 0.0;  // %, over those
+  int proven = 0;          // ok plans of instances with a proven optimum
+  int at_optimum = 0;      // of those, within kAtOptimumPct of it
+  double gap_sum = 0.0;    // %, over the proven ones
+  double gap_max = 0.0;    // %, over the proven ones
+  int unproven = 0;        // ok plans of instances with a published value that is not proven
+  int at_or_below = 0;     // of those, at most that value (to 1e-6 relative)
+  int longer_than_pdp = 0; // instances where pdp ran and this plan is longer (by > 1e-9 m)
+  int with_transfer = 0;   // ok plans with a handoff
   int unsupported = 0;
-  int not_solved = 0;  // infeasible or timeout
+  int not_solved = 0;      // infeasible or timeout
+  double seconds_sum = 0.0, seconds_max = 0.0;
 };
+
+std::vector<std::string> summary_row(const std::string& method, const std::string& requests,
+                                     const PdptTally& t) {
+  return {method,
+          requests,
+          std::to_string(t.instances),
+          std::to_string(t.ok),
+          std::to_string(t.at_optimum) + " / " + std::to_string(t.proven),
+          t.proven > 0 ? fixed(t.gap_sum / t.proven, 3) : "-",
+          t.proven > 0 ? fixed(t.gap_max, 3) : "-",
+          std::to_string(t.at_or_below) + " / " + std::to_string(t.unproven),
+          std::to_string(t.longer_than_pdp),
+          std::to_string(t.with_transfer),
+          t.instances > 0 ? fixed(t.seconds_sum / t.instances, 2) : "-",
+          fixed(t.seconds_max, 2),
+          std::to_string(t.unsupported),
+          std::to_string(t.not_solved)};
+}
 
 }  // namespace
 
@@ -80,58 +101,93 @@ void bench_pdpt(const std::vector<std::string>& method_names, const std::string&
   const ParamValue limit = time_limit_arg(time_limit);
   std::vector<std::vector<std::string>> rows = {{"instance", "requests", "method", "status",
                                                  "distance", "best_published", "gap_pct",
-                                                 "proven"}};
+                                                 "proven", "handoffs", "seconds"}};
   std::map<std::pair<std::string, int>, PdptTally> tallies;  // (method, requests)
+  std::map<std::string, PdptTally> totals;                   // by method
+  const std::vector<const methods::MethodInfo*> chosen = pdpt_methods(method_names);
   for (const std::string& file : files) {
     const io::PdptInstance inst = io::read_pdpt_instance(file);
     const Scenario& s = inst.scenario;
     const auto known = best.find(inst.name);
     const io::PdptBest published = known == best.end() ? io::PdptBest{} : known->second;
-    for (const methods::MethodInfo* method : pdpt_methods(method_names, s)) {
+    std::map<std::string, double> distance_of;  // ok plans only
+    for (const methods::MethodInfo* method : chosen) {
       const methods::ParamValues params =
           methods::default_params(*method).with("time_limit", limit);
       const Plan plan = methods::run_method(*method, s, params);
       PdptTally& t = tallies[{method->name, s.packages()}];
-      ++t.instances;
+      PdptTally& all = totals[method->name];
       std::string distance = "-", gap = "-";
+      for (PdptTally* x : {&t, &all}) {
+        ++x->instances;
+        x->seconds_sum += plan.planner_seconds;
+        x->seconds_max = std::max(x->seconds_max, plan.planner_seconds);
+      }
       if (plan.status == PlanStatus::kOk && plan.unserved.empty()) {
-        ++t.ok;
-        distance = fixed(plan.predicted.fleet_distance, 4);
+        const double d = plan.predicted.fleet_distance;
+        distance_of[method->name] = d;
+        distance = fixed(d, 4);
+        double g = 0.0;
         if (published.objective < kUnlimited) {
-          const double g =
-              100.0 * (plan.predicted.fleet_distance - published.objective) / published.objective;
+          g = 100.0 * (d - published.objective) / published.objective;
           gap = fixed(g, 2);
+        }
+        for (PdptTally* x : {&t, &all}) {
+          ++x->ok;
+          x->with_transfer += plan.predicted.handoffs > 0 ? 1 : 0;
+          if (published.objective >= kUnlimited) continue;
           if (published.proven) {
-            ++t.proven;
-            t.gap_sum += g;
+            ++x->proven;
+            x->at_optimum += g <= kAtOptimumPct ? 1 : 0;
+            x->gap_sum += g;
+            x->gap_max = std::max(x->gap_max, g);
+          } else {
+            ++x->unproven;
+            x->at_or_below += d <= published.objective * (1.0 + 1e-6) ? 1 : 0;
           }
         }
-      } else if (plan.status == PlanStatus::kUnsupported) {
-        ++t.unsupported;
       } else {
-        ++t.not_solved;
+        for (PdptTally* x : {&t, &all}) {
+          ++(plan.status == PlanStatus::kUnsupported ? x->unsupported : x->not_solved);
+        }
       }
       rows.push_back(
           {inst.name, std::to_string(s.packages()), method->name,
            plan.status == PlanStatus::kOk && !plan.unserved.empty() ? "unserved"
                                                                     : to_string(plan.status),
            distance, published.objective < kUnlimited ? fixed(published.objective, 4) : "-", gap,
-           published.proven ? "yes" : "no"});
+           published.proven ? "yes" : "no", std::to_string(plan.predicted.handoffs),
+           fixed(plan.planner_seconds, 2)});
       std::cerr << "  " << inst.name << " " << method->name << ": " << to_string(plan.status)
                 << (distance == "-" ? "" : " " + distance) << "\n";
     }
+    // Longer than pdp's plan of the same instance (a method without an ok plan counts too).
+    const auto pdp = distance_of.find("pdp");
+    if (pdp == distance_of.end()) continue;
+    for (const methods::MethodInfo* method : chosen) {
+      if (method->name == "pdp") continue;
+      const auto mine = distance_of.find(method->name);
+      if (mine != distance_of.end() && mine->second <= pdp->second + 1e-9) continue;
+      ++tallies[{method->name, s.packages()}].longer_than_pdp;
+      ++totals[method->name].longer_than_pdp;
+    }
   }
   std::cout << format_table(rows) << "\n";
-  std::vector<std::vector<std::string>> summary = {{"method", "requests", "instances", "ok",
-                                                    "with_proven_optimum", "mean_gap_pct",
-                                                    "unsupported", "infeasible"}};
+  std::vector<std::vector<std::string>> summary = {
+      {"method", "requests", "instances", "ok", "at_optimum", "mean_gap_pct", "max_gap_pct",
+       "at_or_below_best", "longer_than_pdp", "with_transfer", "mean_s", "max_s", "unsupported",
+       "infeasible"}};
   for (const auto& [key, t] : tallies) {
-    summary.push_back({key.first, std::to_string(key.second), std::to_string(t.instances),
-                       std::to_string(t.ok), std::to_string(t.proven),
-                       t.proven > 0 ? fixed(t.gap_sum / t.proven, 2) : "-",
-                       std::to_string(t.unsupported), std::to_string(t.not_solved)});
+    summary.push_back(summary_row(key.first, std::to_string(key.second), t));
   }
+  for (const auto& [method, t] : totals) summary.push_back(summary_row(method, "all", t));
   std::cout << format_table(summary);
+  std::cout << "\nat_optimum: plans within " << fixed(kAtOptimumPct, 2)
+            << " % of a proven optimum / ok plans of instances with one; gaps over those; "
+               "at_or_below_best: plans at most the best published value / ok plans of "
+               "instances whose value is not proven; longer_than_pdp: instances where the plan "
+               "is longer than pdp's or not ok while pdp's is; with_transfer: ok plans with a "
+               "handoff.\n";
 }
 
 }  // namespace relayfleet::cli

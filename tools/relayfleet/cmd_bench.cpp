@@ -247,8 +247,8 @@ Command add_bench_command(CLI::App& app) {
                   "description of this machine that records carry")
       ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "pdpt", "machine"}));
   sub->add_option("--method,--methods", a->methods,
-                  "planner: only these methods; pdpt: these methods (default pdp, or every "
-                  "method that plans the instance without it); repeatable or comma separated")
+                  "planner: only these methods; pdpt: these methods (default pdp and relay); "
+                  "repeatable or comma separated")
       ->delimiter(',');
   sub->add_option("--goals", a->goals,
                   "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "

@@ -56,7 +56,9 @@ TEST_CASE("budget: the methods that search take time_limit, auto by default", "[
     const bool searches = m.name == "cvrp" || m.name == "relay" || m.name == "pdp";
     CHECK((methods::find_param(m, "time_limit") != nullptr) == searches);
     const double limit = methods::time_limit_of(m, s, methods::default_params(m));
-    CHECK(limit == (searches ? methods::auto_time_limit(s) : 0.0));
+    CHECK(limit == (searches ? m.auto_scale * methods::auto_time_limit(s) : 0.0));
+    // relay runs cvrp and pdp at their own auto limits, then searches.
+    CHECK(m.auto_scale == (m.name == "relay" ? 3.0 : 1.0));
   }
 }
 

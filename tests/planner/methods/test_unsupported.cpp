@@ -143,7 +143,7 @@ TEST_CASE("each method lists the features of the general form it plans", "[metho
   for (const auto& method : methods::all_methods()) {
     INFO(method.name);
     if (method.name == "hungarian" || method.name == "hungarian-batched" ||
-        method.name == "cvrp" || method.name == "pdp") {
+        method.name == "cvrp" || method.name == "pdp" || method.name == "relay") {
       CHECK(method.features == all);
     } else {
       CHECK(method.features.empty());

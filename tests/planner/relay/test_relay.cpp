@@ -16,6 +16,7 @@
 #include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/methods/registry.hpp"
+#include "planner/relay/relay.hpp"
 #include "planner/relay/virtual_zones.hpp"
 #include "planner/world/world.hpp"
 #include "sim/check.hpp"
@@ -48,11 +49,15 @@ Plan run(const char* method, const Scenario& s, long long iterations) {
   return methods::run_method(m, s, params);
 }
 
-// Relay against cvrp and vcst-rcp at the same seed and budget: feasible whenever either is,
-// never longer than the shorter feasible one, sound, and never below the lower bound.
+// Relay against cvrp, pdp, hungarian-batched and vcst-rcp at the same seed and the matching
+// budget (pdp's iterations are relay::kPdpIterationsPer times relay's, as relay runs its pdp
+// candidate): feasible whenever one of them is, never longer than the shortest feasible one,
+// sound, and never below the lower bound.
 void check_guarantees(const Scenario& s, long long iterations) {
   const Plan cvrp = run("cvrp", s, iterations);
   const Plan rcp = run("vcst-rcp", s, iterations);
+  const Plan pdp = run("pdp", s, relay::kPdpIterationsPer * iterations);
+  const Plan batched = run("hungarian-batched", s, iterations);
   const Plan relay = run("relay", s, iterations);
   INFO(s.world << " seed " << s.seed << ": relay " << to_string(relay.status) << " "
                << relay.reason);
@@ -62,8 +67,11 @@ void check_guarantees(const Scenario& s, long long iterations) {
   CHECK(limits::find_limit_breaches(s, relay).empty());
   const double lb = bounds::compute_lower_bounds(s).lower_bound;
   double best = kUnlimited;
-  for (const Plan* p : {&cvrp, &rcp}) {
+  for (const Plan* p : {&cvrp, &rcp, &pdp, &batched}) {
+    INFO(p->method << " " << p->predicted.fleet_distance << " m, relay "
+                   << relay.predicted.fleet_distance << " m");
     if (feasible(s, *p)) best = std::min(best, p->predicted.fleet_distance);
+    if (feasible(s, *p)) CHECK(relay.predicted.fleet_distance <= p->predicted.fleet_distance * (1.0 + 1e-12));
   }
   if (best < kUnlimited) {
     REQUIRE(feasible(s, relay));
@@ -144,11 +152,12 @@ TEST_CASE("relay: zones force handoffs on the shared edge, and relay plans them"
   CHECK(sim::check_run(relay, log.summary).passed);
 }
 
-// The defaults promise (README, docs/relay.md): relay at its defaults is never longer than cvrp
-// or vcst-rcp at theirs. It rests on two facts, each tested without depending on the machine's
-// speed: relay's defaults are cvrp's for every parameter they share (and without limits relay
-// hands its cvrp candidate the whole time limit), and with the same budget relay's plan without
-// limits is cvrp's or vcst-rcp's, whichever is shorter.
+// The defaults promise (README, docs/relay.md): relay at its defaults is never longer than cvrp,
+// pdp or vcst-rcp at theirs. It rests on facts each tested without depending on the machine's
+// speed: relay's defaults are cvrp's for every parameter they share, its pdp candidate runs pdp's
+// default iterations (a static_assert in relay.cpp), its `auto` time limit is three of theirs (a
+// third for cvrp, half the rest for pdp), and at the matching budget relay is never longer than
+// any of them (check_guarantees).
 TEST_CASE("relay: its defaults are cvrp's for every parameter the two share", "[relay]") {
   const methods::MethodInfo& relay = *methods::find_method("relay");
   const methods::MethodInfo& cvrp = *methods::find_method("cvrp");
@@ -163,41 +172,12 @@ TEST_CASE("relay: its defaults are cvrp's for every parameter the two share", "[
   CHECK(shared == 3);  // seed, iterations, time_limit
 }
 
-bool same_timelines(const Plan& a, const Plan& b) {
-  if (a.timelines.size() != b.timelines.size()) return false;
-  for (std::size_t r = 0; r < a.timelines.size(); ++r) {
-    const auto& x = a.timelines[r].actions;
-    const auto& y = b.timelines[r].actions;
-    if (x.size() != y.size()) return false;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (x[i].kind != y[i].kind || !(x[i].to == y[i].to) || x[i].t_end != y[i].t_end) return false;
-    }
-  }
-  return a.predicted.fleet_distance == b.predicted.fleet_distance;
-}
-
-TEST_CASE("relay: without limits, cvrp's plan or vcst-rcp's, whichever is shorter (every world, 3 seeds)",
+TEST_CASE("relay: never longer than cvrp, pdp, hungarian-batched or vcst-rcp (every shipped world, 3 seeds)",
           "[relay][slow]") {
-  std::vector<std::string> files = testing::world_files();
-  for (const auto& f : testing::scale_world_files()) {
-    if (!world::sample_scenario(io::load_world_file(f), 1).has_limits()) files.push_back(f);
-  }
-  REQUIRE(files.size() >= 8);
+  const std::vector<std::string> files = testing::shipped_world_files();
+  REQUIRE(files.size() >= 13);
   for (const std::string& file : files) {
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const Scenario s = sample(file, seed, false);
-      REQUIRE_FALSE(s.has_limits());
-      const Plan cvrp = run("cvrp", s, 50);
-      const Plan rcp = run("vcst-rcp", s, 50);
-      const Plan relay = run("relay", s, 50);
-      INFO(s.world << " seed " << seed << ": cvrp " << cvrp.predicted.fleet_distance << " m, vcst-rcp "
-                   << rcp.predicted.fleet_distance << " m, relay " << relay.predicted.fleet_distance << " m");
-      const bool rcp_shorter = std::tie(rcp.predicted.fleet_distance, rcp.predicted.makespan) <
-                               std::tie(cvrp.predicted.fleet_distance, cvrp.predicted.makespan);
-      CHECK(same_timelines(relay, rcp_shorter ? rcp : cvrp));
-      CHECK(relay.predicted.fleet_distance <= cvrp.predicted.fleet_distance);
-      CHECK(relay.predicted.fleet_distance <= rcp.predicted.fleet_distance);
-    }
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) check_guarantees(sample(file, seed, false), 50);
   }
 }
 
