@@ -91,6 +91,21 @@ void Executor::start_service(int robot, double t) {
 void Executor::end_service(int robot) {
   RobotRun& run = runs_[robot];
   const Action& a = action_of(robot);
+  // A pickup at a relay whose package is not there yet at its end waits up to one step past its
+  // start for it (the tolerance do_pickup allows: float rounding of arrival times, and with zero
+  // service times a deposit that ends at the very moment the pickup would): a planned
+  // back-to-back hand-over is not a miss.
+  if (a.kind == ActionKind::kPickup && a.relay >= 0 && run.service_ok &&
+      run.until < run.since + config_.dt) {
+    const bool absent = std::any_of(a.packages.begin(), a.packages.end(), [&](int k) {
+      return custody_.exists(k) && !custody_.available_at(k, a.relay, run.since + config_.dt);
+    });
+    if (absent) {
+      run.until = run.since + config_.dt;
+      schedule(robot, run.until);
+      return;
+    }
+  }
   std::vector<int> moved;
   if (run.service_ok) {
     if (a.kind == ActionKind::kPickup) do_pickup(robot, a, &moved);

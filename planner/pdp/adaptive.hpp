@@ -57,6 +57,16 @@ class OperatorWeights {
   long long credits_ = 0;
 };
 
+/// The most requests one ruin takes out of n: a share of 0.3 between 4 and 15, and all of them
+/// for n <= 8 (a small instance may be ruined whole, which gets a search out of a local optimum
+/// that no partial ruin leaves).
+inline int max_ruin(int n) {
+  constexpr double kShare = 0.3;
+  constexpr int kMin = 4;
+  constexpr int kMax = 15;
+  return n <= 2 * kMin ? n : std::min(n, std::clamp(static_cast<int>(kShare * n), kMin, kMax));
+}
+
 /// Simulated annealing: the temperature (m) falls geometrically from kHot to kCold times `scale`
 /// (the mean distance per request of the first solution) as the spent fraction f of the budget
 /// goes from 0 to 1.

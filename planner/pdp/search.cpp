@@ -11,11 +11,6 @@
 namespace relayfleet::pdp {
 namespace {
 
-// Requests taken out per iteration: uniform in [1, max], max = kRuinShare of the requests,
-// between kRuinMin and kRuinMax.
-constexpr double kRuinShare = 0.3;
-constexpr int kRuinMin = 4;
-constexpr int kRuinMax = 15;
 // The chance that recreate skips a candidate route for a request (Christiaens & Vanden Berghe's
 // blinks), for diversity.
 constexpr double kBlink = 0.02;
@@ -75,11 +70,8 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
   clock.report("pdp search", best.distance);
   const int n = static_cast<int>(p.requests.size());
   if (n == 0 || (params.iterations <= 0 && !clock.limited())) return best;
-  // A small instance may be ruined whole: its few requests are then recreated in a fresh order,
-  // which gets a search out of a local optimum that no partial ruin leaves.
-  const int ruin_max = n <= 2 * kRuinMin ? n
-                                         : std::min(n, std::clamp(static_cast<int>(kRuinShare * n),
-                                                                  kRuinMin, kRuinMax));
+  // Requests taken out per iteration: uniform in [1, max_ruin(n)].
+  const int ruin_max = max_ruin(n);
   const double scale = std::max(current.distance / n, 1e-9);
   OperatorWeights<kRuins> w;
   long long last_best = 0;

@@ -16,12 +16,8 @@ using pdp::Problem;
 using pdp::Solution;
 using Rng = cvrp::Rng;
 
-// Requests taken out per iteration: uniform in [1, max], max = kRuinShare of the requests between
-// kRuinMin and kRuinMax; a small instance (up to 2 kRuinMin requests) may be taken out whole.
-constexpr double kRuinShare = 0.3;
-constexpr int kRuinMin = 4;
-constexpr int kRuinMax = 15;
-// Up to this many requests, up to half of them may be taken out at once.
+// Requests taken out per iteration: uniform in [1, max], max = pdp::max_ruin(n), and up to half
+// of them for up to kSmall requests.
 constexpr int kSmall = 40;
 // Hubs tried per request: those of the smallest detour.
 constexpr int kNearHubs = 4;
@@ -67,10 +63,7 @@ class LegSearch {
     Solution best = current;
     clock_.report("relay leg search", best.distance);
     if (n == 0 || (params_.iterations <= 0 && !clock_.limited())) return best;
-    const int ruin_max =
-        n <= 2 * kRuinMin ? n
-        : n <= kSmall     ? n / 2
-                          : std::min(n, std::clamp(static_cast<int>(kRuinShare * n), kRuinMin, kRuinMax));
+    const int ruin_max = n <= kSmall ? std::max(pdp::max_ruin(n), n / 2) : pdp::max_ruin(n);
     const double scale = kHotter * std::max(current.distance / n, 1e-9);
     pdp::OperatorWeights<kOperators> weights;
     long long last_best = 0;

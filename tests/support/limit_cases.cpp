@@ -1,5 +1,10 @@
 #include "tests/support/limit_cases.hpp"
 
+#include <catch2/catch.hpp>
+
+#include "sim/check.hpp"
+#include "sim/simulate.hpp"
+
 #include "planner/schedule/timeline_builder.hpp"
 #include "tests/support/scenarios.hpp"
 
@@ -43,6 +48,16 @@ std::string violations_text(const sim::SimLog& log) {
     if (e.kind == "violation") out += e.violation + ": " + e.message + "\n";
   }
   return out;
+}
+
+void check_simulates_as_planned(const Scenario& s, const Plan& plan, double dt) {
+  sim::SimConfig config;
+  config.dt = dt;
+  const sim::SimLog log = sim::simulate(s, plan, config);
+  INFO(violations_text(log));
+  CHECK(log.summary.violations == 0);
+  CHECK(log.summary.undelivered == static_cast<int>(plan.unserved.size()));
+  CHECK(sim::check_run(plan, log.summary).passed);
 }
 
 Plan hand_plan(const Scenario& s, std::vector<Timeline> timelines, std::vector<Vec2> relays) {

@@ -29,6 +29,10 @@ int kind_count(const sim::SimLog& log, const std::string& violation);
 /// Every violation event of the log, one "kind: message" line each (for INFO).
 std::string violations_text(const sim::SimLog& log);
 
+/// Simulates the plan at fixed steps of `dt` s and checks (Catch CHECKs) that it runs with no
+/// violation, delivers every package it does not list as unserved, and passes its check.
+void check_simulates_as_planned(const Scenario& s, const Plan& plan, double dt);
+
 /// A scenario and a plan for it.
 struct LimitCase {
   Scenario scenario;

@@ -12,8 +12,6 @@
 #include "planner/pdp/problem.hpp"
 #include "planner/relay/legs.hpp"
 #include "planner/relay/relay.hpp"
-#include "sim/check.hpp"
-#include "sim/simulate.hpp"
 #include "tests/support/general_checks.hpp"
 #include "tests/support/limit_cases.hpp"
 #include "tests/support/pdpt_data.hpp"
@@ -160,13 +158,7 @@ TEST_CASE("relay: a transfer where both robots pass the hub anyway, simulated as
   CHECK(plan.predicted.handoffs == 1);
   CHECK(plan.predicted.fleet_distance == Approx(100.0));
   CHECK(run("pdp", s, 2000).predicted.fleet_distance == Approx(180.0));
-  sim::SimConfig config;
-  config.dt = 0.05;
-  const sim::SimLog log = sim::simulate(s, plan, config);
-  INFO(testing::violations_text(log));
-  CHECK(log.summary.violations == 0);
-  CHECK(log.summary.undelivered == 0);
-  CHECK(sim::check_run(plan, log.summary).passed);
+  testing::check_simulates_as_planned(s, plan, 0.05);
 }
 
 TEST_CASE("relay: on the 5- and 7-request PDPT instances, a transfer wherever one pays",
@@ -195,12 +187,7 @@ TEST_CASE("relay: on the 5- and 7-request PDPT instances, a transfer wherever on
       ++pays;
       CHECK(relay.predicted.handoffs >= 1);
       CHECK(relay.predicted.fleet_distance < direct - 1e-6);
-      sim::SimConfig config;
-      config.dt = 0.05;
-      const sim::SimLog log = sim::simulate(inst.scenario, relay, config);
-      INFO(testing::violations_text(log));
-      CHECK(log.summary.violations == 0);
-      CHECK(sim::check_run(relay, log.summary).passed);
+      testing::check_simulates_as_planned(inst.scenario, relay, 0.05);
     }
   }
   CHECK(pays >= 5);  // transfers pay in about one instance in five

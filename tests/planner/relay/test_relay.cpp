@@ -143,13 +143,8 @@ TEST_CASE("relay: zones force handoffs on the shared edge, and relay plans them"
   for (const Action& a : relay.timelines[0].actions) CHECK(a.to.x <= 50.0 + 1e-9);
   for (const Action& a : relay.timelines[1].actions) CHECK(a.to.x >= 50.0 - 1e-9);
   // Simulated, it delivers everything as planned.
-  sim::SimConfig config;
-  config.dt = 0.1;
-  const sim::SimLog log = sim::simulate(s, relay, config);
-  INFO(testing::violations_text(log));
-  CHECK(log.summary.violations == 0);
-  CHECK(log.summary.undelivered == 0);
-  CHECK(sim::check_run(relay, log.summary).passed);
+  REQUIRE(relay.unserved.empty());
+  testing::check_simulates_as_planned(s, relay, 0.1);
 }
 
 // The defaults promise (README, docs/relay.md): relay at its defaults is never longer than cvrp,
