@@ -63,7 +63,7 @@ class Search {
         problem_(pdp::make_problem(s, pdp::PdpParams{}.neighbours, s.transfer_points)) {}
 
   Plan run() {
-    // The candidates (docs/relay.md, "Candidates"): cvrp's plan where cvrp plans the scenario,
+    // The candidates (docs/relay.md, "What it does"): cvrp's plan where cvrp plans the scenario,
     // pdp's and hungarian-batched's, and vcst-rcp's in the special case, each as that method
     // makes it at its defaults; the leg search then starts from the best of those it can read.
     // The method's `auto` limit is three of the others' (docs/budgets.md): a third for cvrp, half

@@ -1,8 +1,10 @@
 #pragma once
-// The relay method (docs/design.md §10, docs/relay.md): fleet distance subject to capacity,
-// service times, zones, range and deadline, with handoffs wherever they help; makespan breaks
-// ties. It starts from the plans of cvrp and vcst-rcp and keeps the best feasible plan of those
-// and of its own zone-tree plans, so it is never longer than the shorter feasible one of them.
+// The relay method (docs/design.md §10, docs/relay.md): fleet distance subject to capacity by
+// size, service times, robot ends, zones, range and deadline, with handoffs wherever they help;
+// makespan breaks ties. It starts from the plans of cvrp, pdp, hungarian-batched and vcst-rcp,
+// searches over requests carried whole or in two legs through the transfer points from the best
+// of them, and in the special case under limits adds its zone-tree plans; it keeps the best
+// feasible plan, so it is never longer than the shortest feasible one of its candidates.
 
 #include <cstdint>
 
