@@ -344,3 +344,13 @@ TEST_CASE("batch: ends with the runs not ok by reason kind, recorded in the tabl
   REQUIRE(sh(bin() + " batch " + file + " -o " + dir + "/out 2>" + dir + "/again.txt") == 0);
   CHECK_THAT(read_file(dir + "/again.txt"), Contains("batch: 4 of 4 runs not ok: 4 range\n"));
 }
+
+TEST_CASE("text: trimmed numbers drop trailing zeros, as in a time limit of 15.225 s",
+          "[batch][text]") {
+  using relayfleet::study::trimmed;
+  CHECK(trimmed(15.225000000000001, 3) == "15.225");  // relay's auto limit at 30 requests
+  CHECK(trimmed(0.25, 3) == "0.25");
+  CHECK(trimmed(5.0, 3) == "5");
+  CHECK(trimmed(150.0, 3) == "150");
+  CHECK(trimmed(7.5, 1) == "7.5");
+}

@@ -82,7 +82,7 @@ bool PlanProgress::reset() {
 }
 
 std::string budget_text(const PlanBudget& b) {
-  const std::string limit = param_text(b.time_limit) + " s time limit";
+  const std::string limit = study::trimmed(b.time_limit, 3) + " s time limit";
   if (b.stopped == "time_limit") return ", stopped at its " + limit;
   if (b.stopped == "converged") {
     return b.time_limit > 0.0 ? ", converged within its " + limit : ", converged (no time limit)";

@@ -46,6 +46,14 @@ std::string fixed(double value, int decimals) {
   return buf;
 }
 
+std::string trimmed(double value, int decimals) {
+  std::string s = fixed(value, decimals);
+  if (s.find('.') == std::string::npos) return s;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+
 }  // namespace relayfleet::study
 
 namespace relayfleet::study {

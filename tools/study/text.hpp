@@ -32,5 +32,8 @@ std::string package_list(const std::vector<int>& packages, std::size_t limit);
 
 /// A number with `decimals` digits after the point.
 std::string fixed(double value, int decimals);
+/// The same without trailing zeros (and without the point when nothing follows it): "15.225",
+/// "0.25", "5".
+std::string trimmed(double value, int decimals);
 
 }  // namespace relayfleet::study
