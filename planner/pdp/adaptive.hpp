@@ -1,6 +1,6 @@
 #pragma once
-// The adaptive operator choice and the annealing schedule of a ruin and recreate search (Ropke &
-// Pisinger 2006), shared by the pdp method's search and the relay method's leg search
+// The adaptive operator choice, the annealing schedule and the acceptance of a ruin and recreate
+// search (Ropke & Pisinger 2006), shared by the pdp method's search and the relay method's leg search
 // (docs/pdp.md, "Search"; docs/relay.md, "The leg search").
 
 #include <algorithm>
@@ -8,7 +8,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "planner/core/search_clock.hpp"
 #include "planner/cvrp/random.hpp"
+#include "planner/pdp/solution.hpp"
 
 namespace relayfleet::pdp {
 
@@ -74,6 +76,37 @@ inline double temperature(double scale, double f) {
   constexpr double kHot = 0.02;
   constexpr double kCold = 0.001;
   return scale * kHot * std::pow(kCold / kHot, f);
+}
+
+/// The fraction of the budget spent after `it` iterations, in [0, 1]: of `iterations` (0 =
+/// none), or of the clock's time limit, whichever is further.
+inline double spent(long long it, long long iterations, const SearchClock& clock) {
+  double f = iterations > 0 ? static_cast<double>(it) / static_cast<double>(iterations) : 0.0;
+  if (clock.limited()) f = std::max(f, clock.elapsed() / clock.time_limit());
+  return std::min(f, 1.0);
+}
+
+/// The acceptance of one iteration: `next` becomes the best (and the current) solution when it
+/// is better than the best, the current one when better than that, or when it leaves as many
+/// requests out and passes the annealing test at temperature `t` (m). Returns the operator's
+/// score: kScoreBest, kScoreBetter, kScoreAccepted or 0.
+inline double accept(Solution&& next, double t, cvrp::Rng& rng, Solution* current,
+                     Solution* best) {
+  if (better(next, *best)) {
+    *best = next;
+    *current = std::move(next);
+    return kScoreBest;
+  }
+  if (better(next, *current)) {
+    *current = std::move(next);
+    return kScoreBetter;
+  }
+  if (next.unassigned.size() == current->unassigned.size() &&
+      next.distance < current->distance - t * std::log(1.0 - rng.unit())) {
+    *current = std::move(next);
+    return kScoreAccepted;
+  }
+  return 0.0;
 }
 
 }  // namespace relayfleet::pdp

@@ -76,11 +76,10 @@ Timeline route_actions(const Problem& p, const Route& route, const std::vector<i
   t.robot = route.robot;
   for (const Stop& stop : route.stops) {
     const Vec2 at = stop_point(p, stop);
-    const bool at_hub = (stop.leg == 1 && !stop.pickup) || (stop.leg == 2 && stop.pickup);
-    const int relay = at_hub ? relay_of[stop.hub] : -1;
-    const ActionKind kind = stop.pickup  ? ActionKind::kPickup
-                            : at_hub     ? ActionKind::kDeposit
-                                         : ActionKind::kDeliver;
+    const int relay = at_hub(stop) ? relay_of[stop.hub] : -1;
+    const ActionKind kind = stop.pickup     ? ActionKind::kPickup
+                            : at_hub(stop)  ? ActionKind::kDeposit
+                                            : ActionKind::kDeliver;
     if (stop.pickup && !t.actions.empty() && t.actions.back().kind == ActionKind::kPickup &&
         t.actions.back().to == at && t.actions.back().relay == relay) {
       t.actions.back().packages.push_back(stop.request);

@@ -42,6 +42,12 @@ DirectTrip direct_trip(const Problem& p, int robot, int request) {
   return t;
 }
 
+double hub_detour(const Problem& p, int request, int hub) {
+  const Request& q = p.requests[request];
+  return fast_distance(q.pickup, p.hubs[hub]) + fast_distance(p.hubs[hub], q.delivery) -
+         fast_distance(q.pickup, q.delivery);
+}
+
 bool may_carry_leg(const Problem& p, int request, int leg, int hub, int robot) {
   const std::size_t m = p.vehicles.size();
   const auto& end = leg == 1 ? p.may_pickup : p.may_deliver;

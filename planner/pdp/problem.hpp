@@ -54,6 +54,9 @@ double relatedness(const Problem& problem, int a, int b);
 Problem make_problem(const Scenario& scenario, int neighbour_count,
                      const std::vector<Vec2>& hubs = {});
 
+/// The detour (m) of request r through hub h: origin -> hub -> goal less origin -> goal.
+double hub_detour(const Problem& problem, int request, int hub);
+
 /// True when robot m may carry leg `leg` (1: origin to hub, 2: hub to goal) of request r through
 /// hub h: its size fits and the robot's zone holds both of the leg's points. Range and the
 /// deadline are the insertion's to check.

@@ -30,9 +30,8 @@ int load_before(const Route& r, int i) { return i == 0 ? 0 : r.load[i - 1]; }
 }  // namespace
 
 Vec2 stop_point(const Problem& p, Stop s) {
+  if (at_hub(s)) return p.hubs[s.hub];
   const Request& r = p.requests[s.request];
-  if (s.leg == 1 && !s.pickup) return p.hubs[s.hub];
-  if (s.leg == 2 && s.pickup) return p.hubs[s.hub];
   return s.pickup ? r.pickup : r.delivery;
 }
 

@@ -16,6 +16,10 @@ struct Stop {
   int hub = -1;        // problem.hubs index of a leg's transfer point
 };
 
+/// True when the stop happens at its leg's hub: the drop of a first leg or the pickup of a
+/// second one.
+inline bool at_hub(const Stop& s) { return (s.leg == 1 && !s.pickup) || (s.leg == 2 && s.pickup); }
+
 /// What an insertion places: a pickup and a delivery stop of one request (or of one of its
 /// legs), the points they happen at and the size carried between them.
 struct Carry {

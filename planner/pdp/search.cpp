@@ -1,8 +1,6 @@
 #include "planner/pdp/search.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <numeric>
 
 #include "planner/pdp/adaptive.hpp"
@@ -49,15 +47,6 @@ Solution construct(const Problem& p, Rng& rng) {
   return s;
 }
 
-// The fraction of the budget spent, in [0, 1]: of the iterations, or of the time limit.
-double spent(long long it, const SearchParams& params, const SearchClock& clock) {
-  double f = params.iterations > 0
-                 ? static_cast<double>(it) / static_cast<double>(params.iterations)
-                 : 0.0;
-  if (clock.limited()) f = std::max(f, clock.elapsed() / clock.time_limit());
-  return std::min(f, 1.0);
-}
-
 }  // namespace
 
 Solution search(const Problem& p, const SearchParams& params, SearchClock& clock) {
@@ -85,8 +74,7 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
       local_search(p, all, rng, &current);
       last_best = it;
     }
-    const double f = spent(it, params, clock);
-    const double t = temperature(scale, f);
+    const double t = temperature(scale, spent(it, params.iterations, clock));
     const Ruin ruin = static_cast<Ruin>(w.draw(rng));
     Solution next = current;
     const int count = 1 + rng.below(ruin_max);
@@ -98,20 +86,8 @@ Solution search(const Problem& p, const SearchParams& params, SearchClock& clock
         next.distance < current.distance * (1.0 + kPolishWithin)) {
       local_search(p, touched, rng, &next);
     }
-    double score = 0.0;
-    if (better(next, best)) {
-      best = next;
-      current = std::move(next);
-      score = kScoreBest;
-      last_best = it;
-    } else if (better(next, current)) {
-      current = std::move(next);
-      score = kScoreBetter;
-    } else if (next.unassigned.size() == current.unassigned.size() &&
-               next.distance < current.distance - t * std::log(1.0 - rng.unit())) {
-      current = std::move(next);
-      score = kScoreAccepted;
-    }
+    const double score = accept(std::move(next), t, rng, &current, &best);
+    if (score == kScoreBest) last_best = it;
     w.credit(static_cast<int>(ruin), score);
     if ((it + 1) % kReportEvery == 0) clock.report("pdp search", best.distance);
   }

@@ -1,7 +1,6 @@
 #include "planner/relay/leg_search.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 #include <utility>
 
@@ -74,13 +73,15 @@ class LegSearch {
       }
       if (params_.patience > 0 && it - last_best >= params_.patience) break;
       if ((it - last_best) > 0 && (it - last_best) % kStagnation == 0) current = best;
-      const double t = pdp::temperature(scale, spent(it));
+      const double t = pdp::temperature(scale, pdp::spent(it, params_.iterations, clock_));
       const int op = weights.draw(rng_);
       Solution next = current;
       const int count = 1 + rng_.below(ruin_max);
+      // The hub of the two hub operators (-1 without hubs: a random removal instead).
+      const int h = op >= kHubRuin && !p_.hubs.empty() ? rng_.below(static_cast<int>(p_.hubs.size()))
+                                                       : -1;
       std::vector<int> touched;
-      if (op == kHubGroup && !p_.hubs.empty()) {
-        const int h = rng_.below(static_cast<int>(p_.hubs.size()));
+      if (op == kHubGroup && h >= 0) {
         touched = ruin_hub(count, h, &next);
         // Through hub h first, whole where no split fits.
         const std::vector<int> only = {h};
@@ -94,7 +95,7 @@ class LegSearch {
         }
         polish(touched, &next);
       } else {
-        touched = op >= kHubRuin ? ruin_hub(count, p_.hubs.empty() ? -1 : rng_.below(static_cast<int>(p_.hubs.size())), &next)
+        touched = op >= kHubRuin ? ruin_hub(count, h, &next)
                                  : pdp::apply_ruin(static_cast<pdp::Ruin>(op), p_, count, rng_, &next);
         recreate(&next, true);
         if (next.unassigned.size() <= current.unassigned.size() &&
@@ -102,20 +103,8 @@ class LegSearch {
           polish(touched, &next);
         }
       }
-      double score = 0.0;
-      if (pdp::better(next, best)) {
-        best = next;
-        current = std::move(next);
-        score = pdp::kScoreBest;
-        last_best = it;
-      } else if (pdp::better(next, current)) {
-        current = std::move(next);
-        score = pdp::kScoreBetter;
-      } else if (next.unassigned.size() == current.unassigned.size() &&
-                 next.distance < current.distance - t * std::log(1.0 - rng_.unit())) {
-        current = std::move(next);
-        score = pdp::kScoreAccepted;
-      }
+      const double score = pdp::accept(std::move(next), t, rng_, &current, &best);
+      if (score == pdp::kScoreBest) last_best = it;
       weights.credit(op, score);
       if ((it + 1) % kReportEvery == 0) clock_.report("relay leg search", best.distance);
     }
@@ -124,14 +113,6 @@ class LegSearch {
   }
 
  private:
-  double spent(long long it) const {
-    double f = params_.iterations > 0
-                   ? static_cast<double>(it) / static_cast<double>(params_.iterations)
-                   : 0.0;
-    if (clock_.limited()) f = std::max(f, clock_.elapsed() / clock_.time_limit());
-    return std::min(f, 1.0);
-  }
-
   // Everything through hub h: the requests split there, then those whose detour through it is
   // smallest, up to `count`. Without hubs (h = -1), a random removal.
   std::vector<int> ruin_hub(int count, int h, Solution* s) {
@@ -139,12 +120,8 @@ class LegSearch {
     std::vector<std::pair<double, int>> ranked;
     for (int r = 0; r < static_cast<int>(p_.requests.size()); ++r) {
       if (s->route_of[r] < 0) continue;
-      const pdp::Request& q = p_.requests[r];
       const bool through = pdp::is_split(*s, r) && hub_of(*s, r) == h;
-      const double detour = fast_distance(q.pickup, p_.hubs[h]) +
-                            fast_distance(p_.hubs[h], q.delivery) -
-                            fast_distance(q.pickup, q.delivery);
-      ranked.emplace_back(through ? -1.0 : detour, r);
+      ranked.emplace_back(through ? -1.0 : pdp::hub_detour(p_, r, h), r);
     }
     const auto k = static_cast<std::ptrdiff_t>(std::min<std::size_t>(count, ranked.size()));
     std::partial_sort(ranked.begin(), ranked.begin() + k, ranked.end());

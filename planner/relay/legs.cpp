@@ -55,8 +55,7 @@ bool timed_ok(const Problem& p, const Solution& s) {
       seen.assign(p.hubs.size(), 0);
       int last = -1;
       for (const Stop& stop : s.routes[m].stops) {
-        const bool at_hub = (stop.leg == 1 && !stop.pickup) || (stop.leg == 2 && stop.pickup);
-        const int h = at_hub ? stop.hub : -1;
+        const int h = pdp::at_hub(stop) ? stop.hub : -1;
         if (h >= 0 && h != last && seen[h]++ > 0) return false;
         last = h;
       }
@@ -101,13 +100,9 @@ std::vector<std::vector<int>> near_hubs(const Problem& p, int count) {
   if (p.hubs.empty()) return out;
   std::vector<std::pair<double, int>> row;
   for (std::size_t r = 0; r < p.requests.size(); ++r) {
-    const pdp::Request& q = p.requests[r];
     row.clear();
     for (int h = 0; h < static_cast<int>(p.hubs.size()); ++h) {
-      const double detour = fast_distance(q.pickup, p.hubs[h]) +
-                            fast_distance(p.hubs[h], q.delivery) -
-                            fast_distance(q.pickup, q.delivery);
-      row.emplace_back(detour, h);
+      row.emplace_back(pdp::hub_detour(p, static_cast<int>(r), h), h);
     }
     const auto n = static_cast<std::ptrdiff_t>(std::min<std::size_t>(count, row.size()));
     std::partial_sort(row.begin(), row.begin() + n, row.end());
