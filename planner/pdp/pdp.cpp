@@ -68,25 +68,40 @@ limits::PackageReach reach_of(const Scenario& s, const Problem& p, int k) {
   return out;
 }
 
-// One robot's route as untimed actions: a pickup at each origin (relay -1) or at a leg's hub,
-// consecutive pickups at one place merged into one action, a delivery at each goal, a deposit at
-// the hub that ends a first leg, then the drive to its end. relay_of[h]: hub h's relay id.
-Timeline route_actions(const Problem& p, const Route& route, const std::vector<int>& relay_of) {
+// The plan relay id of a stop that happens at a hub or a chain's relay point; -1 elsewhere.
+// Relay ids: hubs first (index h), then relay points (index hubs + i).
+int relay_point_of(const Problem& p, const Stop& stop) {
+  if (at_hub(stop)) return stop.hub;
+  const Request& q = p.requests[stop.request];
+  const int point = stop.pickup ? q.from_relay : q.to_relay;
+  return point >= 0 ? static_cast<int>(p.hubs.size()) + point : -1;
+}
+
+// One robot's route as untimed actions: a pickup at each origin (relay -1), at a leg's hub or at
+// a chain's relay point, consecutive pickups at one place merged into one action, a delivery at
+// each goal, a deposit at the hub or relay point that ends a leg, then the drive to its end.
+// relay_of: the relay id of each hub and relay point. A stop of a package in `dropped` is left
+// out.
+Timeline route_actions(const Problem& p, const Route& route, const std::vector<int>& relay_of,
+                       const std::vector<char>& dropped) {
   Timeline t;
   t.robot = route.robot;
   for (const Stop& stop : route.stops) {
+    const int package = p.requests[stop.request].package;
+    if (dropped[package]) continue;
     const Vec2 at = stop_point(p, stop);
-    const int relay = at_hub(stop) ? relay_of[stop.hub] : -1;
-    const ActionKind kind = stop.pickup     ? ActionKind::kPickup
-                            : at_hub(stop)  ? ActionKind::kDeposit
-                                            : ActionKind::kDeliver;
+    const int point = relay_point_of(p, stop);
+    const int relay = point >= 0 ? relay_of[point] : -1;
+    const ActionKind kind = stop.pickup    ? ActionKind::kPickup
+                            : relay >= 0   ? ActionKind::kDeposit
+                                           : ActionKind::kDeliver;
     if (stop.pickup && !t.actions.empty() && t.actions.back().kind == ActionKind::kPickup &&
         t.actions.back().to == at && t.actions.back().relay == relay) {
-      t.actions.back().packages.push_back(stop.request);
+      t.actions.back().packages.push_back(package);
       continue;
     }
     t.actions.push_back(make_action(ActionKind::kTravel, at));
-    t.actions.push_back(make_action(kind, at, {stop.request}, relay));
+    t.actions.push_back(make_action(kind, at, {package}, relay));
   }
   const Vehicle& v = p.vehicles[route.robot];
   if (v.has_end) t.actions.push_back(make_action(ActionKind::kTravel, v.end));
@@ -96,29 +111,40 @@ Timeline route_actions(const Problem& p, const Route& route, const std::vector<i
 }  // namespace
 
 Plan plan_of(const Scenario& s, const Problem& problem, const Solution& solution) {
-  // The hubs some leg uses become the plan's relays, in hub order.
-  std::vector<int> relay_of(problem.hubs.size(), -1);
+  // A package with a leg left out is left out whole: its other legs are not driven.
+  std::vector<char> dropped(s.packages(), 0);
+  for (int r : solution.unassigned) dropped[problem.requests[r].package] = 1;
+  // The hubs and relay points some leg uses become the plan's relays, in that order.
+  std::vector<int> relay_of(problem.hubs.size() + problem.relay_points.size(), -1);
   for (const Route& route : solution.routes) {
     for (const Stop& stop : route.stops) {
-      if (stop.leg != 0) relay_of[stop.hub] = 0;
+      const int point = relay_point_of(problem, stop);
+      if (point >= 0 && !dropped[problem.requests[stop.request].package]) relay_of[point] = 0;
     }
   }
   Plan plan;
-  for (std::size_t h = 0; h < relay_of.size(); ++h) {
-    if (relay_of[h] < 0) continue;
-    relay_of[h] = static_cast<int>(plan.relays.size());
-    plan.relays.push_back(problem.hubs[h]);
+  for (std::size_t i = 0; i < relay_of.size(); ++i) {
+    if (relay_of[i] < 0) continue;
+    relay_of[i] = static_cast<int>(plan.relays.size());
+    plan.relays.push_back(i < problem.hubs.size() ? problem.hubs[i]
+                                                  : problem.relay_points[i - problem.hubs.size()]);
   }
   std::vector<Timeline> skeleton;
   for (const Route& route : solution.routes) {
-    skeleton.push_back(route_actions(problem, route, relay_of));
+    skeleton.push_back(route_actions(problem, route, relay_of, dropped));
   }
   plan.timelines = schedule::retime(s, skeleton);
   plan.predicted = schedule::predict(s, plan.timelines);
-  if (!solution.unassigned.empty()) {
+  std::vector<int> unserved;
+  for (int k = 0; k < s.packages(); ++k) {
+    if (dropped[k]) unserved.push_back(k);
+  }
+  if (!unserved.empty()) {
+    const Problem whole = problem.relay_points.empty() ? Problem{} : make_problem(s, 0);
+    const Problem& direct = problem.relay_points.empty() ? problem : whole;
     std::vector<limits::PackageReach> reach;
-    for (int k = 0; k < s.packages(); ++k) reach.push_back(reach_of(s, problem, k));
-    baselines::report_unserved(s, solution.unassigned, reach, false, &plan);
+    for (int k = 0; k < s.packages(); ++k) reach.push_back(reach_of(s, direct, k));
+    baselines::report_unserved(s, unserved, reach, false, &plan);
   }
   return plan;
 }

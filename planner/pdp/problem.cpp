@@ -55,8 +55,23 @@ bool may_carry_leg(const Problem& p, int request, int leg, int hub, int robot) {
 }
 
 Problem make_problem(const Scenario& s, int neighbour_count, const std::vector<Vec2>& hubs) {
+  std::vector<Request> requests(s.packages());
+  for (int k = 0; k < s.packages(); ++k) {
+    requests[k].pickup = s.origin_of(k);
+    requests[k].delivery = s.goals[k];
+    requests[k].size = s.size_of(k);
+    requests[k].package = k;
+  }
+  return problem_of(s, std::move(requests), {}, neighbour_count, hubs);
+}
+
+Problem problem_of(const Scenario& s, std::vector<Request> requests,
+                   std::vector<Vec2> relay_points, int neighbour_count,
+                   const std::vector<Vec2>& hubs) {
   Problem p;
   p.hubs = hubs;
+  p.relay_points = std::move(relay_points);
+  p.packages = s.packages();
   p.service_time = s.service_time;
   p.deadline = s.deadline;
   for (int m = 0; m < s.fleet_size(); ++m) {
@@ -71,9 +86,9 @@ Problem make_problem(const Scenario& s, int neighbour_count, const std::vector<V
     v.range = s.range_of(m);
     p.vehicles.push_back(v);
   }
-  const int n = s.packages();
+  const int n = static_cast<int>(requests.size());
   const auto robots = static_cast<std::size_t>(s.fleet_size());
-  p.requests.resize(n);
+  p.requests = std::move(requests);
   if (!hubs.empty()) {
     p.may_pickup.assign(n * robots, 0);
     p.may_deliver.assign(n * robots, 0);
@@ -86,9 +101,7 @@ Problem make_problem(const Scenario& s, int neighbour_count, const std::vector<V
   }
   for (int k = 0; k < n; ++k) {
     Request& r = p.requests[k];
-    r.pickup = s.origin_of(k);
-    r.delivery = s.goals[k];
-    r.size = s.size_of(k);
+    r.robots.clear();
     for (int m = 0; m < s.fleet_size(); ++m) {
       if (r.size > p.vehicles[m].capacity) continue;
       const bool at_pickup = limits::robot_may_be_at(s, m, r.pickup);

@@ -10,13 +10,19 @@
 
 namespace relayfleet::pdp {
 
-/// One package as a request: picked up at its origin, delivered at its goal.
+/// One package as a request: picked up at its origin, delivered at its goal. In a chain (the
+/// relay method's seeds, docs/relay.md "Chains") a request is one leg of a package between two
+/// of its stops, the origin, relay points and the goal, and waits for the leg before it.
 struct Request {
-  Vec2 pickup;              // m, origin_of(k)
-  Vec2 delivery;            // m, goal k
+  Vec2 pickup;              // m, origin_of(k), or the relay point the leg starts at
+  Vec2 delivery;            // m, goal k, or the relay point the leg ends at
   int size = 1;             // capacity units
   std::vector<int> robots;  // robots that may serve it (zone, capacity, a direct trip within
                             // range and deadline), increasing
+  int package = -1;         // the package it carries
+  int after = -1;           // the request whose drop its pickup waits for (-1: none)
+  int from_relay = -1;      // Problem::relay_points index it starts at (-1: the origin)
+  int to_relay = -1;        // Problem::relay_points index it ends at (-1: the goal)
 };
 
 /// One robot as a vehicle.
@@ -44,6 +50,10 @@ struct Problem {
   // zone: may_pickup[r * M + m], may_deliver[r * M + m], may_hub[h * M + m] (M robots).
   std::vector<Vec2> hubs;  // m
   std::vector<char> may_pickup, may_deliver, may_hub;
+  // A chain's fixed relay points (m), where one leg of a package ends and the next begins;
+  // empty when every request is a whole package.
+  std::vector<Vec2> relay_points;
+  int packages = 0;  // packages of the scenario (requests may be more, in a chain)
 };
 
 /// Relatedness distance of two requests (m): pickup to pickup plus delivery to delivery.
@@ -53,6 +63,14 @@ double relatedness(const Problem& problem, int a, int b);
 /// request may also be carried in two legs through one of them (the relay method).
 Problem make_problem(const Scenario& scenario, int neighbour_count,
                      const std::vector<Vec2>& hubs = {});
+
+/// The problem of `requests` (each with its pickup, delivery, size, package, and for a chain
+/// its links and relay points) on the scenario's robots: which robots may serve each, the
+/// transfer points `hubs`, and the candidate lists. make_problem is this with one request a
+/// package.
+Problem problem_of(const Scenario& scenario, std::vector<Request> requests,
+                   std::vector<Vec2> relay_points, int neighbour_count,
+                   const std::vector<Vec2>& hubs = {});
 
 /// The detour (m) of request r through hub h: origin -> hub -> goal less origin -> goal.
 double hub_detour(const Problem& problem, int request, int hub);

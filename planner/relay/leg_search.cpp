@@ -52,7 +52,13 @@ bool has_split(const Solution& s) {
 class LegSearch {
  public:
   LegSearch(const Problem& p, const LegSearchParams& params, SearchClock& clock)
-      : p_(p), params_(params), clock_(clock), rng_(params.seed), hubs_(near_hubs(p, kNearHubs)) {}
+      : p_(p), params_(params), clock_(clock), rng_(params.seed), hubs_(near_hubs(p, kNearHubs)) {
+    if (p.relay_points.empty()) return;
+    legs_of_.resize(p.packages);
+    for (int r = 0; r < static_cast<int>(p.requests.size()); ++r) {
+      legs_of_[p.requests[r].package].push_back(r);
+    }
+  }
 
   Solution run(Solution start) {
     const int n = static_cast<int>(p_.requests.size());
@@ -141,6 +147,26 @@ class LegSearch {
   // Puts every left-out request back: by regret (the request whose best placement is most
   // ahead of its second best first) or greedily in a random order.
   void recreate(Solution* s, bool vary) {
+    insert_pending(s, vary);
+    whole_chains(s);
+  }
+
+  // In a chain, a package some of whose legs are left out is left out whole: its other legs are
+  // taken out too, so that fewer requests left out means fewer packages left out.
+  void whole_chains(Solution* s) {
+    if (legs_of_.empty() || s->unassigned.empty()) return;
+    thread_local std::vector<char> out;
+    out.assign(legs_of_.size(), 0);
+    for (int r : s->unassigned) out[p_.requests[r].package] = 1;
+    for (std::size_t k = 0; k < legs_of_.size(); ++k) {
+      if (!out[k]) continue;
+      for (int r : legs_of_[k]) {
+        if (s->route_of[r] >= 0) pdp::remove(p_, r, s);
+      }
+    }
+  }
+
+  void insert_pending(Solution* s, bool vary) {
     std::vector<int> pending = s->unassigned;
     const bool regret = static_cast<int>(p_.requests.size()) <= kRegretRequests &&
                         (!vary || rng_.below(2) == 0);
@@ -175,7 +201,7 @@ class LegSearch {
     for (int r : touched) {
       if (s->route_of[r] >= 0 && !pdp::is_split(*s, r)) whole.push_back(r);
     }
-    const bool timing = has_split(*s) || p_.deadline < kUnlimited;
+    const bool timing = has_split(*s) || !p_.relay_points.empty() || p_.deadline < kUnlimited;
     if (timing) {
       Solution kept = *s;
       pdp::local_search(p_, whole, rng_, s);
@@ -199,6 +225,7 @@ class LegSearch {
   SearchClock& clock_;
   Rng rng_;
   std::vector<std::vector<int>> hubs_;
+  std::vector<std::vector<int>> legs_of_;  // in a chain, each package's requests
 };
 
 }  // namespace

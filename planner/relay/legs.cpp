@@ -61,13 +61,15 @@ bool timed_ok(const Problem& p, const Solution& s) {
       }
     }
   }
-  if (!split && p.deadline >= kUnlimited) return true;
+  const bool chained = !p.relay_points.empty();
+  if (!split && !chained && p.deadline >= kUnlimited) return true;
   const int fleet = static_cast<int>(s.routes.size());
   std::vector<std::size_t> next(fleet, 0);
   std::vector<double> time(fleet, 0.0);
   std::vector<double> dropped(p.requests.size(), -1.0);  // s, end of a first leg's drop
+  std::vector<double> done(p.requests.size(), -1.0);     // s, end of a request's last drop
   // Advance every robot while its next stop can start; a pass without progress is a cycle of
-  // robots waiting on each other (or a second leg whose first is on no route).
+  // robots waiting on each other (or a leg waiting for one that is on no route).
   for (bool progress = true; progress;) {
     progress = false;
     for (int m = 0; m < fleet; ++m) {
@@ -77,12 +79,14 @@ bool timed_ok(const Problem& p, const Solution& s) {
         const std::size_t i = next[m];
         const Stop& stop = route.stops[i];
         double t = time[m] + route.leg[i] / speed;
-        if (stop.leg == 2 && stop.pickup) {
-          if (dropped[stop.request] < 0.0) break;
-          t = std::max(t, dropped[stop.request]);
+        if (stop.pickup) {
+          const int after = p.requests[stop.request].after;
+          const double ready = stop.leg == 2 ? dropped[stop.request] : after >= 0 ? done[after] : 0.0;
+          if (ready < 0.0) break;
+          t = std::max(t, ready);
         }
         time[m] = t + p.service_time;
-        if (stop.leg == 1 && !stop.pickup) dropped[stop.request] = time[m];
+        if (!stop.pickup) (stop.leg == 1 ? dropped : done)[stop.request] = time[m];
         ++next[m];
         progress = true;
       }
@@ -286,6 +290,123 @@ std::optional<Solution> solution_of(const Problem& p, const Plan& plan) {
   }
   pdp::update_distance(&s);
   return s;
+}
+
+std::optional<Chains> chains_of(const Scenario& sc, const Plan& plan, int neighbour_count,
+                                const std::vector<Vec2>& hubs) {
+  const int n = sc.packages();
+  const int relays = static_cast<int>(plan.relays.size());
+  // Every leg as the plan drives it, and each route's stops as (leg, pickup).
+  struct Leg {
+    int package = -1;
+    int from = -1;  // relay id it starts at, -1: the origin
+    int to = -1;    // relay id it ends at, -1: the goal
+    int request = -1;
+  };
+  std::vector<Leg> legs;
+  std::vector<std::vector<std::pair<int, bool>>> stops(sc.fleet_size());
+  for (const Timeline& t : plan.timelines) {
+    if (t.robot < 0 || t.robot >= sc.fleet_size()) return std::nullopt;
+    std::vector<int> on_board(n, -1);  // the leg each package is carried in on this route
+    for (const Action& a : t.actions) {
+      if (a.kind == ActionKind::kTravel || a.kind == ActionKind::kWait) continue;
+      if (a.relay >= relays || (a.kind == ActionKind::kDeposit && a.relay < 0)) return std::nullopt;
+      for (int k : a.packages) {
+        if (k < 0 || k >= n) return std::nullopt;
+        if (a.kind == ActionKind::kPickup) {
+          if (on_board[k] >= 0) return std::nullopt;
+          on_board[k] = static_cast<int>(legs.size());
+          legs.push_back({k, a.relay, -1, -1});
+          stops[t.robot].emplace_back(on_board[k], true);
+        } else {
+          if (on_board[k] < 0) return std::nullopt;
+          legs[on_board[k]].to = a.kind == ActionKind::kDeposit ? a.relay : -1;
+          stops[t.robot].emplace_back(on_board[k], false);
+          on_board[k] = -1;
+        }
+      }
+    }
+    if (std::any_of(on_board.begin(), on_board.end(), [](int l) { return l >= 0; })) {
+      return std::nullopt;
+    }
+  }
+  // Each package's legs in order: from its origin, each starting where the one before ended, to
+  // its goal; or none at all.
+  std::vector<std::vector<int>> of(n);
+  for (int l = 0; l < static_cast<int>(legs.size()); ++l) of[legs[l].package].push_back(l);
+  std::vector<pdp::Request> requests;
+  std::vector<int> left_out;
+  // The relays of each package's chain, in order (filled as the chains are read).
+  std::vector<std::vector<int>> through(n);
+  std::vector<int> missing;
+  for (int k = 0; k < n; ++k) {
+    pdp::Request base;
+    base.size = sc.size_of(k);
+    base.package = k;
+    if (of[k].empty()) {
+      missing.push_back(k);
+      continue;
+    }
+    int at = -1;
+    for (std::size_t i = 0; i < of[k].size(); ++i) {
+      auto next = std::find_if(of[k].begin(), of[k].end(), [&](int l) {
+        return legs[l].from == at && legs[l].request < 0;
+      });
+      if (next == of[k].end()) return std::nullopt;
+      Leg& leg = legs[*next];
+      pdp::Request q = base;
+      q.pickup = leg.from < 0 ? sc.origin_of(k) : plan.relays[leg.from];
+      q.delivery = leg.to < 0 ? sc.goals[k] : plan.relays[leg.to];
+      q.from_relay = leg.from;
+      q.to_relay = leg.to;
+      q.after = i == 0 ? -1 : static_cast<int>(requests.size()) - 1;
+      leg.request = static_cast<int>(requests.size());
+      requests.push_back(q);
+      at = leg.to;
+      if (at >= 0) through[k].push_back(at);
+      if ((at < 0) != (i + 1 == of[k].size())) return std::nullopt;
+    }
+  }
+  // A package the plan leaves out, left out in legs along the relays of the chain whose goal is
+  // nearest its own (whole without a chain of the same origin): put in, it rides with that
+  // chain's packages as far as they go together.
+  for (int k : missing) {
+    int like = -1;
+    for (int j = 0; j < n; ++j) {
+      if (through[j].empty() || sc.origin_of(j) != sc.origin_of(k)) continue;
+      if (like < 0 || distance(sc.goals[j], sc.goals[k]) < distance(sc.goals[like], sc.goals[k])) {
+        like = j;
+      }
+    }
+    pdp::Request q;
+    q.size = sc.size_of(k);
+    q.package = k;
+    q.pickup = sc.origin_of(k);
+    const std::vector<int> relays_on = like < 0 ? std::vector<int>{} : through[like];
+    for (std::size_t i = 0; i <= relays_on.size(); ++i) {
+      q.to_relay = i < relays_on.size() ? relays_on[i] : -1;
+      q.delivery = q.to_relay < 0 ? sc.goals[k] : plan.relays[q.to_relay];
+      q.after = i == 0 ? -1 : static_cast<int>(requests.size()) - 1;
+      left_out.push_back(static_cast<int>(requests.size()));
+      requests.push_back(q);
+      q.from_relay = q.to_relay;
+      q.pickup = q.delivery;
+    }
+  }
+  Chains c;
+  c.problem = pdp::problem_of(sc, std::move(requests), plan.relays, neighbour_count, hubs);
+  c.solution = pdp::empty_solution(c.problem);
+  c.solution.unassigned = left_out;
+  for (int m = 0; m < sc.fleet_size(); ++m) {
+    Route& route = c.solution.routes[m];
+    for (const auto& [leg, pickup] : stops[m]) {
+      route.stops.push_back(Stop{legs[leg].request, pickup});
+      c.solution.route_of[legs[leg].request] = m;
+    }
+    pdp::refresh(c.problem, &route);
+  }
+  pdp::update_distance(&c.solution);
+  return c;
 }
 
 }  // namespace relayfleet::relay

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/core/plan.hpp"
+#include "planner/core/scenario.hpp"
 #include "planner/pdp/solution.hpp"
 
 namespace relayfleet::relay {
@@ -59,5 +60,17 @@ bool insert_timed(const pdp::Problem& problem, int request, const std::vector<in
 /// when the plan does something else (a package relayed elsewhere or more than once), serves a
 /// package twice, or leaves one out.
 std::optional<pdp::Solution> solution_of(const pdp::Problem& problem, const Plan& plan);
+
+/// A plan read as chains (docs/relay.md, "Chains"): each leg a package is carried, from a pickup
+/// to the next deposit or delivery, one request, linked to the leg before it; the plan's relays
+/// the problem's relay points, kept where they are; `hubs` the transfer points where a leg may
+/// still be split. A package the plan leaves out is one request left out. Nothing when the plan
+/// carries a package in legs that do not form one chain from its origin to its goal.
+struct Chains {
+  pdp::Problem problem;
+  pdp::Solution solution;
+};
+std::optional<Chains> chains_of(const Scenario& scenario, const Plan& plan, int neighbour_count,
+                                const std::vector<Vec2>& hubs);
 
 }  // namespace relayfleet::relay

@@ -101,7 +101,8 @@ class Search {
     search_legs(std::move(seeds));
     if (!special_) return std::move(best_);
     if (s_.has_zones()) {
-      int left = static_cast<int>(std::size(kZoneTreeVariants));
+      // Each variant an even share, with one share kept for the chain search.
+      int left = static_cast<int>(std::size(kZoneTreeVariants)) + 1;
       for (const auto& [weight, side] : kZoneTreeVariants) {
         if (out_of_time()) break;
         TreeOptions o = options(weight);
@@ -113,6 +114,7 @@ class Search {
     } else if (!s_.range.empty() || s_.deadline < kUnlimited) {
       plan_virtual_zones();
     }
+    search_chains();
     return std::move(best_);
   }
 
@@ -144,6 +146,41 @@ class Search {
       return leg_search(problem_, std::move(seeds[best]), lp, sub);
     });
     offer(pdp::plan_of(s_, problem_, found));
+  }
+
+  // The leg search over the best plan's chains (docs/relay.md, "Chains"): its relays kept where
+  // they are, every leg free to move to any robot that may carry it, and each relay point also a
+  // hub where a leg, or a package the plan leaves out, may be split; with what the time leaves.
+  void search_chains() {
+    if ((best_.relays.empty() && best_.unserved.empty()) || p_.leg_iterations <= 0 ||
+        out_of_time()) {
+      return;
+    }
+    std::vector<Vec2> hubs = s_.transfer_points;
+    auto add = [&](Vec2 h) {
+      if (std::find(hubs.begin(), hubs.end(), h) == hubs.end()) hubs.push_back(h);
+    };
+    for (const Vec2& r : best_.relays) add(r);
+    // A package left out may also be split along its way, at a quarter, half or three quarters,
+    // or where a robot meets the depot's robots half way.
+    for (int k : best_.unserved) {
+      const Vec2 a = s_.origin_of(k), b = s_.goals[k];
+      for (double f : {0.25, 0.5, 0.75}) add(a + (b - a) * f);
+    }
+    if (!best_.unserved.empty()) {
+      for (const Vec2& r : s_.robots) add((s_.depot + r) * 0.5);
+    }
+    auto chains = chains_of(s_, best_, pdp::PdpParams{}.neighbours, hubs);
+    if (!chains || !timed_ok(chains->problem, chains->solution)) return;
+    LegSearchParams lp;
+    lp.seed = p_.seed;
+    lp.iterations = p_.leg_iterations;
+    lp.patience = p_.leg_patience;
+    const pdp::Problem& problem = chains->problem;
+    pdp::Solution found = within(clock_.remaining(), [&](SearchClock& sub) {
+      return leg_search(problem, std::move(chains->solution), lp, sub);
+    });
+    offer(pdp::plan_of(s_, problem, found));
   }
 
   TreeOptions options(double handoff_weight) const {

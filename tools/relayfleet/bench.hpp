@@ -70,7 +70,9 @@ void bench_pdp(bool large, bool vs_cvrp, const std::string& time_limit);
 /// results-lyu-yu-2023.tsv, the gap to it in % and whether it is a proven optimum; then per
 /// method and request count the mean gap over the instances with a proven optimum and how many
 /// plans were unsupported or infeasible. Throws InputError for a missing or bad file.
+/// A limit in seconds lifts the methods' iteration budgets, so that each searches for the whole
+/// time; `threads` runs plan at once, each on its own clock.
 void bench_pdpt(const std::vector<std::string>& methods, const std::string& time_limit,
-                const std::string& filter, const std::string& data_dir);
+                const std::string& filter, const std::string& data_dir, int threads = 1);
 
 }  // namespace relayfleet::cli

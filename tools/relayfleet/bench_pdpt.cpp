@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <atomic>
 #include <map>
+#include <mutex>
+#include <thread>
+#include <variant>
 #include <utility>
 
 #include "planner/core/error.hpp"
@@ -91,10 +95,48 @@ std::vector<std::string> summary_row(const std::string& method, const std::strin
           std::to_string(t.not_solved)};
 }
 
+// A limit in seconds lifts the iteration budgets (`iterations` at its largest), so that every
+// method searches for the whole time it is given; `auto` and 0 keep them.
+methods::ParamValues pdpt_params(const methods::MethodInfo& method, const ParamValue& limit) {
+  methods::ParamValues params = methods::default_params(method).with("time_limit", limit);
+  const auto* seconds = std::get_if<double>(&limit);
+  const methods::ParamSpec* iterations = methods::find_param(method, "iterations");
+  if (seconds != nullptr && *seconds > 0.0 && iterations != nullptr) {
+    params = params.with("iterations", static_cast<long long>(iterations->max));
+  }
+  return params;
+}
+
+// Plans every (instance, method) job on `threads` threads, each run on its own clock; the
+// plans in job order.
+std::vector<Plan> run_pdpt_jobs(const std::vector<io::PdptInstance>& instances,
+                                const std::vector<const methods::MethodInfo*>& chosen,
+                                const ParamValue& limit, int threads) {
+  const std::size_t jobs = instances.size() * chosen.size();
+  std::vector<Plan> plans(jobs);
+  std::atomic<std::size_t> next{0};
+  std::mutex log;
+  auto work = [&] {
+    for (std::size_t j = next++; j < jobs; j = next++) {
+      const io::PdptInstance& inst = instances[j / chosen.size()];
+      const methods::MethodInfo& method = *chosen[j % chosen.size()];
+      plans[j] = methods::run_method(method, inst.scenario, pdpt_params(method, limit));
+      const std::lock_guard<std::mutex> hold(log);
+      std::cerr << "  " << inst.name << " " << method.name << ": " << to_string(plans[j].status)
+                << " " << fixed(plans[j].predicted.fleet_distance, 4) << "\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& th : pool) th.join();
+  return plans;
+}
+
 }  // namespace
 
 void bench_pdpt(const std::vector<std::string>& method_names, const std::string& time_limit,
-                const std::string& filter, const std::string& data_dir) {
+                const std::string& filter, const std::string& data_dir, int threads) {
   const std::vector<std::string> files = pdpt_files(data_dir, filter);
   const std::string results_file = (fs::path(data_dir) / "results-lyu-yu-2023.tsv").string();
   const std::map<std::string, io::PdptBest> best = io::read_pdpt_results(results_file);
@@ -105,16 +147,18 @@ void bench_pdpt(const std::vector<std::string>& method_names, const std::string&
   std::map<std::pair<std::string, int>, PdptTally> tallies;  // (method, requests)
   std::map<std::string, PdptTally> totals;                   // by method
   const std::vector<const methods::MethodInfo*> chosen = pdpt_methods(method_names);
-  for (const std::string& file : files) {
-    const io::PdptInstance inst = io::read_pdpt_instance(file);
+  std::vector<io::PdptInstance> instances;
+  for (const std::string& file : files) instances.push_back(io::read_pdpt_instance(file));
+  const std::vector<Plan> plans = run_pdpt_jobs(instances, chosen, limit, threads);
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const io::PdptInstance& inst = instances[i];
     const Scenario& s = inst.scenario;
     const auto known = best.find(inst.name);
     const io::PdptBest published = known == best.end() ? io::PdptBest{} : known->second;
     std::map<std::string, double> distance_of;  // ok plans only
-    for (const methods::MethodInfo* method : chosen) {
-      const methods::ParamValues params =
-          methods::default_params(*method).with("time_limit", limit);
-      const Plan plan = methods::run_method(*method, s, params);
+    for (std::size_t mi = 0; mi < chosen.size(); ++mi) {
+      const methods::MethodInfo* method = chosen[mi];
+      const Plan& plan = plans[i * chosen.size() + mi];
       PdptTally& t = tallies[{method->name, s.packages()}];
       PdptTally& all = totals[method->name];
       std::string distance = "-", gap = "-";
@@ -158,8 +202,6 @@ void bench_pdpt(const std::vector<std::string>& method_names, const std::string&
            distance, published.objective < kUnlimited ? fixed(published.objective, 4) : "-", gap,
            published.proven ? "yes" : "no", std::to_string(plan.predicted.handoffs),
            fixed(plan.planner_seconds, 2)});
-      std::cerr << "  " << inst.name << " " << method->name << ": " << to_string(plan.status)
-                << (distance == "-" ? "" : " " + distance) << "\n";
     }
     // Longer than pdp's plan of the same instance (a method without an ok plan counts too).
     const auto pdp = distance_of.find("pdp");

@@ -112,6 +112,7 @@ void check_options_apply(const std::string& what, const CLI::App& sub) {
       {"--iterations", {"cvrp"}},
       {"--data", {"cvrp", "pdpt"}},
       {"--filter", {"pdpt"}},
+      {"--threads", {"pdpt"}},
       {"--robots", {"sim"}},
       {"--large", {"pdp"}},
       {"--vs-cvrp", {"pdp"}}};
@@ -136,6 +137,7 @@ struct BenchArgs {
   std::vector<long long> iterations;
   std::vector<int> robots;
   std::string filter;    // pdpt: only the instances whose name contains it
+  int threads = 1;       // pdpt: runs at once
   std::string data;      // default: the CVRPLIB (PDPT) instances shipped in share/relayfleet
   std::string markdown;  // a record of the figures to write there (tools/relayfleet/record.hpp)
   bool quick = false;
@@ -193,7 +195,7 @@ void run_bench(const BenchArgs& a, const CLI::App& sub) {
                a.data.empty() && !a.quick);
   } else if (a.what == "pdpt") {
     bench_pdpt(a.methods, a.time_limit.empty() ? "5" : a.time_limit, a.filter,
-               a.data.empty() ? share_path("pdpt") : a.data);
+               a.data.empty() ? share_path("pdpt") : a.data, a.threads);
   } else {
     bench_planner(a.methods, a.goals, a.time_limit, a.quick);
   }
@@ -264,6 +266,11 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--filter", a->filter,
                   "pdpt: only the instances whose name contains this text (R10- keeps those of "
                   "10 requests, K3 those of 3 vehicles)");
+  sub->add_option("--threads", a->threads,
+                  "pdpt: runs planned at once, each on a thread and clock of its own (default 1; "
+                  "at most the cores, or the runs slow each other and the time limits bind "
+                  "sooner)")
+      ->check(CLI::Range(1, 256));
   sub->add_option("--seconds", a->seconds,
                   "cvrp: time limit per run in s (repeatable; default 10 and 60)")
       ->check(CLI::PositiveNumber & finite_non_negative());
