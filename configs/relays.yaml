@@ -1,7 +1,7 @@
-# The relay study (docs/relays.md): the four worlds built around an operating limit and the seven
-# paper worlds, each both unconstrained and with every robot confined to its Voronoi cell; the
-# direct and routing baselines, vcst-rcp and the relay planner; 50 paired trials, every plan
-# simulated and checked. tools/relays.sh runs it and writes docs/relays.md:
+# The relay study (docs/relays.md): the four worlds built around an operating limit, the seven
+# paper worlds, each both unconstrained and with every robot confined to its Voronoi cell, and
+# the mixed-fleet world campus-couriers; the direct and routing baselines, vcst-rcp, pdp and the
+# relay planner; 50 paired trials, every plan simulated and checked. tools/relays.sh runs it and writes docs/relays.md:
 #   build/relayfleet batch configs/relays.yaml -o out/relays && build/relayfleet report out/relays -o out/relays-report
 # A plan that cannot meet a limit is a result (status infeasible), recorded in the table; the
 # study's acceptance is that every run, feasible or not, passes its plan-vs-sim check.
@@ -25,6 +25,7 @@ worlds:
   - {path: ../worlds/large-warehouse.yaml, label: large-warehouse-voronoi, zones: voronoi}
   - {path: ../worlds/large-distribution.yaml, label: large-distribution-voronoi, zones: voronoi}
   - {path: ../worlds/capacity-constrained.yaml, label: capacity-constrained-voronoi, zones: voronoi}
+  - ../worlds/campus-couriers.yaml
 methods:
   - hungarian-batched
   # Route-solver budgets: 100 iterations without improvement, as in configs/paper.yaml, so that
@@ -32,6 +33,8 @@ methods:
   - {method: cvrp, params: {iterations: 100}}
   - {method: cvrp, label: cvrp-all, params: {fleet: all, iterations: 100}}
   - vcst-rcp
+  # pdp at the budget relay gives its own pdp candidate at iterations 100 (10 x, docs/relay.md).
+  - {method: pdp, params: {iterations: 1000}}
   - {method: relay, params: {iterations: 100}}
 trials: 50
 seed: 1

@@ -42,6 +42,7 @@ add_executable(relayfleet_tests
   planner/relay/test_handoff_span.cpp
   planner/relay/test_relay.cpp
   planner/relay/test_legs.cpp
+  planner/relay/test_chains.cpp
   planner/pdp/test_pdp.cpp
   planner/cvrp/test_cvrp.cpp
   planner/cvrp/test_ruin_recreate.cpp

@@ -78,8 +78,9 @@ int relay_point_of(const Problem& p, const Stop& stop) {
 }
 
 // One robot's route as untimed actions: a pickup at each origin (relay -1), at a leg's hub or at
-// a chain's relay point, consecutive pickups at one place merged into one action, a delivery at
-// each goal, a deposit at the hub or relay point that ends a leg, then the drive to its end.
+// a chain's relay point, a delivery at each goal, a deposit at the hub or relay point that ends a
+// leg (consecutive pickups, or deposits, at one place and relay merged into one action), then
+// the drive to its end.
 // relay_of: the relay id of each hub and relay point. A stop of a package in `dropped` is left
 // out.
 Timeline route_actions(const Problem& p, const Route& route, const std::vector<int>& relay_of,
@@ -95,7 +96,7 @@ Timeline route_actions(const Problem& p, const Route& route, const std::vector<i
     const ActionKind kind = stop.pickup    ? ActionKind::kPickup
                             : relay >= 0   ? ActionKind::kDeposit
                                            : ActionKind::kDeliver;
-    if (stop.pickup && !t.actions.empty() && t.actions.back().kind == ActionKind::kPickup &&
+    if (kind != ActionKind::kDeliver && !t.actions.empty() && t.actions.back().kind == kind &&
         t.actions.back().to == at && t.actions.back().relay == relay) {
       t.actions.back().packages.push_back(package);
       continue;

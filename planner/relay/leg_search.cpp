@@ -35,6 +35,8 @@ constexpr long long kStagnation = 2000;
 // request): on the PDPT instances, where sizes up to 99 fill a capacity of 100, pdp's schedule
 // holds the search in its first local optimum (docs/relay.md, "Acceptance").
 constexpr double kHotter = 40.0;
+// Chance that a recreate puts requests back whole only (no split tried).
+constexpr double kWholeOnly = 0.5;
 constexpr int kReportEvery = 200;
 constexpr double kImprovement = 1e-9;  // m
 
@@ -170,16 +172,21 @@ class LegSearch {
     std::vector<int> pending = s->unassigned;
     const bool regret = static_cast<int>(p_.requests.size()) <= kRegretRequests &&
                         (!vary || rng_.below(2) == 0);
+    // A varied recreate puts requests back whole only with chance kWholeOnly: pdp's moves at
+    // pdp's cost, so that the routing between transfers advances as fast as pdp's does.
+    const bool whole_only = vary && !p_.hubs.empty() && rng_.unit() < kWholeOnly;
+    static const std::vector<int> kNoHubs;
+    auto hubs = [&](int r) -> const std::vector<int>& { return whole_only ? kNoHubs : hubs_[r]; };
     if (!regret) {
       rng_.shuffle(pending);
-      for (int r : pending) insert_timed(p_, r, hubs_[r], kTries, s, &rng_, vary ? kBlink : 0.0);
+      for (int r : pending) insert_timed(p_, r, hubs(r), kTries, s, &rng_, vary ? kBlink : 0.0);
       return;
     }
     while (!pending.empty()) {
       std::size_t pick = 0;
       double most = -1.0;
       for (std::size_t i = 0; i < pending.size(); ++i) {
-        const std::vector<Placement> at = placements(p_, *s, pending[i], hubs_[pending[i]], 2);
+        const std::vector<Placement> at = placements(p_, *s, pending[i], hubs(pending[i]), 2);
         const double r = at.empty() ? kUnlimited * 2.0
                          : at.size() == 1 ? kUnlimited
                                           : at[1].delta - at[0].delta;
@@ -188,7 +195,7 @@ class LegSearch {
           pick = i;
         }
       }
-      insert_timed(p_, pending[pick], hubs_[pending[pick]], kTries, s, &rng_, vary ? kBlink : 0.0);
+      insert_timed(p_, pending[pick], hubs(pending[pick]), kTries, s, &rng_, vary ? kBlink : 0.0);
       pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(pick));
     }
   }

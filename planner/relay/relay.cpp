@@ -14,6 +14,7 @@
 #include "planner/pdp/search.hpp"
 #include "planner/relay/leg_search.hpp"
 #include "planner/relay/legs.hpp"
+#include "planner/relay/relay_points.hpp"
 #include "planner/relay/handoff_span.hpp"
 #include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
@@ -176,10 +177,12 @@ class Search {
     lp.seed = p_.seed;
     lp.iterations = p_.leg_iterations;
     lp.patience = p_.leg_patience;
-    const pdp::Problem& problem = chains->problem;
+    pdp::Problem& problem = chains->problem;
     pdp::Solution found = within(clock_.remaining(), [&](SearchClock& sub) {
       return leg_search(problem, std::move(chains->solution), lp, sub);
     });
+    // Then each relay point along its zone edge, to where the routes through it are shortest.
+    if (place_relay_points(s_, &problem, &found) > 0) pdp::update_distance(&found);
     offer(pdp::plan_of(s_, problem, found));
   }
 

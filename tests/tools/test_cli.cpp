@@ -671,15 +671,27 @@ TEST_CASE("pdpt writes a PDPT instance as a version-3 scenario, and nothing for 
 
 TEST_CASE("bench pdpt lists every instance of the filter with its best published value",
           "[e2e][pdpt]") {
-  // No method plans transfer points yet unless one is registered for them: the rows are then
-  // unsupported, not failures.
-  const Result r = run_relayfleet("bench pdpt --filter R5-K2-T1-Q100-0 --time-limit 1");
+  // Two instances, pdp and relay, two runs at a time: the rows come in instance and method
+  // order whatever order the runs finish in.
+  const Result r = run_relayfleet(
+      "bench pdpt --filter R5-K2-T1-Q100-0 --time-limit 0.5 --threads 2 --methods pdp,relay");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("PDPT-R5-K2-T1-Q100-0.txt"));
   CHECK_THAT(r.out, Contains("512.7915"));
   CHECK_THAT(r.out, Contains("mean_gap_pct"));
   CHECK_THAT(r.out, !Contains("PDPT-R5-K2-T1-Q100-1.txt"));
+  const auto pdp_row = r.out.find("5  pdp ");
+  const auto relay_row = r.out.find("5  relay ");
+  REQUIRE(pdp_row != std::string::npos);
+  REQUIRE(relay_row != std::string::npos);
+  CHECK(pdp_row < relay_row);
+  const Result no_threads = run_relayfleet("bench pdpt --filter R5-K2-T1-Q100-0 --threads 0");
+  CHECK(no_threads.exit_code != 0);
+  CHECK_THAT(no_threads.err, Contains("--threads"));
+  const Result threads_elsewhere = run_relayfleet("bench sim --threads 2");
+  CHECK(threads_elsewhere.exit_code == 2);
+  CHECK_THAT(threads_elsewhere.err, Contains("applies to 'bench pdpt' only"));
   const Result none = run_relayfleet("bench pdpt --filter no-such-instance");
   CHECK(none.exit_code == 2);
   CHECK_THAT(none.err, Contains("no instance"));
