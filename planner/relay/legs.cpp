@@ -60,6 +60,20 @@ bool timed_ok(const Problem& p, const Solution& s) {
         last = h;
       }
     }
+    // In a chain, a package passes each hub at most once: a robot waiting there for it could
+    // not tell its first pass from its second (the zone trees keep such passes on distinct
+    // relays for the same reason).
+    if (!p.relay_points.empty()) {
+      thread_local std::vector<std::pair<int, int>> passes;  // (package, hub)
+      passes.clear();
+      for (const Route& route : s.routes) {
+        for (const Stop& stop : route.stops) {
+          if (stop.leg == 1 && !stop.pickup) passes.emplace_back(p.requests[stop.request].package, stop.hub);
+        }
+      }
+      std::sort(passes.begin(), passes.end());
+      if (std::adjacent_find(passes.begin(), passes.end()) != passes.end()) return false;
+    }
   }
   const bool chained = !p.relay_points.empty();
   if (!split && !chained && p.deadline >= kUnlimited) return true;

@@ -19,7 +19,9 @@ namespace relayfleet::relay {
 /// last stop ends by it (waits included); no request has both legs on one route (a robot does
 /// not hand a package to itself); and each robot stops at each hub at most once (one visit with
 /// any number of drops and pickups), as in the PDPT model (Rais et al. 2014), so that plans
-/// compare with its published optima. Range and capacity are the routes' own.
+/// compare with its published optima. In a chain (docs/relay.md, "Chains") a leg's pickup also
+/// waits for the drop of the leg before it, and no package passes one hub twice. Range and
+/// capacity are the routes' own.
 bool timed_ok(const pdp::Problem& problem, const pdp::Solution& solution);
 
 /// How to put one request into a solution: whole into route `first`, or in two legs through

@@ -268,3 +268,53 @@ TEST_CASE("chains: a relay point moves along its zone edge to where the routes a
   // Already where it is best, it stays.
   CHECK(relay::place_relay_points(s, &chains->problem, &chains->solution) == 0);
 }
+
+TEST_CASE("chains: a package passes each hub at most once", "[relay]") {
+  // Package 0 from the depot (0, 20) through relay point P = (60, 20) to its goal (100, 20);
+  // hub H = (30, 20). Both legs split at H: robot 0 carries depot -> H and later H -> goal,
+  // robot 1 H -> P, robot 2 P -> H. Every wait has its drop before it and each robot stops at H
+  // once, but the package would pass H twice: a robot waiting there could take it on its
+  // first pass.
+  Scenario s = testing::hand_scenario(testing::rectangle(100, 40), {0, 20}, {{100, 20}},
+                                      {{0, 20}, {30, 25}, {60, 25}}, 1);
+  const Vec2 point{60, 20}, hub{30, 20};
+  Timeline a, b;
+  a.robot = 0;
+  a.actions = {make_action(ActionKind::kPickup, {0, 20}, {0}, -1),
+               make_action(ActionKind::kTravel, point),
+               make_action(ActionKind::kDeposit, point, {0}, 0)};
+  b.robot = 1;
+  b.actions = {make_action(ActionKind::kTravel, point),
+               make_action(ActionKind::kPickup, point, {0}, 0),
+               make_action(ActionKind::kTravel, {100, 20}),
+               make_action(ActionKind::kDeliver, {100, 20}, {0}, -1)};
+  Timeline c;
+  c.robot = 2;
+  auto chains =
+      relay::chains_of(s, testing::hand_plan(s, schedule::retime(s, {a, b, c}), {point}),
+                       kNeighbours, {hub});
+  REQUIRE(chains);
+  const pdp::Problem& p = chains->problem;
+  REQUIRE(p.requests.size() == 2);
+  pdp::Solution sol = chains->solution;
+  CHECK(relay::timed_ok(p, sol));
+  auto route = [&](int robot, std::vector<pdp::Stop> stops) {
+    sol.routes[robot].stops = std::move(stops);
+    pdp::refresh(p, &sol.routes[robot]);
+  };
+  // Request 0: depot -> P, request 1: P -> goal; legs 1 and 2 through hub 0.
+  route(0, {{0, true, 1, 0}, {0, false, 1, 0}, {1, true, 2, 0}, {1, false, 2, 0}});
+  route(1, {{0, true, 2, 0}, {0, false, 2, 0}});
+  route(2, {{1, true, 1, 0}, {1, false, 1, 0}});
+  sol.route_of = {0, 2};
+  sol.second_of = {1, 0};
+  pdp::update_distance(&sol);
+  CHECK_FALSE(relay::timed_ok(p, sol));
+  // Split once, at H, the package passes it once.
+  route(0, {{0, true, 1, 0}, {0, false, 1, 0}});
+  route(2, {{1, true, 0, -1}, {1, false, 0, -1}});
+  sol.route_of = {0, 2};
+  sol.second_of = {1, -1};
+  pdp::update_distance(&sol);
+  CHECK(relay::timed_ok(p, sol));
+}
