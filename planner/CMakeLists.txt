@@ -62,7 +62,6 @@ add_library(relayfleet_planner STATIC
   relay/repack.cpp
   relay/relay.cpp
   relay/legs.cpp
-  relay/relay_points.cpp
   relay/leg_search.cpp
   pdp/problem.cpp
   pdp/route.cpp

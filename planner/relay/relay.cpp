@@ -14,7 +14,6 @@
 #include "planner/pdp/search.hpp"
 #include "planner/relay/leg_search.hpp"
 #include "planner/relay/legs.hpp"
-#include "planner/relay/relay_points.hpp"
 #include "planner/relay/handoff_span.hpp"
 #include "planner/relay/repack.hpp"
 #include "planner/relay/rescue.hpp"
@@ -102,8 +101,7 @@ class Search {
     search_legs(std::move(seeds));
     if (!special_) return std::move(best_);
     if (s_.has_zones()) {
-      // Each variant an even share, with one share kept for the chain search.
-      int left = static_cast<int>(std::size(kZoneTreeVariants)) + 1;
+      int left = static_cast<int>(std::size(kZoneTreeVariants));
       for (const auto& [weight, side] : kZoneTreeVariants) {
         if (out_of_time()) break;
         TreeOptions o = options(weight);
@@ -114,8 +112,11 @@ class Search {
       }
     } else if (!s_.range.empty() || s_.deadline < kUnlimited) {
       plan_virtual_zones();
+      // Not under zones: the plans it makes there hand packages over with too little slack for
+      // solid robots, whose detours at a shared edge then come late to a handoff or push a robot
+      // over its zone's edge (docs/relay.md, "Chains").
+      search_chains();
     }
-    search_chains();
     return std::move(best_);
   }
 
@@ -177,12 +178,10 @@ class Search {
     lp.seed = p_.seed;
     lp.iterations = p_.leg_iterations;
     lp.patience = p_.leg_patience;
-    pdp::Problem& problem = chains->problem;
+    const pdp::Problem& problem = chains->problem;
     pdp::Solution found = within(clock_.remaining(), [&](SearchClock& sub) {
       return leg_search(problem, std::move(chains->solution), lp, sub);
     });
-    // Then each relay point along its zone edge, to where the routes through it are shortest.
-    if (place_relay_points(s_, &problem, &found) > 0) pdp::update_distance(&found);
     offer(pdp::plan_of(s_, problem, found));
   }
 

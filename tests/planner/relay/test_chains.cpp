@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include "planner/check/validator.hpp"
@@ -13,7 +12,6 @@
 #include "planner/relay/handoff_span.hpp"
 #include "planner/relay/leg_search.hpp"
 #include "planner/relay/legs.hpp"
-#include "planner/relay/relay_points.hpp"
 #include "planner/relay/zone_tree.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/world/world.hpp"
@@ -224,49 +222,6 @@ TEST_CASE("chains: legs that do not chain from origin to goal are refused", "[re
   REQUIRE(chains);
   CHECK(chains->problem.requests.size() == 2);
   CHECK(chains->problem.requests[1].after == 0);
-}
-
-TEST_CASE("chains: a relay point moves along its zone edge to where the routes are shortest",
-          "[relay]") {
-  // Two zones side by side, robot 0 in the west one with the depot, robot 1 in the east one with
-  // the goal; the handoff on the shared wall x = 50 placed off the straight line y = 20.
-  Scenario s = testing::hand_scenario(testing::rectangle(100, 40), {5, 20}, {{95, 20}},
-                                      {{5, 20}, {95, 20}}, 1);
-  s.zone_kind = ZoneKind::kPolygons;
-  s.zones = {{{{0, 0}, {50, 0}, {50, 40}, {0, 40}}, {0}},
-             {{{50, 0}, {100, 0}, {100, 40}, {50, 40}}, {1}}};
-  REQUIRE(find_scenario_problems(s).empty());
-  const Vec2 off{50, 5};
-  Timeline a, b;
-  a.robot = 0;
-  a.actions = {make_action(ActionKind::kPickup, {5, 20}, {0}, -1),
-               make_action(ActionKind::kTravel, off),
-               make_action(ActionKind::kDeposit, off, {0}, 0)};
-  b.robot = 1;
-  b.actions = {make_action(ActionKind::kTravel, off),
-               make_action(ActionKind::kPickup, off, {0}, 0),
-               make_action(ActionKind::kTravel, {95, 20}),
-               make_action(ActionKind::kDeliver, {95, 20}, {0}, -1)};
-  Plan plan = testing::hand_plan(s, schedule::retime(s, {a, b}), {off});
-  require_valid(s, plan);
-  auto chains = relay::chains_of(s, plan, kNeighbours, {});
-  REQUIRE(chains);
-  const double before = chains->solution.distance;
-  CHECK(relay::place_relay_points(s, &chains->problem, &chains->solution) == 1);
-  const Vec2 moved = chains->problem.relay_points[0];
-  CHECK(moved.x == Approx(50.0));
-  CHECK(moved.y == Approx(20.0).margin(1e-3));
-  // Robot 0 drives to the point once, robot 1 there and back: 3 x |(45, 15)| before, 3 x 45 after.
-  CHECK(before == Approx(3.0 * std::hypot(45.0, 15.0)));
-  CHECK(chains->solution.distance == Approx(135.0).epsilon(1e-6));
-  CHECK(chains->problem.requests[0].delivery == moved);
-  CHECK(chains->problem.requests[1].pickup == moved);
-  const Plan back = pdp::plan_of(s, chains->problem, chains->solution);
-  require_valid(s, back);
-  CHECK(back.predicted.fleet_distance == Approx(chains->solution.distance).epsilon(1e-9));
-  testing::check_simulates_as_planned(s, back, 0.1);
-  // Already where it is best, it stays.
-  CHECK(relay::place_relay_points(s, &chains->problem, &chains->solution) == 0);
 }
 
 TEST_CASE("chains: a package passes each hub at most once", "[relay]") {
