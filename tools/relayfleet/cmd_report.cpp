@@ -74,12 +74,13 @@ struct ReportArgs {
 };
 
 // What --require-checks asks of the rows, as one line; empty when every run was simulated and
-// passed its check.
+// passed its check. A run whose method does not plan the scenario (unsupported) has no plan to
+// simulate and is not counted.
 std::string check_shortfall(const std::vector<ResultRow>& rows) {
   std::size_t failed = 0, unsimulated = 0;
   for (const auto& r : rows) {
     failed += r.check == "fail" ? 1 : 0;
-    unsimulated += r.simulated ? 0 : 1;
+    unsimulated += r.simulated || study::is_unsupported_row(r) ? 0 : 1;
   }
   if (failed == 0 && unsimulated == 0 && !rows.empty()) return "";
   std::string text = std::to_string(failed) + " of " + std::to_string(rows.size()) +
