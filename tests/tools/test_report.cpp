@@ -156,6 +156,18 @@ TEST_CASE("report: --require-checks exits 3 after writing the report when a run 
   rows.back().gap = (rows.back().fleet_distance - 40.0) / 40.0;  // ok now, so it has a gap
   write_journal();
   CHECK(sh(cmd + " --require-checks >/dev/null 2>&1") == 0);
+  // A run whose method does not plan the scenario has nothing to simulate: not a shortfall.
+  ResultRow unsupported = rows.front();
+  unsupported.trial = 4;
+  unsupported.status = "unsupported";
+  unsupported.simulated = false;
+  unsupported.check = "";
+  rows.push_back(unsupported);
+  write_journal();
+  CHECK(sh(cmd + " --require-checks >/dev/null 2>&1") == 0);
+  rows.back().status = "ok";
+  write_journal();
+  CHECK(sh(cmd + " --require-checks >/dev/null 2>&1") == 3);
 }
 
 TEST_CASE("report: the section Record holds the batch folder's machine.md, or says it is missing",
