@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "planner/geometry/vec2.hpp"
 
 namespace relayfleet {
+
+namespace paths {
+class Metric;
+}
 
 /// A convex area some robots are confined to (docs/design.md §9).
 struct Zone {
@@ -23,7 +28,7 @@ enum class ZoneKind { kNone, kVoronoi, kPolygons };
 inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
 struct Scenario {
-  std::vector<Vec2> workspace;  // convex polygon, counter-clockwise, m
+  std::vector<Vec2> workspace;  // simple polygon, counter-clockwise, m (convex without obstacles)
   Vec2 depot;                   // source S holding every package without an origin, m
   bool has_depot = true;        // false only when every package has its own origin
   std::vector<Vec2> goals;      // goals[k] is package k's destination, m
@@ -48,6 +53,15 @@ struct Scenario {
   std::vector<int> capacities;  // capacities[m]: robot m's capacity; empty = `capacity` for all
   std::vector<double> speeds;   // speeds[m]: robot m's speed, m/s; empty = `speed` for all
   std::vector<Vec2> transfer_points;  // the only places of handoffs, m; empty = anywhere
+
+  // Walls and shelves (docs/design.md §12); empty means an open plane. Robots drive around the
+  // obstacles grown by robot_radius; read distances through paths::travel_distance.
+  std::vector<std::vector<Vec2>> obstacles;  // simple polygons, counter-clockwise, m
+  double robot_radius = 0.0;                 // m, the robots' disc (0: points)
+  std::string map_file;  // the grid map the obstacles came from ("" = none), for people
+  double map_cell = 0.0;  // m, its cell side
+  // The shortest-path service of these obstacles, built on first use (paths::metric_of).
+  mutable std::shared_ptr<const paths::Metric> metric_cache;
 
   int packages() const { return static_cast<int>(goals.size()); }
   int fleet_size() const { return static_cast<int>(robots.size()); }

@@ -32,4 +32,23 @@ struct Box {
 };
 Box bounding_box(const std::vector<Vec2>& points);
 
+// Simple polygons (docs/design.md §12): obstacles and a workspace of any shape.
+
+/// Why `polygon` is not a simple polygon (fewer than 3 vertices, no area, a repeated vertex, two
+/// edges that cross or touch away from their shared vertex), in words for an error message
+/// ("edges 2 and 5 cross at (4, 1)"; vertices counted from 0 as written), or "" when it is one.
+std::string simplicity_problem(const std::vector<Vec2>& polygon);
+
+/// True when p lies inside or on the boundary of the simple polygon (either orientation),
+/// allowing `tolerance` metres outside it.
+bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p, double tolerance = 1e-9);
+
+/// A simple counter-clockwise polygon cut into convex pieces: itself when it is convex, else the
+/// triangles of an ear-clipping triangulation. Collinear vertices are kept.
+std::vector<std::vector<Vec2>> convex_pieces(const std::vector<Vec2>& ccw_polygon);
+
+/// The convex hull of `points`, counter-clockwise, without collinear vertices (Andrew's monotone
+/// chain).
+std::vector<Vec2> convex_hull(std::vector<Vec2> points);
+
 }  // namespace relayfleet::geometry
