@@ -16,6 +16,8 @@ add_library(relayfleet_planner STATIC
   limits/certificate.cpp
   geometry/clip.cpp
   geometry/polygon.cpp
+  geometry/free_space.cpp
+  geometry/paths.cpp
   geometry/segment_search.cpp
   world/sampler.cpp
   world/world_key.cpp

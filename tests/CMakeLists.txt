@@ -31,6 +31,7 @@ add_executable(relayfleet_tests
   planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp
+  planner/geometry/test_paths.cpp
   planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
   planner/vcst/test_gmm.cpp

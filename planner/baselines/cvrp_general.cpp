@@ -9,6 +9,7 @@
 #include "planner/assign/lap.hpp"
 #include "planner/baselines/cvrp_trips.hpp"
 #include "planner/schedule/timeline_builder.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::baselines {
 namespace {
@@ -22,7 +23,7 @@ struct Fleet {
   std::vector<int> load;    // load[t]: trip t's size units
 };
 
-double start_leg(const Fleet& f, int r) { return distance(f.s.robots[r], f.origin); }
+double start_leg(const Fleet& f, int r) { return paths::travel_distance(f.s, f.s.robots[r], f.origin); }
 
 bool can_carry(const Fleet& f, int r, int t) { return f.load[t] <= f.s.capacity_of(r); }
 
@@ -34,7 +35,7 @@ std::vector<int> last_order(const Fleet& f, int r, int t) {
   const auto end = f.s.end_of(r);
   if (!end) return order;
   const Vec2 a = f.s.goals[order.front()], b = f.s.goals[order.back()];
-  if (distance(f.origin, b) + distance(a, *end) < distance(f.origin, a) + distance(b, *end)) {
+  if (paths::travel_distance(f.s, f.origin, b) + paths::travel_distance(f.s, a, *end) < paths::travel_distance(f.s, f.origin, a) + paths::travel_distance(f.s, b, *end)) {
     std::reverse(order.begin(), order.end());
   }
   return order;
@@ -45,7 +46,7 @@ double last_adjust(const Fleet& f, int r, int t) {
   const Trip& trip = f.trips[t];
   if (const auto end = f.s.end_of(r)) {
     const Vec2 b = f.s.goals[last_order(f, r, t).back()];
-    return distance(b, *end) - distance(b, f.origin);
+    return paths::travel_distance(f.s, b, *end) - paths::travel_distance(f.s, b, f.origin);
   }
   return f.ret ? 0.0 : -trip.saving;
 }
@@ -53,7 +54,7 @@ double last_adjust(const Fleet& f, int r, int t) {
 // Robot r's distance when it serves nothing: to its end, or none.
 double idle_distance(const Fleet& f, int r) {
   const auto end = f.s.end_of(r);
-  return end ? distance(f.s.robots[r], *end) : 0.0;
+  return end ? paths::travel_distance(f.s, f.s.robots[r], *end) : 0.0;
 }
 
 // A trip's time at robot r's speed, driven closed, with its pickup and deliveries (s).
@@ -127,7 +128,7 @@ Schedule balance_general(const Fleet& f, const std::vector<int>& last) {
     is_last[last[r]] = 1;
     // Up to its last delivery: the closed trip without the leg back from its last goal.
     const Vec2 b = f.s.goals[last_order(f, r, last[r]).back()];
-    busy[r] += trip_time(f, r, last[r]) - distance(b, f.origin) / f.s.speed_of(r);
+    busy[r] += trip_time(f, r, last[r]) - paths::travel_distance(f.s, b, f.origin) / f.s.speed_of(r);
   }
   std::vector<int> middle;
   for (int t = 0; t < static_cast<int>(f.trips.size()); ++t) {
@@ -159,7 +160,7 @@ Plan build_general_plan(const Fleet& f, const Schedule& sch) {
   const Scenario& s = f.s;
   Plan plan;
   for (int r = 0; r < s.fleet_size(); ++r) {
-    schedule::TimelineBuilder b(r, s.robots[r], s.speed_of(r), s.service_time);
+    schedule::TimelineBuilder b(r, s.robots[r], s.speed_of(r), s.service_time, paths::metric_of(s));
     const auto& list = sch.trips_of[r];
     for (std::size_t i = 0; i < list.size(); ++i) {
       const bool final_trip = i + 1 == list.size();
@@ -199,7 +200,7 @@ Plan plan_cvrp_general(const Scenario& s, const CvrpMethodParams& p) {
   view.depot = f.origin;
   view.has_depot = true;
   view.origins.clear();
-  auto routes = solve_routes(f.origin, s.goals, demand, most, p);
+  auto routes = solve_routes(f.origin, s.goals, demand, most, p, paths::metric_of(s));
   if (routes.empty()) {
     // The solver ended without a feasible solution (a tiny budget): one package per trip.
     for (int k = 0; k < s.packages(); ++k) routes.push_back({k});

@@ -10,6 +10,7 @@
 #include "planner/baselines/cvrp_trips.hpp"
 #include "planner/cvrp/solver.hpp"
 #include "planner/schedule/timeline_builder.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::baselines {
 
@@ -18,13 +19,13 @@ Trip make_trip(const Scenario& s, std::vector<int> packages) {
   t.packages = std::move(packages);
   Vec2 at = s.depot;
   for (int k : t.packages) {
-    t.closed += distance(at, s.goals[k]);
+    t.closed += paths::travel_distance(s, at, s.goals[k]);
     at = s.goals[k];
   }
-  t.closed += distance(at, s.depot);
+  t.closed += paths::travel_distance(s, at, s.depot);
   // Ending at the far end skips the longer of the two depot legs.
-  const double first = distance(s.depot, s.goals[t.packages.front()]);
-  const double last = distance(s.goals[t.packages.back()], s.depot);
+  const double first = paths::travel_distance(s, s.depot, s.goals[t.packages.front()]);
+  const double last = paths::travel_distance(s, s.goals[t.packages.back()], s.depot);
   if (first > last) std::reverse(t.packages.begin(), t.packages.end());
   t.saving = std::max(first, last);
   t.duration = t.closed / s.speed + static_cast<double>(t.packages.size() + 1) * s.service_time;
@@ -64,7 +65,7 @@ double shared_solve_time_limit(const SearchClock& call, const CvrpMethodParams& 
 
 std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
                                            const std::vector<int>& demand, int capacity,
-                                           const CvrpMethodParams& p) {
+                                           const CvrpMethodParams& p, const paths::Metric* metric) {
   cvrp::CvrpProblem prob;
   prob.num_customers = static_cast<int>(points.size());
   prob.capacity = capacity;
@@ -73,7 +74,9 @@ std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& 
   prob.coordinates.push_back(depot);
   prob.coordinates.insert(prob.coordinates.end(), points.begin(), points.end());
   const auto& pts = prob.coordinates;
-  prob.distance_fn = [&pts](int i, int j) { return distance(pts[i], pts[j]); };
+  prob.distance_fn = [&pts, metric](int i, int j) {
+    return paths::travel_distance(metric, pts[i], pts[j]);
+  };
   cvrp::CvrpParams cp;
   cp.seed = p.seed;
   cp.max_iterations_without_improvement = p.iterations;
@@ -99,7 +102,8 @@ std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& 
 }
 
 std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
-  const auto routes = solve_routes(s.depot, s.goals, std::vector<int>(s.goals.size(), 1), s.capacity, p);
+  const auto routes = solve_routes(s.depot, s.goals, std::vector<int>(s.goals.size(), 1), s.capacity, p,
+                                   paths::metric_of(s));
   assert(!routes.empty());
   std::vector<Trip> trips;
   for (const auto& route : routes) trips.push_back(make_trip(s, route));
@@ -117,7 +121,7 @@ std::vector<int> choose_last_trips_sorted(const Scenario& s, const std::vector<T
   std::iota(robots.begin(), robots.end(), 0);
   std::iota(order.begin(), order.end(), 0);
   std::vector<double> start(m);
-  for (int r = 0; r < m; ++r) start[r] = distance(s.robots[r], s.depot);
+  for (int r = 0; r < m; ++r) start[r] = paths::travel_distance(s, s.robots[r], s.depot);
   std::stable_sort(robots.begin(), robots.end(), [&](int a, int b) { return start[a] < start[b]; });
   const auto saving = [&](int t) { return ret ? 0.0 : trips[t].saving; };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return saving(a) > saving(b); });
@@ -138,7 +142,7 @@ std::vector<int> choose_last_trips_by_assignment(const Scenario& s, const std::v
   const int dummies = used > 0 ? m - used : m;
   assign::CostMatrix cm{m, k + dummies, {}};
   for (int r = 0; r < m; ++r) {
-    const double start = distance(s.robots[r], s.depot);
+    const double start = paths::travel_distance(s, s.robots[r], s.depot);
     for (int t = 0; t < k; ++t) cm.cost.push_back(start - (ret ? 0.0 : trips[t].saving));
     for (int d = 0; d < dummies; ++d) cm.cost.push_back(0.0);
   }
@@ -190,7 +194,7 @@ Schedule balance(const Scenario& s, const std::vector<Trip>& trips, const std::v
     is_last[last[r]] = 1;
     used.push_back(r);
     const Trip& t = trips[last[r]];
-    busy[r] = distance(s.robots[r], s.depot) / s.speed + t.duration - t.saving / s.speed;
+    busy[r] = paths::travel_distance(s, s.robots[r], s.depot) / s.speed + t.duration - t.saving / s.speed;
   }
   std::vector<int> middle;
   for (int t = 0; t < static_cast<int>(trips.size()); ++t) {
@@ -239,7 +243,7 @@ Plan build_trip_plan(const Scenario& s, const std::vector<Trip>& trips, const Sc
                      bool ret) {
   Plan plan;
   for (int r = 0; r < s.fleet_size(); ++r) {
-    schedule::TimelineBuilder b(r, s.robots[r], s.speed, s.service_time);
+    schedule::TimelineBuilder b(r, s.robots[r], s.speed, s.service_time, paths::metric_of(s));
     for (std::size_t i = 0; i < sch.trips_of[r].size(); ++i) {
       const Trip& t = trips[sch.trips_of[r][i]];
       b.travel(s.depot);

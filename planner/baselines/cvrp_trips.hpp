@@ -8,6 +8,7 @@
 #include "planner/baselines/cvrp_method.hpp"
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::baselines {
 
@@ -44,9 +45,11 @@ double shared_solve_time_limit(const SearchClock& call, const CvrpMethodParams& 
 /// Closed routes from `depot` through `points` (point i demands demand[i] packages, each at most
 /// `capacity`) by the route solver, each a list of point indices; empty when the solver ends
 /// without a feasible solution (a small iteration budget can, with many points on one spot).
+/// Distances are shortest paths through `metric` (paths::metric_of; nullptr: straight lines).
 std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& points,
                                            const std::vector<int>& demand, int capacity,
-                                           const CvrpMethodParams& params);
+                                           const CvrpMethodParams& params,
+                                           const paths::Metric* metric);
 
 /// Closed CVRP on the depot and every goal of the scenario, by the route solver.
 /// Precondition: at least one goal.

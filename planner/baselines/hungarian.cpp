@@ -5,6 +5,7 @@
 
 #include "planner/assign/lap.hpp"
 #include "planner/baselines/unserved.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 
@@ -17,7 +18,7 @@ std::vector<TimelineBuilder> start_builders(const Scenario& s) {
   std::vector<TimelineBuilder> b;
   b.reserve(s.robots.size());
   for (int m = 0; m < s.fleet_size(); ++m) {
-    b.emplace_back(m, s.robots[m], s.speed_of(m), s.service_time);
+    b.emplace_back(m, s.robots[m], s.speed_of(m), s.service_time, paths::metric_of(s));
   }
   return b;
 }
@@ -95,8 +96,10 @@ struct RoundLimits {
   bool bars_nothing = true;   // every pair fits in every round: all allowed, no range, no
                               // deadline, one origin, every size 1
   bool one_origin = true;     // every package waits at one point (the depot in the special case)
+  const paths::Metric* metric = nullptr;  // the scenario's paths around obstacles, or none
 
-  RoundLimits(const Scenario& scenario, bool return_to_depot) : s(scenario), ret(return_to_depot) {
+  RoundLimits(const Scenario& scenario, bool return_to_depot)
+      : s(scenario), ret(return_to_depot), metric(paths::metric_of(scenario)) {
     for (int m = 0; m < s.fleet_size(); ++m) {
       for (int k = 0; k < s.packages(); ++k) {
         allowed.push_back(limits::may_serve(s, m, k) ? 1 : 0);
@@ -116,7 +119,8 @@ struct RoundLimits {
   double leg(const Budget& b, int k, bool via_origin) const {
     const Vec2 g = s.goals[k];
     const Vec2 o = s.origin_of(k);
-    return via_origin ? distance(b.at, o) + distance(o, g) : distance(b.at, g);
+    return via_origin ? paths::travel_distance(metric, b.at, o) + paths::travel_distance(metric, o, g)
+                      : paths::travel_distance(metric, b.at, g);
   }
 
   // The budget after that delivery (a pickup first when `via_origin`), at robot m's speed.
@@ -174,8 +178,10 @@ std::vector<int> assign_step(const RoundLimits& lim, const std::vector<int>& rob
     // matching among them, so the matrix shrinks to that square without changing the optimum.
     const Vec2 o = s.origin_of(remaining.front());
     std::vector<double> a(rows.size()), b(cols.size());
-    for (std::size_t r = 0; r < a.size(); ++r) a[r] = distance(budgets[r].at, o);
-    for (std::size_t c = 0; c < b.size(); ++c) b[c] = distance(o, s.goals[remaining[c]]);
+    for (std::size_t r = 0; r < a.size(); ++r) a[r] = paths::travel_distance(lim.metric, budgets[r].at, o);
+    for (std::size_t c = 0; c < b.size(); ++c) {
+      b[c] = paths::travel_distance(lim.metric, o, s.goals[remaining[c]]);
+    }
     if (rows.size() <= cols.size())
       cols = cheapest(b, rows.size());
     else

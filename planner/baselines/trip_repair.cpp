@@ -5,6 +5,7 @@
 
 #include "planner/baselines/cvrp_trips.hpp"
 #include "planner/limits/reach.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::baselines {
 namespace {
@@ -57,7 +58,7 @@ class Repair {
   // Robot m doing `list` in order, its last trip open unless ret_.
   Load load(int m, const std::vector<int>& list) const {
     if (list.empty()) return {};
-    const double start = distance(s_.robots[m], s_.depot);
+    const double start = paths::travel_distance(s_, s_.robots[m], s_.depot);
     Load l{start, start / s_.speed};
     for (int t : list) {
       l.distance += trips_[t].closed;

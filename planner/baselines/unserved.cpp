@@ -4,6 +4,7 @@
 #include <string>
 
 #include "planner/geometry/vec2.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::baselines {
 namespace {
@@ -28,7 +29,7 @@ double excess(double used, double limit) {
 std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool ret,
                              ReasonKind* kind) {
   const Vec2 origin = s.origin_of(k);
-  const double haul = distance(origin, s.goals[k]);
+  const double haul = paths::travel_distance(s, origin, s.goals[k]);
   int best = -1;
   double best_score = kUnlimited, best_used = 0.0, best_extra = 0.0, best_time = 0.0;
   for (int m = 0; m < s.fleet_size(); ++m) {
@@ -36,9 +37,9 @@ std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool re
     const Vec2 end = end_position(s, plan, m);
     const double used = plan.predicted.robot_distance[m];
     // One more trip from where it stops (its end, when it has one, and back there).
-    const double extra = distance(end, origin) + haul + limits::final_drive(s, m, s.goals[k], ret);
+    const double extra = paths::travel_distance(s, end, origin) + haul + limits::final_drive(s, m, s.goals[k], ret);
     const double t = plan.predicted.robot_finish[m] +
-                     (distance(end, origin) + haul) / s.speed_of(m) + 2.0 * s.service_time;
+                     (paths::travel_distance(s, end, origin) + haul) / s.speed_of(m) + 2.0 * s.service_time;
     const double score = std::max(excess(used + extra, s.range_of(m)), excess(t, s.deadline));
     if (best < 0 || score < best_score) {
       best = m, best_score = score, best_used = used, best_extra = extra, best_time = t;

@@ -4,6 +4,8 @@
 #include <limits>
 #include <optional>
 
+#include "planner/geometry/paths.hpp"
+
 namespace relayfleet::bounds {
 namespace {
 
@@ -11,7 +13,7 @@ namespace {
 // (towards c): f(x) = sign * min(|x - c|, R), D >= 2 L_f - sum_m slack_m (docs/bounds.md). `cap`
 // is R; the special case is c = S, sign +1, R = max_k |S - g_k|.
 double radial_about(const Scenario& s, Vec2 c, double sign, double cap, int largest_capacity) {
-  const auto f = [&](Vec2 x) { return sign * std::min(distance(x, c), cap); };
+  const auto f = [&](Vec2 x) { return sign * std::min(paths::travel_distance(s, x, c), cap); };
   double rise = 0.0;
   for (int k = 0; k < s.packages(); ++k) {
     rise += s.size_of(k) * std::max(0.0, f(s.goals[k]) - f(s.origin_of(k)));
@@ -41,8 +43,8 @@ double best_radial(const Scenario& s, int largest_capacity) {
   for (const Vec2 c : centres) {
     double away = 0.0, towards = 0.0;  // R for each sign: the farthest goal, the farthest origin
     for (int k = 0; k < s.packages(); ++k) {
-      away = std::max(away, distance(s.goals[k], c));
-      towards = std::max(towards, distance(s.origin_of(k), c));
+      away = std::max(away, paths::travel_distance(s, s.goals[k], c));
+      towards = std::max(towards, paths::travel_distance(s, s.origin_of(k), c));
     }
     best = std::max({best, radial_about(s, c, 1.0, away, largest_capacity),
                      radial_about(s, c, -1.0, towards, largest_capacity)});
@@ -67,22 +69,23 @@ double worst_package(const Scenario& s) {
     double to_origin = std::numeric_limits<double>::infinity(), to_end = to_origin;
     for (int m = 0; m < s.fleet_size(); ++m) {
       if (s.capacity_of(m) < s.size_of(k)) continue;
-      to_origin = std::min(to_origin, distance(s.robots[m], s.origin_of(k)));
+      to_origin = std::min(to_origin, paths::travel_distance(s, s.robots[m], s.origin_of(k)));
       const std::optional<Vec2> end = s.end_of(m);
-      to_end = std::min(to_end, end ? distance(s.goals[k], *end) : 0.0);
+      to_end = std::min(to_end, end ? paths::travel_distance(s, s.goals[k], *end) : 0.0);
     }
-    worst = std::max(worst, to_origin + distance(s.origin_of(k), s.goals[k]) + to_end);
+    worst = std::max(worst, to_origin + paths::travel_distance(s, s.origin_of(k), s.goals[k]) + to_end);
   }
   return worst;
 }
 
 // The length of an MST of `points` and one more node that stands for every start together: an
 // edge from it to a point is as long as the nearest start. Prim from that node.
-double mst_with_starts(const std::vector<Vec2>& points, const std::vector<Vec2>& starts) {
+double mst_with_starts(const std::vector<Vec2>& points, const std::vector<Vec2>& starts,
+                       const paths::Metric* metric) {
   const std::size_t n = points.size();
   std::vector<double> best(n, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    for (const Vec2 p : starts) best[i] = std::min(best[i], distance(p, points[i]));
+    for (const Vec2 p : starts) best[i] = std::min(best[i], paths::travel_distance(metric, p, points[i]));
   }
   std::vector<char> in_tree(n, 0);
   double total = 0.0;
@@ -94,7 +97,9 @@ double mst_with_starts(const std::vector<Vec2>& points, const std::vector<Vec2>&
     in_tree[next] = 1;
     total += best[next];
     for (std::size_t i = 0; i < n; ++i) {
-      if (!in_tree[i]) best[i] = std::min(best[i], distance(points[next], points[i]));
+      if (!in_tree[i]) {
+        best[i] = std::min(best[i], paths::travel_distance(metric, points[next], points[i]));
+      }
     }
   }
   return total;
@@ -121,7 +126,7 @@ double stops_tree(const Scenario& s) {
     for (int t = 0; t < points; ++t) {
       if (subset >> t & 1) nodes.push_back(s.transfer_points[t]);
     }
-    least = std::min(least, mst_with_starts(nodes, s.robots));
+    least = std::min(least, mst_with_starts(nodes, s.robots, paths::metric_of(s)));
   }
   return least;
 }
@@ -185,20 +190,20 @@ LowerBounds compute_lower_bounds(const Scenario& s) {
                                    : *std::max_element(s.capacities.begin(), s.capacities.end());
   double carried = 0.0;  // sum_k s_k |o_k - g_k|
   for (int k = 0; k < s.packages(); ++k) {
-    carried += s.size_of(k) * distance(s.origin_of(k), s.goals[k]);
+    carried += s.size_of(k) * paths::travel_distance(s, s.origin_of(k), s.goals[k]);
   }
   b.capacity = carried / largest_capacity;
   if (!b.general) {
     // The special case: the centre S alone (the value the tests pin).
     double farthest = 0.0;
-    for (const Vec2& g : s.goals) farthest = std::max(farthest, distance(s.depot, g));
+    for (const Vec2& g : s.goals) farthest = std::max(farthest, paths::travel_distance(s, s.depot, g));
     b.radial = radial_about(s, s.depot, 1.0, farthest, largest_capacity);
     b.lower_bound = std::max({b.steiner, b.capacity, b.radial, 0.0});
     return b;
   }
   b.radial = best_radial(s, largest_capacity);
   for (int m = 0; m < s.fleet_size(); ++m) {
-    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += distance(s.robots[m], *end);
+    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += paths::travel_distance(s, s.robots[m], *end);
   }
   b.package = worst_package(s);
   b.stops = stops_tree(s);

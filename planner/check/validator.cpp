@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "planner/geometry/paths.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/breaches.hpp"
 #include "planner/schedule/timeline_builder.hpp"
@@ -36,7 +37,7 @@ std::string point(Vec2 p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
 class Validator {
  public:
   Validator(const Scenario& s, const Plan& p, const ValidationOptions& o)
-      : s_(s), p_(p), o_(o), custody_(s.goals.size()) {
+      : s_(s), p_(p), o_(o), custody_(s.goals.size()), metric_(paths::metric_of(s)) {
     workspace_ = geometry::counter_clockwise(s.workspace);
     const auto box = geometry::bounding_box(workspace_);
     scale_ = std::max({1.0, box.hi.x - box.lo.x, box.hi.y - box.lo.y});
@@ -87,10 +88,11 @@ class Validator {
       const Action& a = tl.actions[i];
       check_timing(r, i, a, now, at);
       now = std::max(now, a.t_end);
-      if (!geometry::convex_contains(workspace_, a.to, o_.position_tolerance * scale_)) {
+      if (!geometry::polygon_contains(workspace_, a.to, o_.position_tolerance * scale_)) {
         add("outside-workspace", r, i, -1, "action goes to " + point(a.to) + " outside the workspace");
       }
       if (a.kind == ActionKind::kTravel) {
+        check_clear(r, i, at, a.to);
         at = a.to;
         continue;
       }
@@ -166,6 +168,20 @@ class Validator {
           std::string(to_string(a.kind)) + " lasts " + fmt(duration) + " s, service time is " +
               fmt(s_.service_time) + " s");
     }
+  }
+
+  // A travel keeps the robot's disc off every obstacle: the segment passes through no obstacle
+  // grown by the robot radius (docs/design.md §12).
+  void check_clear(int r, int i, Vec2 from, Vec2 to) {
+    if (metric_ == nullptr) return;
+    const auto c = metric_->space().crossing(from, to);
+    if (!c) return;
+    const std::string what = c->obstacle == geometry::kOutside
+                                 ? std::string("the outside of the workspace")
+                                 : "obstacle " + std::to_string(c->obstacle);
+    add("obstacle", r, i, -1,
+        "travel from " + point(from) + " to " + point(to) + " passes through " + what +
+            " (grown by the robot radius " + fmt(s_.robot_radius) + " m) at " + point(c->point));
   }
 
   // Depot pickups happen at the depot, relay actions at their relay.
@@ -378,6 +394,7 @@ class Validator {
   std::vector<Vec2> workspace_;
   double scale_ = 1.0;
   std::vector<std::vector<Custody>> custody_;  // per package
+  const paths::Metric* metric_;                // the scenario's obstacles, nullptr: none
   std::vector<bool> unserved_;                 // per package: listed in plan.unserved
   std::vector<Violation> out_;
 };

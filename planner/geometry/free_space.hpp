@@ -19,6 +19,10 @@ struct GrownPiece {
   std::vector<Vec2> polygon;  // convex, counter-clockwise, m
   int obstacle = -1;          // index into the obstacles, or kOutside for a workspace pocket
   Box box;                    // bounding box of polygon
+  // Edge i's inward unit normal and offset: a point x lies inside edge i's half-plane by
+  // dot(normal[i], x) - offset[i] (m).
+  std::vector<Vec2> normal;
+  std::vector<double> offset;
 };
 
 /// The obstacle index of a workspace pocket (the workspace's outside).
@@ -61,9 +65,9 @@ class FreeSpace {
 
   /// True when the segment a-b passes through no grown obstacle's interior (running along an
   /// outline or through its corner is clear).
-  bool clear(Vec2 a, Vec2 b) const { return !crossing(a, b).has_value(); }
+  bool clear(Vec2 a, Vec2 b) const { return !crossing(a, b, false).has_value(); }
   /// The first grown obstacle the segment a-b passes through (nearest to a), or nothing.
-  std::optional<Crossing> crossing(Vec2 a, Vec2 b) const;
+  std::optional<Crossing> crossing(Vec2 a, Vec2 b) const { return crossing(a, b, true); }
 
   /// The corners of the grown pieces that lie in free space: the nodes of the visibility graph.
   const std::vector<Vec2>& corners() const { return corners_; }
@@ -76,6 +80,8 @@ class FreeSpace {
   bool tangent(Vec2 p, int corner) const;
 
  private:
+  // With `nearest` false, any crossing (the first found) will do.
+  std::optional<Crossing> crossing(Vec2 a, Vec2 b, bool nearest) const;
   void index_pieces();
   template <class F>
   void visit_cells(Vec2 a, Vec2 b, F&& f) const;

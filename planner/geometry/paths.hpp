@@ -10,12 +10,19 @@
 #include <memory>
 #include <mutex>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "planner/core/scenario.hpp"
 #include "planner/geometry/free_space.hpp"
 
 namespace relayfleet::paths {
+
+/// A corner of free space seen from a point, and how far it is (m).
+struct Join {
+  int corner = -1;
+  double length = 0.0;
+};
 
 class Metric {
  public:
@@ -36,11 +43,17 @@ class Metric {
 
   /// How many source points have a cached shortest-path tree (for benchmarks).
   std::size_t cached_sources() const;
+  /// The visibility graph's size: corners and (directed) edges.
+  std::size_t graph_nodes() const { return space_.corners().size(); }
+  std::size_t graph_edges() const { return edge_to_.size(); }
 
  private:
   struct Tree;  // shortest distances from one point to every corner, with predecessors
+  Tree grow(const std::vector<Join>& joins) const;
+  std::shared_ptr<const std::vector<Join>> joins_from(Vec2 p) const;
   std::shared_ptr<const Tree> tree_from(Vec2 p) const;
-  double via_tree(const Tree& tree, Vec2 b) const;
+  // The shortest distance from the tree's root to b, and the corner before b (-1: none).
+  std::pair<double, int> via(const Tree& tree, Vec2 b) const;
 
   geometry::FreeSpace space_;
   // The visibility graph over space_.corners(), compressed rows.
@@ -55,6 +68,7 @@ class Metric {
   std::size_t table_size_ = 0;
   std::vector<double> table_;  // table_size_^2, row-major; empty beyond kTablePoints
   mutable std::mutex mutex_;
+  mutable std::unordered_map<Vec2, std::shared_ptr<const std::vector<Join>>, PointHash> joins_;
   mutable std::unordered_map<Vec2, std::shared_ptr<const Tree>, PointHash> trees_;
 };
 
@@ -72,6 +86,10 @@ const Metric* metric_of(const Scenario& scenario);
 /// The distance a robot of `scenario` travels from a to b, m: distance(a, b) without obstacles,
 /// the shortest path around them with.
 double travel_distance(const Scenario& scenario, Vec2 a, Vec2 b);
+/// The same through a metric_of result, for loops: the straight line when `metric` is nullptr.
+inline double travel_distance(const Metric* metric, Vec2 a, Vec2 b) {
+  return metric == nullptr ? distance(a, b) : metric->distance(a, b);
+}
 
 /// The waypoints of that travel after a (b last): {b} without obstacles or when the segment is
 /// clear.

@@ -89,4 +89,150 @@ Box bounding_box(const std::vector<Vec2>& points) {
   return box;
 }
 
+namespace {
+
+std::string point_words(Vec2 p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
+  return buf;
+}
+
+// Whether segments [a, b] and [c, d] share a point.
+bool segments_touch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(c, d, a);
+  const double d2 = cross(c, d, b);
+  const double d3 = cross(a, b, c);
+  const double d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  auto on = [](Vec2 p, Vec2 q, Vec2 r, double o) {  // r on segment [p, q], given collinear
+    return o == 0.0 && std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) &&
+           std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
+  };
+  return on(c, d, a, d1) || on(c, d, b, d2) || on(a, b, c, d3) || on(a, b, d, d4);
+}
+
+// The point where segments [a, b] and [c, d] meet (any one of them when they overlap).
+Vec2 meeting_point(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double den = cross(b - a, d - c);
+  if (den != 0.0) return lerp(a, b, std::clamp(cross(c - a, d - c) / den, 0.0, 1.0));
+  for (Vec2 p : {c, d}) {
+    if (segment_parameter(p, a, b) > 0.0 && segment_parameter(p, a, b) < 1.0) return p;
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string simplicity_problem(const std::vector<Vec2>& polygon) {
+  const std::size_t n = polygon.size();
+  if (n < 3) return "it has " + std::to_string(n) + " vertices, at least 3 are needed";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(polygon[i].x) || !std::isfinite(polygon[i].y)) {
+      return "vertex " + std::to_string(i) + " is not a finite point";
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (polygon[i] == polygon[j]) {
+        return vertex_text(j, polygon[j]) + " repeats vertex " + std::to_string(i);
+      }
+    }
+  }
+  // Edge i runs from vertex i to vertex i + 1. Adjacent edges share one vertex and must not
+  // fold back over each other; any other two edges must not meet at all.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = polygon[i];
+    const Vec2 b = polygon[(i + 1) % n];
+    const Vec2 c = polygon[(i + 2) % n];
+    if (cross(a, b, c) == 0.0 && dot(b - a, c - b) < 0.0) {
+      return "edges " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
+             " fold back over each other at " + vertex_text((i + 1) % n, b);
+    }
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
+      const Vec2 c2 = polygon[j];
+      const Vec2 d2 = polygon[(j + 1) % n];
+      if (segments_touch(a, b, c2, d2)) {
+        return "edges " + std::to_string(i) + " and " + std::to_string(j) + " cross at " +
+               point_words(meeting_point(a, b, c2, d2)) + " (the outline must not cross itself)";
+      }
+    }
+  }
+  if (!(std::abs(signed_area2(polygon)) > 0.0)) return "its area is zero (every vertex on one line)";
+  return "";
+}
+
+bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p, double tolerance) {
+  const std::size_t n = polygon.size();
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 a = polygon[j];
+    const Vec2 b = polygon[i];
+    if (distance(p, closest_on_segment(p, a, b)) <= tolerance) return true;
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (p.x < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::vector<std::vector<Vec2>> convex_pieces(const std::vector<Vec2>& ccw_polygon) {
+  if (is_convex(ccw_polygon)) return {ccw_polygon};
+  // Ear clipping: repeatedly cut off a convex vertex whose triangle holds no other vertex.
+  std::vector<Vec2> rest = ccw_polygon;
+  std::vector<std::vector<Vec2>> out;
+  while (rest.size() > 3) {
+    const std::size_t n = rest.size();
+    bool cut = false;
+    for (std::size_t i = 0; i < n && !cut; ++i) {
+      const Vec2 a = rest[(i + n - 1) % n];
+      const Vec2 b = rest[i];
+      const Vec2 c = rest[(i + 1) % n];
+      const double turn = cross(a, b, c);
+      if (turn < 0.0) continue;  // reflex
+      if (turn == 0.0) {         // collinear vertex: drop it, the outline is unchanged
+        rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+        cut = true;
+        break;
+      }
+      bool empty = true;
+      for (std::size_t k = 0; k < n && empty; ++k) {
+        const Vec2 q = rest[k];
+        if (q == a || q == b || q == c) continue;
+        empty = !(cross(a, b, q) >= 0.0 && cross(b, c, q) >= 0.0 && cross(c, a, q) >= 0.0);
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      cut = true;
+    }
+    if (!cut) break;  // not simple after all; keep what is left whole
+  }
+  if (rest.size() >= 3 && std::abs(signed_area2(rest)) > 0.0) out.push_back(rest);
+  return out;
+}
+
+std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const Vec2& p : points) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    const Vec2 p = points[i];
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
 }  // namespace relayfleet::geometry

@@ -7,6 +7,7 @@
 #include "planner/geometry/vec2.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 
@@ -35,7 +36,7 @@ RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
     // Package k must move |o_k - g_k| while on board; a robot carries at most its capacity in
     // size units over at most its range, handoffs or not.
     for (int k = 0; k < s.packages(); ++k) {
-      b.needed += s.size_of(k) * distance(s.origin_of(k), s.goals[k]);
+      b.needed += s.size_of(k) * paths::travel_distance(s, s.origin_of(k), s.goals[k]);
     }
     for (int m : robots) {
       assert(s.range_of(m) < kUnlimited);
@@ -45,14 +46,14 @@ RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
   }
   double reach = 0.0;  // R, m
   for (int k = 0; k < s.packages(); ++k) {
-    const double d = distance(s.goals[k], s.depot);
+    const double d = paths::travel_distance(s, s.goals[k], s.depot);
     b.needed += s.size_of(k) * d;
     reach = std::max(reach, d);
   }
   for (int m : robots) {
     assert(s.range_of(m) < kUnlimited);
     b.carriable += 0.5 * s.capacity_of(m) *
-                   (s.range_of(m) + reach - std::min(distance(s.robots[m], s.depot), reach));
+                   (s.range_of(m) + reach - std::min(paths::travel_distance(s, s.robots[m], s.depot), reach));
   }
   return b;
 }

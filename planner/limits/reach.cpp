@@ -6,6 +6,7 @@
 #include "planner/core/point_text.hpp"
 #include "planner/geometry/vec2.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 namespace {
@@ -30,7 +31,7 @@ DirectTrip direct_trip(const Scenario& s, int robot, int package, bool ret) {
   const Vec2 origin = s.origin_of(package);
   const Vec2 goal = s.goals[package];
   DirectTrip t;
-  const double to_goal = distance(s.robots[robot], origin) + distance(origin, goal);
+  const double to_goal = paths::travel_distance(s, s.robots[robot], origin) + paths::travel_distance(s, origin, goal);
   t.one_way = to_goal + final_drive(s, robot, goal, false);
   t.back = final_drive(s, robot, goal, ret) - final_drive(s, robot, goal, false);
   t.delivered = to_goal / s.speed_of(robot) + 2.0 * s.service_time;
@@ -58,7 +59,7 @@ std::string lone_trip_reason(const Scenario& s, int k, const PackageReach& r, bo
            ": it needs a handoff between zones";
   }
   *kind = ReasonKind::kRange;
-  const double haul = distance(s.origin_of(k), s.goals[k]);
+  const double haul = paths::travel_distance(s, s.origin_of(k), s.goals[k]);
   const std::string head = goal + " is " + metres_text(haul) + " from " +
                            (depot ? std::string("the depot") : "its origin " + point_text(s.origin_of(k)));
   const std::string best =
@@ -70,7 +71,7 @@ std::string lone_trip_reason(const Scenario& s, int k, const PackageReach& r, bo
                 : " range to deliver it without a handoff");
   }
   if (fastest < 0) {
-    const double back = distance(s.goals[k], s.depot);
+    const double back = paths::travel_distance(s, s.goals[k], s.depot);
     return head + best + metres_text(r.needed + back) + " of its " + metres_text(r.available) +
            " range to deliver it and drive back to the depot";
   }
@@ -105,8 +106,8 @@ bool may_serve(const Scenario& s, int robot, int package) {
 }
 
 double final_drive(const Scenario& s, int robot, Vec2 from, bool return_to_depot) {
-  if (const auto end = s.end_of(robot)) return distance(from, *end);
-  return return_to_depot && s.has_depot ? distance(from, s.depot) : 0.0;
+  if (const auto end = s.end_of(robot)) return paths::travel_distance(s, from, *end);
+  return return_to_depot && s.has_depot ? paths::travel_distance(s, from, s.depot) : 0.0;
 }
 
 bool can_deliver_alone(const Scenario& s, int robot, int package, bool ret) {

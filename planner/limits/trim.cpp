@@ -10,6 +10,7 @@
 #include "planner/limits/reach.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 namespace {
@@ -33,7 +34,9 @@ std::size_t cut_for_end(const Scenario& s, const Timeline& t, std::size_t cut) {
     at.push_back(moves ? a.to : at.back());
   }
   for (std::size_t i = cut + 1; i-- > 0;) {
-    if (within_limit(travelled[i] + distance(at[i], *end), s.range_of(t.robot))) return i;
+    if (within_limit(travelled[i] + paths::travel_distance(s, at[i], *end), s.range_of(t.robot))) {
+      return i;
+    }
   }
   return 0;
 }

@@ -1,4 +1,5 @@
 #include "planner/methods/registry.hpp"
+#include "planner/geometry/paths.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -121,7 +122,16 @@ MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant vari
   return {name, summary, vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }, "docs/method.md", {}, {}};
+          }, "docs/method.md", {}, [name = std::string(name)](const Scenario& s) {
+            // Voronoi cells, relays and the Steiner trunk are built by straight-line distance;
+            // cells by path distance are not implemented (docs/design.md §12).
+            return paths::has_obstacles(s)
+                       ? name + " plans in an open convex plane: its Voronoi cells, relays and "
+                                "Steiner trunk are built by straight-line distance, and this "
+                                "scenario has obstacles (or a workspace that is not convex); "
+                                "plan it with relay, pdp, cvrp or hungarian"
+                       : std::string();
+          }};
 }
 
 MethodInfo relay_method() {
@@ -374,6 +384,9 @@ Plan run_method(const MethodInfo& method, const Scenario& scenario, const ParamV
   if (std::string why = unsupported_reason(method, scenario); !why.empty()) {
     plan = unsupported_plan(scenario, std::move(why));
   } else {
+    // The shortest paths around obstacles are built on the method's clock: its time limit
+    // covers them (docs/design.md §12).
+    paths::metric_of(scenario);
     plan = method.solve(scenario, params, clock);
     // The last word on the limits: a plan that breaks one is cut down to what it serves within
     // them and is infeasible, so the simulator executes every plan as predicted.

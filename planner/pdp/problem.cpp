@@ -29,23 +29,23 @@ std::vector<int> nearest(const std::vector<std::pair<double, int>>& all, int cou
 double relatedness(const Problem& p, int a, int b) {
   const Request& x = p.requests[a];
   const Request& y = p.requests[b];
-  return fast_distance(x.pickup, y.pickup) + fast_distance(x.delivery, y.delivery);
+  return p.dist(x.pickup, y.pickup) + p.dist(x.delivery, y.delivery);
 }
 
 DirectTrip direct_trip(const Problem& p, int robot, int request) {
   const Vehicle& v = p.vehicles[robot];
   const Request& r = p.requests[request];
   DirectTrip t;
-  const double loaded = fast_distance(v.start, r.pickup) + fast_distance(r.pickup, r.delivery);
+  const double loaded = p.dist(v.start, r.pickup) + p.dist(r.pickup, r.delivery);
   t.delivered = loaded / v.speed + 2.0 * p.service_time;
-  t.distance = loaded + (v.has_end ? fast_distance(r.delivery, v.end) : 0.0);
+  t.distance = loaded + (v.has_end ? p.dist(r.delivery, v.end) : 0.0);
   return t;
 }
 
 double hub_detour(const Problem& p, int request, int hub) {
   const Request& q = p.requests[request];
-  return fast_distance(q.pickup, p.hubs[hub]) + fast_distance(p.hubs[hub], q.delivery) -
-         fast_distance(q.pickup, q.delivery);
+  return p.dist(q.pickup, p.hubs[hub]) + p.dist(p.hubs[hub], q.delivery) -
+         p.dist(q.pickup, q.delivery);
 }
 
 bool may_carry_leg(const Problem& p, int request, int leg, int hub, int robot) {
@@ -69,6 +69,7 @@ Problem problem_of(const Scenario& s, std::vector<Request> requests,
                    std::vector<Vec2> relay_points, int neighbour_count,
                    const std::vector<Vec2>& hubs) {
   Problem p;
+  p.metric = paths::metric_of(s);
   p.hubs = hubs;
   p.relay_points = std::move(relay_points);
   p.packages = s.packages();
@@ -132,7 +133,7 @@ Problem problem_of(const Scenario& s, std::vector<Request> requests,
     p.neighbours[a] = nearest(row, neighbour_count);
     row.clear();
     for (int m : p.requests[a].robots) {
-      row.emplace_back(fast_distance(p.vehicles[m].start, p.requests[a].pickup), m);
+      row.emplace_back(p.dist(p.vehicles[m].start, p.requests[a].pickup), m);
     }
     p.near_robots[a] = nearest(row, kNearRobots);
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/core/scenario.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::pdp {
@@ -54,6 +55,13 @@ struct Problem {
   // empty when every request is a whole package.
   std::vector<Vec2> relay_points;
   int packages = 0;  // packages of the scenario (requests may be more, in a chain)
+  // The scenario's shortest paths around obstacles (docs/design.md §12); nullptr: straight lines.
+  const paths::Metric* metric = nullptr;
+
+  /// The travel distance from a to b (m): the straight line, or the path around obstacles.
+  double dist(Vec2 a, Vec2 b) const {
+    return metric == nullptr ? fast_distance(a, b) : metric->distance(a, b);
+  }
 };
 
 /// Relatedness distance of two requests (m): pickup to pickup plus delivery to delivery.

@@ -15,9 +15,9 @@ Vec2 before(const Problem& p, const Route& r, int i) {
 
 // The leg (m) from `a` to what follows position i: stop i, else the end, else nothing.
 double leg_to_next(const Problem& p, const Route& r, int i, Vec2 a) {
-  if (i < static_cast<int>(r.stops.size())) return fast_distance(a, r.point[i]);
+  if (i < static_cast<int>(r.stops.size())) return p.dist(a, r.point[i]);
   const Vehicle& v = p.vehicles[r.robot];
-  return v.has_end ? fast_distance(a, v.end) : 0.0;
+  return v.has_end ? p.dist(a, v.end) : 0.0;
 }
 
 // The leg (m) into position i as the route is: into stop i, else the drive to the end (0 without).
@@ -63,7 +63,7 @@ void refresh(const Problem& p, Route* r) {
     const Stop s = r->stops[i];
     const Vec2 q = stop_point(p, s);
     r->point[i] = q;
-    r->leg[i] = fast_distance(at, q);
+    r->leg[i] = p.dist(at, q);
     length += r->leg[i];
     at = q;
     load += s.pickup ? p.requests[s.request].size : -p.requests[s.request].size;
@@ -71,7 +71,7 @@ void refresh(const Problem& p, Route* r) {
     r->at[i] = length;
   }
   r->to_last = length;
-  r->distance = length + (v.has_end ? fast_distance(at, v.end) : 0.0);
+  r->distance = length + (v.has_end ? p.dist(at, v.end) : 0.0);
   r->duration = length / v.speed + static_cast<double>(r->stops.size()) * p.service_time;
 }
 
@@ -102,9 +102,9 @@ Insertion best_insertion(const Problem& p, const Route& r, const Carry& q) {
   dd.resize(n + 1);
   for (int j = 0; j <= n; ++j) {
     const Vec2 a = before(p, r, j);
-    dd[j] = fast_distance(a, q.to) + leg_to_next(p, r, j, q.to) - leg_at(r, j);
+    dd[j] = p.dist(a, q.to) + leg_to_next(p, r, j, q.to) - leg_at(r, j);
   }
-  const double end_leg_new = v.has_end ? fast_distance(q.to, v.end) : 0.0;
+  const double end_leg_new = v.has_end ? p.dist(q.to, v.end) : 0.0;
   const double services = 2.0 * p.service_time;
   const bool timed = p.deadline < kUnlimited;
   // Two groups: the delivery last (the drive to the end changes) or not; within each group the
@@ -133,12 +133,12 @@ Insertion best_insertion(const Problem& p, const Route& r, const Carry& q) {
     const Vec2 a = before(p, r, i);
     const double direct = leg_at(r, i);
     // Delivery right after the pickup.
-    const double adjacent = fast_distance(a, q.from) + fast_distance(q.from, q.to) +
+    const double adjacent = p.dist(a, q.from) + p.dist(q.from, q.to) +
                             leg_to_next(p, r, i, q.to) - direct;
     Insertion& g0 = best[i == n ? 1 : 0];
     if (adjacent <= g0.delta) g0 = {adjacent, i, i};
     if (i == n) continue;
-    const double pick = fast_distance(a, q.from) + leg_to_next(p, r, i, q.from) - direct;
+    const double pick = p.dist(a, q.from) + leg_to_next(p, r, i, q.from) - direct;
     if (mid_at >= 0 && pick + mid <= best[0].delta) best[0] = {pick + mid, i, mid_at};
     if (last_in && pick + dd[n] <= best[1].delta) best[1] = {pick + dd[n], i, n};
   }
@@ -192,13 +192,13 @@ std::vector<std::pair<int, double>> removal_savings(const Problem& p, const Rout
     const Vec2 dk = stop_point(p, r.stops[b]);
     double saving = 0.0;
     if (b == a + 1) {
-      saving = fast_distance(pa, pk) + fast_distance(pk, dk) + leg_to_next(p, r, b + 1, dk) -
+      saving = p.dist(pa, pk) + p.dist(pk, dk) + leg_to_next(p, r, b + 1, dk) -
                leg_to_next(p, r, b + 1, pa);
     } else {
       const Vec2 after_pick = stop_point(p, r.stops[a + 1]);
       const Vec2 pb = stop_point(p, r.stops[b - 1]);
-      saving = fast_distance(pa, pk) + fast_distance(pk, after_pick) -
-               fast_distance(pa, after_pick) + fast_distance(pb, dk) +
+      saving = p.dist(pa, pk) + p.dist(pk, after_pick) -
+               p.dist(pa, after_pick) + p.dist(pb, dk) +
                leg_to_next(p, r, b + 1, dk) - leg_to_next(p, r, b + 1, pb);
     }
     out.emplace_back(k, saving);

@@ -30,8 +30,8 @@ void recreate(const Problem& p, Rng& rng, Solution* s, double blink) {
   const int how = rng.below(3);
   if (how == 1) {
     std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
-      return fast_distance(p.requests[a].pickup, p.requests[a].delivery) >
-             fast_distance(p.requests[b].pickup, p.requests[b].delivery);
+      return p.dist(p.requests[a].pickup, p.requests[a].delivery) >
+             p.dist(p.requests[b].pickup, p.requests[b].delivery);
     });
   } else if (how == 2) {
     std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {

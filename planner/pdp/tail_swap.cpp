@@ -53,10 +53,10 @@ double joined(const Problem& p, const Vehicle& v, const Cut& head, const Cut& ta
   double to_last = head.head_length;
   Vec2 last = head.head_last;
   if (tail.tail_count > 0) {
-    to_last += fast_distance(head.head_last, tail.tail_first) + tail.tail_length;
+    to_last += p.dist(head.head_last, tail.tail_first) + tail.tail_length;
     last = tail.tail_last;
   }
-  const double length = to_last + (v.has_end ? fast_distance(last, v.end) : 0.0);
+  const double length = to_last + (v.has_end ? p.dist(last, v.end) : 0.0);
   if (!limits::within_limit(length, v.range)) return kUnlimited;
   if (stops > 0 && p.deadline < kUnlimited &&
       !limits::within_limit(to_last / v.speed + stops * p.service_time, p.deadline)) {

@@ -44,17 +44,17 @@ Reversal best_reversal(const Problem& p, const Route& r, int max_length) {
       if (peak > v.capacity) continue;  // a later delivery may bring it down again
       if (b == a) continue;
       const Vec2 last = stop_point(p, s);
-      double delta = fast_distance(before, last) - fast_distance(before, first);
+      double delta = p.dist(before, last) - p.dist(before, first);
       if (b + 1 < n) {
         const Vec2 next = stop_point(p, r.stops[b + 1]);
-        delta += fast_distance(first, next) - fast_distance(last, next);
+        delta += p.dist(first, next) - p.dist(last, next);
       } else if (v.has_end) {
-        delta += fast_distance(first, v.end) - fast_distance(last, v.end);
+        delta += p.dist(first, v.end) - p.dist(last, v.end);
       }
       if (delta >= best.delta - kImprovement) continue;
       if (b + 1 == n && p.deadline < kUnlimited) {
         // The last stop changes: the time to it may grow though the route shortens.
-        const double end_new = v.has_end ? fast_distance(first, v.end) : 0.0;
+        const double end_new = v.has_end ? p.dist(first, v.end) : 0.0;
         const double to_last = r.distance + delta - end_new;
         const double t = to_last / v.speed + static_cast<double>(n) * p.service_time;
         if (!limits::within_limit(t, p.deadline)) continue;

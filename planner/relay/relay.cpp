@@ -12,6 +12,7 @@
 #include "planner/pdp/pdp.hpp"
 #include "planner/pdp/problem.hpp"
 #include "planner/pdp/search.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/relay/leg_search.hpp"
 #include "planner/relay/legs.hpp"
 #include "planner/relay/handoff_span.hpp"
@@ -59,7 +60,9 @@ class Search {
       : s_(s),
         p_(p),
         clock_(clock),
-        special_(!baselines::uses_general_form(s)),
+        // Around obstacles only the searches over requests and legs run: the zone trees,
+        // virtual zones and vcst-rcp place handoffs in the open plane (docs/relay.md).
+        special_(!baselines::uses_general_form(s) && !paths::has_obstacles(s)),
         problem_(pdp::make_problem(s, pdp::PdpParams{}.neighbours, s.transfer_points)) {}
 
   Plan run() {

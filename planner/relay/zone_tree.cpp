@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "planner/baselines/cvrp_trips.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/geometry/segment_search.hpp"
 #include "planner/limits/zones.hpp"
 #include "planner/relay/handoff_span.hpp"
@@ -207,7 +208,8 @@ class ZoneTreePlanner {
     cp.clock = o_.clock;
     cp.time_limit = baselines::shared_solve_time_limit(tree_clock, cp, components_left);
     cp.fleet = o_.fleet_all ? baselines::CvrpFleet::kAll : baselines::CvrpFleet::kMinDistance;
-    auto routes = baselines::solve_routes(comp.anchor, points, demand, s_.capacity, cp);
+    auto routes =
+        baselines::solve_routes(comp.anchor, points, demand, s_.capacity, cp, paths::metric_of(s_));
     if (routes.empty()) routes = sweep_routes(comp.anchor, stops);
     std::vector<baselines::Trip> trips;
     for (auto& route : routes) trips.push_back(baselines::make_trip(sub, std::move(route)));

@@ -5,13 +5,23 @@
 
 namespace relayfleet::schedule {
 
-TimelineBuilder::TimelineBuilder(int robot, Vec2 start, double speed, double service_time)
-    : position_(start), speed_(speed), service_time_(service_time) {
+TimelineBuilder::TimelineBuilder(int robot, Vec2 start, double speed, double service_time,
+                                 const paths::Metric* metric)
+    : position_(start), metric_(metric), speed_(speed), service_time_(service_time) {
   assert(speed > 0.0 && service_time >= 0.0);
   timeline_.robot = robot;
 }
 
 void TimelineBuilder::travel(Vec2 to) {
+  if (metric_ != nullptr && position_ != to) {
+    const std::vector<Vec2> path = metric_->path(position_, to);
+    // An unreachable point is travelled to straight; the validator reports the crossing.
+    for (std::size_t k = 1; k + 1 < path.size(); ++k) straight(path[k]);
+  }
+  straight(to);
+}
+
+void TimelineBuilder::straight(Vec2 to) {
   const double d = relayfleet::distance(position_, to);
   if (d == 0.0) return;
   Action a;

@@ -6,15 +6,19 @@
 
 #include "planner/core/plan.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::schedule {
 
 class TimelineBuilder {
  public:
-  /// A robot starting at `start` at time 0 with the scenario's speed (m/s) and service time (s).
-  TimelineBuilder(int robot, Vec2 start, double speed, double service_time);
+  /// A robot starting at `start` at time 0 with the scenario's speed (m/s) and service time (s),
+  /// driving around the obstacles of `metric` (nullptr: an open plane; paths::metric_of).
+  TimelineBuilder(int robot, Vec2 start, double speed, double service_time,
+                  const paths::Metric* metric = nullptr);
 
-  /// Travel in a straight line at full speed; a zero-length move adds nothing.
+  /// Travel at full speed along a shortest path: one travel action per straight piece (one
+  /// without obstacles); a zero-length move adds nothing.
   void travel(Vec2 to);
   /// A service at the current position lasting the service time.
   void service(ActionKind kind, std::vector<int> packages, int relay = -1);
@@ -28,8 +32,11 @@ class TimelineBuilder {
   Timeline take() { return std::move(timeline_); }
 
  private:
+  void straight(Vec2 to);
+
   Timeline timeline_;
   Vec2 position_;
+  const paths::Metric* metric_;
   double speed_;
   double service_time_;
   double time_ = 0.0;

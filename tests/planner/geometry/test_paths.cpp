@@ -1,0 +1,257 @@
+// Shortest paths around obstacles (docs/design.md §12), checked against an oracle of the test's
+// own: every vertex of every grown piece as a node, every node pair joined when an independent
+// segment test finds it clear, Floyd-Warshall over that graph. It prunes nothing and indexes
+// nothing, so it shares no code with the metric beyond the grown outlines themselves.
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "planner/geometry/free_space.hpp"
+#include "planner/geometry/paths.hpp"
+#include "planner/geometry/polygon.hpp"
+
+namespace relayfleet {
+namespace {
+
+using Poly = std::vector<Vec2>;
+
+Poly rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// Strictly inside a convex ccw polygon by more than 1e-7 m (looser than the metric's 1e-9, so a
+// path the metric lets graze an outline is not counted as entering).
+bool oracle_inside(const Poly& poly, Vec2 p) {
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i];
+    const Vec2 b = poly[(i + 1) % poly.size()];
+    if (cross(b - a, p - a) / norm(b - a) <= 1e-7) return false;
+  }
+  return true;
+}
+
+// A segment enters a convex polygon's interior iff some sub-interval between the points where
+// it crosses the polygon's edge lines has its midpoint inside.
+bool oracle_blocked(const std::vector<geometry::GrownPiece>& pieces, Vec2 a, Vec2 b) {
+  for (const auto& g : pieces) {
+    std::vector<double> ts{0.0, 1.0};
+    const Poly& poly = g.polygon;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 p = poly[i];
+      const Vec2 e = poly[(i + 1) % poly.size()] - p;
+      const double fa = cross(e, a - p);
+      const double fb = cross(e, b - p);
+      if ((fa < 0) != (fb < 0) && fa != fb) ts.push_back(fa / (fa - fb));
+    }
+    std::sort(ts.begin(), ts.end());
+    for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+      if (ts[k + 1] - ts[k] < 1e-12) continue;
+      if (oracle_inside(poly, lerp(a, b, 0.5 * (ts[k] + ts[k + 1])))) return true;
+    }
+  }
+  return false;
+}
+
+struct Oracle {
+  std::vector<Vec2> nodes;
+  std::vector<double> d;  // Floyd-Warshall distances between nodes
+  const std::vector<geometry::GrownPiece>* pieces = nullptr;
+  std::vector<Vec2> hull;
+
+  explicit Oracle(const geometry::FreeSpace& space) : pieces(&space.pieces()), hull(space.hull()) {
+    for (const auto& g : space.pieces()) {
+      for (const Vec2& v : g.polygon) {
+        bool inside_other = false;
+        for (const auto& h : space.pieces()) inside_other = inside_other || oracle_inside(h.polygon, v);
+        if (!inside_other && geometry::convex_contains(hull, v, 1e-9)) nodes.push_back(v);
+      }
+    }
+    const std::size_t n = nodes.size();
+    d.assign(n * n, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i) {
+      d[i * n + i] = 0.0;
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (!oracle_blocked(*pieces, nodes[i], nodes[j])) {
+          d[i * n + j] = d[j * n + i] = distance(nodes[i], nodes[j]);
+        }
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
+      }
+    }
+  }
+
+  double shortest(Vec2 a, Vec2 b) const {
+    if (!oracle_blocked(*pieces, a, b)) return distance(a, b);
+    const std::size_t n = nodes.size();
+    std::vector<double> from_a(n), to_b(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      from_a[i] = oracle_blocked(*pieces, a, nodes[i]) ? INFINITY : distance(a, nodes[i]);
+      to_b[i] = oracle_blocked(*pieces, nodes[i], b) ? INFINITY : distance(nodes[i], b);
+    }
+    double best = INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(from_a[i])) continue;
+      for (std::size_t j = 0; j < n; ++j) best = std::min(best, from_a[i] + d[i * n + j] + to_b[j]);
+    }
+    return best;
+  }
+};
+
+Vec2 free_point(const geometry::FreeSpace& space, std::mt19937_64& rng) {
+  const auto box = geometry::bounding_box(space.workspace());
+  std::uniform_real_distribution<double> ux(box.lo.x, box.hi.x), uy(box.lo.y, box.hi.y);
+  for (;;) {
+    const Vec2 p{ux(rng), uy(rng)};
+    bool in = geometry::polygon_contains(space.workspace(), p, 0.0);
+    for (const auto& g : space.pieces()) in = in && !oracle_inside(g.polygon, p);
+    if (in) return p;
+  }
+}
+
+// Checks distance and path on `pairs` random point pairs of one world.
+void check_world(const Poly& workspace, const std::vector<Poly>& obstacles, double radius,
+                 std::uint64_t seed, int pairs) {
+  const geometry::FreeSpace space(workspace, obstacles, radius);
+  const Oracle oracle(space);
+  std::mt19937_64 rng(seed);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 2 * pairs; ++i) points.push_back(free_point(space, rng));
+  // Half the points go into the metric's table, half are joined on demand.
+  const paths::Metric metric(space, std::vector<Vec2>(points.begin(), points.begin() + pairs));
+  for (int i = 0; i < 2 * pairs; i += 2) {
+    const Vec2 a = points[static_cast<std::size_t>(i)];
+    const Vec2 b = points[static_cast<std::size_t>(i + 1)];
+    const double expected = oracle.shortest(a, b);
+    const double got = metric.distance(a, b);
+    INFO("seed " << seed << " pair " << i << " a (" << a.x << ", " << a.y << ") b (" << b.x
+                 << ", " << b.y << ")");
+    CHECK(got == Approx(expected).margin(1e-6));
+    CHECK(got >= distance(a, b) - 1e-12);
+    CHECK(metric.distance(b, a) == Approx(got).margin(1e-9));
+    const auto path = metric.path(a, b);
+    REQUIRE(path.size() >= 2);
+    CHECK(path.front() == a);
+    CHECK(path.back() == b);
+    double length = 0.0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      length += distance(path[k], path[k + 1]);
+      CHECK_FALSE(oracle_blocked(space.pieces(), path[k], path[k + 1]));
+      CHECK(space.clear(path[k], path[k + 1]));
+    }
+    CHECK(length == Approx(got).margin(1e-6));
+  }
+  // Pairs within the table.
+  for (int i = 0; i + 1 < pairs; i += 3) {
+    const Vec2 a = points[static_cast<std::size_t>(i)];
+    const Vec2 b = points[static_cast<std::size_t>(i + 1)];
+    CHECK(metric.distance(a, b) == Approx(oracle.shortest(a, b)).margin(1e-6));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("simple polygons: crossings refused, L shapes contained, pieces and hull",
+          "[geometry][paths]") {
+  CHECK(geometry::simplicity_problem(rect(0, 0, 2, 1)).empty());
+  const Poly bowtie{{0, 0}, {2, 2}, {2, 0}, {0, 2}};
+  CHECK_THAT(geometry::simplicity_problem(bowtie), Catch::Contains("cross"));
+  const Poly l_shape{{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
+  CHECK(geometry::simplicity_problem(l_shape).empty());
+  CHECK(geometry::polygon_contains(l_shape, {0.5, 3.0}));
+  CHECK_FALSE(geometry::polygon_contains(l_shape, {3.0, 3.0}));
+  CHECK(geometry::polygon_contains(l_shape, {4.0, 0.5}));  // on the boundary
+  const auto pieces = geometry::convex_pieces(l_shape);
+  double area = 0.0;
+  for (const auto& p : pieces) {
+    CHECK(geometry::is_convex(p));
+    area += geometry::signed_area2(p);
+  }
+  CHECK(area == Approx(geometry::signed_area2(l_shape)));
+  CHECK(geometry::convex_hull(l_shape).size() == 5);
+}
+
+TEST_CASE("free space: a point in a grown obstacle names it, a segment through it is blocked",
+          "[geometry][paths]") {
+  const geometry::FreeSpace space(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)}, 0.3);
+  CHECK(space.blocking({5, 5}) == 0);
+  CHECK(space.blocking({3.8, 5}) == 0);  // within radius + skin of the square
+  CHECK(space.blocking({3.5, 5}) == -1);
+  CHECK(space.blocking({11, 5}) == geometry::kOutside);
+  const auto c = space.crossing({1, 5}, {9, 5});
+  REQUIRE(c.has_value());
+  CHECK(c->obstacle == 0);
+  CHECK(space.blocking(c->point) == 0);
+  CHECK(space.clear({1, 1}, {9, 1}));
+  // The L-shaped workspace's missing corner is outside.
+  const Poly l_shape{{0, 0}, {10, 0}, {10, 4}, {4, 4}, {4, 10}, {0, 10}};
+  const geometry::FreeSpace l(l_shape, {}, 0.0);
+  CHECK(l.blocking({8, 8}) == geometry::kOutside);
+  CHECK_FALSE(l.clear({2, 8}, {8, 2}));
+  CHECK(l.clear({2, 2}, {8, 2}));
+}
+
+TEST_CASE("paths: around one square the metric matches the oracle", "[geometry][paths]") {
+  const geometry::FreeSpace space(rect(0, 0, 10, 10), {rect(4, 4, 6, 6)}, 0.3);
+  const paths::Metric metric(space, {});
+  const double d = metric.distance({2, 5}, {8, 5});
+  CHECK(d > 6.0);
+  const Oracle oracle(space);
+  CHECK(d == Approx(oracle.shortest({2, 5}, {8, 5})).margin(1e-9));
+  CHECK(metric.path({2, 5}, {8, 5}).size() >= 3);
+  CHECK(metric.distance({1, 1}, {9, 1}) == Approx(8.0));
+}
+
+TEST_CASE("paths: random worlds of rectangles, triangles and L walls match the oracle",
+          "[geometry][paths]") {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937_64 rng(seed * 7919);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Poly> obstacles;
+    for (int k = 0; k < 6; ++k) {
+      const double x = 2 + 26 * u(rng);
+      const double y = 2 + 16 * u(rng);
+      if (k % 3 == 0) {
+        obstacles.push_back(rect(x, y, x + 1 + 4 * u(rng), y + 0.5 + 3 * u(rng)));
+      } else if (k % 3 == 1) {
+        obstacles.push_back({{x, y}, {x + 3, y + 0.5}, {x + 1, y + 3}});
+      } else {
+        obstacles.push_back({{x, y}, {x + 4, y}, {x + 4, y + 0.6}, {x + 0.6, y + 0.6},
+                             {x + 0.6, y + 4}, {x, y + 4}});  // an L wall, not convex
+      }
+    }
+    check_world(rect(0, 0, 32, 22), obstacles, 0.25, seed, 12);
+  }
+}
+
+TEST_CASE("paths: an L-shaped workspace with shelves matches the oracle", "[geometry][paths]") {
+  const Poly l_shape{{0, 0}, {30, 0}, {30, 10}, {10, 10}, {10, 30}, {0, 30}};
+  std::vector<Poly> shelves;
+  for (int i = 0; i < 4; ++i) shelves.push_back(rect(12.0 + 4 * i, 3, 13.0 + 4 * i, 8));
+  for (int i = 0; i < 4; ++i) shelves.push_back(rect(2, 12.0 + 4 * i, 8, 13.0 + 4 * i));
+  for (std::uint64_t seed = 11; seed <= 13; ++seed) check_world(l_shape, shelves, 0.3, seed, 14);
+}
+
+TEST_CASE("paths: a scenario without obstacles measures straight lines", "[geometry][paths]") {
+  Scenario s;
+  s.workspace = rect(0, 0, 10, 10);
+  CHECK(paths::metric_of(s) == nullptr);
+  CHECK(paths::travel_distance(s, {1, 1}, {4, 5}) == Approx(5.0));
+  s.obstacles = {rect(2, 0, 3, 8)};
+  s.robot_radius = 0.2;
+  const paths::Metric* m = paths::metric_of(s);
+  REQUIRE(m != nullptr);
+  CHECK(paths::metric_of(s) == m);  // built once
+  CHECK(paths::travel_distance(s, {1, 1}, {4, 1}) > 14.0);  // over the wall, 8 m high
+  const auto w = paths::travel_waypoints(s, {1, 1}, {4, 1});
+  CHECK(w.size() >= 3);
+  CHECK(w.back() == Vec2{4, 1});
+}
+
+}  // namespace relayfleet
