@@ -96,7 +96,9 @@ std::string relay_label(const Scene& s) {
 }
 
 // Every item of a draw list as text, numbers to 9 significant digits, hashed: two scenes with the
-// same fingerprint draw the same frame.
+// same fingerprint draw the same frame. Shapes are taken in the order the drawer draws them (by
+// layer, then polygons, polylines, discs, then as listed), so that building the same shapes in
+// another order keeps the fingerprint; text is drawn as listed.
 std::uint64_t fingerprint(const Scene& s) {
   std::string text;
   auto num = [&](double v) {
@@ -122,26 +124,44 @@ std::uint64_t fingerprint(const Scene& s) {
     num(v);
   }
   colour(s.background);
-  for (const FilledPolygon& p : s.polygons) {
-    head('P', p.layer, p.ref, p.space);
-    for (const Vec2 q : p.points) point(q);
-    colour(p.color);
-  }
-  for (const Polyline& l : s.polylines) {
-    head('L', l.layer, l.ref, l.space);
-    for (const Vec2 q : l.points) point(q);
-    for (const float a : l.alpha) num(a);
-    num(l.width);
-    num(l.closed ? 1 : 0);
-    colour(l.color);
-  }
-  for (const Disc& d : s.discs) {
-    head('D', d.layer, d.ref, d.space);
-    point(d.center);
-    num(d.radius);
-    num(d.outline_width);
-    colour(d.fill);
-    colour(d.outline);
+  struct Shape {
+    int layer, kind;
+    const void* item;
+  };
+  std::vector<Shape> shapes;
+  auto collect = [&](const std::vector<FilledPolygon>& polygons,
+                     const std::vector<Polyline>& polylines, const std::vector<Disc>& discs) {
+    for (const FilledPolygon& p : polygons) shapes.push_back({p.layer, 0, &p});
+    for (const Polyline& l : polylines) shapes.push_back({l.layer, 1, &l});
+    for (const Disc& d : discs) shapes.push_back({d.layer, 2, &d});
+  };
+  collect(s.polygons, s.polylines, s.discs);
+  std::stable_sort(shapes.begin(), shapes.end(), [](const Shape& a, const Shape& b) {
+    return a.layer != b.layer ? a.layer < b.layer : a.kind < b.kind;
+  });
+  for (const Shape& shape : shapes) {
+    if (shape.kind == 0) {
+      const auto& p = *static_cast<const FilledPolygon*>(shape.item);
+      head('P', p.layer, p.ref, p.space);
+      for (const Vec2 q : p.points) point(q);
+      colour(p.color);
+    } else if (shape.kind == 1) {
+      const auto& l = *static_cast<const Polyline*>(shape.item);
+      head('L', l.layer, l.ref, l.space);
+      for (const Vec2 q : l.points) point(q);
+      for (const float a : l.alpha) num(a);
+      num(l.width);
+      num(l.closed ? 1 : 0);
+      colour(l.color);
+    } else {
+      const auto& d = *static_cast<const Disc*>(shape.item);
+      head('D', d.layer, d.ref, d.space);
+      point(d.center);
+      num(d.radius);
+      num(d.outline_width);
+      colour(d.fill);
+      colour(d.outline);
+    }
   }
   for (const TextItem& t : s.texts) {
     head('T', t.layer, t.ref, t.space);
@@ -335,14 +355,15 @@ TEST_CASE("render: the draw list of a run without limits is pinned", "[render]")
   // Changed again, with those below, when labels were placed (robots' ids and start triangles,
   // the scale bar and its strip under the map, relay counts placed round their markers, HUD
   // text fitted to its column or panel, a legend row for ids, starts drawn on the path's row).
+  // Recomputed, for the same scenes, when the fingerprint came to hash shapes in draw order.
   SceneOptions options;
   options.trail_seconds = 10.0;
   const Scene frame = build_scene(hand_scenario(), hand_plan(), hand_log(), 25.0, options);
   const Scene end = build_scene(hand_scenario(), hand_plan(), hand_log(), 60.0, options);
   const Scene summary = build_summary_scene(hand_scenario(), hand_plan(), hand_log(), {});
-  CHECK(fingerprint(frame) == 0xc765bc95a869fa0dULL);
-  CHECK(fingerprint(end) == 0x23458ddc3f00822dULL);
-  CHECK(fingerprint(summary) == 0xe15cace64455b975ULL);
+  CHECK(fingerprint(frame) == 0x26bf8a65af8c34d5ULL);
+  CHECK(fingerprint(end) == 0x50f3d09463e13f9fULL);
+  CHECK(fingerprint(summary) == 0xd3f1f7e8aec7f727ULL);
 }
 
 TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]") {
@@ -363,13 +384,13 @@ TEST_CASE("render: the draw list of a run without handoffs is pinned", "[render]
   SceneOptions options;
   options.trail_seconds = 10.0;
   const Scenario s = hand_scenario();
-  CHECK(fingerprint(build_scene(s, hand_plan(), log, 25.0, options)) == 0x7710243546840cf2ULL);
-  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, {})) == 0x733436efa3efee63ULL);
+  CHECK(fingerprint(build_scene(s, hand_plan(), log, 25.0, options)) == 0xe4dcb322110208dcULL);
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, {})) == 0x26c0c919d7ffae93ULL);
   CHECK(fingerprint(build_scene(s, baseline, baseline_log, 25.0, options)) ==
-        0xd147b99a0fafc8ebULL);
-  CHECK(fingerprint(build_summary_scene(s, baseline, baseline_log, {})) == 0x66bfe42f578aebfaULL);
+        0x4e2bc23923a9e7ddULL);
+  CHECK(fingerprint(build_summary_scene(s, baseline, baseline_log, {})) == 0x488358e2ba1f7460ULL);
   SceneOptions panel;
   panel.hud = false;
   panel.title = "vcst-rcp";
-  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, panel)) == 0xbb6b1b0233d5bedfULL);
+  CHECK(fingerprint(build_summary_scene(s, hand_plan(), log, panel)) == 0x3b8d80eb5db134e7ULL);
 }
