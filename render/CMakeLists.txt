@@ -2,6 +2,8 @@
 # (docs/design.md §6). Reads Plans and SimLogs only, never a live Box2D world.
 add_library(relayfleet_render STATIC
   scene.cpp
+  frame_state.cpp
+  scene_layers.cpp
   scene_parts.cpp
   scene_limits.cpp
   scene_handoffs.cpp
@@ -13,6 +15,7 @@ add_library(relayfleet_render STATIC
   hud_compact.cpp
   osmesa_context.cpp
   tessellate.cpp
+  triangulate.cpp
   text_painter.cpp
   draw.cpp
   subprocess.cpp

@@ -112,6 +112,7 @@ Vec2 world_to_pixel(const Scene& scene, int height, Vec2 world) {
 struct SceneRenderer::Impl {
   Impl(int width, int height, int msaa, Readback readback)
       : context(width, height, msaa, readback),
+        map(width, height, context.samples() == 0),
         background(width, height, context.samples() == 0),
         foreground(width, height, context.samples() == 0) {
     program = link_program(context.samples() == 0);
@@ -135,6 +136,7 @@ struct SceneRenderer::Impl {
   Impl& operator=(const Impl&) = delete;
 
   void tessellate(const Scene& scene);
+  void tessellate_map(const Scene& scene);
   void submit(const std::vector<GlVertex>& vertices) const;
   void draw_layers(const Scene& scene);
   bool background_unchanged(const Scene& scene);
@@ -144,9 +146,14 @@ struct SceneRenderer::Impl {
   GLuint program = 0;
   GLuint vao = 0;
   GLuint vbo = 0;
-  Tessellator background;  // layers below kFirstDynamicLayer
+  // The map layer's triangles, one batch, and the map and layout they were made for.
+  Tessellator map;
+  std::shared_ptr<const MapLayer> map_source;
+  ViewFit map_fit;
+  bool map_changed = false;  // since the background buffer was drawn
+  Tessellator background;    // the scene's own layers below kFirstDynamicLayer
   Tessellator foreground;
-  bool has_background = false;  // the background buffer holds cached_background
+  bool has_background = false;  // the background buffer holds the map and cached_background
   std::vector<GlVertex> cached_background;
   Rgba cached_clear;
   TextPainter text;
@@ -154,15 +161,16 @@ struct SceneRenderer::Impl {
   bool pending = false;
   ViewFit pending_fit;
   std::vector<TextItem> pending_texts;
+  DrawStats stats;
 };
 
-// Shapes sorted by layer, then polygons < polylines < discs, then insertion order; layers below
-// kFirstDynamicLayer go to `background`, the rest to `foreground`.
-void SceneRenderer::Impl::tessellate(const Scene& scene) {
-  background.clear();
-  foreground.clear();
-  const double h = context.height();
-  const ViewFit fit = fit_view(scene.world_view, scene.map_area);
+namespace {
+
+// The shapes of one list sorted by layer, then polygons < polylines < discs, then insertion
+// order, tessellated in pixels; layers below kFirstDynamicLayer go to `low`, the rest to `high`.
+void tessellate_shapes(const std::vector<FilledPolygon>& polygons,
+                       const std::vector<Polyline>& polylines, const std::vector<Disc>& discs,
+                       const ViewFit& fit, double h, Tessellator* low, Tessellator* high) {
   auto px = [&](Vec2 p, Space s) { return s == Space::kWorld ? h * fit.to_frame(p) : h * p; };
   auto len = [&](double v, Space s) { return s == Space::kWorld ? h * fit.scale * v : h * v; };
   struct Item {
@@ -170,38 +178,69 @@ void SceneRenderer::Impl::tessellate(const Scene& scene) {
     std::size_t index;
   };
   std::vector<Item> items;
-  items.reserve(scene.polygons.size() + scene.polylines.size() + scene.discs.size());
-  for (std::size_t i = 0; i < scene.polygons.size(); ++i) {
-    items.push_back({scene.polygons[i].layer, 0, i});
-  }
-  for (std::size_t i = 0; i < scene.polylines.size(); ++i) {
-    items.push_back({scene.polylines[i].layer, 1, i});
-  }
-  for (std::size_t i = 0; i < scene.discs.size(); ++i) {
-    items.push_back({scene.discs[i].layer, 2, i});
-  }
+  items.reserve(polygons.size() + polylines.size() + discs.size());
+  for (std::size_t i = 0; i < polygons.size(); ++i) items.push_back({polygons[i].layer, 0, i});
+  for (std::size_t i = 0; i < polylines.size(); ++i) items.push_back({polylines[i].layer, 1, i});
+  for (std::size_t i = 0; i < discs.size(); ++i) items.push_back({discs[i].layer, 2, i});
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     return a.layer != b.layer ? a.layer < b.layer : a.kind < b.kind;
   });
   std::vector<Vec2> pts;
   for (const Item& it : items) {
-    Tessellator* t = it.layer < kFirstDynamicLayer ? &background : &foreground;
+    Tessellator* t = it.layer < kFirstDynamicLayer ? low : high;
     if (it.kind == 0) {
-      const FilledPolygon& p = scene.polygons[it.index];
+      const FilledPolygon& p = polygons[it.index];
       pts.clear();
       for (Vec2 q : p.points) pts.push_back(px(q, p.space));
-      t->polygon(pts, p.color);
+      if (p.triangles.empty()) {
+        t->polygon(pts, p.color);
+      } else {
+        t->triangles(pts, p.triangles, p.color);
+      }
     } else if (it.kind == 1) {
-      const Polyline& l = scene.polylines[it.index];
+      const Polyline& l = polylines[it.index];
       pts.clear();
       for (Vec2 q : l.points) pts.push_back(px(q, l.space));
       t->polyline(pts, l.alpha, l.closed, len(l.width, l.space), l.color);
     } else {
-      const Disc& d = scene.discs[it.index];
+      const Disc& d = discs[it.index];
       t->disc(px(d.center, d.space), len(d.radius, d.space), len(d.outline_width, d.space), d.fill,
               d.outline);
     }
   }
+}
+
+bool same_fit(const ViewFit& a, const ViewFit& b) {
+  return a.scale == b.scale && a.offset_x == b.offset_x && a.offset_y == b.offset_y;
+}
+
+}  // namespace
+
+// The map layer's triangles, made again only for another map or layout: a replay's frames
+// share one MapLayer, so its thousand shelves are tessellated once.
+void SceneRenderer::Impl::tessellate_map(const Scene& scene) {
+  const ViewFit fit = fit_view(scene.world_view, scene.map_area);
+  if (scene.map == map_source && same_fit(fit, map_fit)) return;
+  map.clear();
+  if (scene.map != nullptr) {
+    const MapLayer& m = *scene.map;
+    // Everything of the map is below kFirstDynamicLayer; were a shape not, it would still be
+    // drawn with the map, under the frame's own shapes.
+    tessellate_shapes(m.polygons, m.polylines, m.discs, fit, context.height(), &map, &map);
+    ++stats.map_tessellations;
+  }
+  map_source = scene.map;
+  map_fit = fit;
+  map_changed = true;
+}
+
+void SceneRenderer::Impl::tessellate(const Scene& scene) {
+  tessellate_map(scene);
+  background.clear();
+  foreground.clear();
+  tessellate_shapes(scene.polygons, scene.polylines, scene.discs,
+                    fit_view(scene.world_view, scene.map_area), context.height(), &background,
+                    &foreground);
 }
 
 void SceneRenderer::Impl::submit(const std::vector<GlVertex>& v) const {
@@ -218,7 +257,7 @@ void SceneRenderer::Impl::submit(const std::vector<GlVertex>& v) const {
 bool SceneRenderer::Impl::background_unchanged(const Scene& scene) {
   const Rgba& c = scene.background;
   const std::vector<GlVertex>& v = background.vertices();
-  return has_background && c.r == cached_clear.r && c.g == cached_clear.g &&
+  return has_background && !map_changed && c.r == cached_clear.r && c.g == cached_clear.g &&
          c.b == cached_clear.b && v.size() == cached_background.size() &&
          (v.empty() ||
           std::memcmp(v.data(), cached_background.data(), v.size() * sizeof(GlVertex)) == 0);
@@ -235,15 +274,19 @@ void SceneRenderer::Impl::draw_layers(const Scene& scene) {
     context.begin_background();
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
+    submit(map.vertices());  // the map's triangles in one draw call
     submit(background.vertices());
     std::swap(cached_background, background.vertices());
     cached_clear = scene.background;
     has_background = true;
+    map_changed = false;
+    ++stats.background_draws;
   }
   context.begin_frame();
   context.copy_background();
   submit(foreground.vertices());
   context.end_frame();
+  ++stats.frames;
 }
 
 // Converts the pending frame's pixels `rgba` (from context.read_rgba) into `frame` (RGB), lets
@@ -272,6 +315,7 @@ SceneRenderer::~SceneRenderer() = default;
 int SceneRenderer::width() const { return impl_->context.width(); }
 int SceneRenderer::height() const { return impl_->context.height(); }
 int SceneRenderer::samples() const { return impl_->context.samples(); }
+const DrawStats& SceneRenderer::stats() const { return impl_->stats; }
 
 bool SceneRenderer::draw_next(const Scene& scene, Image* previous) {
   Impl& s = *impl_;

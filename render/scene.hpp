@@ -1,6 +1,7 @@
 #pragma once
-// Stage one of rendering (docs/design.md §6): a GL-free draw list of what one frame shows, built from a
-// Scenario, its Plan and a SimLog at sim time t. draw.hpp turns it into pixels; tests read it.
+// Stage one of rendering (docs/design.md §6): a GL-free draw list of what one frame shows, built
+// from a Scenario, its Plan and a SimLog at sim time t. draw.hpp turns it into pixels; tests read
+// it.
 //
 // Coordinates: world items are in metres; screen items are in "frame units" with the origin at
 // the frame's top-left corner, y down, 1 unit = the frame height (so x runs to the aspect
@@ -18,11 +19,15 @@
 // - operating limits (docs/design.md §9, docs/renderer.md) add Okabe–Ito vermillion D55E00 for
 //   what went wrong, always with a shape: a ring round a late goal, a cross on a goal never
 //   delivered and on a robot out of range; the range left is a blue 0072B2 ring round a robot.
+// - obstacles (walls, shelves; docs/renderer.md) are a dark neutral grey with a darker outline:
+//   neutral, so no robot colour and no accent is confused with them, and darker than both the
+//   workspace and the background, so they read as solid at any size.
 // - handoffs (docs/renderer.md) use the robots' colours: a package waiting at a relay is a square
 //   in the colour of the robot that left it there, a deposit or pickup rings the relay in the
 //   robot's colour, and the still's highlighted chain draws each leg in its carrier's colour.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -68,6 +73,9 @@ inline constexpr Rgba kAlarm = rgb_hex(0xD55E00);      // Okabe–Ito vermillion
 inline constexpr Rgba kRangeLeft = rgb_hex(0x0072B2);  // Okabe–Ito blue: the range ring
 inline constexpr Rgba kTrack = rgb_hex(0xC8CACE);      // empty part of rings and bars
 inline constexpr Rgba kExhausted = rgb_hex(0xB4B4B4);  // fill of a robot out of range
+// Walls and shelves.
+inline constexpr Rgba kObstacle = rgb_hex(0x5C6169);      // fill
+inline constexpr Rgba kObstacleEdge = rgb_hex(0x2E3238);  // outline
 }  // namespace palette
 
 /// Draw order: lower layers first; within a layer polygons, then polylines, then discs. Text is
@@ -78,15 +86,17 @@ enum Layer : int {
   kLayerZones = 22,  // zone tints (scenarios with zones)
   kLayerCellEdges = 25,
   kLayerZoneEdges = 27,
+  kLayerPockets = 28,    // a workspace that is not convex: what its hull adds, and its outline
+  kLayerObstacles = 29,  // walls and shelves, over cells and zones
   kLayerTrunk = 30,
   kLayerTransferPoints = 32,  // the scenario's fixed transfer points (general form)
   kLayerTrails = 40,
   kLayerOriginLinks = 42,  // a faint line from a package still at its origin to its goal
-  kLayerChain = 45,  // the still's highlighted package chain and the ring at its end
+  kLayerChain = 45,        // the still's highlighted package chain and the ring at its end
   kLayerGoals = 50,
-  kLayerOrigins = 51,    // packages still waiting at their origins
-  kLayerStarts = 52,     // each robot's start marker, and its end's
-  kLayerGoalMarks = 55,  // late rings and never-delivered crosses on goals
+  kLayerOrigins = 51,       // packages still waiting at their origins
+  kLayerStarts = 52,        // each robot's start marker, and its end's
+  kLayerGoalMarks = 55,     // late rings and never-delivered crosses on goals
   kLayerHandoffLinks = 58,  // a handoff's link line from the robot to the point
   kLayerRelays = 60,
   kLayerHandoffs = 65,  // handoff ring pulses; the stacks of packages waiting go one above
@@ -97,20 +107,23 @@ enum Layer : int {
   kLayerHud = 100,     // screen-space HUD, legend and titles
 };
 
-/// Layers below this one are the same in every frame of a replay (workspace, cells, zones,
-/// trunk); the renderer draws them once and reuses the result while their geometry does not
-/// change.
+/// Layers below this one are the same in every frame of a replay (workspace, obstacles, cells,
+/// zones, trunk): the map layer (MapLayer), built once per replay; the renderer draws them once
+/// and reuses the result while their geometry does not change.
 constexpr int kFirstDynamicLayer = kLayerTrails;
 
 enum class Space { kWorld, kScreen };
 
-/// A convex polygon, either orientation.
+/// A convex polygon, either orientation; or, with `triangles`, any simple polygon.
 struct FilledPolygon {
   std::vector<Vec2> points;
   Rgba color;
   int layer = kLayerWorkspace;
   int ref = -1;  // id of what it draws within its layer (robot, goal, relay, cell), -1 = none
   Space space = Space::kWorld;
+  // Empty: `points` is convex and its edges are anti-aliased. Else index triples into `points`
+  // (triangulate) filled as they are, without anti-aliased edges: give it an outline.
+  std::vector<int> triangles{};
 };
 
 /// A line of constant width with mitred joins; `alpha` (empty, or one per point) scales the
@@ -164,11 +177,28 @@ struct ScreenBox {
   double y1 = 1.0;
 };
 
+/// The map layer (docs/renderer.md, "Layers"): what a replay's frames share — workspace,
+/// obstacles, cells, zones, trunk, transfer points — laid out for one frame layout. Built once
+/// per replay (prepare_scene) and shared by every Scene drawn with that layout; the drawer
+/// tessellates it once.
+struct MapLayer {
+  geometry::Box world_view;  // m, the layout it was built for (Scene's fields of the same names)
+  ScreenBox map_area;
+  double aspect = 16.0 / 9.0;
+  bool cells = false;  // it draws the Voronoi cells
+  std::vector<FilledPolygon> polygons;
+  std::vector<Polyline> polylines;
+  std::vector<Disc> discs;
+};
+
 struct Scene {
   geometry::Box world_view;    // m, the world box the map shows (workspace plus a margin)
   ScreenBox map_area;          // frame units, where world_view is fitted (aspect preserved)
   double aspect = 16.0 / 9.0;  // frame width / height the scene was laid out for
   Rgba background = palette::kBackground;
+  // The static map, drawn below everything else (its layers are below kFirstDynamicLayer);
+  // null for a scene without one. The lists below hold the rest: what changes with time.
+  std::shared_ptr<const MapLayer> map;
   std::vector<FilledPolygon> polygons;
   std::vector<Polyline> polylines;
   std::vector<Disc> discs;
@@ -206,9 +236,18 @@ struct SceneOptions {
   std::string footer;                // one extra HUD line (e.g. the playback speed)
 };
 
-/// What every frame of one run shares, computed once: cells, colours, odometry.
+/// What every frame of one run shares, computed once: the map layer, cells, colours, odometry.
 struct SceneCache {
-  std::vector<Vec2> workspace;           // ccw
+  std::vector<Vec2> workspace;  // ccw
+  // Walls and shelves (docs/renderer.md, "Obstacles"), and a workspace that is not convex.
+  std::vector<std::vector<Vec2>> obstacles;          // ccw, m
+  std::vector<std::vector<int>> obstacle_triangles;  // per obstacle: empty when convex
+  std::vector<int> workspace_triangles;              // empty when the workspace is convex
+  std::vector<std::vector<Vec2>> pockets;            // hull minus workspace, ccw, m
+  std::vector<std::vector<int>> pocket_triangles;    // per pocket
+  // The map layer for the layout prepare_scene was given; build_scene builds its own for
+  // another layout.
+  std::shared_ptr<const MapLayer> map;
   std::vector<std::vector<Vec2>> cells;  // Voronoi cell polygons of the generators
   std::vector<Rgba> cell_color;          // per cell
   std::vector<Rgba> robot_color;         // per robot: its cell's colour, or a shade of its zone's
@@ -232,8 +271,10 @@ struct SceneCache {
   std::vector<double> robot_scale;  // per robot: its kind's scale (all 1 for one kind)
 };
 
-/// Precomputes a SceneCache. Precondition: check_log_matches(scenario, plan, log) passed.
-SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log);
+/// Precomputes a SceneCache, its map layer laid out for `options` (aspect, HUD, title, cells).
+/// Precondition: check_log_matches(scenario, plan, log) passed.
+SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
+                         const SceneOptions& options = {});
 
 /// The frame at sim time `t` (s): robots interpolated between pose samples, goals delivered by
 /// their deliver events, relay counts from deposits minus pickups, trails of the last
@@ -241,7 +282,8 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
 /// method) and legend. With limits (docs/renderer.md): zones, each robot's range left as a ring
 /// (from the distance its pose samples cover up to t), robots out of range from their
 /// battery_exhausted event on, late goals, goals never delivered (from the end of the run on),
-/// and the deadline with the time left. With handoffs: packages waiting at a point as a stack in
+/// and the deadline with the time left. The scene shares cache.map when it was laid out for
+/// `options`. With handoffs: packages waiting at a point as a stack in
 /// the colours of the robots that left them, and for options.handoff_seconds after each deposit
 /// or pickup a fading ring at the point and a link line between it and the robot.
 Scene build_scene(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,

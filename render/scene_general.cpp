@@ -1,6 +1,6 @@
-// The marks of the general form (docs/design.md §1, docs/renderer.md): packages waiting at their
-// origins, robots' ends, fixed transfer points, and robots of different kinds drawn at sizes by
-// their capacity, with the legend rows that explain them.
+// The marks of the general form (docs/design.md §1, docs/renderer.md): the legend row of walls
+// and shelves, packages waiting at their origins, robots' ends, fixed transfer points, and robots
+// of different kinds drawn at sizes by their capacity, with the legend rows that explain them.
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +38,8 @@ std::vector<double> kind_scales(const std::vector<RobotKind>& kinds, int robots,
   const double hi = kinds.empty() ? 1.0 : kinds.back().capacity;
   std::vector<double> scale;
   for (const RobotKind& k : kinds) {
-    scale.push_back(hi > lo ? 1.0 + (kMaxScale - 1.0) * std::log(k.capacity / lo) / std::log(hi / lo)
-                            : 1.0);
+    scale.push_back(
+        hi > lo ? 1.0 + (kMaxScale - 1.0) * std::log(k.capacity / lo) / std::log(hi / lo) : 1.0);
   }
   if (robot_scale != nullptr) {
     robot_scale->assign(robots, 1.0);
@@ -54,11 +54,13 @@ void set_general_hud(const Scenario& scenario, const SceneCache& cache, HudInfo*
   hud->no_depot = !scenario.has_depot;
   hud->origins = !scenario.origins.empty();
   hud->transfer_points = !scenario.transfer_points.empty();
+  hud->obstacles = !scenario.obstacles.empty();
   hud->ends = false;
   for (int m = 0; m < scenario.fleet_size(); ++m) hud->ends |= scenario.end_of(m).has_value();
   hud->kinds = cache.kinds;
   hud->kind_scale = cache.kind_scale;
-  if (hud->origins || hud->transfer_points || hud->ends || hud->kinds.size() > 1) {
+  if (hud->obstacles || hud->origins || hud->transfer_points || hud->ends ||
+      hud->kinds.size() > 1) {
     hud->compact = true;  // the extra legend rows need the compact layout's room
   }
 }
@@ -104,6 +106,20 @@ void SceneBuilder::add_ends(const std::vector<Rgba>& robot_colour) {
 }
 
 void SceneBuilder::add_general_legend(double* y, const HudInfo& hud, double a) {
+  if (hud.obstacles) {
+    const double w = 0.014;
+    const double h = 0.006;
+    const std::vector<Vec2> shelf = {
+        {a - w, *y - h}, {a + w, *y - h}, {a + w, *y + h}, {a - w, *y + h}};
+    scene_.polygons.push_back({shelf, palette::kObstacle, kLayerHud, -1, Space::kScreen});
+    scene_.polylines.push_back({.points = shelf,
+                                .width = kObstacleEdge,
+                                .color = palette::kObstacleEdge,
+                                .closed = true,
+                                .layer = kLayerHud,
+                                .space = Space::kScreen});
+    add_compact_label(y, "wall or shelf");
+  }
   if (hud.origins) {
     scene_.polylines.push_back({.points = {{a, *y}, {a + 0.03, *y - 0.006}},
                                 .width = kOriginLink,

@@ -52,13 +52,88 @@ Vec2 SceneBuilder::to_world(Vec2 f) const {
   return {(f.x - fit_.offset_x) / fit_.scale, (fit_.offset_y - f.y) / fit_.scale};
 }
 
-void SceneBuilder::add_workspace(const std::vector<Vec2>& ccw_workspace) {
-  scene_.polygons.push_back({ccw_workspace, palette::kWorkspace, kLayerWorkspace});
+bool SceneBuilder::fits(const MapLayer& map) const {
+  const geometry::Box& w = scene_.world_view;
+  const ScreenBox& a = scene_.map_area;
+  return map.world_view.lo == w.lo && map.world_view.hi == w.hi && map.map_area.x0 == a.x0 &&
+         map.map_area.y0 == a.y0 && map.map_area.x1 == a.x1 && map.map_area.y1 == a.y1 &&
+         map.aspect == scene_.aspect;
+}
+
+MapLayer SceneBuilder::take_map(bool cells) {
+  MapLayer map;
+  map.world_view = scene_.world_view;
+  map.map_area = scene_.map_area;
+  map.aspect = scene_.aspect;
+  map.cells = cells;
+  map.polygons = std::move(scene_.polygons);
+  map.polylines = std::move(scene_.polylines);
+  map.discs = std::move(scene_.discs);
+  scene_.polygons.clear();
+  scene_.polylines.clear();
+  scene_.discs.clear();
+  return map;
+}
+
+void SceneBuilder::add_workspace(const std::vector<Vec2>& ccw_workspace,
+                                 const std::vector<int>& triangles,
+                                 const std::vector<std::vector<Vec2>>& pockets,
+                                 const std::vector<std::vector<int>>& pocket_triangles) {
+  scene_.polygons.push_back({.points = ccw_workspace,
+                             .color = palette::kWorkspace,
+                             .layer = kLayerWorkspace,
+                             .triangles = triangles});
+  // A convex workspace's outline goes with its fill; any other's over the pockets, which cover
+  // what cells and zones drew between its outline and its hull.
+  const int edge_layer = triangles.empty() ? kLayerWorkspace : kLayerPockets;
+  for (std::size_t k = 0; k < pockets.size() && !triangles.empty(); ++k) {
+    const std::vector<Vec2>& pocket = pockets[k];
+    scene_.polygons.push_back({.points = pocket,
+                               .color = scene_.background,
+                               .layer = kLayerPockets,
+                               .triangles = pocket_triangles[k]});
+    // The pocket's last edge is the hull's: cell and zone edges along it are half outside, so a
+    // strip across it covers them too (reaching into the pocket, so that no seam is left).
+    const Vec2 b = pocket.back();
+    const Vec2 f = pocket.front();
+    const Vec2 d = normalized(f - b);
+    const Vec2 out = metres(2.0 * kWorkspaceEdge) * Vec2{d.y, -d.x};
+    scene_.polygons.push_back({{b - 0.5 * out, f - 0.5 * out, f + out, b + out},
+                               scene_.background,
+                               kLayerPockets,
+                               -1,
+                               Space::kWorld});
+  }
   scene_.polylines.push_back({.points = ccw_workspace,
                               .width = metres(kWorkspaceEdge),
                               .color = palette::kInk,
                               .closed = true,
-                              .layer = kLayerWorkspace});
+                              .layer = edge_layer});
+}
+
+void SceneBuilder::add_obstacles(const std::vector<std::vector<Vec2>>& ccw_obstacles,
+                                 const std::vector<std::vector<int>>& triangles) {
+  for (std::size_t i = 0; i < ccw_obstacles.size(); ++i) {
+    const std::vector<Vec2>& o = ccw_obstacles[i];
+    if (o.size() < 3) continue;
+    const int ref = static_cast<int>(i);
+    scene_.polygons.push_back({.points = o,
+                               .color = palette::kObstacle,
+                               .layer = kLayerObstacles,
+                               .ref = ref,
+                               .triangles = triangles[i]});
+    // The outline stays a thin line on the narrowest shelf: at most a share of its box's
+    // shorter side.
+    const geometry::Box box = geometry::bounding_box(o);
+    const double narrow = std::min(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+    scene_.polylines.push_back(
+        {.points = o,
+         .width = std::min(metres(kObstacleEdge), kObstacleEdgeShare * narrow),
+         .color = palette::kObstacleEdge,
+         .closed = true,
+         .layer = kLayerObstacles,
+         .ref = ref});
+  }
 }
 
 void SceneBuilder::add_cells(const std::vector<std::vector<Vec2>>& cells,

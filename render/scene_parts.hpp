@@ -1,8 +1,11 @@
 #pragma once
-// Internal to scene.cpp: the layout of a frame and the drawing of its static parts (workspace,
-// cells, trunk, markers, HUD, legend). scene.cpp decides what state to show; this file decides
-// how it looks. Sizes are in frame units (see scene.hpp) and converted to metres here.
+// Internal to render/: the state a frame shows (FrameState, frame_state.cpp), the layout of a
+// frame and how each thing on it looks (SceneBuilder: workspace, obstacles, cells, trunk,
+// markers, HUD, legend). scene_layers.cpp decides what goes in which layer and in what order;
+// scene.cpp what the HUD says. Sizes are in frame units (see scene.hpp) and converted to metres
+// here.
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +34,10 @@ constexpr double kTrunkMin = 0.0022;  // width of a flow-1 edge (max flow gets k
 constexpr double kTrunkMax = 0.0095;
 constexpr double kCellEdge = 0.0012;
 constexpr double kWorkspaceEdge = 0.0025;
+// An obstacle's outline: thin, since a warehouse's shelves may be a few pixels across; never
+// more than this share of the obstacle's narrowest side.
+constexpr double kObstacleEdge = 0.0011;
+constexpr double kObstacleEdgeShare = 0.2;
 
 // Text sizes, frame units of capital height: 0.0165 is ~12 px at 720p, 18 px at 1080p.
 constexpr double kSmallText = 0.0165;
@@ -126,6 +133,18 @@ struct FrameState {
   std::vector<bool> at_origin;  // per package: still waiting at its origin
 };
 
+/// The highlighted handoffs at time t (s): from the moment the packages change hands for
+/// `seconds`, fading (frame_state.cpp).
+std::vector<HandoffPulse> pulses_at(const SceneCache& cache, double t, double seconds);
+
+/// Robot `robot`'s position at time t (s), interpolated between pose samples (log.poses not
+/// empty).
+Vec2 robot_position(const sim::SimLog& log, int robot, double t);
+
+/// Everything about the run that changes with time, at time t (s); no pulses (pulses_at).
+FrameState state_at(const Scenario& scenario, const Plan& plan, const sim::SimLog& log,
+                    const SceneCache& cache, double t);
+
 /// One HUD value under its label; `wide` rows take a whole line in the compact layout.
 struct HudRow {
   std::string label;
@@ -167,8 +186,9 @@ struct HudInfo {
   bool origins = false;
   bool ends = false;
   bool transfer_points = false;
-  std::vector<RobotKind> kinds;     // more than one only for a mixed fleet
-  std::vector<double> kind_scale;   // per kind: its discs' scale
+  bool obstacles = false;          // the map has walls or shelves
+  std::vector<RobotKind> kinds;    // more than one only for a mixed fleet
+  std::vector<double> kind_scale;  // per kind: its discs' scale
 };
 
 /// A relay point's marker in one frame (its diamond and stack, frame units) and its count.
@@ -184,7 +204,25 @@ class SceneBuilder {
  public:
   SceneBuilder(const Scenario& scenario, const Plan& plan, const SceneOptions& options);
 
-  void add_workspace(const std::vector<Vec2>& ccw_workspace);
+  /// True when `map` was laid out for this builder's layout (and so may be shared).
+  bool fits(const MapLayer& map) const;
+  void set_map(std::shared_ptr<const MapLayer> map) { scene_.map = std::move(map); }
+  /// This builder's shapes as a map layer, drawing cells or not (the builder is left empty).
+  MapLayer take_map(bool cells);
+  // Frame units to metres at this scene's scale.
+  double metres(double frame_units) const { return frame_units / fit_.scale; }
+  void add_polyline(Polyline line) { scene_.polylines.push_back(std::move(line)); }
+
+  /// The workspace's fill and outline. One that is not convex (`triangles` not empty) is filled
+  /// by its triangles and its hull's `pockets` are covered in the background's colour over
+  /// cells and zones, its outline drawn over them (kLayerPockets).
+  void add_workspace(const std::vector<Vec2>& ccw_workspace, const std::vector<int>& triangles = {},
+                     const std::vector<std::vector<Vec2>>& pockets = {},
+                     const std::vector<std::vector<int>>& pocket_triangles = {});
+  /// Walls and shelves filled in kObstacle with a thin outline, over the cells and zones;
+  /// `triangles[i]` empty: obstacle i is convex.
+  void add_obstacles(const std::vector<std::vector<Vec2>>& ccw_obstacles,
+                     const std::vector<std::vector<int>>& triangles);
   void add_cells(const std::vector<std::vector<Vec2>>& cells, const std::vector<Rgba>& colour);
   void add_trunk();
   void add_goals(const std::vector<int>& delivered_by, const std::vector<Rgba>& robot_colour);
@@ -235,8 +273,6 @@ class SceneBuilder {
   Scene take() { return std::move(scene_); }
 
  private:
-  // Frame units to metres at this scene's scale.
-  double metres(double frame_units) const { return frame_units / fit_.scale; }
   Vec2 node_position(int node) const;
   void add_diamond(Vec2 centre, double half, Rgba fill, int layer, int ref, Space space);
   /// Up to kStackMax squares, two wide, upwards from `base` (frame units in `space`).
@@ -280,8 +316,8 @@ class SceneBuilder {
   void add_compact_robots(double* y, const HudInfo& hud);
   double add_compact_lines(double y, const HudInfo& hud, bool with_cells);
   void add_compact_label(double* y, const std::string& text);
-  /// The compact legend's rows for origins, transfer points, ends and robot kinds, at swatch
-  /// centre x `a` (scene_general.cpp).
+  /// The compact legend's rows for obstacles, origins, transfer points, ends and robot kinds, at
+  /// swatch centre x `a` (scene_general.cpp).
   void add_general_legend(double* y, const HudInfo& hud, double a);
   /// The box (frame units) a robot's disc covers, with its range ring when there is one.
   ScreenBox robot_box(Vec2 pos, double scale) const;

@@ -14,7 +14,6 @@ constexpr double kPad = 0.5;
 // Mitres of polygon fringes are at most this many half-widths long (very sharp corners).
 constexpr double kMaxMitre = 4.0;
 
-
 // Drops points within a pixel of the last one kept and points on a straight run (within a
 // quarter pixel): trails sampled at 2 Hz have thousands, and each point costs two triangles.
 void simplify(std::vector<Vec2>* pts, std::vector<float>* alpha) {
@@ -131,6 +130,13 @@ void Tessellator::polygon(const std::vector<Vec2>& points, Rgba colour) {
     at(inset[i]);
     at(outset[j]);
     at(inset[j]);
+  }
+}
+
+void Tessellator::triangles(const std::vector<Vec2>& points, const std::vector<int>& indices,
+                            Rgba colour) {
+  for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+    solid_triangle(points[indices[i]], points[indices[i + 1]], points[indices[i + 2]], colour);
   }
 }
 

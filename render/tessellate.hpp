@@ -39,6 +39,9 @@ class Tessellator {
 
   /// A convex polygon (either orientation) in one colour.
   void polygon(const std::vector<Vec2>& points, Rgba colour);
+  /// The triangles `indices` (triples into `points`) filled in one colour, edges not
+  /// anti-aliased (a polygon that is not convex, under its outline).
+  void triangles(const std::vector<Vec2>& points, const std::vector<int>& indices, Rgba colour);
   /// A filled disc with an outline `outline` px wide drawn inside its radius (0 = none).
   void disc(Vec2 centre, double radius, double outline, Rgba fill, Rgba edge);
   /// A line `width` px wide through `pts`, its colour's alpha scaled by `alpha` per point

@@ -50,6 +50,7 @@ add_executable(relayfleet_tests
   render/test_scene.cpp
   render/test_scene_limits.cpp
   render/test_scene_general.cpp
+  render/test_obstacles_render.cpp
   render/test_handoffs.cpp
   render/test_labels.cpp
   render/test_draw_pipeline.cpp

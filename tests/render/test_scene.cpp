@@ -61,15 +61,12 @@ sim::SimLog hand_log() {
   log.poses = {{0, {{25, 30}, {75, 30}}, {0, 0}},  {10, {{20, 30}, {75, 30}}, {4, 0}},
                {20, {{50, 30}, {60, 30}}, {2, 0}}, {30, {{30, 50}, {50, 30}}, {1, 2}},
                {40, {{10, 10}, {80, 10}}, {0, 1}}, {50, {{10, 10}, {90, 50}}, {0, 0}}};
-  log.events = {log_event(10, 8, 0, "pickup", {0, 1, 2, 3}),
-                log_event(20, 18, 0, "deposit", {2, 3}, 0),
-                log_event(30, 28, 1, "pickup", {2, 3}, 0),
-                log_event(30, 28, 0, "deliver", {1}),
-                log_event(40, 38, 0, "deliver", {0}),
-                log_event(40, 38, 1, "deliver", {2}),
-                log_event(40, 40, 0, "finish", {}),
-                log_event(50, 48, 1, "deliver", {3}),
-                log_event(50, 50, 1, "finish", {})};
+  log.events = {
+      log_event(10, 8, 0, "pickup", {0, 1, 2, 3}), log_event(20, 18, 0, "deposit", {2, 3}, 0),
+      log_event(30, 28, 1, "pickup", {2, 3}, 0),   log_event(30, 28, 0, "deliver", {1}),
+      log_event(40, 38, 0, "deliver", {0}),        log_event(40, 38, 1, "deliver", {2}),
+      log_event(40, 40, 0, "finish", {}),          log_event(50, 48, 1, "deliver", {3}),
+      log_event(50, 50, 1, "finish", {})};
   log.summary.fleet_distance = 191.0;
   log.summary.makespan = 50.0;
   log.summary.delivered = 4;
@@ -135,6 +132,7 @@ std::uint64_t fingerprint(const Scene& s) {
     for (const Polyline& l : polylines) shapes.push_back({l.layer, 1, &l});
     for (const Disc& d : discs) shapes.push_back({d.layer, 2, &d});
   };
+  if (s.map != nullptr) collect(s.map->polygons, s.map->polylines, s.map->discs);
   collect(s.polygons, s.polylines, s.discs);
   std::stable_sort(shapes.begin(), shapes.end(), [](const Shape& a, const Shape& b) {
     return a.layer != b.layer ? a.layer < b.layer : a.kind < b.kind;
@@ -196,13 +194,13 @@ TEST_CASE("render: one disc per robot and per goal, and a depot marker", "[rende
   CHECK(centre.y == Approx(30.0));
   // One relay diamond; the workspace is drawn and the map fits inside the frame.
   CHECK(in_layer(scene.polygons, kLayerRelays).size() == 1);
-  CHECK(in_layer(scene.polygons, kLayerWorkspace).size() == 1);
+  CHECK(in_layer(scene.map->polygons, kLayerWorkspace).size() == 1);
   CHECK(scene.map_area.x1 <= scene.aspect);
 }
 
 TEST_CASE("render: trunk edge width grows with flow", "[render]") {
   const Scene scene = scene_at(0.0);
-  const auto edges = in_layer(scene.polylines, kLayerTrunk);
+  const auto edges = in_layer(scene.map->polylines, kLayerTrunk);
   REQUIRE(edges.size() == 5);
   auto width = [&](int ref) {
     for (const Polyline* e : edges) {
@@ -283,7 +281,7 @@ TEST_CASE("render: trails fade over the last seconds", "[render]") {
 }
 
 TEST_CASE("render: Voronoi cells are drawn for relay methods only", "[render]") {
-  CHECK(in_layer(scene_at(0.0).polygons, kLayerCells).size() == 2);
+  CHECK(in_layer(scene_at(0.0).map->polygons, kLayerCells).size() == 2);
   Plan baseline = hand_plan();
   baseline.method = "hungarian";
   baseline.generators.clear();
@@ -294,12 +292,13 @@ TEST_CASE("render: Voronoi cells are drawn for relay methods only", "[render]") 
   log.method = "hungarian";
   for (sim::SimEvent& e : log.events) e.relay = -1;
   const Scene scene = build_scene(hand_scenario(), baseline, log, 0.0, SceneOptions{});
-  CHECK(in_layer(scene.polygons, kLayerCells).empty());
-  CHECK(in_layer(scene.polylines, kLayerTrunk).empty());
+  CHECK(in_layer(scene.map->polygons, kLayerCells).empty());
+  CHECK(in_layer(scene.map->polylines, kLayerTrunk).empty());
   SceneOptions always;
   always.cells = CellMode::kAlways;
-  CHECK(in_layer(build_scene(hand_scenario(), baseline, log, 0.0, always).polygons, kLayerCells)
-            .size() == 2);
+  CHECK(
+      in_layer(build_scene(hand_scenario(), baseline, log, 0.0, always).map->polygons, kLayerCells)
+          .size() == 2);
 }
 
 TEST_CASE("render: summary scene shows whole paths and relayed totals", "[render]") {

@@ -105,7 +105,7 @@ TEST_CASE("render: no depot marker without a depot, and ends and transfer points
   for (const Vec2 p : ends[0]->points) centre = centre + 0.25 * p;
   CHECK(centre.x == Approx(50.0));
   CHECK(centre.y == Approx(5.0));
-  const auto points = in_layer(scene.discs, kLayerTransferPoints);
+  const auto points = in_layer(scene.map->discs, kLayerTransferPoints);
   REQUIRE(points.size() == 1);
   CHECK(points[0]->center == Vec2{50, 30});
   CHECK(has_text(scene, "robot's end, in its colour"));

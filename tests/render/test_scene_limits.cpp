@@ -157,12 +157,12 @@ TEST_CASE("render limits: zones drawn with their polygons, robots in their zone'
           "[render]") {
   const Scenario scenario = limited_scenario();
   const Scene scene = scene_at(0.0);
-  const auto tints = in_layer(scene.polygons, kLayerZones);
+  const auto tints = in_layer(scene.map->polygons, kLayerZones);
   REQUIRE(tints.size() == 2);
   for (int z = 0; z < 2; ++z) {
     CHECK(tints[z]->ref == z);
     CHECK(tints[z]->points == scenario.zones[z].polygon);
-    const auto edges = in_layer(scene.polylines, kLayerZoneEdges, z);
+    const auto edges = in_layer(scene.map->polylines, kLayerZoneEdges, z);
     REQUIRE(edges.size() == 1);
     CHECK(edges[0]->closed);
     CHECK(edges[0]->points == scenario.zones[z].polygon);
@@ -172,7 +172,7 @@ TEST_CASE("render limits: zones drawn with their polygons, robots in their zone'
   CHECK(same_rgb(robots[0]->fill, tints[0]->color));
   CHECK(same_rgb(robots[1]->fill, tints[1]->color));
   // Zones replace the relay method's Voronoi cells; the legend names them.
-  CHECK(in_layer(scene.polygons, kLayerCells).empty());
+  CHECK(in_layer(scene.map->polygons, kLayerCells).empty());
   CHECK(find_text(scene, "zone; its robots in shades of it") != nullptr);
   CHECK(find_text(scene, "Voronoi cell of a robot") == nullptr);
 }
@@ -182,11 +182,11 @@ TEST_CASE("render limits: voronoi zones are drawn once, as zones", "[render]") {
   scenario.zone_kind = ZoneKind::kVoronoi;
   scenario.zones = limits::voronoi_zones(scenario.robots, scenario.workspace);
   const Scene scene = scene_at(0.0, scenario);
-  const auto tints = in_layer(scene.polygons, kLayerZones);
+  const auto tints = in_layer(scene.map->polygons, kLayerZones);
   REQUIRE(tints.size() == 2);
   CHECK(tints[1]->points == scenario.zones[1].polygon);
-  CHECK(in_layer(scene.polygons, kLayerCells).empty());
-  CHECK(in_layer(scene.polylines, kLayerCellEdges).empty());
+  CHECK(in_layer(scene.map->polygons, kLayerCells).empty());
+  CHECK(in_layer(scene.map->polylines, kLayerCellEdges).empty());
   CHECK(find_text(scene, "zone: Voronoi cell of its robot") != nullptr);
 }
 
@@ -308,12 +308,12 @@ TEST_CASE("render limits: a scenario without limits has no zone, range or deadli
                    log.events.end());
   for (const double t : {0.0, 40.0, 50.0}) {
     const Scene scene = build_scene(plain, limited_plan(), log, t, SceneOptions{});
-    CHECK(in_layer(scene.polygons, kLayerZones).empty());
-    CHECK(in_layer(scene.polylines, kLayerZoneEdges).empty());
+    CHECK(in_layer(scene.map->polygons, kLayerZones).empty());
+    CHECK(in_layer(scene.map->polylines, kLayerZoneEdges).empty());
     CHECK(in_layer(scene.discs, kLayerGoalMarks).empty());
     CHECK(in_layer(scene.polylines, kLayerGoalMarks).empty());
     CHECK(in_layer(scene.polylines, kLayerBattery).empty());
-    CHECK(in_layer(scene.polygons, kLayerCells).size() == 2);  // the relay method's cells
+    CHECK(in_layer(scene.map->polygons, kLayerCells).size() == 2);  // the relay method's cells
     for (const TextItem& text : scene.texts) {
       CHECK(text.text.find("deadline") == std::string::npos);
       CHECK(text.text.find("range") == std::string::npos);
