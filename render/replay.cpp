@@ -157,7 +157,10 @@ void render_replay(const Scenario& scenario, const Plan& plan, const sim::SimLog
                    const ProgressFn& progress) {
   check_options(options, true);
   check_log_matches(scenario, plan, log);
-  const SceneCache cache = prepare_scene(scenario, plan, log);
+  SceneOptions scene_options;
+  scene_options.aspect = static_cast<double>(options.width) / options.height;
+  // The map layer is laid out for this frame shape once, and every frame shares it.
+  const SceneCache cache = prepare_scene(scenario, plan, log, scene_options);
   const double duration = cache.end_time;
   const double speed = effective_playback_speed(options, duration);
   const double motion_frames = std::ceil(duration / speed * options.fps - 1e-9);
@@ -168,8 +171,6 @@ void render_replay(const Scenario& scenario, const Plan& plan, const sim::SimLog
   }
   const int motion = static_cast<int>(motion_frames);
   const int total = motion + 1 + static_cast<int>(std::lround(options.hold_seconds * options.fps));
-  SceneOptions scene_options;
-  scene_options.aspect = static_cast<double>(options.width) / options.height;
   scene_options.trail_seconds = options.trail_seconds > 0.0 ? options.trail_seconds : 3.0 * speed;
   scene_options.handoff_seconds = kHandoffVideoSeconds * speed;
   scene_options.footer = speed_label(speed);
