@@ -1,11 +1,12 @@
 // relayfleet bench render: frames per second of the replay renderer, with and without encoding,
-// where a frame's CPU time goes, and (without --quick) the x264 settings the default was chosen
-// from (docs/renderer.md).
+// on an open map and on a warehouse of a thousand shelves, where a frame's CPU time goes, and
+// (without --quick) the x264 settings the default was chosen from (docs/renderer.md).
 
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -54,6 +55,85 @@ Run simulated_run() {
   const methods::MethodInfo* m = methods::find_method("vcst-rcp");
   run.plan = methods::run_method(*m, run.scenario, methods::default_params(*m));
   run.log = sim::simulate(run.scenario, run.plan, sim::SimConfig{});
+  render::check_log_matches(run.scenario, run.plan, run.log);
+  return run;
+}
+
+// Warehouse hall (docs/renderer.md, "Obstacles"): 25 x 40 shelves of 10 m x 2 m with 1 m aisles
+// in 321 m x 123 m, open strips at both ends, like MovingAI's warehouse-20-40-10-2-1 with more
+// shelf columns, so that the map holds a thousand rectangles.
+constexpr int kShelfColumns = 25;
+constexpr int kShelfRows = 40;
+constexpr double kHallWidth = 321.0;   // m
+constexpr double kHallHeight = 123.0;  // m
+constexpr int kHallRobots = 40;
+constexpr double kHallSeconds = 600.0;  // s of the run
+constexpr double kHallSpeed = 1.5;      // m/s
+constexpr double kPoseStep = 0.5;       // s between pose samples
+
+std::vector<Vec2> box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// Where robot m is at time t: up and down its own aisle between two shelf rows, turning at the
+// hall's open ends.
+Vec2 aisle_position(int m, double t) {
+  const double y = 4.5 + 3.0 * (m % (kShelfRows - 1));
+  const double lo = 5.0;
+  const double span = kHallWidth - 2.0 * lo;
+  const double s = std::fmod(kHallSpeed * t + 37.0 * m, 2.0 * span);
+  return {lo + (s < span ? s : 2.0 * span - s), y};
+}
+
+// The hall with kHallRobots robots driving its aisles and a goal delivered every few seconds:
+// the scenario, plan and log are written here (no planning, no simulation), so only drawing
+// is measured.
+Run warehouse_run() {
+  Run run;
+  Scenario& s = run.scenario;
+  s.world = "warehouse hall";
+  s.workspace = box(0.0, 0.0, kHallWidth, kHallHeight);
+  for (int col = 0; col < kShelfColumns; ++col) {
+    for (int row = 0; row < kShelfRows; ++row) {
+      const double x = 23.0 + 11.0 * col;
+      const double y = 2.0 + 3.0 * row;
+      s.obstacles.push_back(box(x, y, x + 10.0, y + 2.0));
+    }
+  }
+  s.depot = {5.0, 0.5 * kHallHeight};
+  for (int k = 0; k < 2 * kHallRobots; ++k) {
+    s.goals.push_back({k % 2 == 0 ? 12.0 : kHallWidth - 12.0, 4.5 + 1.5 * k});
+  }
+  for (int m = 0; m < kHallRobots; ++m) s.robots.push_back(aisle_position(m, 0.0));
+  s.capacity = 4;
+  s.speed = kHallSpeed;
+  run.plan.method = "aisles";
+  run.log.method = "aisles";
+  run.log.robots = kHallRobots;
+  run.log.packages = s.packages();
+  for (int m = 0; m < kHallRobots; ++m) {
+    Timeline timeline{m, {}};
+    for (double t = 10.0; t <= kHallSeconds; t += 10.0) {
+      timeline.actions.push_back(make_action(ActionKind::kTravel, aisle_position(m, t)));
+    }
+    run.plan.timelines.push_back(std::move(timeline));
+  }
+  for (double t = 0.0; t <= kHallSeconds + 1e-9; t += kPoseStep) {
+    sim::PoseSample sample{t, {}, std::vector<int>(kHallRobots, 1)};
+    for (int m = 0; m < kHallRobots; ++m) sample.pos.push_back(aisle_position(m, t));
+    run.log.poses.push_back(std::move(sample));
+  }
+  for (int k = 0; k < s.packages(); ++k) {
+    sim::SimEvent e;
+    e.t = 6.0 * (k + 1);
+    e.t_start = e.t - 2.0;
+    e.robot = k % kHallRobots;
+    e.kind = "deliver";
+    e.packages = {k};
+    run.log.events.push_back(e);
+  }
+  run.log.summary.makespan = kHallSeconds;
+  run.log.summary.delivered = s.packages();
   render::check_log_matches(run.scenario, run.plan, run.log);
   return run;
 }
@@ -361,6 +441,20 @@ void bench_render(bool quick) {
             << " frames/s at 1280x720, >= " << fixed(target_fps(1080), 0)
             << " frames/s at 1920x1080\n\n";
   std::cout << format_table(breakdown(run, cache, frames)) << "\n";
+  std::cerr << "  warehouse hall: " << kShelfColumns * kShelfRows << " shelves\n";
+  const Run hall = warehouse_run();
+  const render::SceneCache hall_cache = render::prepare_scene(hall.scenario, hall.plan, hall.log);
+  std::vector<std::vector<std::string>> hall_rows = {
+      {"size", "mode", "msaa", "frames", "fps", "cpu_ms_per_frame", "target_fps"}};
+  Timing hall_overhead;
+  for (auto& row : measure(hall, hall_cache, 1280, 720, frames, &hall_overhead)) {
+    hall_rows.push_back(std::move(row));
+  }
+  std::cout << format_table(hall_rows) << "warehouse hall: " << hall.scenario.obstacles.size()
+            << " shelves of 10 m x 2 m, 1 m aisles, " << fixed(kHallWidth, 0) << " m x "
+            << fixed(kHallHeight, 0) << " m, " << kHallRobots
+            << " robots driving the aisles (scenario, plan and log written in code); the map "
+            << "layer is built once per replay and drawn in one batch\n\n";
   if (quick) return;
   std::cerr << "  x264 settings\n";
   std::cout << format_table(encoder_table(run, cache))
