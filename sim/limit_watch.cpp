@@ -11,27 +11,11 @@
 namespace relayfleet::sim {
 namespace {
 
-std::string point_text(Vec2 p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
-}
-
-// " during action 3 (travel to (x, y))", or "" without an action.
-std::string action_text(int action, const Action* a) {
-  if (a == nullptr) return "";
-  std::string out = " during action " + std::to_string(action) + " (" + to_string(a->kind);
-  out += a->kind == ActionKind::kTravel ? " to " : " at ";
-  return out + point_text(a->to) + ")";
-}
-
 // Millimetres matter next to a 1 cm tolerance.
 std::string metres(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;
-}
-
-std::string load_text(const std::vector<int>& load) {
-  return load.empty() ? "nothing on board" : "package(s) " + format_ids(load) + " on board";
 }
 
 }  // namespace

@@ -12,13 +12,6 @@
 #include "sim/text.hpp"
 
 namespace relayfleet::sim {
-namespace {
-
-std::string point_text(Vec2 p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
-}
-
-}  // namespace
 
 std::string Executor::place_name(int relay) const {
   if (relay >= 0) return "relay " + std::to_string(relay);
