@@ -13,6 +13,7 @@ struct TravelStep {
   Vec2 velocity;           // m/s, command for the step
   bool lands = false;      // without contacts the robot ends the step on its waypoint
   double land_time = 0.0;  // s, when it gets there (valid when lands)
+  double carry = 0.0;      // s the travel began before the step (track_leg's `carry`)
 };
 
 struct TravelLimits {
@@ -33,8 +34,12 @@ struct Leg {
 /// Tracking that ideal point, rather than adding v * dt to the last position, keeps Box2D's
 /// float rounding (up to half a float ulp per step, the same sign step after step on a straight
 /// line) from adding up over a leg. The speed is capped at 1% above `speed`; a capped step does
-/// not land.
-TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed);
+/// not land. `carry` (s, 0 <= carry <= dt): how long before t0 the leg began while the robot
+/// was still finishing the travel before it, on whose waypoint it ended the last step; this
+/// step may go that much farther (the cap is raised by (dt + carry) / dt), so back-to-back
+/// travels keep full speed through their waypoints.
+TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed,
+                     double carry = 0.0);
 
 /// Feedback control for runs with an acceleration limit or solid robots.
 /// The command for the step [t0, t0 + dt] (s) of a robot at `p` travelling to `to` (m) that
