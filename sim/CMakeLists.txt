@@ -2,6 +2,7 @@
 # plan-vs-sim check (docs/design.md §2, §5). Box2D is seen by physics.cpp only, hence PRIVATE.
 add_library(relayfleet_sim STATIC
   physics.cpp
+  walls.cpp
   custody.cpp
   recorder.cpp
   motion.cpp

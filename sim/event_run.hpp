@@ -11,8 +11,9 @@
 
 namespace relayfleet::sim {
 
-/// As simulate(), for a run that travels_clear_of_walls() and has config.collisions off and
-/// config.max_acceleration <= 0. `sink` may be null (poses kept in the log).
+/// As simulate(), for a run that steps_by_events(): config.collisions off,
+/// config.max_acceleration <= 0, every travel clear of every wall. `config` is the run's
+/// (run_config: its robot_radius is the body's). `sink` may be null (poses kept in the log).
 SimLog simulate_events(const Scenario& scenario, const Plan& plan, const SimConfig& config,
                        LogSink* sink);
 

@@ -6,6 +6,11 @@
 #include <cassert>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "sim/walls.hpp"
 
 namespace relayfleet::sim {
 namespace {
@@ -19,6 +24,10 @@ constexpr float kRestingMassFactor = 1000.0f;
 // Box2D keeps a skin of b2_polygonRadius around chain edges; the extra millimetres keep a robot
 // centre on the workspace boundary out of contact.
 constexpr double kWallSkin = 0.02;  // m
+static_assert(b2_polygonRadius > kContactSkin - 1e-6 && b2_polygonRadius < kContactSkin + 1e-6,
+              "sim/walls.hpp's kContactSkin is Box2D's chain skin");
+// m: Box2D refuses chain vertices closer than b2_linearSlop; closer ones are merged.
+constexpr float kMinChainEdge = 2.0f * b2_linearSlop;
 
 b2Vec2 to_b2(Vec2 p) { return {static_cast<float>(p.x), static_cast<float>(p.y)}; }
 
@@ -27,6 +36,87 @@ double signed_area(const std::vector<Vec2>& poly) {
   for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
   return 0.5 * a;
 }
+
+/// The solid's outline as a Box2D loop: vertices closer than kMinChainEdge to the previous one
+/// dropped, counter-clockwise as given, so that robots outside it collide (Box2D chains collide
+/// on the right side of their edges).
+std::vector<b2Vec2> solid_loop(const std::vector<Vec2>& polygon, std::size_t index) {
+  std::vector<b2Vec2> loop;
+  for (const Vec2& p : polygon) {
+    const b2Vec2 q = to_b2(p);
+    if (loop.empty() || b2Distance(loop.back(), q) > kMinChainEdge) loop.push_back(q);
+  }
+  while (loop.size() > 1 && b2Distance(loop.back(), loop.front()) <= kMinChainEdge) loop.pop_back();
+  if (loop.size() < 3) {
+    throw std::invalid_argument("solid " + std::to_string(index) +
+                                " has fewer than 3 vertices at least 1 cm apart");
+  }
+  return loop;
+}
+
+/// Buffers the robot-solid contacts that begin in a step (read after it), counting touching
+/// edges per robot and solid so that sliding from one edge of a solid to the next is one contact.
+class ContactLog : public b2ContactListener {
+ public:
+  explicit ContactLog(std::size_t robots) : touching_(robots) {}
+
+  void BeginContact(b2Contact* contact) override {
+    int robot = -1;
+    int solid = -1;
+    if (!classify(contact, &robot, &solid)) return;
+    if (++count(robot, solid) != 1) return;
+    b2WorldManifold m;
+    contact->GetWorldManifold(&m);
+    began_.push_back({robot, solid, {static_cast<double>(m.points[0].x),
+                                     static_cast<double>(m.points[0].y)}});
+  }
+
+  void EndContact(b2Contact* contact) override {
+    int robot = -1;
+    int solid = -1;
+    if (classify(contact, &robot, &solid)) --count(robot, solid);
+  }
+
+  /// Starts a step: forgets what began in the last one.
+  void clear() { began_.clear(); }
+  /// Ends a step: what began in it, by robot then solid.
+  void sort() {
+    std::sort(began_.begin(), began_.end(), [](const WallContact& a, const WallContact& b) {
+      return a.robot != b.robot ? a.robot < b.robot : a.solid < b.solid;
+    });
+  }
+  const std::vector<WallContact>& began() const { return began_; }
+
+ private:
+  // Robot bodies carry robot + 1 as user data, solid fixtures solid + 1; the boundary wall 0.
+  static bool classify(b2Contact* contact, int* robot, int* solid) {
+    b2Fixture* f[2] = {contact->GetFixtureA(), contact->GetFixtureB()};
+    for (int i = 0; i < 2; ++i) {
+      b2Fixture* r = f[i];
+      b2Fixture* w = f[1 - i];
+      if (r->GetBody()->GetType() != b2_dynamicBody || w->GetBody()->GetType() != b2_staticBody) {
+        continue;
+      }
+      if (w->GetUserData().pointer == 0) return false;
+      *robot = static_cast<int>(r->GetBody()->GetUserData().pointer) - 1;
+      *solid = static_cast<int>(w->GetUserData().pointer) - 1;
+      return true;
+    }
+    return false;
+  }
+
+  int& count(int robot, int solid) {
+    std::vector<std::pair<int, int>>& list = touching_[static_cast<std::size_t>(robot)];
+    for (auto& [s, n] : list) {
+      if (s == solid) return n;
+    }
+    list.emplace_back(solid, 0);
+    return list.back().second;
+  }
+
+  std::vector<std::vector<std::pair<int, int>>> touching_;  // per robot: (solid, edges touching)
+  std::vector<WallContact> began_;
+};
 
 }  // namespace
 
@@ -55,6 +145,7 @@ std::vector<Vec2> grow_convex_polygon(const std::vector<Vec2>& polygon, double m
 }
 
 struct Physics::Impl {
+  std::unique_ptr<ContactLog> contacts;  // with solids only; outlives the world it listens to
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<b2Body*> bodies;
   std::vector<char> resting;
@@ -63,10 +154,11 @@ struct Physics::Impl {
   double step_seconds = 0.0;  // s of wall-clock time inside b2World::Step
   std::vector<char> awake_before;  // per robot, scratch for awake_in_step
   std::vector<int> awake;          // see awake_in_step()
+  std::vector<WallContact> no_contacts;
 };
 
 Physics::Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& starts,
-                 const PhysicsOptions& options)
+                 const PhysicsOptions& options, const std::vector<std::vector<Vec2>>& solids)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   // Robots move a fraction of their radius per step: no tunnelling, so no continuous collision.
@@ -95,6 +187,21 @@ Physics::Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& st
   wall_fixture.filter.maskBits = kWallBit | kRobotBit;
   wall_body->CreateFixture(&wall_fixture);
 
+  // The solids: one loop fixture each on the same static body, tagged with its index + 1.
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    const std::vector<b2Vec2> outline = solid_loop(solids[i], i);
+    b2ChainShape solid_chain;
+    solid_chain.CreateLoop(outline.data(), static_cast<int32>(outline.size()));
+    b2FixtureDef solid_fixture = wall_fixture;
+    solid_fixture.shape = &solid_chain;
+    solid_fixture.userData.pointer = static_cast<uintptr_t>(i + 1);
+    wall_body->CreateFixture(&solid_fixture);
+  }
+  if (!solids.empty()) {
+    impl_->contacts = std::make_unique<ContactLog>(starts.size());
+    impl_->world.SetContactListener(impl_->contacts.get());
+  }
+
   b2CircleShape circle;
   circle.m_radius = static_cast<float>(options.robot_radius);
   b2FixtureDef robot_fixture;
@@ -108,6 +215,7 @@ Physics::Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& st
     def.type = b2_dynamicBody;
     def.fixedRotation = true;
     def.position = to_b2(start);
+    def.userData.pointer = static_cast<uintptr_t>(impl_->bodies.size() + 1);
     b2Body* body = impl_->world.CreateBody(&def);
     body->CreateFixture(&robot_fixture);
     impl_->bodies.push_back(body);
@@ -164,10 +272,12 @@ void Physics::step(double dt) {
       if (impl_->resting[i] != 0 && awake) impl_->bodies[i]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     }
   }
+  if (impl_->contacts) impl_->contacts->clear();
   const auto t0 = std::chrono::steady_clock::now();
   impl_->world.Step(static_cast<float>(dt), impl_->options.velocity_iterations,
                     impl_->options.position_iterations);
   impl_->step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (impl_->contacts) impl_->contacts->sort();
   if (impl_->options.robot_collisions) {
     impl_->awake.clear();
     for (std::size_t i = 0; i < n; ++i) {
@@ -179,6 +289,10 @@ void Physics::step(double dt) {
 }
 
 const std::vector<int>& Physics::awake_in_step() const { return impl_->awake; }
+
+const std::vector<WallContact>& Physics::wall_contacts() const {
+  return impl_->contacts ? impl_->contacts->began() : impl_->no_contacts;
+}
 
 double Physics::step_seconds() const { return impl_->step_seconds; }
 

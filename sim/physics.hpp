@@ -17,15 +17,26 @@ struct PhysicsOptions {
   int position_iterations = 2;
 };
 
-/// A zero-gravity world with one dynamic circle per robot inside a static boundary loop.
+/// A robot's body began to touch a solid during a step.
+struct WallContact {
+  int robot = -1;
+  int solid = -1;  // index into the solids given to Physics
+  Vec2 point;      // m, where they touch (Box2D's contact point)
+};
+
+/// A zero-gravity world with one dynamic circle per robot inside a static boundary loop, and a
+/// static loop around each solid (docs/simulator.md "Obstacles").
 /// Robots are driven by velocity; the positions Box2D computes are the simulation's truth.
 class Physics : public Bodies {
  public:
   /// `workspace`: convex polygon (either orientation), m. The wall is pushed outwards by the
   /// robot radius so that robot centres, which the planner treats as points, can reach every
   /// point of the workspace including its boundary. `starts`: one position per robot, m.
+  /// `solids`: simple counter-clockwise polygons (m), walls as they are (not grown) that robots
+  /// outside them collide with. Throws std::invalid_argument for a solid with fewer than three
+  /// vertices at least 1 cm apart.
   Physics(const std::vector<Vec2>& workspace, const std::vector<Vec2>& starts,
-          const PhysicsOptions& options);
+          const PhysicsOptions& options, const std::vector<std::vector<Vec2>>& solids = {});
   ~Physics() override;
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
@@ -46,6 +57,10 @@ class Physics : public Bodies {
   /// the last step, in increasing index; nobody else moved (a sleeping body holds still, and
   /// one woken by a contact stays awake to the step's end). Empty without robot collisions.
   const std::vector<int>& awake_in_step() const;
+  /// The robot-solid contacts that began in the last step, by robot then solid: one per robot
+  /// and solid however many of the solid's edges it touches, again only after it has been clear
+  /// of that solid. The workspace's boundary wall reports none.
+  const std::vector<WallContact>& wall_contacts() const;
   /// Wall-clock seconds spent in Box2D's b2World::Step so far (for benchmarks).
   double step_seconds() const;
 

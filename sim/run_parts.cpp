@@ -76,8 +76,9 @@ void stop_out_of_range(Executor& executor, const LimitWatch& watch, int robot, V
   executor.abandon(robot, t);
 }
 
-bool travels_clear_of_walls(const Scenario& scenario, const Plan& plan) {
-  const std::vector<Vec2> workspace = geometry::counter_clockwise(scenario.workspace);
+bool travels_clear_of_walls(const Scenario& scenario, const Plan& plan,
+                            const std::vector<Vec2>& boundary) {
+  const std::vector<Vec2> workspace = geometry::counter_clockwise(boundary);
   const double margin = kWallClearance;
   for (const Vec2& p : scenario.robots) {
     if (!geometry::convex_contains(workspace, p, margin)) return false;

@@ -36,9 +36,11 @@ SimLog finish_log(const Scenario& scenario, const Plan& plan, const SimConfig& c
 /// with what it carries (which stays on board), and it stops for good (Executor::abandon).
 void stop_out_of_range(Executor& executor, const LimitWatch& watch, int robot, Vec2 at, double t);
 
-/// True when every travel of the plan ends where a robot can be without touching the workspace
-/// wall (its robot radius inside the boundary, or less): then no leg meets a wall, as the
-/// workspace is convex.
-bool travels_clear_of_walls(const Scenario& scenario, const Plan& plan);
+/// True when every travel of the plan ends where a robot can be without touching the boundary
+/// wall (its robot radius inside `boundary`, the convex workspace or the hull of one that is
+/// not, or less): then no leg meets that wall, as the boundary is convex. The obstacles are
+/// legs_clear_of_walls' (sim/walls.hpp).
+bool travels_clear_of_walls(const Scenario& scenario, const Plan& plan,
+                            const std::vector<Vec2>& boundary);
 
 }  // namespace relayfleet::sim

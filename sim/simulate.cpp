@@ -11,12 +11,15 @@
 #include "sim/physics.hpp"
 #include "sim/recorder.hpp"
 #include "sim/run_parts.hpp"
+#include "sim/walls.hpp"
 
 namespace relayfleet::sim {
 namespace {
 
 constexpr double kProgress = 0.01;     // m closer to the waypoint that counts as progress
 constexpr double kBlockedTime = 1.0;   // s without progress that ends a blocked travel
+// m beyond Box2D's touching distance within which a leg is left to Box2D to decide.
+constexpr double kLegMargin = 1e-4;
 
 PhysicsOptions physics_options(const SimConfig& config) {
   PhysicsOptions o;
@@ -33,7 +36,8 @@ class Run {
       : scenario_(scenario),
         plan_(plan),
         config_(config),
-        physics_(scenario.workspace, scenario.robots, physics_options(config)),
+        walls_(walls_of(scenario)),
+        physics_(walls_.boundary, scenario.robots, physics_options(config), walls_.solids),
         recorder_(scenario.fleet_size(), config.trajectory_rate, sink),
         executor_(scenario, plan, config, physics_, recorder_),
         watch_(scenario, config.arrival_tolerance),
@@ -42,6 +46,7 @@ class Run {
         odometry_(static_cast<std::size_t>(scenario.fleet_size()), 0.0),
         commanded_(static_cast<std::size_t>(scenario.fleet_size())),
         drains_(static_cast<std::size_t>(scenario.fleet_size()), 0),
+        leg_since_(static_cast<std::size_t>(scenario.fleet_size()), -1.0),
         grid_(avoidance_reach(config.robot_radius)) {
     for (int r = 0; r < scenario.fleet_size(); ++r) pos_after_.push_back(physics_.position(r));
     pos_before_ = pos_after_;
@@ -55,6 +60,7 @@ class Run {
   void command(int robot, double t0, TravelStep* plan);
   void check_arrival(int robot, const TravelStep& plan, double t1);
   void check_zones(double t1);
+  void report_wall_contacts(double t1);
   void exhaust(int robot, double t);
   void jump(double t_next);
   void freeze_moved();
@@ -63,6 +69,7 @@ class Run {
   const Scenario& scenario_;
   const Plan& plan_;
   const SimConfig& config_;
+  Walls walls_;                    // the obstacles (and pockets) Box2D holds as solids
   Physics physics_;
   Recorder recorder_;
   Executor executor_;
@@ -75,6 +82,7 @@ class Run {
   std::vector<double> odometry_;   // m per robot
   std::vector<Vec2> commanded_;    // m/s, last command per robot (zero unless travelling)
   std::vector<char> drains_;       // per robot: the current step uses up its range
+  std::vector<double> leg_since_;  // s, per robot: the start of the travel it last commanded
   std::vector<int> travelers_;     // scratch: the travellers of the current step
   std::vector<TravelStep> plans_;  // scratch, one per traveller of the current step
   NeighbourGrid grid_;             // with collisions: where every robot is at the step's start
@@ -137,6 +145,7 @@ void Run::step(double t0, double t1) {
     odometry_[r] += fast_distance(pos_after_[r], pos_before_[r]);
   }
   if (watch_.has_zones()) check_zones(t1);
+  if (!walls_.empty()) report_wall_contacts(t1);
   for (std::size_t i = 0; i < travelers.size(); ++i) {
     const int r = travelers[i];
     if (drains_[r] != 0) {
@@ -163,7 +172,14 @@ void Run::command(int robot, double t0, TravelStep* plan) {
   TravelLimits limits = limits_;
   limits.speed = scenario_.speed_of(robot);
   if (exact_control_) {
-    *plan = track_leg({run.leg_start, to, run.since}, p, t0, config_.dt, limits.speed);
+    // A travel begun within the last step, straight after a travel that landed there, has
+    // that step's rest to make up: its first step may go that much farther.
+    double carry = 0.0;
+    if (run.since != leg_since_[robot]) {
+      leg_since_[robot] = run.since;
+      carry = std::clamp(t0 - run.since, 0.0, config_.dt);
+    }
+    *plan = track_leg({run.leg_start, to, run.since}, p, t0, config_.dt, limits.speed, carry);
   } else {
     *plan =
         plan_travel_step(p, to, run.velocity, t0, std::max(run.since, t0), config_.dt, limits);
@@ -194,7 +210,9 @@ void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   // collisions the robot may not land exactly, so the tolerance decides.
   bool arrived = remaining <= config_.arrival_tolerance && (plan.lands || !exact_control_);
   // Not before the step began: a robot held back (a wall, a capped step) lands late.
-  double t = arrived && plan.lands ? std::clamp(plan.land_time, t1 - config_.dt, t1) : t1;
+  double t = arrived && plan.lands
+                 ? std::clamp(plan.land_time, t1 - config_.dt - plan.carry, t1)
+                 : t1;
   if (!arrived && config_.collisions) {
     // Crowded places: close enough to serve and stuck for a while counts as arrived. Close to
     // the place itself, which a stand point is not (docs/simulator.md, "Solid robots in zones").
@@ -226,6 +244,19 @@ void Run::check_zones(double t1) {
   }
 }
 
+// One "wall-contact" violation each time a robot's body begins to touch an obstacle (or a
+// pocket of the workspace), with Box2D's contact point.
+void Run::report_wall_contacts(double t1) {
+  for (const WallContact& c : physics_.wall_contacts()) {
+    const std::vector<int> load = executor_.custody().carried(c.robot);
+    executor_.violation(c.robot, t1, "wall-contact",
+                        wall_contact_message(c.robot, walls_.ids[c.solid], c.point, t1,
+                                             executor_.run(c.robot).action,
+                                             executor_.current_action(c.robot), load),
+                        load);
+  }
+}
+
 void Run::exhaust(int robot, double t) {
   commanded_[robot] = {};
   stop_out_of_range(executor_, watch_, robot, pos_after_[robot], t);
@@ -247,18 +278,26 @@ SimLog Run::finish(double t_end) {
 }  // namespace
 
 bool steps_by_events(const Scenario& scenario, const Plan& plan, const SimConfig& config) {
-  return !config.fixed_steps && !config.collisions && config.max_acceleration <= 0.0 &&
-         travels_clear_of_walls(scenario, plan);
+  if (config.fixed_steps || config.collisions || config.max_acceleration > 0.0) return false;
+  const Walls walls = walls_of(scenario);
+  if (!travels_clear_of_walls(scenario, plan, walls.boundary)) return false;
+  if (walls.empty()) return true;
+  // A leg that comes within Box2D's touching distance of a solid (or almost) is stepped, so
+  // that Box2D decides the contact and what the wall does to the robot.
+  const WallGrid grid(walls.solids, body_radius(scenario, config) + kContactSkin + kLegMargin);
+  return legs_clear_of_walls(scenario, plan, grid, config.arrival_tolerance);
 }
 
 SimLog simulate(const Scenario& scenario, const Plan& plan, const SimConfig& config,
                 LogSink* sink, SimTiming* timing) {
   assert(config.dt > 0.0 && config.trajectory_rate > 0.0);
-  if (steps_by_events(scenario, plan, config)) {
+  // The bodies are the scenario's discs when it has them (docs/simulator.md "Obstacles").
+  const SimConfig run_settings = run_config(scenario, config);
+  if (steps_by_events(scenario, plan, run_settings)) {
     if (timing != nullptr) *timing = {};
-    return simulate_events(scenario, plan, config, sink);
+    return simulate_events(scenario, plan, run_settings, sink);
   }
-  Run run(scenario, plan, config, sink);
+  Run run(scenario, plan, run_settings, sink);
   SimLog log = run.execute();
   if (timing != nullptr) *timing = {run.box2d_seconds(), log.summary.steps};
   return log;
