@@ -37,6 +37,17 @@ constexpr double kTargetMovingOff = 10000.0; // x real time, 100 robots all movi
 constexpr double kTargetLargeOff = 1000.0;   // x real time, 1,000 robots all moving, contacts off
 constexpr double kTargetStepRatio = 1.2;     // sim wall / Box2D Step wall, 100 robots, contacts on
 constexpr double kTargetRssMb = 300.0;       // MB, 500 robots on the 64,000 s relay plan
+constexpr double kTargetWarehouse = 10000.0; // x real time, 100 robots among the shelves
+
+// The warehouse: like MovingAI's warehouse-20-40-10-2-1 (321 x 123 cells of 1 m), 20 columns x
+// 40 rows of 10 x 2 m shelves with 1 m aisles between them and 50 m open at either end.
+constexpr int kShelfColumns = 20;
+constexpr int kShelfRows = 40;
+constexpr double kShelfLength = 10.0;  // m, along x
+constexpr double kShelfDepth = 2.0;    // m, along y
+constexpr double kAisle = 1.0;         // m
+constexpr double kWarehouseEnd = 50.0; // m of open floor left and right of the shelves
+constexpr double kWarehouseRadius = 0.3;  // m, the robots' discs: 0.2 m clear in an aisle
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -84,6 +95,54 @@ std::pair<Scenario, Plan> moving_case(int robots) {
   return {std::move(s), std::move(plan)};
 }
 
+// x of the centre of vertical aisle c (0 .. kShelfColumns) and y of horizontal aisle k
+// (0 .. kShelfRows) of the warehouse, m.
+double aisle_x(int c) { return kWarehouseEnd + (kShelfLength + kAisle) * c + 0.5 * kAisle; }
+double aisle_y(int k) { return kAisle + (kShelfDepth + kAisle) * k - 0.5 * kAisle; }
+
+// The warehouse's shelves as obstacles; every robot loops for kMovingSeconds along its own
+// circuit: from the open end along a horizontal aisle to a vertical one, up or down it to a
+// second horizontal aisle and back to the open end, each a chain of back-to-back travels.
+std::pair<Scenario, Plan> warehouse_case(int robots) {
+  Scenario s;
+  const double width = 2.0 * kWarehouseEnd + kShelfColumns * (kShelfLength + kAisle) + kAisle;
+  const double height = kShelfRows * (kShelfDepth + kAisle) + kAisle + 2.0;
+  s.workspace = {{0, 0}, {width, 0}, {width, height}, {0, height}};
+  for (int c = 0; c < kShelfColumns; ++c) {
+    for (int k = 0; k < kShelfRows; ++k) {
+      const double x = aisle_x(c) + 0.5 * kAisle;
+      const double y = aisle_y(k) + 0.5 * kAisle;
+      s.obstacles.push_back(
+          {{x, y}, {x + kShelfLength, y}, {x + kShelfLength, y + kShelfDepth}, {x, y + kShelfDepth}});
+    }
+  }
+  s.robot_radius = kWarehouseRadius;
+  s.depot = {5.0, 5.0};
+  s.speed = 1.5;
+  s.capacity = 1;
+  s.world = "warehouse";
+  Plan plan;
+  plan.method = "warehouse";
+  for (int r = 0; r < robots; ++r) {
+    const int k0 = r % (kShelfRows + 1);
+    const int k1 = (k0 + 7 + r / (kShelfRows + 1)) % (kShelfRows + 1);
+    const double x_end = r % 2 == 0 ? 0.5 * kWarehouseEnd - 0.1 * r : width - 0.5 * kWarehouseEnd;
+    const double x_turn = aisle_x(1 + (r * 7) % (kShelfColumns - 1));
+    const Vec2 start{x_end, aisle_y(k0)};
+    s.robots.push_back(start);
+    schedule::TimelineBuilder tb(r, start, s.speed, 0.0);
+    while (tb.time() < kMovingSeconds) {
+      tb.travel({x_turn, aisle_y(k0)});
+      tb.travel({x_turn, aisle_y(k1)});
+      tb.travel({x_end, aisle_y(k1)});
+      tb.travel(start);
+    }
+    plan.timelines.push_back(tb.take());
+  }
+  plan.predicted = schedule::predict(s, plan.timelines);
+  return {std::move(s), std::move(plan)};
+}
+
 // The plan's actions that begin before `horizon` (s): stepping Box2D through a whole relay
 // mission of 1,000 robots would take most of an hour, and its speed per simulated second shows
 // in the first part already. Packages left on board show as undelivered.
@@ -96,7 +155,7 @@ Plan cut_at(Plan plan, double horizon) {
 
 struct Case {
   int robots = 0;
-  std::string plan;  // a method, or "all-moving"
+  std::string plan;  // a method, "all-moving" or "warehouse"
   bool collisions = false;
 };
 
@@ -128,6 +187,9 @@ std::string target_of(const Case& c, double x_real, double ratio, double rss) {
   if (c.plan == "all-moving" && c.robots == 100 && c.collisions) {
     return mark("<= " + fixed(kTargetStepRatio, 1) + " Step", ratio <= kTargetStepRatio);
   }
+  if (c.plan == "warehouse" && c.robots == 100) {
+    return mark(">= " + fixed(kTargetWarehouse, 0) + "x", x_real >= kTargetWarehouse);
+  }
   if (c.plan == "vcst-rcp" && c.robots == 500 && !c.collisions) {
     return mark("<= " + fixed(kTargetRssMb, 0) + " MB", rss <= kTargetRssMb);
   }
@@ -143,6 +205,8 @@ std::vector<std::string> measure(const Case& c) {
   const auto t0 = Clock::now();
   if (c.plan == "all-moving") {
     std::tie(s, plan) = moving_case(c.robots);
+  } else if (c.plan == "warehouse") {
+    std::tie(s, plan) = warehouse_case(c.robots);
   } else {
     s = distribution_scenario(c.robots);
     plan = plan_with(c.plan, s);
@@ -168,7 +232,8 @@ std::vector<std::string> measure(const Case& c) {
   const double ratio = c.collisions ? run.wall / run.timing.box2d_seconds : 0.0;
   std::cerr << "  " << c.robots << " robots " << c.plan << (c.collisions ? " solid" : "")
             << ": plan " << fixed(plan_wall, 2) << " s, sim " << fixed(run.wall, 3) << " s ("
-            << fixed(x_real, 0) << "x real time)\n";
+            << fixed(x_real, 0) << "x real time, " << run.summary.violations << " violations; Box2D "
+            << box2d.summary.violations << ")\n";
   return {std::to_string(c.robots),
           c.plan,
           c.collisions ? "on" : "off",
@@ -240,6 +305,8 @@ void bench_sim(bool quick, const std::vector<int>& robots) {
       for (const std::string plan : {"hungarian-batched", "vcst-rcp", "all-moving"}) {
         cases.push_back({fleet, plan, collisions});
       }
+      // Discs in 1 m aisles cannot pass each other: the warehouse is for contacts off.
+      if (!collisions) cases.push_back({fleet, "warehouse", false});
     }
   }
   std::vector<std::vector<std::string>> rows = {
@@ -250,7 +317,11 @@ void bench_sim(bool quick, const std::vector<int>& robots) {
   std::cout
       << "dt " << fixed(sim::SimConfig{}.dt, 3) << " s; large-distribution seed 1 (7.5 goals per"
       << " robot); all-moving: every robot travelling for " << fixed(kMovingSeconds, 0)
-      << " s. Contacts off: event to event (box2d_*: the same plan with Box2D stepped at dt, its "
+      << " s; warehouse: the same among " << kShelfColumns * kShelfRows << " shelves of "
+      << fixed(kShelfLength, 0) << " x " << fixed(kShelfDepth, 0) << " m with " << fixed(kAisle, 0)
+      << " m aisles (like MovingAI warehouse-20-40-10-2-1, 321 x 123 m), discs of "
+      << fixed(kWarehouseRadius, 1) << " m, circuits of back-to-back travels"
+      << ". Contacts off: event to event (box2d_*: the same plan with Box2D stepped at dt, its "
          "Step time alone). Contacts on: Box2D stepped at dt; box2d_step_s is the time inside "
          "its Step in the same run, wall_per_step = sim_wall_s / box2d_step_s. * = the first "
       << fixed(kSteppedHorizon, 0)
@@ -259,7 +330,8 @@ void bench_sim(bool quick, const std::vector<int>& robots) {
   std::cout << "targets: 100 robots all moving, contacts off >= " << fixed(kTargetMovingOff, 0)
             << "x, on <= " << fixed(kTargetStepRatio, 1)
             << "x Box2D's Step; 1000 robots all moving, contacts off >= "
-            << fixed(kTargetLargeOff, 0) << "x; 500 robots vcst-rcp (64,000 s) <= "
+            << fixed(kTargetLargeOff, 0) << "x; 100 robots in the warehouse >= "
+            << fixed(kTargetWarehouse, 0) << "x; 500 robots vcst-rcp (64,000 s) <= "
             << fixed(kTargetRssMb, 0) << " MB\n";
 }
 
