@@ -54,8 +54,10 @@ std::vector<b2Vec2> solid_loop(const std::vector<Vec2>& polygon, std::size_t ind
   return loop;
 }
 
-/// Buffers the robot-solid contacts that begin in a step (read after it), counting touching
-/// edges per robot and solid so that sliding from one edge of a solid to the next is one contact.
+/// Buffers the robot-solid contacts that begin in a step (read after it). Touching edges are
+/// counted per robot and solid, and a contact counts only when the robot touched none of the
+/// solid's edges at the end of the step before: sliding from one edge of a solid round a corner
+/// to the next (Box2D may end the one before it begins the other) is one contact.
 class ContactLog : public b2ContactListener {
  public:
   explicit ContactLog(std::size_t robots) : touching_(robots) {}
@@ -64,7 +66,9 @@ class ContactLog : public b2ContactListener {
     int robot = -1;
     int solid = -1;
     if (!classify(contact, &robot, &solid)) return;
-    if (++count(robot, solid) != 1) return;
+    Touch& t = touch(robot, solid);
+    if (++t.edges != 1 || t.before || t.reported) return;
+    t.reported = true;
     b2WorldManifold m;
     contact->GetWorldManifold(&m);
     began_.push_back({robot, solid, {static_cast<double>(m.points[0].x),
@@ -74,20 +78,42 @@ class ContactLog : public b2ContactListener {
   void EndContact(b2Contact* contact) override {
     int robot = -1;
     int solid = -1;
-    if (classify(contact, &robot, &solid)) --count(robot, solid);
+    if (classify(contact, &robot, &solid)) --touch(robot, solid).edges;
   }
 
   /// Starts a step: forgets what began in the last one.
   void clear() { began_.clear(); }
-  /// Ends a step: what began in it, by robot then solid.
-  void sort() {
+  /// Ends a step: what began in it, by robot then solid; notes who touches what now.
+  void finish_step() {
     std::sort(began_.begin(), began_.end(), [](const WallContact& a, const WallContact& b) {
       return a.robot != b.robot ? a.robot < b.robot : a.solid < b.solid;
     });
+    for (const WallContact& c : began_) touched_.push_back(c.robot);
+    // Only robots that touched something may have changed.
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    std::vector<int> still;
+    for (const int r : touched_) {
+      bool any = false;
+      for (Touch& t : touching_[static_cast<std::size_t>(r)]) {
+        t.before = t.edges > 0;
+        t.reported = false;
+        any = any || t.before;
+      }
+      if (any) still.push_back(r);
+    }
+    touched_ = std::move(still);
   }
   const std::vector<WallContact>& began() const { return began_; }
 
  private:
+  struct Touch {
+    int solid = -1;
+    int edges = 0;          // edges of the solid the robot touches now
+    bool before = false;    // it touched the solid at the end of the last step
+    bool reported = false;  // its contact was reported in this step
+  };
+
   // Robot bodies carry robot + 1 as user data, solid fixtures solid + 1; the boundary wall 0.
   static bool classify(b2Contact* contact, int* robot, int* solid) {
     b2Fixture* f[2] = {contact->GetFixtureA(), contact->GetFixtureB()};
@@ -105,16 +131,17 @@ class ContactLog : public b2ContactListener {
     return false;
   }
 
-  int& count(int robot, int solid) {
-    std::vector<std::pair<int, int>>& list = touching_[static_cast<std::size_t>(robot)];
-    for (auto& [s, n] : list) {
-      if (s == solid) return n;
+  Touch& touch(int robot, int solid) {
+    std::vector<Touch>& list = touching_[static_cast<std::size_t>(robot)];
+    for (Touch& t : list) {
+      if (t.solid == solid) return t;
     }
-    list.emplace_back(solid, 0);
-    return list.back().second;
+    list.push_back({solid, 0, false, false});
+    return list.back();
   }
 
-  std::vector<std::vector<std::pair<int, int>>> touching_;  // per robot: (solid, edges touching)
+  std::vector<std::vector<Touch>> touching_;  // per robot, the solids it has touched
+  std::vector<int> touched_;  // robots touching a solid at the end of the last step
   std::vector<WallContact> began_;
 };
 
@@ -277,7 +304,7 @@ void Physics::step(double dt) {
   impl_->world.Step(static_cast<float>(dt), impl_->options.velocity_iterations,
                     impl_->options.position_iterations);
   impl_->step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (impl_->contacts) impl_->contacts->sort();
+  if (impl_->contacts) impl_->contacts->finish_step();
   if (impl_->options.robot_collisions) {
     impl_->awake.clear();
     for (std::size_t i = 0; i < n; ++i) {

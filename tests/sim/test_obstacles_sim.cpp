@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/geometry/free_space.hpp"
 #include "planner/schedule/timeline_builder.hpp"
 #include "sim/check.hpp"
 #include "sim/simulate.hpp"
@@ -194,6 +195,45 @@ TEST_CASE("obstacles sim: back-to-back travels around shelves keep full speed, f
   const Plan plan = trip(s, waypoints);
   REQUIRE(sim::steps_by_events(s, plan, {}));
   require_as_planned(s, plan);
+}
+
+TEST_CASE("obstacles sim: an L-shaped workspace keeps its hull's wall, its pocket is a solid",
+          "[sim][obstacles]") {
+  // The square [0, 20]^2 less [8, 20]^2: the pocket between hull and outline is the triangle
+  // (8, 8), (20, 8), (8, 20).
+  const std::vector<Vec2> l_shape{{0, 0}, {20, 0}, {20, 8}, {8, 8}, {8, 20}, {0, 20}};
+  Scenario s = hand_scenario(l_shape, {18, 4}, {{4, 18}}, {{18, 4}}, 1);
+  s.robot_radius = 0.3;
+  const sim::Walls walls = sim::walls_of(s);
+  CHECK(walls.boundary == std::vector<Vec2>{{0, 0}, {20, 0}, {20, 8}, {8, 20}, {0, 20}});
+  REQUIRE(walls.solids.size() == 1);
+  CHECK(walls.solids[0] == std::vector<Vec2>{{8, 20}, {8, 8}, {20, 8}});
+  CHECK(walls.ids[0] == geometry::kOutside);
+
+  // Round the inner corner, 0.4 m off both of its edges.
+  const Plan around = trip(s, {{7.6, 7.6}});
+  REQUIRE(sim::steps_by_events(s, around, {}));
+  require_as_planned(s, around);
+
+  // Cutting the corner runs into the outline at its edge y = 8, near x = 22 - 7.69.
+  const Plan cut = trip(s, {});
+  CHECK_FALSE(sim::steps_by_events(s, cut, {}));
+  for (const bool fixed : {false, true}) {
+    INFO((fixed ? "fixed steps" : "default"));
+    const sim::SimLog log = run(s, cut, fixed);
+    INFO(violations_text(log));
+    REQUIRE(kind_count(log, "wall-contact") >= 1);
+    const sim::SimEvent* e = first_violation(log, "wall-contact");
+    CHECK(e->message.find("robot 0 touched the workspace's outline at (") == 0);
+    CHECK(e->message.find("at (14.2") != std::string::npos);
+    // Where the robot is at the end of that step: against the edge, slid along it a little.
+    CHECK(e->pos.y == Approx(8.0 - 0.31).margin(0.02));
+    CHECK(e->pos.x == Approx(22.0 - e->pos.y).margin(0.1));
+    for (const sim::SimEvent& v : log.events) {
+      if (v.violation == "wall-contact") CHECK(v.message.find("the workspace's outline") != std::string::npos);
+    }
+    CHECK_FALSE(sim::check_run(cut, log.summary).passed);
+  }
 }
 
 TEST_CASE("obstacles sim: a wall grid finds what a scan of every edge finds", "[sim][obstacles]") {
