@@ -169,7 +169,8 @@ WallGrid::WallGrid(const std::vector<std::vector<Vec2>>& solids, double reach) :
       for (int c = c0; c <= c1; ++c) f(static_cast<std::size_t>(r) * cols_ + c);
     }
   };
-  for (std::size_t e = 0; e < from_.size(); ++e) for_cells(e, [&](std::size_t k) { ++count[k + 1]; });
+  for (std::size_t e = 0; e < from_.size(); ++e)
+    for_cells(e, [&](std::size_t k) { ++count[k + 1]; });
   for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
   cell_start_ = count;
   cell_edges_.resize(count.back());

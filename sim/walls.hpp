@@ -37,9 +37,9 @@ SimConfig run_config(const Scenario& scenario, const SimConfig& config);
 /// around: the obstacles as given (not grown), then the pockets of a workspace that is not
 /// convex (the regions between its convex hull and its outline).
 struct Walls {
-  std::vector<Vec2> boundary;              // convex, counter-clockwise: the workspace or its hull
-  std::vector<std::vector<Vec2>> solids;   // m
-  std::vector<int> ids;                    // per solid: obstacle index, or geometry::kOutside
+  std::vector<Vec2> boundary;             // convex, counter-clockwise: the workspace or its hull
+  std::vector<std::vector<Vec2>> solids;  // m
+  std::vector<int> ids;                   // per solid: obstacle index, or geometry::kOutside
   bool empty() const { return solids.empty(); }
 };
 

@@ -230,7 +230,8 @@ TEST_CASE("obstacles sim: an L-shaped workspace keeps its hull's wall, its pocke
     CHECK(e->pos.y == Approx(8.0 - 0.31).margin(0.02));
     CHECK(e->pos.x == Approx(22.0 - e->pos.y).margin(0.1));
     for (const sim::SimEvent& v : log.events) {
-      if (v.violation == "wall-contact") CHECK(v.message.find("the workspace's outline") != std::string::npos);
+      if (v.violation == "wall-contact")
+        CHECK(v.message.find("the workspace's outline") != std::string::npos);
     }
     CHECK_FALSE(sim::check_run(cut, log.summary).passed);
   }
@@ -280,8 +281,8 @@ TEST_CASE("obstacles sim: a wall grid finds what a scan of every edge finds", "[
 }
 
 TEST_CASE("obstacles sim: segment distances", "[sim][obstacles]") {
-  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {1, -1}, {1, 1}) == 0.0);          // crossing
-  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {3, 0}, {5, 0}) == Approx(1.0));   // collinear
-  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {1, 0.5}, {1, 3}) == Approx(0.25)); // above
-  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {2, 0}, {3, 1}) == 0.0);           // shared end
+  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {1, -1}, {1, 1}) == 0.0);            // crossing
+  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {3, 0}, {5, 0}) == Approx(1.0));     // collinear
+  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {1, 0.5}, {1, 3}) == Approx(0.25));  // above
+  CHECK(sim::segment_distance2({0, 0}, {2, 0}, {2, 0}, {3, 1}) == 0.0);             // shared end
 }

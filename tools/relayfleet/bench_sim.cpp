@@ -112,8 +112,9 @@ std::pair<Scenario, Plan> warehouse_case(int robots) {
     for (int k = 0; k < kShelfRows; ++k) {
       const double x = aisle_x(c) + 0.5 * kAisle;
       const double y = aisle_y(k) + 0.5 * kAisle;
-      s.obstacles.push_back(
-          {{x, y}, {x + kShelfLength, y}, {x + kShelfLength, y + kShelfDepth}, {x, y + kShelfDepth}});
+      const double x1 = x + kShelfLength;
+      const double y1 = y + kShelfDepth;
+      s.obstacles.push_back({{x, y}, {x1, y}, {x1, y1}, {x, y1}});
     }
   }
   s.robot_radius = kWarehouseRadius;
