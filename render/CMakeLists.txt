@@ -15,7 +15,6 @@ add_library(relayfleet_render STATIC
   hud_compact.cpp
   osmesa_context.cpp
   tessellate.cpp
-  triangulate.cpp
   text_painter.cpp
   draw.cpp
   subprocess.cpp

@@ -8,7 +8,7 @@
 #include "planner/geometry/voronoi.hpp"
 #include "render/scene_layers.hpp"
 #include "render/scene_parts.hpp"
-#include "render/triangulate.hpp"
+#include "planner/geometry/polygon.hpp"
 
 namespace relayfleet::render {
 
@@ -17,17 +17,17 @@ namespace {
 // Walls and shelves, and a workspace that is not convex, cut into the triangles the drawer fills.
 void prepare_obstacles(const Scenario& scenario, SceneCache* cache) {
   if (!geometry::is_convex(cache->workspace)) {
-    cache->workspace_triangles = triangulate(cache->workspace);
-    cache->pockets = hull_pockets(cache->workspace);
+    cache->workspace_triangles = geometry::triangulate(cache->workspace);
+    cache->pockets = geometry::hull_pockets(cache->workspace);
     for (const std::vector<Vec2>& p : cache->pockets) {
-      cache->pocket_triangles.push_back(triangulate(p));
+      cache->pocket_triangles.push_back(geometry::triangulate(p));
     }
   }
   for (const std::vector<Vec2>& o : scenario.obstacles) {
     cache->obstacles.push_back(geometry::counter_clockwise(o));
     const std::vector<Vec2>& ccw = cache->obstacles.back();
     cache->obstacle_triangles.push_back(geometry::is_convex(ccw) ? std::vector<int>{}
-                                                                 : triangulate(ccw));
+                                                                 : geometry::triangulate(ccw));
   }
 }
 
@@ -107,7 +107,7 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   const std::vector<Vec2>& generators = cache.relay_method ? plan.generators : scenario.robots;
   // The cells of a workspace that is not convex are cut from its hull; the map covers the rest.
   const geometry::VoronoiDiagram diagram = geometry::compute_voronoi(
-      generators, cache.workspace_triangles.empty() ? cache.workspace : hull_of(cache.workspace));
+      generators, cache.workspace_triangles.empty() ? cache.workspace : geometry::convex_hull(cache.workspace));
   const std::vector<int> colour = colour_cells(diagram, static_cast<int>(palette::kRobots.size()));
   const int robots = scenario.fleet_size();
   for (int m = 0; m < robots; ++m) {

@@ -122,7 +122,7 @@ struct FilledPolygon {
   int ref = -1;  // id of what it draws within its layer (robot, goal, relay, cell), -1 = none
   Space space = Space::kWorld;
   // Empty: `points` is convex and its edges are anti-aliased. Else index triples into `points`
-  // (triangulate) filled as they are, without anti-aliased edges: give it an outline.
+  // (geometry::triangulate) filled as they are, without anti-aliased edges: give it an outline.
   std::vector<int> triangles{};
 };
 

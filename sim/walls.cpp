@@ -13,51 +13,12 @@ namespace {
 // At most this many grid cells per edge: the grid's memory stays linear in the edges.
 constexpr double kCellsPerEdge = 4.0;
 
-/// The convex hull of `points`, counter-clockwise, without collinear vertices (monotone chain).
-std::vector<Vec2> hull_of(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(),
-            [](Vec2 a, Vec2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-  std::vector<Vec2> hull(2 * points.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-    hull[k++] = points[i];
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k > 1 ? k - 1 : k);
-  return hull;
-}
-
-/// Sets the hull of a workspace that is not convex as the boundary and appends its pockets:
-/// between two consecutive hull vertices that are not neighbours on the outline, the outline's
-/// stretch from one to the other closed by the hull's edge (the same regions as
-/// geometry::FreeSpace::pockets()).
+/// Sets the hull of a workspace that is not convex as the boundary and appends its pockets
+/// (geometry::hull_pockets, the same regions as geometry::FreeSpace::pockets()).
 void add_pockets(const Scenario& scenario, Walls* walls) {
   const std::vector<Vec2> outline = geometry::counter_clockwise(scenario.workspace);
-  walls->boundary = hull_of(outline);
-  const std::size_t n = outline.size();
-  std::vector<std::size_t> at;  // per hull vertex, its index on the outline (in outline order)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::find(walls->boundary.begin(), walls->boundary.end(), outline[i]) !=
-        walls->boundary.end()) {
-      at.push_back(i);
-    }
-  }
-  for (std::size_t h = 0; h < at.size(); ++h) {
-    const std::size_t i = at[h];
-    const std::size_t j = at[(h + 1) % at.size()];
-    if ((i + 1) % n == j) continue;
-    std::vector<Vec2> pocket;
-    for (std::size_t v = i;; v = (v + 1) % n) {
-      pocket.push_back(outline[v]);
-      if (v == j) break;
-    }
-    // The workspace lies left of the outline, so the pocket right of it: clockwise as walked.
-    std::reverse(pocket.begin(), pocket.end());
-    if (geometry::signed_area2(pocket) <= 1e-12) continue;  // collinear with the hull's edge
+  walls->boundary = geometry::convex_hull(outline);
+  for (auto& pocket : geometry::hull_pockets(outline)) {
     walls->solids.push_back(std::move(pocket));
     walls->ids.push_back(geometry::kOutside);
   }

@@ -70,24 +70,7 @@ FreeSpace::FreeSpace(std::vector<Vec2> workspace, std::vector<std::vector<Vec2>>
     : workspace_(counter_clockwise(std::move(workspace))), radius_(radius) {
   for (auto& o : obstacles) obstacles_.push_back(counter_clockwise(std::move(o)));
   hull_ = convex_hull(workspace_);
-  // Each hull edge that skips workspace vertices closes a pocket: the skipped chain, which runs
-  // clockwise around the pocket, and the hull edge back.
-  const std::size_t n = workspace_.size();
-  std::vector<std::size_t> at;
-  for (const Vec2& h : hull_) {
-    at.push_back(static_cast<std::size_t>(
-        std::find(workspace_.begin(), workspace_.end(), h) - workspace_.begin()));
-  }
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    const std::size_t from = at[i];
-    const std::size_t to = at[(i + 1) % at.size()];
-    if ((from + 1) % n == to) continue;
-    std::vector<Vec2> pocket;
-    for (std::size_t k = from; k != to; k = (k + 1) % n) pocket.push_back(workspace_[k]);
-    pocket.push_back(workspace_[to]);
-    // Collinear hull points dropped by convex_hull leave a chain of zero area: no pocket.
-    if (std::abs(signed_area2(pocket)) > 1e-12) pockets_.push_back(counter_clockwise(pocket));
-  }
+  pockets_ = hull_pockets(workspace_);
 
   const double grow = radius_ + kObstacleSkin;
   auto add = [&](const std::vector<Vec2>& polygon, int obstacle) {

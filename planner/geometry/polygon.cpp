@@ -179,39 +179,88 @@ bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p, double tolerance
   return inside;
 }
 
+namespace {
+
+// Twice the signed area of the polygon through the vertices `ring` of `p`.
+double ring_area2(const std::vector<Vec2>& p, const std::vector<int>& ring) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    a += cross(p[ring[i]], p[ring[(i + 1) % ring.size()]]);
+  }
+  return a;
+}
+
+// True when q lies inside or on the counter-clockwise triangle a, b, c.
+bool in_triangle(Vec2 q, Vec2 a, Vec2 b, Vec2 c, double eps) {
+  return cross(a, b, q) >= -eps && cross(b, c, q) >= -eps && cross(c, a, q) >= -eps;
+}
+
+// Whether the corner at ring position i is an ear: convex, and no other vertex of the ring in
+// its triangle (vertices at the corner's own positions do not count).
+bool is_ear(const std::vector<Vec2>& p, const std::vector<int>& ring, std::size_t i, double eps) {
+  const std::size_t n = ring.size();
+  const Vec2 a = p[ring[(i + n - 1) % n]];
+  const Vec2 b = p[ring[i]];
+  const Vec2 c = p[ring[(i + 1) % n]];
+  if (cross(a, b, c) <= eps) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 q = p[ring[k]];
+    if (q == a || q == b || q == c) continue;
+    if (in_triangle(q, a, b, c, eps)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<int> triangulate(const std::vector<Vec2>& polygon) {
+  std::vector<int> ring;
+  for (int i = 0; i < static_cast<int>(polygon.size()); ++i) {
+    if (ring.empty() || !(polygon[i] == polygon[ring.back()])) ring.push_back(i);
+  }
+  while (ring.size() > 1 && polygon[ring.front()] == polygon[ring.back()]) ring.pop_back();
+  std::vector<int> out;
+  if (ring.size() < 3) return out;
+  const double area2 = ring_area2(polygon, ring);
+  if (area2 == 0.0) return out;
+  if (area2 < 0.0) std::reverse(ring.begin(), ring.end());
+  // Tolerances scale with the polygon's size: m^2 for areas, as cross products are.
+  const double eps = 1e-12 * std::abs(area2);
+  std::size_t i = 0;
+  std::size_t misses = 0;  // corners tried since the last cut
+  while (ring.size() > 3) {
+    const std::size_t n = ring.size();
+    i %= n;
+    const Vec2 a = polygon[ring[(i + n - 1) % n]];
+    const Vec2 b = polygon[ring[i]];
+    const Vec2 c = polygon[ring[(i + 1) % n]];
+    // A corner on a straight run goes without a triangle; an ear is cut off.
+    const bool straight = std::abs(cross(a, b, c)) <= eps && dot(b - a, c - b) >= 0.0;
+    if (straight || is_ear(polygon, ring, i, eps) || misses > n) {
+      if (!straight) {
+        for (const std::size_t k : {(i + n - 1) % n, i, (i + 1) % n}) out.push_back(ring[k]);
+      }
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+      misses = 0;
+      if (i > 0) --i;  // the previous corner has changed: try it again
+      continue;
+    }
+    ++i;
+    ++misses;
+  }
+  if (cross(polygon[ring[0]], polygon[ring[1]], polygon[ring[2]]) > 0.0) {
+    out.insert(out.end(), ring.begin(), ring.end());
+  }
+  return out;
+}
+
 std::vector<std::vector<Vec2>> convex_pieces(const std::vector<Vec2>& ccw_polygon) {
   if (is_convex(ccw_polygon)) return {ccw_polygon};
-  // Ear clipping: repeatedly cut off a convex vertex whose triangle holds no other vertex.
-  std::vector<Vec2> rest = ccw_polygon;
+  const std::vector<int> t = triangulate(ccw_polygon);
   std::vector<std::vector<Vec2>> out;
-  while (rest.size() > 3) {
-    const std::size_t n = rest.size();
-    bool cut = false;
-    for (std::size_t i = 0; i < n && !cut; ++i) {
-      const Vec2 a = rest[(i + n - 1) % n];
-      const Vec2 b = rest[i];
-      const Vec2 c = rest[(i + 1) % n];
-      const double turn = cross(a, b, c);
-      if (turn < 0.0) continue;  // reflex
-      if (turn == 0.0) {         // collinear vertex: drop it, the outline is unchanged
-        rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
-        cut = true;
-        break;
-      }
-      bool empty = true;
-      for (std::size_t k = 0; k < n && empty; ++k) {
-        const Vec2 q = rest[k];
-        if (q == a || q == b || q == c) continue;
-        empty = !(cross(a, b, q) >= 0.0 && cross(b, c, q) >= 0.0 && cross(c, a, q) >= 0.0);
-      }
-      if (!empty) continue;
-      out.push_back({a, b, c});
-      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
-      cut = true;
-    }
-    if (!cut) break;  // not simple after all; keep what is left whole
+  for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
+    out.push_back({ccw_polygon[t[i]], ccw_polygon[t[i + 1]], ccw_polygon[t[i + 2]]});
   }
-  if (rest.size() >= 3 && std::abs(signed_area2(rest)) > 0.0) out.push_back(rest);
   return out;
 }
 
@@ -233,6 +282,30 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
   }
   hull.resize(k - 1);
   return hull;
+}
+
+std::vector<std::vector<Vec2>> hull_pockets(const std::vector<Vec2>& ccw_polygon) {
+  // Each hull edge that skips vertices of the outline closes a pocket: the skipped stretch,
+  // which runs clockwise around the pocket, and the hull edge back.
+  const std::vector<Vec2> hull = convex_hull(ccw_polygon);
+  const std::size_t n = ccw_polygon.size();
+  std::vector<std::size_t> at;  // per hull vertex, its index on the outline
+  for (const Vec2& h : hull) {
+    at.push_back(static_cast<std::size_t>(
+        std::find(ccw_polygon.begin(), ccw_polygon.end(), h) - ccw_polygon.begin()));
+  }
+  std::vector<std::vector<Vec2>> pockets;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const std::size_t from = at[i];
+    const std::size_t to = at[(i + 1) % at.size()];
+    if ((from + 1) % n == to) continue;
+    std::vector<Vec2> pocket;
+    for (std::size_t k = from; k != to; k = (k + 1) % n) pocket.push_back(ccw_polygon[k]);
+    pocket.push_back(ccw_polygon[to]);
+    // Outline vertices on a hull edge (dropped from the hull as collinear) enclose no area.
+    if (std::abs(signed_area2(pocket)) > 1e-12) pockets.push_back(counter_clockwise(pocket));
+  }
+  return pockets;
 }
 
 }  // namespace relayfleet::geometry

@@ -43,12 +43,22 @@ std::string simplicity_problem(const std::vector<Vec2>& polygon);
 /// allowing `tolerance` metres outside it.
 bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p, double tolerance = 1e-9);
 
+/// Ear clipping: index triples into `polygon` (a simple polygon, either orientation; repeated
+/// and collinear vertices allowed) whose triangles cover it exactly, each counter-clockwise.
+/// Deterministic. Empty for fewer than three vertices or no area.
+std::vector<int> triangulate(const std::vector<Vec2>& polygon);
+
 /// A simple counter-clockwise polygon cut into convex pieces: itself when it is convex, else the
-/// triangles of an ear-clipping triangulation. Collinear vertices are kept.
+/// triangles of triangulate.
 std::vector<std::vector<Vec2>> convex_pieces(const std::vector<Vec2>& ccw_polygon);
 
 /// The convex hull of `points`, counter-clockwise, without collinear vertices (Andrew's monotone
 /// chain).
 std::vector<Vec2> convex_hull(std::vector<Vec2> points);
+
+/// The regions between the convex hull of a simple counter-clockwise polygon and its outline,
+/// each a simple counter-clockwise polygon (empty when the polygon is convex): the solid parts of
+/// a workspace that is not convex.
+std::vector<std::vector<Vec2>> hull_pockets(const std::vector<Vec2>& ccw_polygon);
 
 }  // namespace relayfleet::geometry

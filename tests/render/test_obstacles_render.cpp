@@ -10,7 +10,7 @@
 
 #include "render/draw.hpp"
 #include "render/scene.hpp"
-#include "render/triangulate.hpp"
+#include "planner/geometry/polygon.hpp"
 #include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;
@@ -106,7 +106,7 @@ double area(const std::vector<Vec2>& p) {
 
 TEST_CASE("render: ear clipping covers simple polygons exactly", "[render]") {
   const std::vector<Vec2> l_shape = {{0, 0}, {100, 0}, {100, 30}, {50, 30}, {50, 60}, {0, 60}};
-  const std::vector<int> l = triangulate(l_shape);
+  const std::vector<int> l = geometry::triangulate(l_shape);
   CHECK(l.size() == 3 * 4);
   CHECK(triangles_area(l_shape, l) == Approx(area(l_shape)));
   // A comb: five teeth up from a base, clockwise as written, with a straight run on the base.
@@ -121,13 +121,13 @@ TEST_CASE("render: ear clipping covers simple polygons exactly", "[render]") {
   comb.push_back({22, 0});
   comb.push_back({11, 0});  // on the base's straight run
   CHECK(area(comb) < 0.0);
-  CHECK(triangles_area(comb, triangulate(comb)) == Approx(-area(comb)));
-  CHECK(triangulate({{0, 0}, {1, 1}, {2, 2}}).empty());  // no area
+  CHECK(triangles_area(comb, geometry::triangulate(comb)) == Approx(-area(comb)));
+  CHECK(geometry::triangulate({{0, 0}, {1, 1}, {2, 2}}).empty());  // no area
   // The L's hull adds one triangular pocket at its missing corner.
-  const std::vector<std::vector<Vec2>> pockets = hull_pockets(l_shape);
+  const std::vector<std::vector<Vec2>> pockets = geometry::hull_pockets(l_shape);
   REQUIRE(pockets.size() == 1);
   CHECK(area(pockets[0]) == Approx(0.5 * 50 * 30));
-  CHECK(hull_pockets(rectangle(0, 0, 4, 3)).empty());
+  CHECK(geometry::hull_pockets(rectangle(0, 0, 4, 3)).empty());
 }
 
 TEST_CASE("render: obstacles are drawn where they are, over the workspace and under robots",
