@@ -68,6 +68,7 @@ add_executable(relayfleet_tests
   sim/test_tampering.cpp
   sim/test_general_form.cpp
   sim/test_obstacles_sim.cpp
+  sim/test_obstacle_pipeline.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_batch_general.cpp
