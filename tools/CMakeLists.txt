@@ -39,6 +39,7 @@ add_library(relayfleet_cli STATIC
   relayfleet/cmd_report.cpp
   relayfleet/cmd_cvrplib.cpp
   relayfleet/cmd_pdpt.cpp
+  relayfleet/bench_paths.cpp
   relayfleet/bench_pdpt.cpp
 )
 target_include_directories(relayfleet_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -105,7 +105,7 @@ void bench_planner(const std::vector<std::string>& only, const std::vector<int>&
 // Options that belong to one WHAT only are refused with any other.
 void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> owners = {
-      {"--method", {"planner", "pdpt"}},
+      {"--method", {"planner", "pdpt", "paths"}},
       {"--goals", {"planner"}},
       {"--time-limit", {"planner", "pdp", "pdpt"}},
       {"--seconds", {"cvrp"}},
@@ -193,6 +193,8 @@ void run_bench(const BenchArgs& a, const CLI::App& sub) {
   } else if (a.what == "cvrp") {
     bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick,
                a.data.empty() && !a.quick);
+  } else if (a.what == "paths") {
+    bench_paths(a.methods, a.quick);
   } else if (a.what == "pdpt") {
     bench_pdpt(a.methods, a.time_limit.empty() ? "5" : a.time_limit, a.filter,
                a.data.empty() ? share_path("pdpt") : a.data, a.threads);
@@ -245,12 +247,14 @@ Command add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "print speed and memory figures");
   sub->add_option("WHAT", a->what,
-                  "what to measure: planner, sim, render, cvrp, pdp or pdpt; machine prints the "
-                  "description of this machine that records carry")
-      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "pdpt", "machine"}));
+                  "what to measure: planner, sim, render, cvrp, pdp, pdpt or paths (obstacles: "
+                  "the MovingAI warehouse); machine prints the description of this machine that "
+                  "records carry")
+      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "pdpt", "paths",
+                             "machine"}));
   sub->add_option("--method,--methods", a->methods,
-                  "planner: only these methods; pdpt: these methods (default pdp and relay); "
-                  "repeatable or comma separated")
+                  "planner, paths: only these methods; pdpt: these methods (default pdp and "
+                  "relay); repeatable or comma separated")
       ->delimiter(',');
   sub->add_option("--goals", a->goals,
                   "planner: only the sizes with this many goals (200, 1000, 5000, 20000; "
