@@ -96,6 +96,7 @@ add_executable(relayfleet_tests
   support/tampering_general.cpp
   support/general_case.cpp
   support/pdpt_data.cpp
+  support/path_oracle.cpp
   support/pdp_oracle.cpp
   support/test_pdp_oracle.cpp
   fuzz/test_regression.cpp
