@@ -26,6 +26,7 @@ inline constexpr FileLimit kSummaryFileLimit{"a summary", 16 * kMiB};
 inline constexpr FileLimit kCvrplibFileLimit{"a CVRPLIB file", 64 * kMiB};
 inline constexpr FileLimit kPdptFileLimit{"a PDPT file", 64 * kMiB};
 inline constexpr FileLimit kJournalFileLimit{"a results journal", 4096 * kMiB};
+inline constexpr FileLimit kGridMapFileLimit{"a grid map", 64 * kMiB};
 
 /// A simulation log is read as a stream, one line at a time, so it has no file size limit; a
 /// single line longer than this is refused (a pose line of 10,000 robots is about 0.4 MiB).
@@ -45,6 +46,11 @@ inline constexpr long long kMaxRelays = 200000;
 inline constexpr long long kMaxActions = 1000000;  // summed over a plan's timelines
 inline constexpr long long kMaxPolygonVertices = 10000;
 inline constexpr long long kMaxZones = 10000;
+/// Obstacles of a world or scenario (listed polygons and a map's rectangles together).
+inline constexpr long long kMaxObstacles = 100000;
+/// Rows and columns of a grid map, each; a map holds at most kMaxMapCells cells.
+inline constexpr long long kMaxMapSide = 100000;
+inline constexpr long long kMaxMapCells = 50000000;
 inline constexpr long long kMaxCapacity = 1000000000;  // packages a robot carries at once
 /// Any list of points (a pose line, a plan's relays, ...), the largest count above.
 inline constexpr long long kMaxPointList = kMaxGoals;
