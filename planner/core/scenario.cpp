@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "planner/core/point_text.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/world/free_points.hpp"
 
 namespace relayfleet {
 namespace {
@@ -75,6 +77,31 @@ void add_general_problems(const Scenario& s, const CheckPoint& check_point, cons
   }
 }
 
+// Walls and shelves (docs/design.md §12): simple polygons of finite coordinates and a radius
+// >= 0, the preconditions of free space. True when free space can be built from them.
+template <typename Add>
+bool check_obstacles(const Scenario& s, const Add& add) {
+  bool ok = true;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const std::vector<Vec2>& o = s.obstacles[i];
+    if (!std::all_of(o.begin(), o.end(), finite)) {
+      add(indexed("obstacles", i), "expected finite coordinates");
+      ok = false;
+    } else if (const std::string problem = geometry::simplicity_problem(o); !problem.empty()) {
+      add(indexed("obstacles", i), "expected a simple polygon, but " + problem);
+      ok = false;
+    }
+  }
+  if (!(s.robot_radius >= 0.0) || !std::isfinite(s.robot_radius)) {
+    add("robot_radius", "expected a finite number >= 0 (m)");
+    ok = false;
+  }
+  if (!(s.map_cell >= 0.0) || !std::isfinite(s.map_cell)) {
+    add("map_cell", "expected a finite number >= 0 (m)");
+  }
+  return ok;
+}
+
 }  // namespace
 
 int Scenario::zone_of_robot(int m) const {
@@ -108,6 +135,11 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
     workspace_ok = false;
   }
   const auto ccw = workspace_ok ? geometry::counter_clockwise(s.workspace) : std::vector<Vec2>{};
+  const bool obstacles_ok = check_obstacles(s, add);
+  // With obstacles or a workspace that is not convex, points must lie in free space.
+  const auto space = workspace_ok && obstacles_ok
+                         ? world::free_space_of(ccw, s.obstacles, s.robot_radius)
+                         : nullptr;
   // Points may sit on the boundary; allow a relative rounding tolerance.
   double scale = 1.0;
   if (workspace_ok) {
@@ -117,6 +149,11 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
   auto check_point = [&](const std::string& key, Vec2 p) {
     if (!finite(p)) {
       add(key, "expected finite coordinates");
+    } else if (space) {
+      if (std::string problem = world::free_point_problem(*space, p, 1e-9 * scale);
+          !problem.empty()) {
+        add(key, std::move(problem));
+      }
     } else if (workspace_ok && !geometry::convex_contains(ccw, p, 1e-9 * scale)) {
       add(key, "point " + point_text(p) + " lies outside the workspace");
     }
@@ -140,6 +177,12 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
     }
   }
   if (!(s.deadline > 0.0)) add("deadline", "expected a number > 0 (s)");
+  // Voronoi cells are clipped to the workspace, which the clipping needs convex.
+  if (workspace_ok && s.zone_kind == ZoneKind::kVoronoi && !geometry::is_convex(ccw)) {
+    add("zones",
+        "voronoi zones need a convex workspace (their cells are clipped to it); with this one "
+        "give the zones as convex polygons");
+  }
   if (workspace_ok && problems.empty()) {
     for (ScenarioProblem& p : limits::find_zone_problems(s)) problems.push_back(std::move(p));
   }
@@ -147,14 +190,12 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& s) {
 }
 
 std::string workspace_problem(const std::vector<Vec2>& workspace) {
-  const std::string problem = geometry::convexity_problem(workspace);
+  const std::string problem = geometry::simplicity_problem(workspace);
   if (problem.empty()) return "";
-  return "expected a convex polygon, but " + problem +
-         ". relayfleet plans in one convex workspace with nothing inside it; for a floor of "
-         "another shape (an L, a U, rooms off a corridor), give a convex polygon around it as the "
-         "workspace, split the floor into convex 'zones' so that every robot stays on floor it "
-         "may cross (packages change robots at shared edges), and place goals on the floor with "
-         "'placement: explicit' (docs/worlds.md, \"Operating limits\")";
+  return "expected a simple polygon (edges that meet only at their shared vertices), but " +
+         problem +
+         ". A floor of any shape (an L, a U, rooms off a corridor) is one simple outline; walls "
+         "and shelves inside it are 'obstacles' (docs/worlds.md, \"Obstacles and grid maps\")";
 }
 
 }  // namespace relayfleet

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +14,8 @@
 #include "planner/core/scenario.hpp"
 #include "planner/geometry/polygon.hpp"
 #include "planner/limits/zones.hpp"
+#include "planner/world/free_points.hpp"
+#include "planner/world/shelf_faces.hpp"
 #include "planner/world/world.hpp"
 #include "planner/world/world_key.hpp"
 
@@ -27,6 +30,8 @@ constexpr int kMaxDrawsPerPoint = 100000;
 struct Region {
   std::vector<Vec2> ccw;  // workspace, counter-clockwise
   geometry::Box box;      // its bounding box
+  // With obstacles or a workspace that is not convex: where a robot's centre may be.
+  std::shared_ptr<const geometry::FreeSpace> free;
 };
 
 std::string number_text(double v) {
@@ -35,7 +40,11 @@ std::string number_text(double v) {
   return buffer;
 }
 
-bool inside(const Region& region, Vec2 p) { return geometry::convex_contains(region.ccw, p, 0.0); }
+// The acceptance test of every drawn point: inside the convex workspace, or in free space.
+bool inside(const Region& region, Vec2 p) {
+  if (region.free) return region.free->contains(p);
+  return geometry::convex_contains(region.ccw, p, 0.0);
+}
 
 [[noreturn]] void fail(const World& world, const std::string& key, const std::string& message) {
   InputLocation where;
@@ -59,8 +68,9 @@ Vec2 uniform_in_region(std::mt19937_64& rng, const Region& region, const World& 
     if (inside(region, p)) return p;
   }
   fail(world, key,
-       "could not draw a point inside the workspace in " + std::to_string(kMaxDrawsPerPoint) +
-           " draws (is the workspace degenerate?)");
+       "could not draw a point inside the workspace" +
+           std::string(region.free ? "'s free space" : "") + " in " +
+           std::to_string(kMaxDrawsPerPoint) + " draws (is the workspace degenerate?)");
 }
 
 // One of n choices (a mixture component, a pickup site, a size), uniformly from one draw.
@@ -98,6 +108,7 @@ std::vector<Vec2> place_points(std::mt19937_64& rng, const Region& region, const
                             ? "the clusters (spread " + number_text(spec.spread) +
                                   " m) lie mostly outside the workspace"
                             : "the workspace has too few distinct millimetre points";
+      if (region.free) why += " (or its free space is too small: obstacles cover it)";
       fail(world, key,
            "could not place point " + std::to_string(i) + " of " + std::to_string(spec.count) +
                " inside the workspace in " + std::to_string(kMaxDrawsPerPoint) + " draws: " + why);
@@ -111,6 +122,18 @@ void check_spec(const World& world, const PointSpec& spec, const std::string& ke
   // Explicit points (inside the workspace; two may coincide) are the scenario's points.
   if (spec.placement == Placement::kExplicit) return;
   if (spec.count < 0) fail(world, key + ".count", "expected an integer >= 0");
+  if (spec.placement == Placement::kShelfFaces) {
+    if (world.obstacles.empty()) {
+      fail(world, key + ".placement",
+           "shelf_faces needs obstacles: give the world 'obstacles' or a 'map'");
+    }
+    if (!(spec.face_offset > 0.0) || !std::isfinite(spec.face_offset)) {
+      fail(world, key + ".offset", "expected a finite number > 0 (m)");
+    }
+    if (!(spec.face_spacing > 0.0) || !std::isfinite(spec.face_spacing)) {
+      fail(world, key + ".spacing", "expected a finite number > 0 (m)");
+    }
+  }
   if (spec.placement == Placement::kClustered) {
     if (spec.centres.empty() && spec.clusters < 1) {
       fail(world, key + ".clusters", "expected an integer >= 1");
@@ -133,9 +156,36 @@ std::vector<Vec2> centres_of(std::mt19937_64& rng, const Region& region, const P
   return centres;
 }
 
+// Shelf faces: spec.count distinct faces by a partial Fisher-Yates shuffle of the candidates
+// (docs/worlds.md §3): for i = 0 .. count-1, j = i + draw_index(K - i), swap i and j, take i.
+std::vector<Vec2> draw_faces(std::mt19937_64& rng, const Region& region, const PointSpec& spec,
+                             const World& world, const std::string& key) {
+  FaceRule rule;
+  rule.offset = spec.face_offset;
+  rule.spacing = spec.face_spacing;
+  rule.walls = spec.faces_of_walls;
+  std::vector<Vec2> faces = shelf_faces(*region.free, region.ccw, world.obstacles, rule);
+  const auto count = static_cast<std::size_t>(spec.count);
+  if (faces.size() < count) {
+    fail(world, key + ".count",
+         "expected at most " + std::to_string(faces.size()) + " points: the obstacles have " +
+             std::to_string(faces.size()) + " shelf faces in free space (offset " +
+             number_text(spec.face_offset) + " m, spacing " + number_text(spec.face_spacing) +
+             " m" + (spec.faces_of_walls ? "" : ", walls touching the outline left out") +
+             "), fewer than " + std::to_string(count));
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t j = i + draw_index(rng, faces.size() - i);
+    std::swap(faces[i], faces[j]);
+  }
+  faces.resize(count);
+  return faces;
+}
+
 std::vector<Vec2> points_of(std::mt19937_64& rng, const Region& region, const PointSpec& spec,
                             const World& world, const std::string& key) {
   if (spec.placement == Placement::kExplicit) return spec.positions;
+  if (spec.placement == Placement::kShelfFaces) return draw_faces(rng, region, spec, world, key);
   const std::vector<Vec2> centres = centres_of(rng, region, spec, world, key);
   return place_points(rng, region, spec, centres, world, key);
 }
@@ -311,6 +361,8 @@ const char* to_string(Placement placement) {
       return "clustered";
     case Placement::kExplicit:
       return "explicit";
+    case Placement::kShelfFaces:
+      return "shelf_faces";
   }
   return "?";
 }
@@ -333,10 +385,40 @@ Vec2 round_to_mm(Vec2 p) {
   return {std::round(p.x * 1000.0) / 1000.0, std::round(p.y * 1000.0) / 1000.0};
 }
 
+namespace {
+
+// The obstacles and the radius, which free space is built from (its preconditions).
+void check_obstacles(const World& world) {
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    if (const std::string problem = geometry::simplicity_problem(world.obstacles[i]);
+        !problem.empty()) {
+      fail(world, "obstacles[" + std::to_string(i) + "]", "expected a simple polygon, but " + problem);
+    }
+  }
+  if (!(world.robot_radius >= 0.0) || !std::isfinite(world.robot_radius)) {
+    fail(world, "robot_radius", "expected a finite number >= 0 (m)");
+  }
+  // Voronoi and grid cells are clipped to the workspace, which the clipping needs convex.
+  if (world.zones.mode == ZoneMode::kVoronoi || world.zones.mode == ZoneMode::kGrid) {
+    if (!geometry::is_convex(world.workspace)) {
+      fail(world, "zones",
+           "voronoi and grid zones need a convex workspace (their cells are clipped to it); "
+           "with this one give the zones as convex polygons");
+    }
+  }
+}
+
+}  // namespace
+
+bool has_obstacles(const World& world) {
+  return !world.obstacles.empty() || !geometry::is_convex(world.workspace);
+}
+
 Scenario sample_scenario(const World& world, std::uint64_t seed) {
   if (const std::string problem = workspace_problem(world.workspace); !problem.empty()) {
     fail(world, "workspace", problem);
   }
+  check_obstacles(world);
   const std::vector<FleetGroup> groups = groups_of(world);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     check_spec(world, groups[g].starts, group_key(world, g));
@@ -346,6 +428,7 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
   Region region;
   region.ccw = geometry::counter_clockwise(world.workspace);
   region.box = geometry::bounding_box(region.ccw);
+  region.free = free_space_of(region.ccw, world.obstacles, world.robot_radius);
 
   // One engine, one fixed order of draws: depot, robot centres and robots (group by group),
   // goal centres, goals, ranges; then what only the general form draws: origins, sizes.
@@ -374,6 +457,10 @@ Scenario sample_scenario(const World& world, std::uint64_t seed) {
   sample_origins(rng, region, world, &s);
   sample_sizes(rng, world, &s);
   s.transfer_points = world.transfer_points;
+  s.obstacles = world.obstacles;
+  s.robot_radius = world.robot_radius;
+  s.map_file = world.map_file;
+  s.map_cell = world.map_cell;
 
   const std::vector<ScenarioProblem> problems = find_scenario_problems(s);
   if (!problems.empty()) {

@@ -18,9 +18,10 @@ enum class Placement {
   kUniform,    // uniform in the workspace
   kClustered,  // equal-weight Gaussian mixture truncated to the workspace
   kExplicit,   // given positions, used as they are
+  kShelfFaces,  // distinct points drawn from those beside the obstacles' edges (shelf_faces)
 };
 
-/// "uniform", "clustered", "explicit".
+/// "uniform", "clustered", "explicit", "shelf_faces".
 const char* to_string(Placement placement);
 
 /// Robots' start positions or goals.
@@ -31,6 +32,10 @@ struct PointSpec {
   double spread = 1.0;          // m, clustered: standard deviation of each axis
   std::vector<Vec2> centres;    // m, clustered: fixed centres; empty = draw `clusters` centres
   std::vector<Vec2> positions;  // m, explicit: the points themselves
+  // shelf_faces (planner/world/shelf_faces.hpp): candidates beside every obstacle edge.
+  double face_offset = 0.0;   // m, from the edge outwards (> 0)
+  double face_spacing = 0.0;  // m, between candidates along an edge (> 0)
+  bool faces_of_walls = false;  // also beside obstacles touching the workspace's outline
 };
 
 /// The depot: a fixed position (kExplicit) or drawn uniformly in the workspace (kUniform).
@@ -113,7 +118,7 @@ struct World {
   std::string name;             // world name, copied into Scenario::world
   std::string description;      // free text, for people
   std::string source;           // file it was loaded from ("" if built in code), for errors
-  std::vector<Vec2> workspace;  // convex polygon, counter-clockwise, m
+  std::vector<Vec2> workspace;  // simple polygon, counter-clockwise, m
   DepotSpec depot;
   PointSpec robots;           // start positions
   PointSpec goals;            // package destinations, pairwise distinct
@@ -130,7 +135,16 @@ struct World {
   OriginSpec origins;                 // where packages wait
   SizeSpec sizes;                     // package sizes
   std::vector<Vec2> transfer_points;  // m, the only places of handoffs; empty = anywhere
+  // Walls and shelves (docs/worlds.md, "Obstacles and grid maps"); empty = an open floor.
+  std::vector<std::vector<Vec2>> obstacles;  // simple, counter-clockwise, m: listed, then map's
+  double robot_radius = 0.0;  // m, the robots' disc obstacles are grown by
+  std::string map_file;       // the grid map as the world names it ("" = none), for people
+  double map_cell = 0.0;      // m, the map's cell side
 };
+
+/// True when the world's robots cannot drive in straight lines: it has obstacles or a workspace
+/// that is not convex (then points are drawn in free space, docs/worlds.md §3).
+bool has_obstacles(const World& world);
 
 /// The robots a world samples: robots.count, or the sum of its fleet groups' counts.
 int robot_count(const World& world);
