@@ -17,8 +17,11 @@ add_library(relayfleet_planner STATIC
   geometry/clip.cpp
   geometry/polygon.cpp
   geometry/segment_search.cpp
+  geometry/grid_rectangles.cpp
   world/sampler.cpp
   world/world_key.cpp
+  world/free_points.cpp
+  world/shelf_faces.cpp
   assign/lap.cpp
   schedule/timeline_builder.cpp
   schedule/retime.cpp
@@ -90,6 +93,8 @@ add_library(relayfleet_io STATIC
   io/world_yaml.cpp
   io/world_points.cpp
   io/world_general.cpp
+  io/world_obstacles.cpp
+  io/grid_map.cpp
   io/limits_doc.cpp
   io/scenario_json.cpp
   io/plan_json.cpp

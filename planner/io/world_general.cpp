@@ -48,7 +48,7 @@ world::FleetGroup read_group(const Document& doc, const DocNode& node, const std
   f.read("label", &g.label);
   Placement placement = Placement::kUniform;
   if (f.optional("placement") != nullptr) {
-    placement = placement_of(f, {"uniform", "clustered", "explicit"});
+    placement = placement_of(f, {"uniform", "clustered", "explicit", "shelf_faces"});
   }
   g.starts = read_point_spec(f, placement, {"robots", 1, kMaxRobots, true}, region);
   g.capacity = static_cast<int>(f.integer("capacity", 1, kMaxCapacity));
@@ -65,6 +65,9 @@ void forbid_point_keys(const Fields& f, const std::string& placement, bool sites
   const std::string key = "'" + f.path_of("placement") + "'";
   for (const char* k : {"clusters", "spread", "centres"}) {
     f.forbid(k, "applies only when " + key + " is clustered" + here);
+  }
+  for (const char* k : {"offset", "spacing", "walls"}) {
+    f.forbid(k, "applies only when " + key + " is shelf_faces" + here);
   }
   if (!sites) {
     f.forbid("positions", "applies only when " + key + " is explicit or sites" + here);
@@ -113,7 +116,7 @@ world::OriginSpec read_origins(const Fields& root, const Region& region, int pac
   if (node == nullptr) return o;
   const Fields f(root.doc(), *node, root.path_of("origins"), with_point_keys({"placement"}));
   const std::string word =
-      f.choice("placement", {"depot", "uniform", "clustered", "explicit", "sites"});
+      f.choice("placement", {"depot", "uniform", "clustered", "explicit", "sites", "shelf_faces"});
   f.forbid("count", "origins hold one point per package (" + std::to_string(packages) +
                         ", the goals' count); there is no count to give");
   if (word == "depot") {
@@ -128,7 +131,7 @@ world::OriginSpec read_origins(const Fields& root, const Region& region, int pac
     return o;
   }
   o.mode = world::OriginMode::kPoints;
-  o.points = read_point_spec(f, placement_of(f, {"uniform", "clustered", "explicit"}),
+  o.points = read_point_spec(f, placement_of(f, {"uniform", "clustered", "explicit", "shelf_faces"}),
                              {"origins", 0, kMaxGoals, /*counted=*/false}, region);
   if (o.points.placement == Placement::kExplicit &&
       o.points.positions.size() != static_cast<std::size_t>(packages)) {

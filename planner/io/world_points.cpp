@@ -10,6 +10,8 @@
 #include "planner/geometry/polygon.hpp"
 #include "planner/io/input_limits.hpp"
 #include "planner/io/scenario_json.hpp"
+#include "planner/io/world_obstacles.hpp"
+#include "planner/world/free_points.hpp"
 
 namespace relayfleet::io {
 namespace {
@@ -24,7 +26,9 @@ std::string number_text(double v) {
 
 constexpr Range kPositiveMetres{0.0, kUnlimited, "m", /*above_min=*/true};
 
+// Inside the workspace's outline (cluster centres need not lie in free space).
 bool inside(const Region& region, Vec2 p) {
+  if (region.free) return geometry::polygon_contains(region.ccw, p, region.tolerance);
   return geometry::convex_contains(region.ccw, p, region.tolerance);
 }
 
@@ -124,6 +128,7 @@ Placement placement_of(const Fields& f, const std::vector<std::string>& allowed)
   const std::string name = f.choice("placement", allowed);
   if (name == "uniform") return Placement::kUniform;
   if (name == "clustered") return Placement::kClustered;
+  if (name == "shelf_faces") return Placement::kShelfFaces;
   return Placement::kExplicit;
 }
 
@@ -159,16 +164,27 @@ Region load_workspace(const Document& doc, const DocNode& node) {
       fail(doc, *polygon, f.path_of("polygon"), problem);
     }
   }
+  return region_of(vertices);
+}
+
+Region region_of(const std::vector<Vec2>& workspace) {
   Region region;
-  region.ccw = geometry::counter_clockwise(vertices);
+  region.ccw = geometry::counter_clockwise(workspace);
   const geometry::Box box = geometry::bounding_box(region.ccw);
   region.tolerance = 1e-9 * std::max({1.0, box.hi.x - box.lo.x, box.hi.y - box.lo.y});
   return region;
 }
 
+std::string point_problem(const Region& region, Vec2 p) {
+  if (region.free) return world::free_point_problem(*region.free, p, region.tolerance);
+  if (inside(region, p)) return "";
+  return "point " + point_text(p) + " lies outside the workspace";
+}
+
 const std::vector<std::string>& point_set_keys() {
-  static const std::vector<std::string> keys = {"count", "clusters", "spread", "centres",
-                                                "positions"};
+  static const std::vector<std::string> keys = {"count",     "clusters", "spread",
+                                                "centres",   "positions", "offset",
+                                                "spacing",   "walls"};
   return keys;
 }
 
@@ -186,6 +202,11 @@ world::PointSpec read_point_spec(const Fields& f, Placement placement, const Poi
   if (placement != Placement::kExplicit) {
     f.forbid("positions", "applies only when " + placement_key + " is explicit" + here);
   }
+  if (placement != Placement::kShelfFaces) {
+    for (const char* k : {"offset", "spacing", "walls"}) {
+      f.forbid(k, "applies only when " + placement_key + " is shelf_faces" + here);
+    }
+  }
   if (placement == Placement::kExplicit) {
     load_explicit(f, rules, &spec);
     return spec;
@@ -199,6 +220,7 @@ world::PointSpec read_point_spec(const Fields& f, Placement placement, const Poi
     spec.count = static_cast<int>(count);
   }
   if (placement == Placement::kClustered) load_clustered(f, region, &spec);
+  if (placement == Placement::kShelfFaces) read_face_keys(f, region, &spec);
   return spec;
 }
 
@@ -208,9 +230,8 @@ std::vector<Vec2> read_fixed_points(const Fields& f, const std::string& key, con
   if (node.kind == DocKind::kArray) {
     const std::vector<Vec2> points = f.points(key);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      if (!inside(region, points[i])) {
-        fail(f.doc(), node.items[i], index_key(path, i),
-             "point " + point_text(points[i]) + " lies outside the workspace");
+      if (const std::string problem = point_problem(region, points[i]); !problem.empty()) {
+        fail(f.doc(), node.items[i], index_key(path, i), problem);
       }
     }
     return points;
@@ -224,9 +245,11 @@ std::vector<Vec2> read_fixed_points(const Fields& f, const std::string& key, con
   const Fields g(f.doc(), node, path, {"grid"});
   const std::vector<Vec2> points = read_grid(g);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!inside(region, points[i])) {
-      g.fail_at("grid", "point " + std::to_string(i) + " of the grid, " + point_text(points[i]) +
-                            ", lies outside the workspace");
+    if (const std::string problem = point_problem(region, points[i]); !problem.empty()) {
+      const std::string which = "point " + std::to_string(i) + " of the grid";
+      g.fail_at("grid", region.free ? which + ": " + problem
+                                    : which + ", " + point_text(points[i]) +
+                                          ", lies outside the workspace");
     }
   }
   return points;

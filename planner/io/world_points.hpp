@@ -3,9 +3,11 @@
 // transfer points): the workspace they lie in and a point set's placement keys. Internal to
 // the world loader (planner/io/world_yaml.cpp); the schema is docs/worlds.md.
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "planner/geometry/free_space.hpp"
 #include "planner/io/fields.hpp"
 #include "planner/world/world.hpp"
 
@@ -15,10 +17,21 @@ namespace relayfleet::io {
 struct Region {
   std::vector<Vec2> ccw;
   double tolerance = 0.0;  // m, the same boundary allowance as find_scenario_problems
+  // With obstacles or a workspace that is not convex: fixed points must lie in free space.
+  std::shared_ptr<const geometry::FreeSpace> free;
+  int obstacles = 0;      // how many the world has (listed and the map's)
+  double map_cell = 0.0;  // m, the map's cell side (0: no map)
 };
 
-/// `workspace:`, a rectangle or a convex polygon.
+/// `workspace:`, a rectangle or a simple polygon.
 Region load_workspace(const Document& doc, const DocNode& node);
+
+/// The region of a polygon already known to be simple (a grid map's rectangle).
+Region region_of(const std::vector<Vec2>& workspace);
+
+/// Why a fixed point of the world cannot be where it is ("point (1, 101) lies outside the
+/// workspace", "... lies inside obstacle 3 (grown by the robot radius 0.3 m)"), or "".
+std::string point_problem(const Region& region, Vec2 p);
 
 /// What a point set is for: its noun in messages and how many points it may hold.
 struct PointSetRules {
@@ -28,7 +41,8 @@ struct PointSetRules {
   bool counted = true;      // false: one point per package, so the set has no `count` key
 };
 
-/// The keys of a point set besides `placement`: count, clusters, spread, centres, positions.
+/// The keys of a point set besides `placement`: count, clusters, spread, centres, positions,
+/// offset, spacing, walls.
 const std::vector<std::string>& point_set_keys();
 
 /// The point set of the mapping `f` with `placement` (uniform, clustered or explicit): the keys
@@ -37,7 +51,8 @@ const std::vector<std::string>& point_set_keys();
 world::PointSpec read_point_spec(const Fields& f, world::Placement placement,
                                  const PointSetRules& rules, const Region& region);
 
-/// The placement named at `f`'s `placement`, one of `allowed` (of uniform, clustered, explicit).
+/// The placement named at `f`'s `placement`, one of `allowed` (of uniform, clustered, explicit,
+/// shelf_faces).
 world::Placement placement_of(const Fields& f, const std::vector<std::string>& allowed);
 
 /// Fixed points of the world at `key` of `f`: a list [[x, y], ...] or a grid

@@ -6,13 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "planner/geometry/polygon.hpp"
 #include "planner/io/fields.hpp"
 #include "planner/io/input_limits.hpp"
 #include "planner/io/limits_doc.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 #include "planner/io/world_general.hpp"
+#include "planner/io/world_obstacles.hpp"
 #include "planner/io/world_points.hpp"
+#include "planner/world/free_points.hpp"
 
 namespace relayfleet::io {
 namespace {
@@ -41,7 +44,7 @@ world::PointSpec load_points(const Document& doc, const DocNode& node, const std
   const Fields f(doc, node, key, keys);
   Placement placement = Placement::kUniform;
   if (f.optional("placement") != nullptr) {
-    placement = placement_of(f, {"uniform", "clustered", "explicit"});
+    placement = placement_of(f, {"uniform", "clustered", "explicit", "shelf_faces"});
   }
   const bool robots = key == "robots";
   const PointSetRules rules{key, robots ? 1 : 0, robots ? kMaxRobots : kMaxGoals, true};
@@ -66,21 +69,48 @@ int largest_capacity(const world::World& w) {
   return largest;
 }
 
+// The floor: the map (whose rectangle is the workspace unless `workspace` is given), the
+// workspace, the listed obstacles and then the map's, and the robots' radius; the region the
+// world's fixed points are checked in.
+Region load_floor(const Fields& f, world::World* w) {
+  const bool has_map = f.optional("map") != nullptr;
+  WorldMap map;
+  if (has_map) map = read_map(f);
+  Region region = !has_map || f.optional("workspace") != nullptr
+                      ? load_workspace(f.doc(), f.required("workspace"))
+                      : region_of(map.outline);
+  w->workspace = region.ccw;
+  if (f.optional("obstacles") != nullptr) w->obstacles = read_obstacles(f);
+  w->obstacles.insert(w->obstacles.end(), map.rectangles.begin(), map.rectangles.end());
+  if (static_cast<long long>(w->obstacles.size()) > kMaxObstacles) {
+    f.fail_at("obstacles", std::to_string(w->obstacles.size()) +
+                               " obstacles with the map's, more than the limit of " +
+                               std::to_string(kMaxObstacles));
+  }
+  w->map_file = map.file;
+  w->map_cell = map.cell;
+  const bool walled = !w->obstacles.empty() || has_map || !geometry::is_convex(w->workspace);
+  w->robot_radius = read_robot_radius(f, walled);
+  region.free = world::free_space_of(region.ccw, w->obstacles, w->robot_radius);
+  region.obstacles = static_cast<int>(w->obstacles.size());
+  region.map_cell = map.cell;
+  return region;
+}
+
 }  // namespace
 
 world::World load_world(const Document& doc) {
   Fields f(doc, doc.root, "",
            {"name", "description", "workspace", "depot", "robots", "goals", "capacity", "speed",
             "service_time", "zones", "range", "deadline", "fleet", "origins", "sizes",
-            "transfer_points"});
+            "transfer_points", "map", "obstacles", "robot_radius"});
   world::World w;
   w.source = doc.file;
   w.name = f.text("name");
   if (w.name.empty()) f.fail_at("name", "expected a non-empty world name");
   f.read("description", &w.description);
 
-  const Region region = load_workspace(doc, f.required("workspace"));
-  w.workspace = region.ccw;
+  const Region region = load_floor(f, &w);
   w.has_depot = f.optional("depot") != nullptr;
   if (w.has_depot) w.depot = load_depot(doc, f.required("depot"));
   const bool fleet = f.optional("fleet") != nullptr;
@@ -99,6 +129,12 @@ world::World load_world(const Document& doc) {
   w.service_time = f.number("service_time", {0.0, kUnlimited, "s"});
   require_time_scales(doc, f, fleet ? 0.0 : w.speed, w.service_time);
   w.zones = read_zones(f, /*allow_grid=*/true);
+  const bool cells = w.zones.mode == world::ZoneMode::kVoronoi || w.zones.mode == world::ZoneMode::kGrid;
+  if (cells && !geometry::is_convex(w.workspace)) {
+    f.fail_at("zones",
+              "voronoi and grid zones need a convex workspace (their cells are clipped to it); "
+              "with this one give the zones as convex polygons");
+  }
   w.range = read_world_range(f);
   w.deadline = read_deadline(f);
 
