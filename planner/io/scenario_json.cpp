@@ -19,6 +19,15 @@ namespace {
 // The keys only version 3 knows (docs/formats.md): the general form of docs/design.md §1.
 constexpr const char* kVersion3Keys[] = {"origins", "sizes", "ends", "transfer_points"};
 
+// The keys only version 4 knows (docs/formats.md): walls and shelves, docs/design.md §12.
+constexpr const char* kVersion4Keys[] = {"obstacles", "robot_radius", "map_file", "map_cell"};
+
+// A scenario with walls: obstacles, a robot radius, a map, or a workspace that is not convex.
+bool has_obstacle_keys(const Scenario& s) {
+  return !s.obstacles.empty() || s.robot_radius != 0.0 || !s.map_file.empty() ||
+         s.map_cell != 0.0 || !geometry::is_convex(s.workspace);
+}
+
 bool has_general_keys(const Scenario& s) {
   return !s.has_depot || !s.origins.empty() || !s.sizes.empty() || !s.ends.empty() ||
          !s.capacities.empty() || !s.speeds.empty() || !s.transfer_points.empty();
@@ -101,12 +110,36 @@ void read_general_keys(const Document& doc, const Fields& f, Scenario* s) {
   }
 }
 
+// The version-4 keys (docs/formats.md): each obstacle a simple polygon, as written (its
+// orientation is made counter-clockwise once it is known to be simple).
+void read_obstacle_keys(const Document& doc, const Fields& f, Scenario* s) {
+  if (const DocNode* list = f.optional("obstacles")) {
+    if (list->kind != DocKind::kArray) {
+      fail(doc, *list, "obstacles",
+           "expected a list of polygons [[[x, y], ...], ...], got " + describe_value(*list));
+    }
+    require_count_at_most(doc, *list, "obstacles", kMaxObstacles, "obstacles");
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+      const std::string key = index_key("obstacles", i);
+      require_count_at_most(doc, list->items[i], key, kMaxPolygonVertices, "vertices");
+      const std::vector<Vec2> polygon = Value(doc, list->items[i], key).points();
+      if (const std::string problem = geometry::simplicity_problem(polygon); !problem.empty()) {
+        fail(doc, list->items[i], key, "expected a simple polygon, but " + problem);
+      }
+      s->obstacles.push_back(geometry::counter_clockwise(polygon));
+    }
+  }
+  f.read("robot_radius", &s->robot_radius, {0.0, 1e6, "m"});
+  f.read("map_file", &s->map_file);
+  f.read("map_cell", &s->map_cell, {0.0, kMaxExtent, "m"});
+}
+
 }  // namespace
 
 std::string scenario_to_json(const Scenario& s) {
   Json j;
   j["format"] = "relayfleet-scenario";
-  j["version"] = has_general_keys(s) ? 3 : s.has_limits() ? 2 : 1;
+  j["version"] = has_obstacle_keys(s) ? 4 : has_general_keys(s) ? 3 : s.has_limits() ? 2 : 1;
   j["world"] = s.world;
   j["seed"] = s.seed;
   j["workspace"] = points_json(s.workspace);
@@ -134,6 +167,15 @@ std::string scenario_to_json(const Scenario& s) {
   }
   if (s.deadline < kUnlimited) j["deadline"] = s.deadline;
   if (!s.transfer_points.empty()) j["transfer_points"] = points_json(s.transfer_points);
+  // Walls and shelves (version 4), each only when used.
+  if (!s.obstacles.empty()) {
+    Json obstacles = Json::array();
+    for (const std::vector<Vec2>& o : s.obstacles) obstacles.push_back(points_json(o));
+    j["obstacles"] = obstacles;
+  }
+  if (s.robot_radius != 0.0) j["robot_radius"] = s.robot_radius;
+  if (!s.map_file.empty()) j["map_file"] = s.map_file;
+  if (s.map_cell != 0.0) j["map_cell"] = s.map_cell;
   return to_json_text(j);
 }
 
@@ -156,7 +198,8 @@ Scenario scenario_from_doc(const Document& doc) {
   const Fields f(doc, doc.root, "",
                  {"format", "version", "world", "seed", "workspace", "depot", "capacity", "speed",
                   "service_time", "robots", "goals", "zones", "range", "deadline", "origins",
-                  "sizes", "ends", "transfer_points"});
+                  "sizes", "ends", "transfer_points", "obstacles", "robot_radius", "map_file",
+                  "map_cell"});
   const long long version = f.integer("version");
   const std::string says = "; this file says version " + std::to_string(version);
   if (version < 2) {
@@ -171,6 +214,11 @@ Scenario scenario_from_doc(const Document& doc) {
     for (const char* key : {"capacity", "speed"}) {
       if (is_list(f, key))
         f.fail_at(key, std::string("one ") + key + " per robot is version 3" + says);
+    }
+  }
+  if (version < 4) {
+    for (const char* key : kVersion4Keys) {
+      f.forbid(key, std::string("'") + key + "' is a version-4 key" + says);
     }
   }
   Scenario s;
@@ -192,6 +240,7 @@ Scenario scenario_from_doc(const Document& doc) {
   s.robots = f.points("robots");
   s.goals = f.points("goals");
   read_general_keys(doc, f, &s);
+  read_obstacle_keys(doc, f, &s);
   const world::ZoneSpec zones = read_zones(f, /*allow_grid=*/false);
   s.zone_kind = zones.mode == world::ZoneMode::kVoronoi ? ZoneKind::kVoronoi
                 : zones.mode == world::ZoneMode::kNone  ? ZoneKind::kNone

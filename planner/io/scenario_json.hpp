@@ -2,7 +2,8 @@
 // Scenario files (docs/design.md §8, §9): format "relayfleet-scenario". Version 2 adds the
 // operating limits `zones`, `range` and `deadline`; version 3 the general form of
 // docs/design.md §1 (`origins`, `sizes`, `ends`, `transfer_points`, a list for `capacity` or
-// `speed`, no `depot`). A scenario is written in the lowest version that holds it, so one without
+// `speed`, no `depot`); version 4 walls and shelves (`obstacles`, `robot_radius`, `map_file`,
+// `map_cell`, a workspace that is not convex). A scenario is written in the lowest version that holds it, so one without
 // the newer keys reads and writes byte for byte as before they existed.
 
 #include <string>
@@ -14,7 +15,7 @@ namespace relayfleet::io {
 
 class Fields;  // planner/io/fields.hpp
 
-inline constexpr int kScenarioVersion = 3;
+inline constexpr int kScenarioVersion = 4;
 
 std::string scenario_to_json(const Scenario& scenario);
 
