@@ -12,7 +12,11 @@ add_executable(relayfleet_tests
   planner/io/test_method_params.cpp
   planner/io/test_csv_jsonl.cpp
   planner/io/test_pdpt.cpp
+  planner/io/test_grid_map.cpp
+  planner/io/test_world_obstacles.cpp
+  planner/io/test_scenario_json_v4.cpp
   planner/world/test_sampler.cpp
+  planner/world/test_walled_worlds.cpp
   planner/limits/test_limit_worlds.cpp
   planner/limits/test_trim.cpp
   planner/limits/test_reach.cpp
@@ -33,6 +37,7 @@ add_executable(relayfleet_tests
   planner/geometry/test_clip.cpp
   planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
+  planner/geometry/test_grid_rectangles.cpp
   planner/vcst/test_gmm.cpp
   planner/vcst/test_gmm_em.cpp
   planner/vcst/test_steiner.cpp

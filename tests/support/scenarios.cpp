@@ -45,9 +45,12 @@ bool is_general(const world::World& w) {
          w.sizes.max != 1 || !w.sizes.values.empty() || !w.transfer_points.empty();
 }
 
-enum class Kind { kPlain, kLimited, kGeneral };
+enum class Kind { kPlain, kLimited, kGeneral, kWalled };
 
+// Worlds with walls and shelves (docs/worlds.md, "Obstacles and grid maps") are a kind of their
+// own, whatever other keys they use: their scenarios are version 4.
 Kind kind_of(const world::World& w) {
+  if (world::has_obstacles(w)) return Kind::kWalled;
   return is_general(w) ? Kind::kGeneral : has_limits(w) ? Kind::kLimited : Kind::kPlain;
 }
 
@@ -77,6 +80,8 @@ std::vector<std::string> world_files() { return shipped_worlds(Kind::kPlain); }
 std::vector<std::string> limit_world_files() { return shipped_worlds(Kind::kLimited); }
 
 std::vector<std::string> general_world_files() { return shipped_worlds(Kind::kGeneral); }
+
+std::vector<std::string> walled_world_files() { return shipped_worlds(Kind::kWalled); }
 
 std::vector<std::string> shipped_world_files() { return yaml_files(RELAYFLEET_SOURCE_DIR "/worlds"); }
 

@@ -27,6 +27,9 @@ std::vector<std::string> limit_world_files();
 /// The shipped world files with a key of the general form (fleet, origins, sizes, transfer
 /// points, no depot), sorted by name; kept out of world_files() and limit_world_files().
 std::vector<std::string> general_world_files();
+/// The shipped world files with walls and shelves (obstacles, a map, a workspace that is not
+/// convex), sorted by name; kept out of the three lists above.
+std::vector<std::string> walled_world_files();
 /// Every world of worlds/, of any kind, sorted by name.
 std::vector<std::string> shipped_world_files();
 /// The large worlds of worlds/scale/, kept out of world_files() and limit_world_files().

@@ -177,21 +177,20 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
                                   "centres: [[1, 1], [2, 2]]}"),
                         5, 51, "goals.clusters", "expected 2 (the number of centres listed)");
   }
-  SECTION("a non-convex workspace") {
+  SECTION("a self-intersecting workspace") {
+    // A workspace may be any simple polygon; one whose edges cross is refused in the words of
+    // simplicity_problem, with what is supported instead.
     require_world_error(
-        with_line("workspace:",
-                  "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
-        2, 22, "workspace.polygon", "turns the other way at vertex 2 (50, 10)");
-    // The refusal says what is supported instead of the shape given.
+        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"),
+        2, 22, "workspace.polygon", "expected a simple polygon");
     require_world_error(
-        with_line("workspace:",
-                  "workspace: {polygon: [[0, 0], [100, 0], [50, 10], [100, 80], [0, 80]]}"),
-        2, 22, "workspace.polygon", "split the floor into convex 'zones'");
+        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"),
+        2, 22, "workspace.polygon", "'obstacles'");
   }
   SECTION("a degenerate workspace") {
     require_world_error(
         with_line("workspace:", "workspace: {polygon: [[0, 0], [50, 0], [100, 0]]}"), 2, 22,
-        "workspace.polygon", "convex");
+        "workspace.polygon", "simple polygon");
   }
   SECTION("a rectangle without area") {
     require_world_error(with_line("workspace:", "workspace: {rectangle: {width: 100, height: 0}}"),
@@ -365,10 +364,10 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key",
 
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
-      "campus-couriers",      "capacity-constrained", "deadline-rush",   "large-distribution",
-      "large-warehouse",      "long-haul",            "medium-balanced", "medium-high-capacity",
-      "order-picking",        "small-dense",          "small-sparse",    "tight-battery",
-      "zoned-floors"};
+      "campus-couriers", "capacity-constrained", "deadline-rush",        "large-distribution",
+      "large-warehouse", "long-haul",            "lorr-warehouse",       "medium-balanced",
+      "medium-high-capacity", "office-floor",    "order-picking",        "small-dense",
+      "small-sparse",    "tight-battery",        "warehouse-movingai",   "zoned-floors"};
   const auto files = shipped_world_files();
   std::vector<std::string> names;
   for (const std::string& file : files) {
@@ -386,6 +385,8 @@ TEST_CASE("world yaml: shipped worlds sample valid scenarios for 50 seeds",
           "[io][world][sampler]") {
   for (const std::string& file : shipped_world_files()) {
     const world::World w = load_world_file(file);
+    // Worlds with walls: tests/planner/world/test_walled_worlds.cpp.
+    if (world::has_obstacles(w)) continue;
     const auto ccw = geometry::counter_clockwise(w.workspace);
     for (std::uint64_t seed = 1; seed <= 50; ++seed) {
       INFO(file << " seed " << seed);

@@ -395,7 +395,7 @@ TEST_CASE("sampler: unusable worlds throw InputError naming the world key", "[wo
   REQUIRE(key_of(good) == "(no error)");
 
   World w = good;
-  w.workspace = {{0, 0}, {100, 0}, {50, 10}, {100, 100}, {0, 100}};  // not convex
+  w.workspace = {{0, 0}, {100, 100}, {100, 0}, {0, 100}};  // a bow tie: not simple
   REQUIRE(key_of(w) == "workspace");
   w = good;
   w.workspace = {{0, 0}, {100, 0}, {200, 0}};  // no area
