@@ -129,7 +129,7 @@ void read_obstacle_keys(const Document& doc, const Fields& f, Scenario* s) {
       s->obstacles.push_back(geometry::counter_clockwise(polygon));
     }
   }
-  f.read("robot_radius", &s->robot_radius, {0.0, 1e6, "m"});
+  f.read("robot_radius", &s->robot_radius, {0.0, kUnlimited, "m"});
   f.read("map_file", &s->map_file);
   f.read("map_cell", &s->map_cell, {0.0, kMaxExtent, "m"});
 }

@@ -104,7 +104,7 @@ std::vector<std::vector<Vec2>> read_obstacles(const Fields& f) {
 
 double read_robot_radius(const Fields& f, bool walled) {
   double radius = walled ? kDefaultRobotRadius : 0.0;
-  f.read("robot_radius", &radius, {0.0, 1e6, "m"});
+  f.read("robot_radius", &radius, {0.0, kUnlimited, "m"});
   return radius;
 }
 
