@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "planner/core/scenario.hpp"
 #include "planner/core/suggest.hpp"
@@ -52,11 +54,66 @@ TEST_CASE("each kind of unusable scenario is named by its key", "[scenario]") {
   s.robots[0] = {NAN, 0};
   CHECK(has_problem(s, "robots[0]"));
   s = good;
-  s.workspace = {{0, 0}, {10, 0}, {5, 2}, {10, 10}, {0, 10}};  // a dent
+  s.workspace = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};  // a bow tie: not simple
   CHECK(has_problem(s, "workspace"));
   s = good;
   s.workspace = {{0, 0}, {10, 0}, {20, 0}};  // no area
   CHECK(has_problem(s, "workspace"));
+  s = good;
+  s.workspace = {{0, 0}, {10, 0}, {5, 2}, {10, 10}, {0, 10}};  // a dent: a simple polygon is fine
+  CHECK(find_scenario_problems(s).empty());
+}
+
+TEST_CASE("every point must lie in free space, its refusal naming the obstacle",
+          "[scenario][obstacles]") {
+  // A 20 m x 10 m floor with a shelf [8, 12] x [4, 6] (obstacle 1) behind a post (obstacle 0).
+  Scenario good = hand_scenario(rectangle(20, 10), {1, 5}, {{10, 2}, {10, 8}}, {{1, 1}, {19, 9}}, 1);
+  good.obstacles = {{{15, 1}, {16, 1}, {16, 2}, {15, 2}}, {{8, 4}, {12, 4}, {12, 6}, {8, 6}}};
+  good.robot_radius = 0.3;
+  REQUIRE(find_scenario_problems(good).empty());
+  const auto message_of = [](const Scenario& s, const std::string& key) {
+    for (const ScenarioProblem& p : find_scenario_problems(s)) {
+      if (p.key == key) return p.message;
+    }
+    return std::string("(no problem at ") + key + ")";
+  };
+  Scenario s = good;
+  s.goals[1] = {12, 4};
+  CHECK(message_of(s, "goals[1]") ==
+        "point (12, 4) lies inside obstacle 1 (grown by the robot radius 0.3 m)");
+  s.goals[1] = {12.25, 5};  // outside the shelf, inside it grown by 0.3 m
+  CHECK(message_of(s, "goals[1]") ==
+        "point (12.25, 5) lies inside obstacle 1 (grown by the robot radius 0.3 m)");
+  s.goals[1] = {12.4, 5};  // clear of the grown shelf
+  CHECK(find_scenario_problems(s).empty());
+  s = good;
+  s.depot = {15.5, 1.5};
+  CHECK(message_of(s, "depot") ==
+        "point (15.5, 1.5) lies inside obstacle 0 (grown by the robot radius 0.3 m)");
+  s = good;
+  s.robots[1] = {21, 9};
+  CHECK(message_of(s, "robots[1]") == "point (21, 9) lies outside the workspace");
+  s = good;
+  s.origins = {{10, 5}, {1, 1}};
+  CHECK(message_of(s, "origins[0]").find("inside obstacle 1") != std::string::npos);
+  s = good;
+  s.ends = {std::nullopt, Vec2{9, 5}};
+  CHECK(message_of(s, "ends[1]").find("inside obstacle 1") != std::string::npos);
+  s = good;
+  s.transfer_points = {{5, 5}, {15.2, 1.2}};
+  CHECK(message_of(s, "transfer_points[1]").find("inside obstacle 0") != std::string::npos);
+  // Without a radius the obstacle itself (and the contact skin) is what counts.
+  s = good;
+  s.robot_radius = 0.0;
+  s.goals[1] = {10, 5};
+  CHECK(message_of(s, "goals[1]") == "point (10, 5) lies inside obstacle 1");
+  // An obstacle that is not simple is refused itself.
+  s = good;
+  s.obstacles[1] = {{8, 4}, {12, 6}, {12, 4}, {8, 6}};
+  CHECK(message_of(s, "obstacles[1]").rfind("expected a simple polygon, but ", 0) == 0);
+  s = good;
+  s.robot_radius = -1.0;
+  CHECK(has_problem(s, "robot_radius"));
 }
 
 TEST_CASE("convexity accepts either orientation and collinear vertices", "[geometry]") {
