@@ -35,6 +35,7 @@ add_executable(relayfleet_tests
   planner/core/test_general_form.cpp
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp
+  planner/geometry/test_paths.cpp
   planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
   planner/geometry/test_grid_rectangles.cpp
@@ -55,6 +56,7 @@ add_executable(relayfleet_tests
   render/test_scene.cpp
   render/test_scene_limits.cpp
   render/test_scene_general.cpp
+  render/test_obstacles_render.cpp
   render/test_handoffs.cpp
   render/test_labels.cpp
   render/test_draw_pipeline.cpp
@@ -70,6 +72,7 @@ add_executable(relayfleet_tests
   sim/test_solid_zones.cpp
   sim/test_tampering.cpp
   sim/test_general_form.cpp
+  sim/test_obstacles_sim.cpp
   sim/io/test_config_io.cpp
   tools/test_batch.cpp
   tools/test_batch_general.cpp
