@@ -524,6 +524,46 @@ std::vector<BadInputCase> bad_input_cases() {
                14,
                "zones[1].polygon",
                "overlaps zones[0] (1000 m^2 in common)"});
+  // Walls and shelves (docs/worlds.md, "Obstacles and grid maps").
+  c.push_back({"world-goal-in-obstacle",
+               "world",
+               {{"w.yaml",
+                 world("obstacles: [[[25, 25], [35, 25], [35, 35], [25, 35]]]\n",
+                       "goals:\n  placement: explicit\n  positions: [[10, 10], [30, 30]]\n")}},
+               world_cmd,
+               "{in}/w.yaml",
+               10,
+               25,
+               "goals.positions[1]",
+               "point (30, 30) lies inside obstacle 0 (grown by the robot radius 0.3 m)"});
+  c.push_back({"world-obstacle-not-simple",
+               "world",
+               {{"w.yaml", world("obstacles: [[[25, 25], [35, 35], [35, 25], [25, 35]]]\n")}},
+               world_cmd,
+               "{in}/w.yaml",
+               13,
+               13,
+               "obstacles[0]",
+               "expected a simple polygon, but"});
+  c.push_back({"world-map-unreadable",
+               "world",
+               {{"w.yaml", world("map: {file: missing.map, cell: 1}\n")}},
+               world_cmd,
+               "{in}/w.yaml",
+               13,
+               13,
+               "map.file",
+               "cannot read the map 'missing.map'"});
+  c.push_back({"world-map-bad-cell",
+               "grid map",
+               {{"w.yaml", world("map: {file: m.map, cell: 1}\n")},
+                {"m.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n"}},
+               world_cmd,
+               "{in}/m.map",
+               6,
+               2,
+               "map row 1",
+               "found 'x'"});
   // Plan JSON.
   c.push_back(
       {"plan-unknown-action",
