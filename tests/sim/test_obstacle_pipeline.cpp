@@ -87,7 +87,13 @@ void check_every_method(const Scenario& s) {
     const Plan plan = methods::run_method(method, s, params);
     if (method.name.rfind("vcst", 0) == 0 || method.name == "gmm-lloyd") {
       CHECK(plan.status == PlanStatus::kUnsupported);
-      CHECK_THAT(plan.reason, Catch::Contains("obstacles"));
+      // The general form's features are named first; in the special case, the obstacles.
+      if (find_features(s).empty()) CHECK_THAT(plan.reason, Catch::Contains("obstacles"));
+      continue;
+    }
+    if (plan.status == PlanStatus::kUnsupported) {  // a feature of the general form it lacks
+      CHECK_FALSE(find_features(s).empty());
+      CHECK_THAT(plan.reason, !Catch::Contains("obstacles"));
       continue;
     }
     REQUIRE(plan.status == PlanStatus::kOk);
