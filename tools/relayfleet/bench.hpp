@@ -36,8 +36,9 @@ void bench_render(bool quick);
 /// The shortest-path service on the MovingAI warehouse world (grown pieces, visibility graph,
 /// build time) and every method at its defaults there, distances built on its own clock, at
 /// 200 goals x 20 robots and 1,000 x 50 (`quick`: the first), beside the targets (2 s and
-/// 10 s); `only` keeps those methods.
-void bench_paths(const std::vector<std::string>& only, bool quick);
+/// 10 s); `only` keeps those methods; `time_limit` ("" = each method's default) is given to
+/// every method that searches.
+void bench_paths(const std::vector<std::string>& only, const std::string& time_limit, bool quick);
 
 /// One run's stopping rule for `bench cvrp`: a time limit (s) or, when `iterations` > 0, the
 /// `cvrp` method's budget of that many iterations without improvement (no time limit).

@@ -14,6 +14,7 @@
 #include "planner/world/world.hpp"
 #include "tools/relayfleet/bench.hpp"
 #include "tools/relayfleet/resources.hpp"
+#include "tools/relayfleet/scenario_arg.hpp"
 #include "tools/study/text.hpp"
 
 namespace relayfleet::cli {
@@ -33,7 +34,7 @@ Scenario fresh(Scenario s) {
 
 }  // namespace
 
-void bench_paths(const std::vector<std::string>& only, bool quick) {
+void bench_paths(const std::vector<std::string>& only, const std::string& time_limit, bool quick) {
   const std::string world_file = share_path("worlds/warehouse-movingai.yaml");
   const world::World base = io::load_world_file(world_file);
   // Targets (the issue's): every method's plan, distances included, within its default time
@@ -69,7 +70,10 @@ void bench_paths(const std::vector<std::string>& only, bool quick) {
     for (const methods::MethodInfo& method : methods::all_methods()) {
       if (!only.empty() && std::find(only.begin(), only.end(), method.name) == only.end()) continue;
       const Scenario own = fresh(s);  // each method builds the paths on its own clock
-      const methods::ParamValues params = methods::default_params(method);
+      methods::ParamValues params = methods::default_params(method);
+      if (!time_limit.empty() && methods::find_param(method, "time_limit") != nullptr) {
+        params = params.with("time_limit", time_limit_arg(time_limit));
+      }
       std::cerr << "bench paths: " << method.name << " ...\n";
       const Plan plan = methods::run_method(method, own, params);
       const bool unsupported = plan.status == PlanStatus::kUnsupported;
@@ -88,7 +92,9 @@ void bench_paths(const std::vector<std::string>& only, bool quick) {
             << "Shortest paths: grown convex pieces, visibility-graph corners and edges, the "
                "points tabled, build time\n"
             << format_table(paths_rows) << "\n"
-            << "Every method at its defaults, distances built on its own clock\n"
+            << "Every method, time limit "
+            << (time_limit.empty() ? std::string("at its default") : time_limit + " s")
+            << ", distances built on its own clock\n"
             << format_table(rows);
 }
 

@@ -107,7 +107,7 @@ void check_options_apply(const std::string& what, const CLI::App& sub) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> owners = {
       {"--method", {"planner", "pdpt", "paths"}},
       {"--goals", {"planner"}},
-      {"--time-limit", {"planner", "pdp", "pdpt"}},
+      {"--time-limit", {"planner", "pdp", "pdpt", "paths"}},
       {"--seconds", {"cvrp"}},
       {"--iterations", {"cvrp"}},
       {"--data", {"cvrp", "pdpt"}},
@@ -194,7 +194,7 @@ void run_bench(const BenchArgs& a, const CLI::App& sub) {
     bench_cvrp(cvrp_budgets(a, sub), a.data.empty() ? share_path("cvrplib") : a.data, a.quick,
                a.data.empty() && !a.quick);
   } else if (a.what == "paths") {
-    bench_paths(a.methods, a.quick);
+    bench_paths(a.methods, a.time_limit, a.quick);
   } else if (a.what == "pdpt") {
     bench_pdpt(a.methods, a.time_limit.empty() ? "5" : a.time_limit, a.filter,
                a.data.empty() ? share_path("pdpt") : a.data, a.threads);
