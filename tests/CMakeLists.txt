@@ -36,6 +36,7 @@ add_executable(relayfleet_tests
   planner/core/test_scenario.cpp
   planner/geometry/test_clip.cpp
   planner/geometry/test_paths.cpp
+  planner/geometry/test_paths_worlds.cpp
   planner/geometry/test_vec2.cpp
   planner/geometry/test_voronoi.cpp
   planner/geometry/test_grid_rectangles.cpp
