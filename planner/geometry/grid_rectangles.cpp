@@ -62,7 +62,8 @@ std::vector<CellRectangle> merge_blocked_cells(const std::vector<std::uint8_t>& 
         next.push_back({begin, end, r});
       }
     }
-    for (; i < open.size(); ++i) done.push_back({open[i].row, r, open[i].column, open[i].column_end});
+    for (; i < open.size(); ++i)
+      done.push_back({open[i].row, r, open[i].column, open[i].column_end});
     open = std::move(next);
   }
   std::sort(done.begin(), done.end(), [](const CellRectangle& a, const CellRectangle& b) {

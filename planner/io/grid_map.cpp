@@ -73,7 +73,8 @@ void MapParser::parse_header() {
       if (value > 0) fail(line, 1, std::string(word), "key appears twice");
       value = size_value(tokens, line);
     } else if (word == "map") {
-      if (tokens.size() != 1) fail(line, tokens[1].column, "map", "expected 'map' alone on its line");
+      if (tokens.size() != 1)
+        fail(line, tokens[1].column, "map", "expected 'map' alone on its line");
       if (!type_seen) fail(line, 1, "type", "expected 'type octile' before 'map'");
       if (height_ < 0) fail(line, 1, "height", "expected 'height H' before 'map'");
       if (width_ < 0) fail(line, 1, "width", "expected 'width W' before 'map'");
@@ -86,8 +87,8 @@ void MapParser::parse_header() {
       return;
     } else {
       fail(line, tokens[0].column, std::string(word),
-           "expected 'type octile', 'height H', 'width W' or 'map', found '" +
-               std::string(word) + "'");
+           "expected 'type octile', 'height H', 'width W' or 'map', found '" + std::string(word) +
+               "'");
     }
   }
   fail(static_cast<int>(lines_.size()), 0, "map", "the file ends before the 'map' line");
@@ -102,8 +103,7 @@ void MapParser::parse_rows(GridMap* map) const {
     const std::string key = "map row " + std::to_string(r);
     if (index >= lines_.size()) {
       fail(line - 1, 0, key,
-           "the file ends after " + std::to_string(r) + " of " + std::to_string(height_) +
-               " rows");
+           "the file ends after " + std::to_string(r) + " of " + std::to_string(height_) + " rows");
     }
     const std::string_view row = lines_[index];
     for (int c = 0; c < width_ && c < static_cast<int>(row.size()); ++c) {
@@ -119,8 +119,7 @@ void MapParser::parse_rows(GridMap* map) const {
       }
     }
     if (row.size() != static_cast<std::size_t>(width_)) {
-      fail(line, static_cast<int>(std::min(row.size(), static_cast<std::size_t>(width_))) + 1,
-           key,
+      fail(line, static_cast<int>(std::min(row.size(), static_cast<std::size_t>(width_))) + 1, key,
            "expected " + std::to_string(width_) + " cells (the map's width), found " +
                std::to_string(row.size()));
     }

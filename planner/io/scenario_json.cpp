@@ -195,11 +195,12 @@ void check_format(const Document& doc, const std::string& format, int max_versio
 
 Scenario scenario_from_doc(const Document& doc) {
   check_format(doc, "relayfleet-scenario", kScenarioVersion);
-  const Fields f(doc, doc.root, "",
-                 {"format", "version", "world", "seed", "workspace", "depot", "capacity", "speed",
-                  "service_time", "robots", "goals", "zones", "range", "deadline", "origins",
-                  "sizes", "ends", "transfer_points", "obstacles", "robot_radius", "map_file",
-                  "map_cell"});
+  const Fields f(
+      doc, doc.root, "",
+      {"format",    "version",      "world",        "seed",    "workspace", "depot",
+       "capacity",  "speed",        "service_time", "robots",  "goals",     "zones",
+       "range",     "deadline",     "origins",      "sizes",   "ends",      "transfer_points",
+       "obstacles", "robot_radius", "map_file",     "map_cell"});
   const long long version = f.integer("version");
   const std::string says = "; this file says version " + std::to_string(version);
   if (version < 2) {

@@ -131,8 +131,9 @@ world::OriginSpec read_origins(const Fields& root, const Region& region, int pac
     return o;
   }
   o.mode = world::OriginMode::kPoints;
-  o.points = read_point_spec(f, placement_of(f, {"uniform", "clustered", "explicit", "shelf_faces"}),
-                             {"origins", 0, kMaxGoals, /*counted=*/false}, region);
+  o.points =
+      read_point_spec(f, placement_of(f, {"uniform", "clustered", "explicit", "shelf_faces"}),
+                      {"origins", 0, kMaxGoals, /*counted=*/false}, region);
   if (o.points.placement == Placement::kExplicit &&
       o.points.positions.size() != static_cast<std::size_t>(packages)) {
     f.fail_at("positions", "expected " + std::to_string(packages) +

@@ -33,7 +33,8 @@ std::vector<Vec2> read_box(const Document& doc, const DocNode& node, const std::
   }
   const double x0 = std::min(corners[0].x, corners[1].x), x1 = std::max(corners[0].x, corners[1].x);
   const double y0 = std::min(corners[0].y, corners[1].y), y1 = std::max(corners[0].y, corners[1].y);
-  if (!(x1 > x0) || !(y1 > y0)) f.fail_at("box", "expected a rectangle of positive width and height");
+  if (!(x1 > x0) || !(y1 > y0))
+    f.fail_at("box", "expected a rectangle of positive width and height");
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
@@ -52,9 +53,8 @@ WorldMap read_map(const Fields& root) {
   } catch (const InputError& e) {
     if (e.where().line > 0) throw;  // the map's own syntax: its file, line and column
     const Value file = f.value("file");
-    file.fail("cannot read the map '" + map.file + "' (looked for " +
-              map_path(doc.file, map.file) + ", relative to the world file's folder): " +
-              e.detail());
+    file.fail("cannot read the map '" + map.file + "' (looked for " + map_path(doc.file, map.file) +
+              ", relative to the world file's folder): " + e.detail());
   }
   const double width = grid.width * map.cell, height = grid.height * map.cell;
   if (width > kMaxExtent || height > kMaxExtent) {
@@ -110,8 +110,7 @@ double read_robot_radius(const Fields& f, bool walled) {
 
 void read_face_keys(const Fields& f, const Region& region, world::PointSpec* spec) {
   if (!region.free || region.obstacles == 0) {
-    f.fail_at("placement",
-              "shelf_faces needs obstacles: give the world 'obstacles' or a 'map'");
+    f.fail_at("placement", "shelf_faces needs obstacles: give the world 'obstacles' or a 'map'");
   }
   const bool map = region.map_cell > 0.0;
   const std::string need = " (without a map there is no cell to default to)";

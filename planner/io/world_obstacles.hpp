@@ -13,7 +13,7 @@ namespace relayfleet::io {
 
 /// A grid map read for a world: its rectangles of blocked cells and its outline.
 struct WorldMap {
-  std::string file;  // as the world writes it (relative to the world file's folder)
+  std::string file;   // as the world writes it (relative to the world file's folder)
   double cell = 0.0;  // m
   std::vector<std::vector<Vec2>> rectangles;  // counter-clockwise, m, the map's lower left at 0
   std::vector<Vec2> outline;                  // the map's rectangle, counter-clockwise, m

@@ -182,9 +182,8 @@ std::string point_problem(const Region& region, Vec2 p) {
 }
 
 const std::vector<std::string>& point_set_keys() {
-  static const std::vector<std::string> keys = {"count",     "clusters", "spread",
-                                                "centres",   "positions", "offset",
-                                                "spacing",   "walls"};
+  static const std::vector<std::string> keys = {"count",     "clusters", "spread",  "centres",
+                                                "positions", "offset",   "spacing", "walls"};
   return keys;
 }
 

@@ -129,7 +129,8 @@ world::World load_world(const Document& doc) {
   w.service_time = f.number("service_time", {0.0, kUnlimited, "s"});
   require_time_scales(doc, f, fleet ? 0.0 : w.speed, w.service_time);
   w.zones = read_zones(f, /*allow_grid=*/true);
-  const bool cells = w.zones.mode == world::ZoneMode::kVoronoi || w.zones.mode == world::ZoneMode::kGrid;
+  const bool cells =
+      w.zones.mode == world::ZoneMode::kVoronoi || w.zones.mode == world::ZoneMode::kGrid;
   if (cells && !geometry::is_convex(w.workspace)) {
     f.fail_at("zones",
               "voronoi and grid zones need a convex workspace (their cells are clipped to it); "

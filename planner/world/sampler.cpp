@@ -392,7 +392,8 @@ void check_obstacles(const World& world) {
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
     if (const std::string problem = geometry::simplicity_problem(world.obstacles[i]);
         !problem.empty()) {
-      fail(world, "obstacles[" + std::to_string(i) + "]", "expected a simple polygon, but " + problem);
+      fail(world, "obstacles[" + std::to_string(i) + "]",
+           "expected a simple polygon, but " + problem);
     }
   }
   if (!(world.robot_radius >= 0.0) || !std::isfinite(world.robot_radius)) {

@@ -15,9 +15,9 @@ namespace relayfleet::world {
 
 /// How a set of points (or the depot) is placed.
 enum class Placement {
-  kUniform,    // uniform in the workspace
-  kClustered,  // equal-weight Gaussian mixture truncated to the workspace
-  kExplicit,   // given positions, used as they are
+  kUniform,     // uniform in the workspace
+  kClustered,   // equal-weight Gaussian mixture truncated to the workspace
+  kExplicit,    // given positions, used as they are
   kShelfFaces,  // distinct points drawn from those beside the obstacles' edges (shelf_faces)
 };
 
@@ -33,8 +33,8 @@ struct PointSpec {
   std::vector<Vec2> centres;    // m, clustered: fixed centres; empty = draw `clusters` centres
   std::vector<Vec2> positions;  // m, explicit: the points themselves
   // shelf_faces (planner/world/shelf_faces.hpp): candidates beside every obstacle edge.
-  double face_offset = 0.0;   // m, from the edge outwards (> 0)
-  double face_spacing = 0.0;  // m, between candidates along an edge (> 0)
+  double face_offset = 0.0;     // m, from the edge outwards (> 0)
+  double face_spacing = 0.0;    // m, between candidates along an edge (> 0)
   bool faces_of_walls = false;  // also beside obstacles touching the workspace's outline
 };
 
@@ -137,9 +137,9 @@ struct World {
   std::vector<Vec2> transfer_points;  // m, the only places of handoffs; empty = anywhere
   // Walls and shelves (docs/worlds.md, "Obstacles and grid maps"); empty = an open floor.
   std::vector<std::vector<Vec2>> obstacles;  // simple, counter-clockwise, m: listed, then map's
-  double robot_radius = 0.0;  // m, the robots' disc obstacles are grown by
-  std::string map_file;       // the grid map as the world names it ("" = none), for people
-  double map_cell = 0.0;      // m, the map's cell side
+  double robot_radius = 0.0;                 // m, the robots' disc obstacles are grown by
+  std::string map_file;   // the grid map as the world names it ("" = none), for people
+  double map_cell = 0.0;  // m, the map's cell side
 };
 
 /// True when the world's robots cannot drive in straight lines: it has obstacles or a workspace

@@ -67,7 +67,8 @@ TEST_CASE("each kind of unusable scenario is named by its key", "[scenario]") {
 TEST_CASE("every point must lie in free space, its refusal naming the obstacle",
           "[scenario][obstacles]") {
   // A 20 m x 10 m floor with a shelf [8, 12] x [4, 6] (obstacle 1) behind a post (obstacle 0).
-  Scenario good = hand_scenario(rectangle(20, 10), {1, 5}, {{10, 2}, {10, 8}}, {{1, 1}, {19, 9}}, 1);
+  Scenario good =
+      hand_scenario(rectangle(20, 10), {1, 5}, {{10, 2}, {10, 8}}, {{1, 1}, {19, 9}}, 1);
   good.obstacles = {{{15, 1}, {16, 1}, {16, 2}, {15, 2}}, {{8, 4}, {12, 4}, {12, 6}, {8, 6}}};
   good.robot_radius = 0.3;
   REQUIRE(find_scenario_problems(good).empty());

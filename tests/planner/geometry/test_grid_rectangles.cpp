@@ -69,7 +69,8 @@ void require_exact_cover(const io::GridMap& map) {
 
 }  // namespace
 
-TEST_CASE("grid rectangles: runs merge downwards only when their columns match", "[geometry][map]") {
+TEST_CASE("grid rectangles: runs merge downwards only when their columns match",
+          "[geometry][map]") {
   // Rows from the top:  ##.#
   //                     ##.#
   //                     ###.

@@ -48,7 +48,8 @@ void fails_with(const std::string& text, const std::string& key, const std::stri
 
 }  // namespace
 
-TEST_CASE("scenario JSON version 4 reads and writes obstacles, radius and map", "[io][json][obstacles]") {
+TEST_CASE("scenario JSON version 4 reads and writes obstacles, radius and map",
+          "[io][json][obstacles]") {
   const Scenario s = read_scenario(kV4);
   REQUIRE(s.obstacles.size() == 1);
   // Stored counter-clockwise, whatever the file's orientation.
@@ -92,8 +93,9 @@ TEST_CASE("scenario JSON: the version-4 keys only when used", "[io][json][obstac
 TEST_CASE("scenario JSON: bad obstacles and points in them are refused", "[io][json][obstacles]") {
   fails_with(replace(kV4, "\"version\": 4", "\"version\": 3"), "obstacles",
              "'obstacles' is a version-4 key; this file says version 3");
-  fails_with(replace(kV4, "[[8, 4], [8, 6], [12, 6], [12, 4]]", "[[8, 4], [12, 6], [8, 6], [12, 4]]"),
-             "obstacles[0]", "expected a simple polygon, but");
+  fails_with(
+      replace(kV4, "[[8, 4], [8, 6], [12, 6], [12, 4]]", "[[8, 4], [12, 6], [8, 6], [12, 4]]"),
+      "obstacles[0]", "expected a simple polygon, but");
   fails_with(replace(kV4, "\"robot_radius\": 0.3", "\"robot_radius\": -1"), "robot_radius",
              "expected a number >= 0");
   // A goal inside the shelf, one within the robot radius of it, one outside the workspace.
@@ -103,9 +105,9 @@ TEST_CASE("scenario JSON: bad obstacles and points in them are refused", "[io][j
   fails_with(replace(kV4, "[19, 9]", "[21, 9]"), "robots[1]",
              "point (21, 9) lies outside the workspace");
   // Voronoi cells are clipped to the workspace, which must then be convex.
-  const std::string l_shape = replace(
-      replace(kV4, "[[0, 0], [20, 0], [20, 10], [0, 10]]",
-              "[[0, 0], [20, 0], [20, 10], [14, 10], [14, 20], [0, 20]]"),
-      "\"map_cell\": 1", "\"map_cell\": 1, \"zones\": \"voronoi\"");
+  const std::string l_shape =
+      replace(replace(kV4, "[[0, 0], [20, 0], [20, 10], [0, 10]]",
+                      "[[0, 0], [20, 0], [20, 10], [14, 10], [14, 20], [0, 20]]"),
+              "\"map_cell\": 1", "\"map_cell\": 1, \"zones\": \"voronoi\"");
   fails_with(l_shape, "zones", "voronoi zones need a convex workspace");
 }

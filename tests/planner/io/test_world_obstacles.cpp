@@ -26,7 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::require_world_error;
 
-world::World load_text(const std::string& yaml) { return load_world(parse_yaml(yaml, "inline.yaml")); }
+world::World load_text(const std::string& yaml) {
+  return load_world(parse_yaml(yaml, "inline.yaml"));
+}
 
 // kInlineWorld (100 m x 80 m) with one 10 m square shelf at [10, 20] x [10, 20], appended as
 // line 9; `more` follows on line 10.
@@ -121,26 +123,26 @@ TEST_CASE("world yaml: bad obstacles are refused at their line and column",
 TEST_CASE("world yaml: points where no robot fits are refused, naming the obstacle",
           "[io][world][obstacles]") {
   // Explicit points: found on the sampled scenario, located at the world key.
-  require_world_error(
-      replaced(with_shelf(), "goals:", "goals: {placement: explicit, positions: [[5, 5], [15, 15]]}"),
-      5, 50, "goals.positions[1]",
-      "point (15, 15) lies inside obstacle 0 (grown by the robot radius 0.3 m)");
-  require_world_error(
-      replaced(with_shelf(), "goals:", "goals: {placement: explicit, positions: [[5, 5], [20.2, 15]]}"),
-      5, 50, "goals.positions[1]", "lies inside obstacle 0");
+  require_world_error(replaced(with_shelf(), "goals:",
+                               "goals: {placement: explicit, positions: [[5, 5], [15, 15]]}"),
+                      5, 50, "goals.positions[1]",
+                      "point (15, 15) lies inside obstacle 0 (grown by the robot radius 0.3 m)");
+  require_world_error(replaced(with_shelf(), "goals:",
+                               "goals: {placement: explicit, positions: [[5, 5], [20.2, 15]]}"),
+                      5, 50, "goals.positions[1]", "lies inside obstacle 0");
   require_world_error(replaced(with_shelf(), "depot:", "depot: {position: [15, 15]}"), 3, 19,
                       "depot.position", "lies inside obstacle 0");
   // Fixed points of the world: at load.
   require_world_error(with_shelf("transfer_points: [[5, 5], [15, 15]]\n"), 10, 27,
                       "transfer_points[1]", "point (15, 15) lies inside obstacle 0");
   // Outside an L-shaped workspace (inside its hull), and at its inner corner.
-  require_world_error(replaced(l_world(), "goals:",
-                               "goals: {placement: explicit, positions: [[5, 5], [80, 60]]}"),
-                      5, 50, "goals.positions[1]", "point (80, 60) lies outside the workspace");
-  require_world_error(replaced(l_world(), "goals:",
-                               "goals: {placement: explicit, positions: [[5, 5], [50, 40]]}"),
-                      5, 50, "goals.positions[1]",
-                      "point (50, 40) lies within the robot radius 0.3 m of the workspace's outline");
+  require_world_error(
+      replaced(l_world(), "goals:", "goals: {placement: explicit, positions: [[5, 5], [80, 60]]}"),
+      5, 50, "goals.positions[1]", "point (80, 60) lies outside the workspace");
+  require_world_error(
+      replaced(l_world(), "goals:", "goals: {placement: explicit, positions: [[5, 5], [50, 40]]}"),
+      5, 50, "goals.positions[1]",
+      "point (50, 40) lies within the robot radius 0.3 m of the workspace's outline");
 }
 
 TEST_CASE("world yaml: a workspace of any simple shape", "[io][world][obstacles]") {
@@ -165,16 +167,17 @@ TEST_CASE("world yaml: a workspace of any simple shape", "[io][world][obstacles]
 
 TEST_CASE("world yaml: shelf_faces keys and errors", "[io][world][obstacles]") {
   require_world_error(
-      replaced(testing::kInlineWorld, "goals:", "goals: {placement: shelf_faces, count: 3}"), 5,
-      20, "goals.placement", "shelf_faces needs obstacles");
+      replaced(testing::kInlineWorld, "goals:", "goals: {placement: shelf_faces, count: 3}"), 5, 20,
+      "goals.placement", "shelf_faces needs obstacles");
   require_world_error(replaced(with_shelf(), "goals:", "goals: {placement: shelf_faces, count: 3}"),
                       5, 8, "goals.offset", "missing required key 'offset'");
   require_world_error(
       replaced(with_shelf(), "goals:", "goals: {placement: uniform, count: 3, offset: 1}"), 5, 39,
       "goals.offset", "applies only when 'goals.placement' is shelf_faces");
   // The square shelf's faces 0.5 m out, one per metre: 10 per side.
-  const std::string faces = replaced(
-      with_shelf(), "goals:", "goals: {placement: shelf_faces, count: 40, offset: 0.5, spacing: 1}");
+  const std::string faces =
+      replaced(with_shelf(),
+               "goals:", "goals: {placement: shelf_faces, count: 40, offset: 0.5, spacing: 1}");
   const Scenario s = world::sample_scenario(load_text(faces), 2);
   std::set<std::pair<double, double>> seen;
   for (const Vec2& g : s.goals) {
@@ -185,7 +188,8 @@ TEST_CASE("world yaml: shelf_faces keys and errors", "[io][world][obstacles]") {
     CHECK(seen.insert({g.x, g.y}).second);
   }
   require_world_error(
-      replaced(with_shelf(), "goals:", "goals: {placement: shelf_faces, count: 41, offset: 0.5, spacing: 1}"),
+      replaced(with_shelf(),
+               "goals:", "goals: {placement: shelf_faces, count: 41, offset: 0.5, spacing: 1}"),
       5, 40, "goals.count", "the obstacles have 40 shelf faces");
 }
 
@@ -198,7 +202,7 @@ TEST_CASE("world yaml: a grid map world", "[io][world][obstacles][map]") {
   // The workspace is the map's rectangle, 6 x 4 cells of 2 m; row 0 at the top.
   CHECK(w.workspace == std::vector<Vec2>{{0, 0}, {12, 0}, {12, 8}, {0, 8}});
   CHECK(w.obstacles == std::vector<std::vector<Vec2>>{{{0, 6}, {4, 6}, {4, 8}, {0, 8}},
-                                                     {{4, 2}, {8, 2}, {8, 6}, {4, 6}}});
+                                                      {{4, 2}, {8, 2}, {8, 6}, {4, 6}}});
   CHECK(w.map_file == "maps/m.map");
   CHECK(w.map_cell == 2.0);
   CHECK(w.robot_radius == 0.3);

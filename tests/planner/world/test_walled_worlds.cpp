@@ -81,7 +81,8 @@ TEST_CASE("walled worlds: the same seed gives the same bytes, another seed other
     INFO(file);
     const World w = io::load_world_file(file);
     const std::string a = io::scenario_to_json(io::sample_world_file(file, w, 7));
-    const std::string b = io::scenario_to_json(io::sample_world_file(file, io::load_world_file(file), 7));
+    const std::string b =
+        io::scenario_to_json(io::sample_world_file(file, io::load_world_file(file), 7));
     CHECK(a == b);
     CHECK(a != io::scenario_to_json(io::sample_world_file(file, w, 8)));
     CHECK_THAT(a, Catch::Contains("\"version\": 4"));
