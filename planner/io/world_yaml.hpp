@@ -12,8 +12,10 @@ namespace relayfleet::io {
 
 /// Reads a world from a parsed document. Every problem is an InputError naming the file,
 /// line:column and key: unknown keys (with a did-you-mean), missing or mistyped values, values
-/// out of range, keys that do not apply to the chosen placement, a non-convex workspace, fixed
-/// cluster centres outside it. Rules of the scenario (points inside the workspace, distinct
+/// out of range, keys that do not apply to the chosen placement, a workspace or obstacle that is
+/// not a simple polygon, a map that cannot be read (its own errors at the map's line and
+/// column), fixed cluster centres outside the workspace, fixed points (sites, transfer points)
+/// outside free space. Rules of the scenario (points inside the workspace, distinct
 /// goals, zones) are checked once, on the sampled scenario: see sample_world. The workspace
 /// comes out counter-clockwise; World::source is doc.file.
 world::World load_world(const Document& doc);

@@ -153,8 +153,9 @@ int robot_count(const World& world);
 /// and seed give bitwise the same scenario on every platform (docs/worlds.md, "Sampling").
 /// Sampled coordinates are rounded to 0.001 m; goals are pairwise distinct, robots too.
 /// The result passes find_scenario_problems. Throws InputError when the world is unusable
-/// (not convex, count < 0, spread <= 0, ...) or when a distribution cannot place its points
-/// inside the workspace within a bounded number of draws.
+/// (a workspace or obstacle that is not simple, count < 0, spread <= 0, ...) or when a
+/// distribution cannot place its points inside the workspace (in free space, with obstacles)
+/// within a bounded number of draws.
 Scenario sample_scenario(const World& world, std::uint64_t seed);
 
 /// Uniform double in [0, 1) from the top 53 bits of one engine output: (x >> 11) * 2^-53.
