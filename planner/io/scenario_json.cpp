@@ -246,7 +246,9 @@ Scenario scenario_from_doc(const Document& doc) {
   s.zone_kind = zones.mode == world::ZoneMode::kVoronoi ? ZoneKind::kVoronoi
                 : zones.mode == world::ZoneMode::kNone  ? ZoneKind::kNone
                                                         : ZoneKind::kPolygons;
-  if (geometry::is_convex(s.workspace)) {
+  // Voronoi cells need a convex workspace (find_scenario_problems refuses them in any other);
+  // zone polygons do not.
+  if (zones.mode != world::ZoneMode::kVoronoi || geometry::is_convex(s.workspace)) {
     s.zones = limits::resolve_zones(zones, s.robots, geometry::counter_clockwise(s.workspace));
   }
   s.range = read_scenario_range(f, s.fleet_size());

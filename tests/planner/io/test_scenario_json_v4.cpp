@@ -111,3 +111,21 @@ TEST_CASE("scenario JSON: bad obstacles and points in them are refused", "[io][j
               "\"map_cell\": 1", "\"map_cell\": 1, \"zones\": \"voronoi\"");
   fails_with(l_shape, "zones", "voronoi zones need a convex workspace");
 }
+
+TEST_CASE("scenario JSON: zone polygons in a workspace that is not convex survive a round trip",
+          "[io][json][obstacles]") {
+  Scenario s;
+  s.workspace = {{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};  // an L
+  s.depot = {2, 2};
+  s.goals = {{18, 5}, {5, 18}};
+  s.robots = {{3, 3}, {5, 15}, {15, 5}};
+  s.zone_kind = ZoneKind::kPolygons;
+  s.zones = {{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {0}},
+             {{{0, 10}, {10, 10}, {10, 20}, {0, 20}}, {1}},
+             {{{10, 0}, {20, 0}, {20, 10}, {10, 10}}, {2}}};
+  s.transfer_points = {{5, 10}, {10, 5}};
+  const Scenario again = read_scenario(io::scenario_to_json(s));
+  REQUIRE(again.zones.size() == 3);
+  for (std::size_t z = 0; z < 3; ++z) CHECK(again.zones[z].robots == s.zones[z].robots);
+  CHECK(io::scenario_to_json(again) == io::scenario_to_json(s));
+}
