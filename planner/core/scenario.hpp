@@ -130,7 +130,9 @@ struct ScenarioProblem {
 };
 
 /// Every inconsistency of a scenario: capacity < 1, speed <= 0, negative service time,
-/// a workspace that is not a convex polygon, no robots, a point outside the workspace; a range
+/// a workspace that is not a simple polygon, no robots, a point outside free space (outside the
+/// workspace or inside an obstacle grown by the robot radius, docs/design.md §12), an obstacle
+/// that is not a simple polygon, a negative robot radius; a range
 /// list of the wrong length or a range or deadline <= 0; zones that are
 /// not convex, overlap, leave the depot or a goal uncovered, or do not hold their robots'
 /// starts (docs/design.md §9). Of the general form: a per-package or per-robot list of the wrong
@@ -140,9 +142,9 @@ struct ScenarioProblem {
 /// goals at one point, an origin on a goal): packages are told apart by their ids.
 std::vector<ScenarioProblem> find_scenario_problems(const Scenario& scenario);
 
-/// Why `workspace` cannot be one ("expected a convex polygon: it turns the other way at vertex 3
-/// (5, 5) ..."), with what relayfleet supports instead, or "" when it is fine. Every reader of a
-/// workspace (world YAML, scenario JSON, the sampler) refuses with this text.
+/// Why `workspace` cannot be one ("expected a simple polygon, but edges 2 and 5 cross ..."), or
+/// "" when it is fine. Every reader of a workspace (world YAML, scenario JSON, the sampler)
+/// refuses with this text.
 std::string workspace_problem(const std::vector<Vec2>& workspace);
 
 }  // namespace relayfleet
