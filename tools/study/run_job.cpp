@@ -122,8 +122,11 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   }
   if (render) {
     std::vector<render::ComparisonEntry> panels;
-    for (const auto& o : job.outcomes) panels.push_back({o.label, &o.run.plan, &o.run.log});
-    render::render_comparison(s, panels, path("comparison.png"), options);
+    // Only simulated plans have a run to show (an unsupported plan is not simulated).
+    for (const auto& o : job.outcomes) {
+      if (o.run.simulated) panels.push_back({o.label, &o.run.plan, &o.run.log});
+    }
+    if (!panels.empty()) render::render_comparison(s, panels, path("comparison.png"), options);
   }
   job.comparison = comparison_rows(job.outcomes, config.methods, job.trial);
   std::string csv;
