@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <utility>
 
+#include "planner/geometry/polygon.hpp"
 #include "planner/geometry/voronoi.hpp"
 #include "render/scene_layers.hpp"
 #include "render/scene_parts.hpp"
-#include "planner/geometry/polygon.hpp"
 
 namespace relayfleet::render {
 

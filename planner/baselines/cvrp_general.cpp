@@ -8,8 +8,8 @@
 
 #include "planner/assign/lap.hpp"
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/schedule/timeline_builder.hpp"
 #include "planner/geometry/paths.hpp"
+#include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::baselines {
 namespace {

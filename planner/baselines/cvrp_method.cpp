@@ -6,11 +6,11 @@
 #include <numeric>
 
 #include "planner/assign/lap.hpp"
-#include "planner/core/point_text.hpp"
 #include "planner/baselines/cvrp_trips.hpp"
+#include "planner/core/point_text.hpp"
 #include "planner/cvrp/solver.hpp"
-#include "planner/schedule/timeline_builder.hpp"
 #include "planner/geometry/paths.hpp"
+#include "planner/schedule/timeline_builder.hpp"
 
 namespace relayfleet::baselines {
 

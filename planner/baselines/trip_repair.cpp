@@ -4,8 +4,8 @@
 #include <deque>
 
 #include "planner/baselines/cvrp_trips.hpp"
-#include "planner/limits/reach.hpp"
 #include "planner/geometry/paths.hpp"
+#include "planner/limits/reach.hpp"
 
 namespace relayfleet::baselines {
 namespace {

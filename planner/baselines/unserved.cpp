@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "planner/geometry/vec2.hpp"
 #include "planner/geometry/paths.hpp"
+#include "planner/geometry/vec2.hpp"
 
 namespace relayfleet::baselines {
 namespace {

@@ -4,10 +4,10 @@
 #include <cassert>
 #include <numeric>
 
+#include "planner/geometry/paths.hpp"
 #include "planner/geometry/vec2.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/limits/zones.hpp"
-#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 

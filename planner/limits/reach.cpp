@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "planner/core/point_text.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/geometry/vec2.hpp"
 #include "planner/limits/zones.hpp"
-#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 namespace {

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "planner/geometry/paths.hpp"
 #include "planner/limits/breaches.hpp"
 #include "planner/limits/reach.hpp"
 #include "planner/schedule/retime.hpp"
 #include "planner/schedule/timeline_builder.hpp"
-#include "planner/geometry/paths.hpp"
 
 namespace relayfleet::limits {
 namespace {

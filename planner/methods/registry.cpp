@@ -1,5 +1,4 @@
 #include "planner/methods/registry.hpp"
-#include "planner/geometry/paths.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -9,6 +8,7 @@
 #include "planner/baselines/hungarian.hpp"
 #include "planner/core/point_text.hpp"
 #include "planner/core/suggest.hpp"
+#include "planner/geometry/paths.hpp"
 #include "planner/limits/trim.hpp"
 #include "planner/pdp/pdp.hpp"
 #include "planner/relay/relay.hpp"
