@@ -37,7 +37,7 @@ Scenario fresh(Scenario s) {
 void bench_paths(const std::vector<std::string>& only, const std::string& time_limit, bool quick) {
   const std::string world_file = share_path("worlds/warehouse-movingai.yaml");
   const world::World base = io::load_world_file(world_file);
-  // Targets (docs/obstacles.md): every method's plan, distances included, within its default time
+  // The targets: every method's plan, distances included, within its default time
   // limit and 10 s at 1,000 x 50; 200 x 20 within 2 s.
   struct Size {
     int goals;
