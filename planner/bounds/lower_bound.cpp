@@ -12,8 +12,9 @@ namespace {
 // The `radial` argument about a centre c with sign +1 (packages carried away from c) or -1
 // (towards c): f(x) = sign * min(|x - c|, R), D >= 2 L_f - sum_m slack_m (docs/bounds.md). `cap`
 // is R; the special case is c = S, sign +1, R = max_k |S - g_k|.
-double radial_about(const Scenario& s, Vec2 c, double sign, double cap, int largest_capacity) {
-  const auto f = [&](Vec2 x) { return sign * std::min(paths::travel_distance(s, x, c), cap); };
+double radial_about(const Scenario& s, const paths::Metric* metric, Vec2 c, double sign, double cap,
+                    int largest_capacity) {
+  const auto f = [&](Vec2 x) { return sign * std::min(paths::travel_distance(metric, x, c), cap); };
   double rise = 0.0;
   for (int k = 0; k < s.packages(); ++k) {
     rise += s.size_of(k) * std::max(0.0, f(s.goals[k]) - f(s.origin_of(k)));
@@ -31,6 +32,7 @@ double radial_about(const Scenario& s, Vec2 c, double sign, double cap, int larg
 // The best `radial` over the centres tried: the depot, and with few packages every origin and
 // goal, each with both signs.
 double best_radial(const Scenario& s, int largest_capacity) {
+  const paths::Metric* metric = paths::metric_of(s);
   std::vector<Vec2> centres;
   if (s.has_depot) centres.push_back(s.depot);
   if (s.packages() <= kRadialCentreLimit) {
@@ -43,11 +45,11 @@ double best_radial(const Scenario& s, int largest_capacity) {
   for (const Vec2 c : centres) {
     double away = 0.0, towards = 0.0;  // R for each sign: the farthest goal, the farthest origin
     for (int k = 0; k < s.packages(); ++k) {
-      away = std::max(away, paths::travel_distance(s, s.goals[k], c));
-      towards = std::max(towards, paths::travel_distance(s, s.origin_of(k), c));
+      away = std::max(away, paths::travel_distance(metric, s.goals[k], c));
+      towards = std::max(towards, paths::travel_distance(metric, s.origin_of(k), c));
     }
-    best = std::max({best, radial_about(s, c, 1.0, away, largest_capacity),
-                     radial_about(s, c, -1.0, towards, largest_capacity)});
+    best = std::max({best, radial_about(s, metric, c, 1.0, away, largest_capacity),
+                     radial_about(s, metric, c, -1.0, towards, largest_capacity)});
   }
   return best;
 }
@@ -64,16 +66,17 @@ std::optional<Vec2> common_origin(const Scenario& s) {
 // max_k of: the nearest start of a robot that can carry k to o_k, |o_k - g_k|, and g_k to the
 // nearest end of such a robot (0 when one has no end).
 double worst_package(const Scenario& s) {
+  const paths::Metric* metric = paths::metric_of(s);
   double worst = 0.0;
   for (int k = 0; k < s.packages(); ++k) {
     double to_origin = std::numeric_limits<double>::infinity(), to_end = to_origin;
     for (int m = 0; m < s.fleet_size(); ++m) {
       if (s.capacity_of(m) < s.size_of(k)) continue;
-      to_origin = std::min(to_origin, paths::travel_distance(s, s.robots[m], s.origin_of(k)));
+      to_origin = std::min(to_origin, paths::travel_distance(metric, s.robots[m], s.origin_of(k)));
       const std::optional<Vec2> end = s.end_of(m);
-      to_end = std::min(to_end, end ? paths::travel_distance(s, s.goals[k], *end) : 0.0);
+      to_end = std::min(to_end, end ? paths::travel_distance(metric, s.goals[k], *end) : 0.0);
     }
-    worst = std::max(worst, to_origin + paths::travel_distance(s, s.origin_of(k), s.goals[k]) + to_end);
+    worst = std::max(worst, to_origin + paths::travel_distance(metric, s.origin_of(k), s.goals[k]) + to_end);
   }
   return worst;
 }
@@ -163,6 +166,7 @@ double euclidean_mst_length(const std::vector<Vec2>& points) {
 }
 
 LowerBounds compute_lower_bounds(const Scenario& s) {
+  const paths::Metric* metric = paths::metric_of(s);
   LowerBounds b;
   b.general = !find_features(s).empty();
   // steiner: with one common origin, the Steiner tree of it and the goals; otherwise of every
@@ -190,20 +194,20 @@ LowerBounds compute_lower_bounds(const Scenario& s) {
                                    : *std::max_element(s.capacities.begin(), s.capacities.end());
   double carried = 0.0;  // sum_k s_k |o_k - g_k|
   for (int k = 0; k < s.packages(); ++k) {
-    carried += s.size_of(k) * paths::travel_distance(s, s.origin_of(k), s.goals[k]);
+    carried += s.size_of(k) * paths::travel_distance(metric, s.origin_of(k), s.goals[k]);
   }
   b.capacity = carried / largest_capacity;
   if (!b.general) {
     // The special case: the centre S alone (the value the tests pin).
     double farthest = 0.0;
-    for (const Vec2& g : s.goals) farthest = std::max(farthest, paths::travel_distance(s, s.depot, g));
-    b.radial = radial_about(s, s.depot, 1.0, farthest, largest_capacity);
+    for (const Vec2& g : s.goals) farthest = std::max(farthest, paths::travel_distance(metric, s.depot, g));
+    b.radial = radial_about(s, metric, s.depot, 1.0, farthest, largest_capacity);
     b.lower_bound = std::max({b.steiner, b.capacity, b.radial, 0.0});
     return b;
   }
   b.radial = best_radial(s, largest_capacity);
   for (int m = 0; m < s.fleet_size(); ++m) {
-    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += paths::travel_distance(s, s.robots[m], *end);
+    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += paths::travel_distance(metric, s.robots[m], *end);
   }
   b.package = worst_package(s);
   b.stops = stops_tree(s);
