@@ -107,7 +107,8 @@ SceneCache prepare_scene(const Scenario& scenario, const Plan& plan, const sim::
   const std::vector<Vec2>& generators = cache.relay_method ? plan.generators : scenario.robots;
   // The cells of a workspace that is not convex are cut from its hull; the map covers the rest.
   const geometry::VoronoiDiagram diagram = geometry::compute_voronoi(
-      generators, cache.workspace_triangles.empty() ? cache.workspace : geometry::convex_hull(cache.workspace));
+      generators,
+      cache.workspace_triangles.empty() ? cache.workspace : geometry::convex_hull(cache.workspace));
   const std::vector<int> colour = colour_cells(diagram, static_cast<int>(palette::kRobots.size()));
   const int robots = scenario.fleet_size();
   for (int m = 0; m < robots; ++m) {

@@ -18,8 +18,7 @@ constexpr double kSpeedMargin = 1.01;
 
 }  // namespace
 
-TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed,
-                     double carry) {
+TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed, double carry) {
   assert(dt > 0.0 && speed > 0.0 && carry >= 0.0);
   TravelStep out;
   out.carry = carry;
@@ -29,8 +28,7 @@ TravelStep track_leg(const Leg& leg, Vec2 p, double t0, double dt, double speed,
   out.lands = progress >= length;
   const Vec2 target = out.lands ? leg.to : lerp(leg.from, leg.to, progress / length);
   out.velocity = (1.0 / dt) * (target - p);
-  const double cap =
-      carry > 0.0 ? kSpeedMargin * speed * (dt + carry) / dt : kSpeedMargin * speed;
+  const double cap = carry > 0.0 ? kSpeedMargin * speed * (dt + carry) / dt : kSpeedMargin * speed;
   if (const double v = std::sqrt(dot(out.velocity, out.velocity)); v > cap) {
     out.velocity = (cap / v) * out.velocity;
     out.lands = false;

@@ -71,8 +71,8 @@ class ContactLog : public b2ContactListener {
     t.reported = true;
     b2WorldManifold m;
     contact->GetWorldManifold(&m);
-    began_.push_back({robot, solid, {static_cast<double>(m.points[0].x),
-                                     static_cast<double>(m.points[0].y)}});
+    began_.push_back(
+        {robot, solid, {static_cast<double>(m.points[0].x), static_cast<double>(m.points[0].y)}});
   }
 
   void EndContact(b2Contact* contact) override {
@@ -141,7 +141,7 @@ class ContactLog : public b2ContactListener {
   }
 
   std::vector<std::vector<Touch>> touching_;  // per robot, the solids it has touched
-  std::vector<int> touched_;  // robots touching a solid at the end of the last step
+  std::vector<int> touched_;                  // robots touching a solid at the end of the last step
   std::vector<WallContact> began_;
 };
 

@@ -69,7 +69,7 @@ class Run {
   const Scenario& scenario_;
   const Plan& plan_;
   const SimConfig& config_;
-  Walls walls_;                    // the obstacles (and pockets) Box2D holds as solids
+  Walls walls_;  // the obstacles (and pockets) Box2D holds as solids
   Physics physics_;
   Recorder recorder_;
   Executor executor_;
@@ -210,9 +210,8 @@ void Run::check_arrival(int robot, const TravelStep& plan, double t1) {
   // collisions the robot may not land exactly, so the tolerance decides.
   bool arrived = remaining <= config_.arrival_tolerance && (plan.lands || !exact_control_);
   // Not before the step began: a robot held back (a wall, a capped step) lands late.
-  double t = arrived && plan.lands
-                 ? std::clamp(plan.land_time, t1 - config_.dt - plan.carry, t1)
-                 : t1;
+  double t =
+      arrived && plan.lands ? std::clamp(plan.land_time, t1 - config_.dt - plan.carry, t1) : t1;
   if (!arrived && config_.collisions) {
     // Crowded places: close enough to serve and stuck for a while counts as arrived. Close to
     // the place itself, which a stand point is not (docs/simulator.md, "Solid robots in zones").

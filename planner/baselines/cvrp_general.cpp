@@ -23,7 +23,9 @@ struct Fleet {
   std::vector<int> load;    // load[t]: trip t's size units
 };
 
-double start_leg(const Fleet& f, int r) { return paths::travel_distance(f.s, f.s.robots[r], f.origin); }
+double start_leg(const Fleet& f, int r) {
+  return paths::travel_distance(f.s, f.s.robots[r], f.origin);
+}
 
 bool can_carry(const Fleet& f, int r, int t) { return f.load[t] <= f.s.capacity_of(r); }
 
@@ -35,7 +37,8 @@ std::vector<int> last_order(const Fleet& f, int r, int t) {
   const auto end = f.s.end_of(r);
   if (!end) return order;
   const Vec2 a = f.s.goals[order.front()], b = f.s.goals[order.back()];
-  if (paths::travel_distance(f.s, f.origin, b) + paths::travel_distance(f.s, a, *end) < paths::travel_distance(f.s, f.origin, a) + paths::travel_distance(f.s, b, *end)) {
+  if (paths::travel_distance(f.s, f.origin, b) + paths::travel_distance(f.s, a, *end) <
+      paths::travel_distance(f.s, f.origin, a) + paths::travel_distance(f.s, b, *end)) {
     std::reverse(order.begin(), order.end());
   }
   return order;
@@ -128,7 +131,8 @@ Schedule balance_general(const Fleet& f, const std::vector<int>& last) {
     is_last[last[r]] = 1;
     // Up to its last delivery: the closed trip without the leg back from its last goal.
     const Vec2 b = f.s.goals[last_order(f, r, last[r]).back()];
-    busy[r] += trip_time(f, r, last[r]) - paths::travel_distance(f.s, b, f.origin) / f.s.speed_of(r);
+    busy[r] +=
+        trip_time(f, r, last[r]) - paths::travel_distance(f.s, b, f.origin) / f.s.speed_of(r);
   }
   std::vector<int> middle;
   for (int t = 0; t < static_cast<int>(f.trips.size()); ++t) {

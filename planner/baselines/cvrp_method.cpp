@@ -102,8 +102,8 @@ std::vector<std::vector<int>> solve_routes(Vec2 depot, const std::vector<Vec2>& 
 }
 
 std::vector<Trip> solve_trips(const Scenario& s, const CvrpMethodParams& p) {
-  const auto routes = solve_routes(s.depot, s.goals, std::vector<int>(s.goals.size(), 1), s.capacity, p,
-                                   paths::metric_of(s));
+  const auto routes = solve_routes(s.depot, s.goals, std::vector<int>(s.goals.size(), 1),
+                                   s.capacity, p, paths::metric_of(s));
   assert(!routes.empty());
   std::vector<Trip> trips;
   for (const auto& route : routes) trips.push_back(make_trip(s, route));
@@ -194,7 +194,8 @@ Schedule balance(const Scenario& s, const std::vector<Trip>& trips, const std::v
     is_last[last[r]] = 1;
     used.push_back(r);
     const Trip& t = trips[last[r]];
-    busy[r] = paths::travel_distance(s, s.robots[r], s.depot) / s.speed + t.duration - t.saving / s.speed;
+    busy[r] =
+        paths::travel_distance(s, s.robots[r], s.depot) / s.speed + t.duration - t.saving / s.speed;
   }
   std::vector<int> middle;
   for (int t = 0; t < static_cast<int>(trips.size()); ++t) {

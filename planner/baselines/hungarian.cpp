@@ -119,8 +119,9 @@ struct RoundLimits {
   double leg(const Budget& b, int k, bool via_origin) const {
     const Vec2 g = s.goals[k];
     const Vec2 o = s.origin_of(k);
-    return via_origin ? paths::travel_distance(metric, b.at, o) + paths::travel_distance(metric, o, g)
-                      : paths::travel_distance(metric, b.at, g);
+    return via_origin
+               ? paths::travel_distance(metric, b.at, o) + paths::travel_distance(metric, o, g)
+               : paths::travel_distance(metric, b.at, g);
   }
 
   // The budget after that delivery (a pickup first when `via_origin`), at robot m's speed.
@@ -178,7 +179,8 @@ std::vector<int> assign_step(const RoundLimits& lim, const std::vector<int>& rob
     // matching among them, so the matrix shrinks to that square without changing the optimum.
     const Vec2 o = s.origin_of(remaining.front());
     std::vector<double> a(rows.size()), b(cols.size());
-    for (std::size_t r = 0; r < a.size(); ++r) a[r] = paths::travel_distance(lim.metric, budgets[r].at, o);
+    for (std::size_t r = 0; r < a.size(); ++r)
+      a[r] = paths::travel_distance(lim.metric, budgets[r].at, o);
     for (std::size_t c = 0; c < b.size(); ++c) {
       b[c] = paths::travel_distance(lim.metric, o, s.goals[remaining[c]]);
     }

@@ -37,9 +37,11 @@ std::string left_over_reason(const Scenario& s, const Plan& plan, int k, bool re
     const Vec2 end = end_position(s, plan, m);
     const double used = plan.predicted.robot_distance[m];
     // One more trip from where it stops (its end, when it has one, and back there).
-    const double extra = paths::travel_distance(s, end, origin) + haul + limits::final_drive(s, m, s.goals[k], ret);
+    const double extra =
+        paths::travel_distance(s, end, origin) + haul + limits::final_drive(s, m, s.goals[k], ret);
     const double t = plan.predicted.robot_finish[m] +
-                     (paths::travel_distance(s, end, origin) + haul) / s.speed_of(m) + 2.0 * s.service_time;
+                     (paths::travel_distance(s, end, origin) + haul) / s.speed_of(m) +
+                     2.0 * s.service_time;
     const double score = std::max(excess(used + extra, s.range_of(m)), excess(t, s.deadline));
     if (best < 0 || score < best_score) {
       best = m, best_score = score, best_used = used, best_extra = extra, best_time = t;

@@ -76,7 +76,8 @@ double worst_package(const Scenario& s) {
       const std::optional<Vec2> end = s.end_of(m);
       to_end = std::min(to_end, end ? paths::travel_distance(metric, s.goals[k], *end) : 0.0);
     }
-    worst = std::max(worst, to_origin + paths::travel_distance(metric, s.origin_of(k), s.goals[k]) + to_end);
+    worst = std::max(
+        worst, to_origin + paths::travel_distance(metric, s.origin_of(k), s.goals[k]) + to_end);
   }
   return worst;
 }
@@ -88,7 +89,8 @@ double mst_with_starts(const std::vector<Vec2>& points, const std::vector<Vec2>&
   const std::size_t n = points.size();
   std::vector<double> best(n, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    for (const Vec2 p : starts) best[i] = std::min(best[i], paths::travel_distance(metric, p, points[i]));
+    for (const Vec2 p : starts)
+      best[i] = std::min(best[i], paths::travel_distance(metric, p, points[i]));
   }
   std::vector<char> in_tree(n, 0);
   double total = 0.0;
@@ -200,14 +202,16 @@ LowerBounds compute_lower_bounds(const Scenario& s) {
   if (!b.general) {
     // The special case: the centre S alone (the value the tests pin).
     double farthest = 0.0;
-    for (const Vec2& g : s.goals) farthest = std::max(farthest, paths::travel_distance(metric, s.depot, g));
+    for (const Vec2& g : s.goals)
+      farthest = std::max(farthest, paths::travel_distance(metric, s.depot, g));
     b.radial = radial_about(s, metric, s.depot, 1.0, farthest, largest_capacity);
     b.lower_bound = std::max({b.steiner, b.capacity, b.radial, 0.0});
     return b;
   }
   b.radial = best_radial(s, largest_capacity);
   for (int m = 0; m < s.fleet_size(); ++m) {
-    if (const std::optional<Vec2> end = s.end_of(m)) b.drives += paths::travel_distance(metric, s.robots[m], *end);
+    if (const std::optional<Vec2> end = s.end_of(m))
+      b.drives += paths::travel_distance(metric, s.robots[m], *end);
   }
   b.package = worst_package(s);
   b.stops = stops_tree(s);

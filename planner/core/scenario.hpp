@@ -58,7 +58,7 @@ struct Scenario {
   // obstacles grown by robot_radius; read distances through paths::travel_distance.
   std::vector<std::vector<Vec2>> obstacles;  // simple polygons, counter-clockwise, m
   double robot_radius = 0.0;                 // m, the robots' disc (0: points)
-  std::string map_file;  // the grid map the obstacles came from ("" = none), for people
+  std::string map_file;   // the grid map the obstacles came from ("" = none), for people
   double map_cell = 0.0;  // m, its cell side
   // The shortest-path service of these obstacles, built on first use (paths::metric_of).
   mutable std::shared_ptr<const paths::Metric> metric_cache;

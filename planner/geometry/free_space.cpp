@@ -114,8 +114,9 @@ void FreeSpace::index_pieces() {
   const double w = std::max(grid_box_.hi.x - grid_box_.lo.x, 1e-9);
   const double h = std::max(grid_box_.hi.y - grid_box_.lo.y, 1e-9);
   // About one piece per cell, at most 1024 cells a side.
-  cell_ = std::max({std::sqrt(w * h / static_cast<double>(std::max<std::size_t>(pieces_.size(), 1))), w / 1024.0,
-                    h / 1024.0});
+  cell_ =
+      std::max({std::sqrt(w * h / static_cast<double>(std::max<std::size_t>(pieces_.size(), 1))),
+                w / 1024.0, h / 1024.0});
   cols_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
   rows_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
   auto col_of = [&](double x) {

@@ -43,8 +43,8 @@ void keep_nearest_per_direction(Vec2 from, const std::vector<Vec2>& corners,
     for (std::size_t b = a + 1; b < order.size() && order[b].first - order[a].first < 1e-6; ++b) {
       const std::size_t kb = order[b].second;
       const Vec2 db = corners[js[kb].corner] - from;
-      if (js[kb].length > js[ka].length &&
-          std::abs(cross(da, db)) <= 1e-12 * norm(da) * norm(db) && dot(da, db) > 0.0) {
+      if (js[kb].length > js[ka].length && std::abs(cross(da, db)) <= 1e-12 * norm(da) * norm(db) &&
+          dot(da, db) > 0.0) {
         dropped[kb] = 1;
       }
     }
@@ -52,7 +52,8 @@ void keep_nearest_per_direction(Vec2 from, const std::vector<Vec2>& corners,
   for (const Join& j : js) {
     if (!dropped[static_cast<std::size_t>(&j - js.data())]) kept.push_back(j);
   }
-  std::sort(kept.begin(), kept.end(), [](const Join& x, const Join& y) { return x.corner < y.corner; });
+  std::sort(kept.begin(), kept.end(),
+            [](const Join& x, const Join& y) { return x.corner < y.corner; });
   js = std::move(kept);
 }
 
@@ -73,8 +74,8 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f) {
 }  // namespace
 
 struct Metric::Tree {
-  std::vector<double> dist;   // per corner, m
-  std::vector<int> pred;      // per corner: the corner before it, -1 = the root
+  std::vector<double> dist;  // per corner, m
+  std::vector<int> pred;     // per corner: the corner before it, -1 = the root
 };
 
 std::size_t Metric::PointHash::operator()(Vec2 p) const {

@@ -160,7 +160,8 @@ std::string simplicity_problem(const std::vector<Vec2>& polygon) {
       }
     }
   }
-  if (!(std::abs(signed_area2(polygon)) > 0.0)) return "its area is zero (every vertex on one line)";
+  if (!(std::abs(signed_area2(polygon)) > 0.0))
+    return "its area is zero (every vertex on one line)";
   return "";
 }
 
@@ -291,8 +292,8 @@ std::vector<std::vector<Vec2>> hull_pockets(const std::vector<Vec2>& ccw_polygon
   const std::size_t n = ccw_polygon.size();
   std::vector<std::size_t> at;  // per hull vertex, its index on the outline
   for (const Vec2& h : hull) {
-    at.push_back(static_cast<std::size_t>(
-        std::find(ccw_polygon.begin(), ccw_polygon.end(), h) - ccw_polygon.begin()));
+    at.push_back(static_cast<std::size_t>(std::find(ccw_polygon.begin(), ccw_polygon.end(), h) -
+                                          ccw_polygon.begin()));
   }
   std::vector<std::vector<Vec2>> pockets;
   for (std::size_t i = 0; i < at.size(); ++i) {

@@ -3,8 +3,8 @@
 // operating limits `zones`, `range` and `deadline`; version 3 the general form of
 // docs/design.md §1 (`origins`, `sizes`, `ends`, `transfer_points`, a list for `capacity` or
 // `speed`, no `depot`); version 4 walls and shelves (`obstacles`, `robot_radius`, `map_file`,
-// `map_cell`, a workspace that is not convex). A scenario is written in the lowest version that holds it, so one without
-// the newer keys reads and writes byte for byte as before they existed.
+// `map_cell`, a workspace that is not convex). A scenario is written in the lowest version that
+// holds it, so one without the newer keys reads and writes byte for byte as before they existed.
 
 #include <string>
 

@@ -52,8 +52,9 @@ RangeBudget range_budget(const Scenario& s, const std::vector<int>& robots) {
   }
   for (int m : robots) {
     assert(s.range_of(m) < kUnlimited);
-    b.carriable += 0.5 * s.capacity_of(m) *
-                   (s.range_of(m) + reach - std::min(paths::travel_distance(s, s.robots[m], s.depot), reach));
+    b.carriable +=
+        0.5 * s.capacity_of(m) *
+        (s.range_of(m) + reach - std::min(paths::travel_distance(s, s.robots[m], s.depot), reach));
   }
   return b;
 }

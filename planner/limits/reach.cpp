@@ -31,7 +31,8 @@ DirectTrip direct_trip(const Scenario& s, int robot, int package, bool ret) {
   const Vec2 origin = s.origin_of(package);
   const Vec2 goal = s.goals[package];
   DirectTrip t;
-  const double to_goal = paths::travel_distance(s, s.robots[robot], origin) + paths::travel_distance(s, origin, goal);
+  const double to_goal =
+      paths::travel_distance(s, s.robots[robot], origin) + paths::travel_distance(s, origin, goal);
   t.one_way = to_goal + final_drive(s, robot, goal, false);
   t.back = final_drive(s, robot, goal, ret) - final_drive(s, robot, goal, false);
   t.delivered = to_goal / s.speed_of(robot) + 2.0 * s.service_time;

@@ -119,17 +119,23 @@ MethodInfo cvrp_method() {
 }
 
 MethodInfo vcst_method(const char* name, const char* summary, vcst::Variant variant) {
-  return {name, summary, vcst_param_specs(variant),
+  return {name,
+          summary,
+          vcst_param_specs(variant),
           [variant](const Scenario& s, const ParamValues& v, SearchClock&) {
             return vcst::plan_vcst(s, variant, vcst_params(variant, v));
-          }, "docs/method.md", {}, [name = std::string(name)](const Scenario& s) {
+          },
+          "docs/method.md",
+          {},
+          [name = std::string(name)](const Scenario& s) {
             // Voronoi cells, relays and the Steiner trunk are built by straight-line distance;
             // cells by path distance are not implemented (docs/design.md §12).
             return paths::has_obstacles(s)
-                       ? name + " plans in an open convex plane: its Voronoi cells, relays and "
-                                "Steiner trunk are built by straight-line distance, and this "
-                                "scenario has obstacles (or a workspace that is not convex); "
-                                "plan it with relay, pdp, cvrp or hungarian"
+                       ? name +
+                             " plans in an open convex plane: its Voronoi cells, relays and "
+                             "Steiner trunk are built by straight-line distance, and this "
+                             "scenario has obstacles (or a workspace that is not convex); "
+                             "plan it with relay, pdp, cvrp or hungarian"
                        : std::string();
           }};
 }

@@ -133,8 +133,8 @@ Insertion best_insertion(const Problem& p, const Route& r, const Carry& q) {
     const Vec2 a = before(p, r, i);
     const double direct = leg_at(r, i);
     // Delivery right after the pickup.
-    const double adjacent = p.dist(a, q.from) + p.dist(q.from, q.to) +
-                            leg_to_next(p, r, i, q.to) - direct;
+    const double adjacent =
+        p.dist(a, q.from) + p.dist(q.from, q.to) + leg_to_next(p, r, i, q.to) - direct;
     Insertion& g0 = best[i == n ? 1 : 0];
     if (adjacent <= g0.delta) g0 = {adjacent, i, i};
     if (i == n) continue;
@@ -197,8 +197,7 @@ std::vector<std::pair<int, double>> removal_savings(const Problem& p, const Rout
     } else {
       const Vec2 after_pick = stop_point(p, r.stops[a + 1]);
       const Vec2 pb = stop_point(p, r.stops[b - 1]);
-      saving = p.dist(pa, pk) + p.dist(pk, after_pick) -
-               p.dist(pa, after_pick) + p.dist(pb, dk) +
+      saving = p.dist(pa, pk) + p.dist(pk, after_pick) - p.dist(pa, after_pick) + p.dist(pb, dk) +
                leg_to_next(p, r, b + 1, dk) - leg_to_next(p, r, b + 1, pb);
     }
     out.emplace_back(k, saving);

@@ -54,7 +54,8 @@ void run(const Action& a, TimelineBuilder* b, Availability* av) {
 std::vector<Timeline> retime(const Scenario& s, const std::vector<Timeline>& skeleton) {
   const int m = s.fleet_size();
   std::vector<TimelineBuilder> builders;
-  for (int r = 0; r < m; ++r) builders.emplace_back(r, s.robots[r], s.speed_of(r), s.service_time, paths::metric_of(s));
+  for (int r = 0; r < m; ++r)
+    builders.emplace_back(r, s.robots[r], s.speed_of(r), s.service_time, paths::metric_of(s));
   Availability av{std::vector<int>(s.goals.size(), -1), std::vector<double>(s.goals.size(), 0.0)};
   std::vector<std::size_t> next(m, 0);
   auto actions_of = [&](int r) -> const std::vector<Action>& {

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <vector>
 
+#include "planner/geometry/polygon.hpp"
 #include "render/draw.hpp"
 #include "render/scene.hpp"
-#include "planner/geometry/polygon.hpp"
 #include "tests/support/scene_queries.hpp"
 
 using namespace relayfleet;

@@ -43,8 +43,7 @@ Scenario shelf_floor() {
       goals.push_back({x + 4.5 - row, y + 2.5});
     }
   }
-  Scenario s = hand_scenario(rectangle(30, 20), {0.5, 10}, goals,
-                             {{1, 2}, {1, 18}, {29, 10}}, 2);
+  Scenario s = hand_scenario(rectangle(30, 20), {0.5, 10}, goals, {{1, 2}, {1, 18}, {29, 10}}, 2);
   s.obstacles = shelves;
   s.robot_radius = 0.3;
   s.service_time = 2.0;
@@ -55,8 +54,8 @@ Scenario shelf_floor() {
 // one arm to goals in the other, robot ends.
 Scenario l_floor() {
   const std::vector<Vec2> l{{0, 0}, {24, 0}, {24, 10}, {10, 10}, {10, 24}, {0, 24}};
-  Scenario s = hand_scenario(l, {2, 2}, {{20, 5}, {22, 8}, {5, 20}, {8, 22}, {18, 2}},
-                             {{3, 3}, {4, 12}}, 2);
+  Scenario s =
+      hand_scenario(l, {2, 2}, {{20, 5}, {22, 8}, {5, 20}, {8, 22}, {18, 2}}, {{3, 3}, {4, 12}}, 2);
   s.obstacles = {box(4, 6, 8, 7), box(14, 3, 15, 9)};
   s.robot_radius = 0.25;
   s.origins = {{5, 21}, {6, 22}, {20, 4}, {21, 6}, {2, 20}};
@@ -132,9 +131,10 @@ TEST_CASE("obstacles: every method plans in an L-shaped floor with walls, origin
   check_every_method(l_floor());
 }
 
-TEST_CASE("obstacles: the straight line is the path where nothing is in the way, and longer "
-          "than it where a shelf is",
-          "[obstacles][pipeline]") {
+TEST_CASE(
+    "obstacles: the straight line is the path where nothing is in the way, and longer "
+    "than it where a shelf is",
+    "[obstacles][pipeline]") {
   const Scenario s = shelf_floor();
   // Along the open aisle between the shelf rows: straight.
   CHECK(paths::travel_distance(s, {1, 10}, {29, 10}) == Approx(28.0));
@@ -150,7 +150,8 @@ TEST_CASE("obstacles: the lower bound holds on random shelf scenarios for the ro
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     Scenario s = shelf_floor();
     // Move the robots' starts along the left wall with the seed.
-    for (int m = 0; m < s.fleet_size(); ++m) s.robots[m] = {0.5, 1.0 + 4.0 * m + static_cast<double>(seed)};
+    for (int m = 0; m < s.fleet_size(); ++m)
+      s.robots[m] = {0.5, 1.0 + 4.0 * m + static_cast<double>(seed)};
     const double bound = bounds::compute_lower_bounds(s).lower_bound;
     // Path distances make the bound larger than the open plane's, never larger than a plan.
     Scenario open = s;
@@ -164,7 +165,8 @@ TEST_CASE("obstacles: the lower bound holds on random shelf scenarios for the ro
         given.emplace_back("iterations", ParamValue(40LL));
       }
       std::vector<methods::ParamProblem> problems;
-      const Plan plan = methods::run_method(*method, s, methods::resolve_params(*method, given, &problems));
+      const Plan plan =
+          methods::run_method(*method, s, methods::resolve_params(*method, given, &problems));
       REQUIRE(plan.status == PlanStatus::kOk);
       INFO(name << " seed " << seed);
       CHECK(plan.predicted.fleet_distance >= bound - 1e-6);
@@ -172,9 +174,10 @@ TEST_CASE("obstacles: the lower bound holds on random shelf scenarios for the ro
   }
 }
 
-TEST_CASE("obstacles: a plan cutting through a shelf is caught by the validator, the simulator "
-          "and the check",
-          "[obstacles][pipeline][tamper]") {
+TEST_CASE(
+    "obstacles: a plan cutting through a shelf is caught by the validator, the simulator "
+    "and the check",
+    "[obstacles][pipeline][tamper]") {
   const Scenario s = shelf_floor();
   // Robot 0 takes package 0 (goal below the first shelf) and drives straight through that shelf
   // to the goal above it.

@@ -45,7 +45,8 @@ Oracle::Oracle(const geometry::FreeSpace& space) : pieces(&space.pieces()), hull
   for (const auto& g : space.pieces()) {
     for (const Vec2& v : g.polygon) {
       bool inside_other = false;
-      for (const auto& h : space.pieces()) inside_other = inside_other || oracle_inside(h.polygon, v);
+      for (const auto& h : space.pieces())
+        inside_other = inside_other || oracle_inside(h.polygon, v);
       if (!inside_other && geometry::convex_contains(hull, v, 1e-9)) nodes.push_back(v);
     }
   }
@@ -61,7 +62,8 @@ Oracle::Oracle(const geometry::FreeSpace& space) : pieces(&space.pieces()), hull
   }
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
+      for (std::size_t j = 0; j < n; ++j)
+        d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
     }
   }
 }

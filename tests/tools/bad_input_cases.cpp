@@ -525,17 +525,17 @@ std::vector<BadInputCase> bad_input_cases() {
                "zones[1].polygon",
                "overlaps zones[0] (1000 m^2 in common)"});
   // Walls and shelves (docs/worlds.md, "Obstacles and grid maps").
-  c.push_back({"world-goal-in-obstacle",
-               "world",
-               {{"w.yaml",
-                 world("obstacles: [[[25, 25], [35, 25], [35, 35], [25, 35]]]\n",
-                       "goals:\n  placement: explicit\n  positions: [[10, 10], [30, 30]]\n")}},
-               world_cmd,
-               "{in}/w.yaml",
-               10,
-               25,
-               "goals.positions[1]",
-               "point (30, 30) lies inside obstacle 0 (grown by the robot radius 0.3 m)"});
+  c.push_back(
+      {"world-goal-in-obstacle",
+       "world",
+       {{"w.yaml", world("obstacles: [[[25, 25], [35, 25], [35, 35], [25, 35]]]\n",
+                         "goals:\n  placement: explicit\n  positions: [[10, 10], [30, 30]]\n")}},
+       world_cmd,
+       "{in}/w.yaml",
+       10,
+       25,
+       "goals.positions[1]",
+       "point (30, 30) lies inside obstacle 0 (grown by the robot radius 0.3 m)"});
   c.push_back({"world-obstacle-not-simple",
                "world",
                {{"w.yaml", world("obstacles: [[[25, 25], [35, 35], [35, 25], [25, 35]]]\n")}},

@@ -48,9 +48,9 @@ void bench_paths(const std::vector<std::string>& only, const std::string& time_l
   if (quick) sizes.resize(1);
   std::vector<std::vector<std::string>> paths_rows = {
       {"goals", "robots", "pieces", "corners", "edges", "points", "build_s"}};
-  std::vector<std::vector<std::string>> rows = {
-      {"goals", "robots", "method", "status", "fleet_km", "plan_s", "time_limit_s", "target_s",
-       "target", "valid"}};
+  std::vector<std::vector<std::string>> rows = {{"goals", "robots", "method", "status", "fleet_km",
+                                                 "plan_s", "time_limit_s", "target_s", "target",
+                                                 "valid"}};
   for (const Size& size : sizes) {
     world::World w = base;
     w.goals.count = size.goals;
@@ -60,8 +60,8 @@ void bench_paths(const std::vector<std::string>& only, const std::string& time_l
     const Scenario measured = fresh(s);
     const paths::Metric* metric = paths::metric_of(measured);
     const double build = seconds_since(t0);
-    std::cerr << "bench paths: " << size.goals << " goals x " << size.robots << " robots, metric in "
-              << fixed(build, 3) << " s\n";
+    std::cerr << "bench paths: " << size.goals << " goals x " << size.robots
+              << " robots, metric in " << fixed(build, 3) << " s\n";
     paths_rows.push_back({std::to_string(size.goals), std::to_string(size.robots),
                           std::to_string(metric->space().pieces().size()),
                           std::to_string(metric->graph_nodes()),
@@ -84,7 +84,10 @@ void bench_paths(const std::vector<std::string>& only, const std::string& time_l
                       to_string(plan.status),
                       unsupported ? "-" : fixed(plan.predicted.fleet_distance / 1000.0, 3),
                       fixed(plan.planner_seconds, 2), limit > 0 ? fixed(limit, 1) : "-",
-                      fixed(size.target, 0), unsupported ? "-" : met ? "met" : "missed",
+                      fixed(size.target, 0),
+                      unsupported ? "-"
+                      : met       ? "met"
+                                  : "missed",
                       valid ? "yes" : "NO"});
     }
   }

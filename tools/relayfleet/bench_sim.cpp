@@ -37,16 +37,16 @@ constexpr double kTargetMovingOff = 10000.0; // x real time, 100 robots all movi
 constexpr double kTargetLargeOff = 1000.0;   // x real time, 1,000 robots all moving, contacts off
 constexpr double kTargetStepRatio = 1.2;     // sim wall / Box2D Step wall, 100 robots, contacts on
 constexpr double kTargetRssMb = 300.0;       // MB, 500 robots on the 64,000 s relay plan
-constexpr double kTargetWarehouse = 10000.0; // x real time, 100 robots among the shelves
+constexpr double kTargetWarehouse = 10000.0;  // x real time, 100 robots among the shelves
 
 // The warehouse: like MovingAI's warehouse-20-40-10-2-1 (321 x 123 cells of 1 m), 20 columns x
 // 40 rows of 10 x 2 m shelves with 1 m aisles between them and 50 m open at either end.
 constexpr int kShelfColumns = 20;
 constexpr int kShelfRows = 40;
-constexpr double kShelfLength = 10.0;  // m, along x
-constexpr double kShelfDepth = 2.0;    // m, along y
-constexpr double kAisle = 1.0;         // m
-constexpr double kWarehouseEnd = 50.0; // m of open floor left and right of the shelves
+constexpr double kShelfLength = 10.0;     // m, along x
+constexpr double kShelfDepth = 2.0;       // m, along y
+constexpr double kAisle = 1.0;            // m
+constexpr double kWarehouseEnd = 50.0;    // m of open floor left and right of the shelves
 constexpr double kWarehouseRadius = 0.3;  // m, the robots' discs: 0.2 m clear in an aisle
 
 double seconds_since(Clock::time_point t0) {
@@ -233,8 +233,8 @@ std::vector<std::string> measure(const Case& c) {
   const double ratio = c.collisions ? run.wall / run.timing.box2d_seconds : 0.0;
   std::cerr << "  " << c.robots << " robots " << c.plan << (c.collisions ? " solid" : "")
             << ": plan " << fixed(plan_wall, 2) << " s, sim " << fixed(run.wall, 3) << " s ("
-            << fixed(x_real, 0) << "x real time, " << run.summary.violations << " violations; Box2D "
-            << box2d.summary.violations << ")\n";
+            << fixed(x_real, 0) << "x real time, " << run.summary.violations
+            << " violations; Box2D " << box2d.summary.violations << ")\n";
   return {std::to_string(c.robots),
           c.plan,
           c.collisions ? "on" : "off",
@@ -331,9 +331,9 @@ void bench_sim(bool quick, const std::vector<int>& robots) {
   std::cout << "targets: 100 robots all moving, contacts off >= " << fixed(kTargetMovingOff, 0)
             << "x, on <= " << fixed(kTargetStepRatio, 1)
             << "x Box2D's Step; 1000 robots all moving, contacts off >= "
-            << fixed(kTargetLargeOff, 0) << "x; 100 robots in the warehouse >= "
-            << fixed(kTargetWarehouse, 0) << "x; 500 robots vcst-rcp (64,000 s) <= "
-            << fixed(kTargetRssMb, 0) << " MB\n";
+            << fixed(kTargetLargeOff, 0)
+            << "x; 100 robots in the warehouse >= " << fixed(kTargetWarehouse, 0)
+            << "x; 500 robots vcst-rcp (64,000 s) <= " << fixed(kTargetRssMb, 0) << " MB\n";
 }
 
 }  // namespace relayfleet::cli

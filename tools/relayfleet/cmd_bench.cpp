@@ -250,8 +250,8 @@ Command add_bench_command(CLI::App& app) {
                   "what to measure: planner, sim, render, cvrp, pdp, pdpt or paths (obstacles: "
                   "the MovingAI warehouse); machine prints the description of this machine that "
                   "records carry")
-      ->check(CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "pdpt", "paths",
-                             "machine"}));
+      ->check(
+          CLI::IsMember({"planner", "sim", "render", "cvrp", "pdp", "pdpt", "paths", "machine"}));
   sub->add_option("--method,--methods", a->methods,
                   "planner, paths: only these methods; pdpt: these methods (default pdp and "
                   "relay); repeatable or comma separated")

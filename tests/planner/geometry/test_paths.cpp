@@ -51,8 +51,8 @@ void check_world(const Poly& workspace, const std::vector<Poly>& obstacles, doub
     const Vec2 b = points[static_cast<std::size_t>(i + 1)];
     const double expected = oracle.shortest(a, b);
     const double got = metric.distance(a, b);
-    INFO("seed " << seed << " pair " << i << " a (" << a.x << ", " << a.y << ") b (" << b.x
-                 << ", " << b.y << ")");
+    INFO("seed " << seed << " pair " << i << " a (" << a.x << ", " << a.y << ") b (" << b.x << ", "
+                 << b.y << ")");
     CHECK(got == Approx(expected).margin(1e-6));
     CHECK(got >= distance(a, b) - 1e-12);
     CHECK(metric.distance(b, a) == Approx(got).margin(1e-9));
@@ -143,8 +143,12 @@ TEST_CASE("paths: random worlds of rectangles, triangles and L walls match the o
       } else if (k % 3 == 1) {
         obstacles.push_back({{x, y}, {x + 3, y + 0.5}, {x + 1, y + 3}});
       } else {
-        obstacles.push_back({{x, y}, {x + 4, y}, {x + 4, y + 0.6}, {x + 0.6, y + 0.6},
-                             {x + 0.6, y + 4}, {x, y + 4}});  // an L wall, not convex
+        obstacles.push_back({{x, y},
+                             {x + 4, y},
+                             {x + 4, y + 0.6},
+                             {x + 0.6, y + 0.6},
+                             {x + 0.6, y + 4},
+                             {x, y + 4}});  // an L wall, not convex
       }
     }
     check_world(rect(0, 0, 32, 22), obstacles, 0.25, seed, 12);
@@ -168,7 +172,7 @@ TEST_CASE("paths: a scenario without obstacles measures straight lines", "[geome
   s.robot_radius = 0.2;
   const paths::Metric* m = paths::metric_of(s);
   REQUIRE(m != nullptr);
-  CHECK(paths::metric_of(s) == m);  // built once
+  CHECK(paths::metric_of(s) == m);                          // built once
   CHECK(paths::travel_distance(s, {1, 1}, {4, 1}) > 14.0);  // over the wall, 8 m high
   const auto w = paths::travel_waypoints(s, {1, 1}, {4, 1});
   CHECK(w.size() >= 3);

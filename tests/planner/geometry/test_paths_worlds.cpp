@@ -35,9 +35,10 @@ std::vector<Vec2> named_points(const Scenario& s) {
 
 }  // namespace
 
-TEST_CASE("paths on the obstacle worlds: clear, as long as measured, never below the line, and "
-          "exact on windows of the map",
-          "[geometry][paths][worlds]") {
+TEST_CASE(
+    "paths on the obstacle worlds: clear, as long as measured, never below the line, and "
+    "exact on windows of the map",
+    "[geometry][paths][worlds]") {
   for (const std::string name : {"warehouse-movingai", "lorr-warehouse", "office-floor"}) {
     INFO("world " << name);
     const Scenario s = world_scenario(name);
@@ -64,8 +65,8 @@ TEST_CASE("paths on the obstacle worlds: clear, as long as measured, never below
     // Windows of 36 m x 24 m around three goals, with the obstacles wholly inside each.
     for (int w = 0; w < 3; ++w) {
       const Vec2 c = s.goals[pick(rng) % s.goals.size()];
-      const std::vector<Vec2> window{{c.x - 18, c.y - 12}, {c.x + 18, c.y - 12},
-                                     {c.x + 18, c.y + 12}, {c.x - 18, c.y + 12}};
+      const std::vector<Vec2> window{
+          {c.x - 18, c.y - 12}, {c.x + 18, c.y - 12}, {c.x + 18, c.y + 12}, {c.x - 18, c.y + 12}};
       std::vector<std::vector<Vec2>> inside;
       for (const auto& o : s.obstacles) {
         const auto box = geometry::bounding_box(o);

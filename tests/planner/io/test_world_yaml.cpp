@@ -181,11 +181,11 @@ TEST_CASE("world yaml: bad world YAML names file, line, column and key", "[io][w
     // A workspace may be any simple polygon; one whose edges cross is refused in the words of
     // simplicity_problem, with what is supported instead.
     require_world_error(
-        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"),
-        2, 22, "workspace.polygon", "expected a simple polygon");
+        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"), 2,
+        22, "workspace.polygon", "expected a simple polygon");
     require_world_error(
-        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"),
-        2, 22, "workspace.polygon", "'obstacles'");
+        with_line("workspace:", "workspace: {polygon: [[0, 0], [100, 80], [100, 0], [0, 80]]}"), 2,
+        22, "workspace.polygon", "'obstacles'");
   }
   SECTION("a degenerate workspace") {
     require_world_error(
@@ -364,10 +364,12 @@ TEST_CASE("world yaml: bad operating limits name file, line, column and key",
 
 TEST_CASE("world yaml: every shipped world loads", "[io][world]") {
   const std::vector<std::string> expected = {
-      "campus-couriers", "capacity-constrained", "deadline-rush",        "large-distribution",
-      "large-warehouse", "long-haul",            "lorr-warehouse",       "medium-balanced",
-      "medium-high-capacity", "office-floor",    "order-picking",        "small-dense",
-      "small-sparse",    "tight-battery",        "warehouse-movingai",   "zoned-floors"};
+      "campus-couriers",    "capacity-constrained", "deadline-rush",
+      "large-distribution", "large-warehouse",      "long-haul",
+      "lorr-warehouse",     "medium-balanced",      "medium-high-capacity",
+      "office-floor",       "order-picking",        "small-dense",
+      "small-sparse",       "tight-battery",        "warehouse-movingai",
+      "zoned-floors"};
   const auto files = shipped_world_files();
   std::vector<std::string> names;
   for (const std::string& file : files) {
