@@ -296,11 +296,6 @@ std::vector<Vec2> Metric::path(Vec2 a, Vec2 b) const {
   return out;
 }
 
-std::size_t Metric::cached_sources() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return trees_.size();
-}
-
 bool has_obstacles(const Scenario& scenario) {
   return !scenario.obstacles.empty() || !geometry::is_convex(scenario.workspace);
 }
@@ -343,17 +338,7 @@ const Metric* metric_of(const Scenario& scenario) {
 }
 
 double travel_distance(const Scenario& scenario, Vec2 a, Vec2 b) {
-  const Metric* m = metric_of(scenario);
-  return m == nullptr ? distance(a, b) : m->distance(a, b);
-}
-
-std::vector<Vec2> travel_waypoints(const Scenario& scenario, Vec2 a, Vec2 b) {
-  const Metric* m = metric_of(scenario);
-  if (m == nullptr) return {b};
-  std::vector<Vec2> p = m->path(a, b);
-  if (p.empty()) return {b};
-  p.erase(p.begin());
-  return p;
+  return travel_distance(metric_of(scenario), a, b);
 }
 
 }  // namespace relayfleet::paths

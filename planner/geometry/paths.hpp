@@ -41,8 +41,6 @@ class Metric {
   /// clear; empty when unreachable). Thread-safe.
   std::vector<Vec2> path(Vec2 a, Vec2 b) const;
 
-  /// How many source points have a cached shortest-path tree (for benchmarks).
-  std::size_t cached_sources() const;
   /// The visibility graph's size: corners and (directed) edges.
   std::size_t graph_nodes() const { return space_.corners().size(); }
   std::size_t graph_edges() const { return edge_to_.size(); }
@@ -90,9 +88,5 @@ double travel_distance(const Scenario& scenario, Vec2 a, Vec2 b);
 inline double travel_distance(const Metric* metric, Vec2 a, Vec2 b) {
   return metric == nullptr ? distance(a, b) : metric->distance(a, b);
 }
-
-/// The waypoints of that travel after a (b last): {b} without obstacles or when the segment is
-/// clear.
-std::vector<Vec2> travel_waypoints(const Scenario& scenario, Vec2 a, Vec2 b);
 
 }  // namespace relayfleet::paths

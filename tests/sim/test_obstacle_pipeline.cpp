@@ -141,8 +141,8 @@ TEST_CASE(
   // From below the first shelf to above it: around its end.
   const double around = paths::travel_distance(s, {8, 4.5}, {8, 7.5});
   CHECK(around > 3.0 + 2.0);
-  const auto w = paths::travel_waypoints(s, {8, 4.5}, {8, 7.5});
-  CHECK(w.size() >= 3);
+  const auto w = paths::metric_of(s)->path({8, 4.5}, {8, 7.5});  // the start, corners, the end
+  CHECK(w.size() >= 4);
 }
 
 TEST_CASE("obstacles: the lower bound holds on random shelf scenarios for the routing methods",

@@ -174,8 +174,8 @@ TEST_CASE("paths: a scenario without obstacles measures straight lines", "[geome
   REQUIRE(m != nullptr);
   CHECK(paths::metric_of(s) == m);                          // built once
   CHECK(paths::travel_distance(s, {1, 1}, {4, 1}) > 14.0);  // over the wall, 8 m high
-  const auto w = paths::travel_waypoints(s, {1, 1}, {4, 1});
-  CHECK(w.size() >= 3);
+  const auto w = m->path({1, 1}, {4, 1});  // the start, at least two corners, the end
+  CHECK(w.size() >= 4);
   CHECK(w.back() == Vec2{4, 1});
 }
 
