@@ -3,25 +3,17 @@
 
 #include <iostream>
 #include <memory>
-#include <optional>
 
-#include "planner/bounds/lower_bound.hpp"
-#include "planner/io/bounds_json.hpp"
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
+#include "tools/study/pipeline.hpp"
 
 namespace relayfleet::cli {
 
 namespace {
 
 int bound_command(const ScenarioArg& a) {
-  const Scenario s = load_scenario_arg(a);
-  const bounds::LowerBounds b = bounds::compute_lower_bounds(s);
-  // Without limits the output is the five bounds alone, as before limits existed. The limits'
-  // certificate reasons from the depot, so a scenario of the general form prints the bounds only.
-  const std::optional<limits::LimitCertificate> certificate =
-      s.has_limits() && !b.general ? std::optional(limits::certify_limits(s)) : std::nullopt;
-  std::cout << io::bounds_to_json(b, certificate ? &*certificate : nullptr);
+  std::cout << study::bound_report_json(study::bound_report(load_scenario_arg(a)));
   return kExitOk;
 }
 

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -15,20 +14,10 @@
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
+#include "tools/study/run_files.hpp"
 
 namespace relayfleet::cli {
 namespace {
-
-// An output path that cannot be written is an error before any rendering.
-void require_writable(const std::string& path, const char* key) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  const auto dir = parent.empty() ? std::filesystem::path(".") : parent;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || ::access(dir.c_str(), W_OK) != 0) {
-    throw InputError({path, 0, 0, key}, "cannot write into " + dir.string());
-  }
-}
 
 struct RenderArgs {
   ScenarioArg scenario;
@@ -37,8 +26,8 @@ struct RenderArgs {
 };
 
 int render_command(const RenderArgs& a) {
-  require_writable(a.out, "--output");
-  if (!a.still.empty()) require_writable(a.still, "--still");
+  study::require_writable(a.out, "--output");
+  if (!a.still.empty()) study::require_writable(a.still, "--still");
   render::RenderOptions options = a.options;
   options.frames_dir = a.frames;
   const Scenario s = load_scenario_arg(a.scenario);

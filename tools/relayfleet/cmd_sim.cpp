@@ -17,6 +17,7 @@
 #include "tools/relayfleet/commands.hpp"
 #include "tools/relayfleet/options.hpp"
 #include "tools/relayfleet/scenario_arg.hpp"
+#include "tools/study/pipeline.hpp"
 
 namespace relayfleet::cli {
 
@@ -80,12 +81,7 @@ struct SimArgs {
 int sim_command(const SimArgs& a) {
   const Scenario s = load_scenario_arg(a.scenario);
   const Plan plan = io::load_plan_file(a.plan);
-  require_plan_for_arg(a.scenario, s, plan, a.plan);
-  if (static_cast<int>(plan.timelines.size()) != s.fleet_size()) {
-    throw InputError({a.plan, 0, 0, "timelines"},
-                     "the plan has " + std::to_string(plan.timelines.size()) +
-                         " timelines, the scenario " + std::to_string(s.fleet_size()) + " robots");
-  }
+  study::require_simulable(s, scenario_arg_name(a.scenario), plan, a.plan);
   const auto t0 = std::chrono::steady_clock::now();
   // Poses go to the file as they are taken: a long mission's never pile up in memory.
   sim::SimLog log;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/core/error.hpp"
+#include "planner/io/bounds_json.hpp"
 #include "planner/io/hashes.hpp"
 #include "planner/io/json_write.hpp"
 #include "planner/limits/zones.hpp"
@@ -136,6 +138,30 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
     row.gap = lb.lower_bound > 0.0 ? (p.fleet_distance - lb.lower_bound) / lb.lower_bound : 0.0;
   }
   return row;
+}
+
+BoundReport bound_report(const Scenario& scenario) {
+  BoundReport r;
+  r.bounds = bounds::compute_lower_bounds(scenario);
+  // Without limits the report is the bounds alone, as before limits existed. The limits'
+  // certificate reasons from the depot, so a scenario of the general form has the bounds only.
+  if (scenario.has_limits() && !r.bounds.general) r.certificate = limits::certify_limits(scenario);
+  return r;
+}
+
+std::string bound_report_json(const BoundReport& report) {
+  return io::bounds_to_json(report.bounds, report.certificate ? &*report.certificate : nullptr);
+}
+
+void require_simulable(const Scenario& scenario, const std::string& scenario_input,
+                       const Plan& plan, const std::string& plan_file) {
+  io::require_plan_for(scenario, scenario_input, plan, plan_file);
+  if (static_cast<int>(plan.timelines.size()) != scenario.fleet_size()) {
+    throw InputError({plan_file, 0, 0, "timelines"},
+                     "the plan has " + std::to_string(plan.timelines.size()) +
+                         " timelines, the scenario " + std::to_string(scenario.fleet_size()) +
+                         " robots");
+  }
 }
 
 }  // namespace relayfleet::study

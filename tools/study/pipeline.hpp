@@ -3,12 +3,14 @@
 // (docs/design.md §2). Shared by `run` and `batch` so both report the same numbers.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/bounds/lower_bound.hpp"
 #include "planner/check/validator.hpp"
 #include "planner/core/scenario.hpp"
+#include "planner/limits/certificate.hpp"
 #include "sim/check.hpp"
 #include "sim/config.hpp"
 #include "sim/log.hpp"
@@ -64,6 +66,22 @@ PipelineResult run_pipeline(const Trial& trial, const MethodRun& method,
 
 /// The largest planned distance / range over the robots (0 without ranges).
 double planned_range_use(const Scenario& scenario, const Plan& plan);
+
+/// What `relayfleet bound` reports (docs/bounds.md): the lower bounds and, for a scenario with
+/// limits that is not of the general form, what the limits prove before planning.
+struct BoundReport {
+  bounds::LowerBounds bounds;
+  std::optional<limits::LimitCertificate> certificate;
+};
+BoundReport bound_report(const Scenario& scenario);
+/// The report as `relayfleet bound` prints it.
+std::string bound_report_json(const BoundReport& report);
+
+/// Throws InputError (exit 2) unless `plan` (read from `plan_file`) can be executed on
+/// `scenario` (given as `scenario_input`): it must be made for it (io::require_plan_for) and
+/// hold one timeline per robot.
+void require_simulable(const Scenario& scenario, const std::string& scenario_input,
+                       const Plan& plan, const std::string& plan_file);
 
 /// The results-table row of a finished run.
 ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineResult& result);

@@ -1,13 +1,27 @@
 #include "tools/study/run_files.hpp"
 
-#include <filesystem>
+#include <unistd.h>
 
+#include <filesystem>
+#include <system_error>
+
+#include "planner/core/error.hpp"
 #include "planner/io/plan_json.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 #include "sim/io/log_jsonl.hpp"
 
 namespace relayfleet::study {
+
+void require_writable(const std::string& path, const std::string& key) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  const auto dir = parent.empty() ? std::filesystem::path(".") : parent;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || ::access(dir.c_str(), W_OK) != 0) {
+    throw InputError({path, 0, 0, key}, "cannot write into " + dir.string());
+  }
+}
 
 void write_run_files(const Scenario& scenario, const PipelineResult& run, const std::string& dir,
                      const render::RenderOptions* render, const render::ProgressFn& progress) {
