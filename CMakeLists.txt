@@ -47,6 +47,31 @@ if(RELAYFLEET_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (docs/python.md) is built when Python 3 and pybind11 are found, but not in
+# the sanitizer build (a module loaded by an uninstrumented interpreter cannot use ASan). Its
+# libraries are then compiled as position-independent code; -fno-semantic-interposition keeps
+# the inlining of a position-dependent build, and floating point is unchanged (-ffp-contract=off).
+# tools/build.sh names Debian's /usr/bin/python3 (Python3_EXECUTABLE), where python3-numpy is.
+option(RELAYFLEET_PYTHON "Build the Python module when Python 3 and pybind11 are found" ON)
+set(RELAYFLEET_WITH_PYTHON OFF)
+if(RELAYFLEET_PYTHON AND NOT RELAYFLEET_SANITIZE)
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(RELAYFLEET_WITH_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fno-semantic-interposition)
+    endif()
+    message(STATUS "relayfleet: the Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "relayfleet: no Python module (needs Python 3 development files and pybind11)")
+  endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

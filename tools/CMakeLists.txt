@@ -77,3 +77,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/ DESTINATION ${CMAKE_INSTALL_DATA
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/configs)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/cvrplib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/cvrplib)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/pdpt/ DESTINATION ${CMAKE_INSTALL_DATADIR}/relayfleet/pdpt)
+
+# The Python module `relayfleet` (tools/python/, docs/python.md).
+if(RELAYFLEET_WITH_PYTHON)
+  add_subdirectory(python)
+endif()

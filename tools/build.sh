@@ -19,5 +19,8 @@ if [[ ${1:-} == --sanitize ]]; then
   exit
 fi
 build_type=${BUILD_TYPE:-Release}
+# The Python module is built for Debian's interpreter, which has python3-numpy (tools/setup.sh),
+# whatever python3 comes first on PATH; PYTHON=... names another.
+options+=(-DPython3_EXECUTABLE="${PYTHON:-/usr/bin/python3}")
 cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${options[@]}" >/dev/null
 cmake --build build -j "$(nproc)"

@@ -11,6 +11,7 @@ packages=(
   bsdutils util-linux  # script and setpriv, which the CLI and batch tests run
   clang-14 libclang-rt-14-dev llvm-14 ccache
   python3 python3-numpy python3-scipy python3-matplotlib
+  python3-dev pybind11-dev python3-pytest python3-pandas  # the Python module and its tests
 )
 
 missing=()
