@@ -128,3 +128,16 @@ add_test(NAME "install: an installed copy runs, batches and reports on its own"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties("install: an installed copy runs, batches and reports on its own"
                      PROPERTIES LABELS slow TIMEOUT 900)
+
+# The Python module's tests (tests/python/, docs/python.md), one ctest test per file, run by
+# pytest with the build tree's package first on the path. Nothing is written into the source
+# tree (no bytecode, no pytest cache).
+if(RELAYFLEET_WITH_PYTHON)
+  foreach(area scenarios plans runs parity errors studies gil docs install)
+    add_test(NAME "python: ${area}"
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
+    set_tests_properties("python: ${area}" PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;RELAYFLEET_CLI=$<TARGET_FILE:relayfleet>;RELAYFLEET_SOURCE_DIR=${PROJECT_SOURCE_DIR};RELAYFLEET_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()
