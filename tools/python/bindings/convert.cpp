@@ -46,6 +46,12 @@ io::DocNode to_node(py::handle value, const std::string& file, const std::string
     node.text = value.cast<std::string>();
     return node;
   }
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    node.kind = io::DocKind::kArray;
+    std::size_t i = 0;
+    for (const auto item : value) node.items.push_back(to_node(item, file, io::index_key(path, i++)));
+    return node;
+  }
   if (py::isinstance<py::dict>(value) ||
       py::isinstance(value, py::module_::import("collections.abc").attr("Mapping"))) {
     node.kind = io::DocKind::kObject;
@@ -59,12 +65,6 @@ io::DocNode to_node(py::handle value, const std::string& file, const std::string
       node.members.emplace_back(key, to_node(pair[1], file, io::join_key(path, key)));
       node.key_marks.emplace_back(0, 0);
     }
-    return node;
-  }
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    node.kind = io::DocKind::kArray;
-    std::size_t i = 0;
-    for (const auto item : value) node.items.push_back(to_node(item, file, io::index_key(path, i++)));
     return node;
   }
   if (py::hasattr(value, "tolist")) return to_node(value.attr("tolist")(), file, path);
