@@ -76,6 +76,9 @@ py::array_t<long long> integers_array(const std::vector<int>& values);
 /// (x, y) or None.
 py::object optional_point(const std::optional<Vec2>& point);
 
+/// How an object is named in error messages: its source, else `fallback` ("the plan").
+std::string name_or(const std::string& source, const char* fallback);
+
 /// A method parameter as a Python bool, int, float or str.
 py::object param_object(const ParamValue& value);
 /// Parameters as a dict, in declaration order.

@@ -120,6 +120,10 @@ py::object optional_point(const std::optional<Vec2>& point) {
   return py::make_tuple(point->x, point->y);
 }
 
+std::string name_or(const std::string& source, const char* fallback) {
+  return source.empty() ? fallback : source;
+}
+
 py::object param_object(const ParamValue& value) {
   return std::visit([](const auto& v) -> py::object { return py::cast(v); }, value);
 }

@@ -83,10 +83,6 @@ methods::ParamValues plan_params(const methods::MethodInfo& m, py::handle seed,
   return io::read_method_params(m, doc, &doc.root, "");
 }
 
-std::string name_or(const std::string& source, const char* fallback) {
-  return source.empty() ? fallback : source;
-}
-
 std::string plan_repr(const PyPlan& p) {
   const Plan& plan = p.plan;
   std::ostringstream out;

@@ -25,10 +25,6 @@ namespace relayfleet::python {
 
 namespace {
 
-std::string name_or(const std::string& source, const char* fallback) {
-  return source.empty() ? fallback : source;
-}
-
 py::list event_records(const std::vector<sim::SimEvent>& events) {
   py::list out;
   for (const sim::SimEvent& e : events) {
