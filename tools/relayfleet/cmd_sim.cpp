@@ -9,8 +9,8 @@
 #include <iostream>
 #include <memory>
 
-#include "planner/io/text_file.hpp"
 #include "planner/io/plan_json.hpp"
+#include "planner/io/text_file.hpp"
 #include "sim/check.hpp"
 #include "sim/io/log_jsonl.hpp"
 #include "sim/simulate.hpp"

@@ -49,7 +49,8 @@ io::DocNode to_node(py::handle value, const std::string& file, const std::string
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     node.kind = io::DocKind::kArray;
     std::size_t i = 0;
-    for (const auto item : value) node.items.push_back(to_node(item, file, io::index_key(path, i++)));
+    for (const auto item : value)
+      node.items.push_back(to_node(item, file, io::index_key(path, i++)));
     return node;
   }
   if (py::isinstance<py::dict>(value) ||
@@ -58,8 +59,8 @@ io::DocNode to_node(py::handle value, const std::string& file, const std::string
     for (const auto item : value.attr("items")()) {
       const auto pair = item.cast<py::tuple>();
       if (!py::isinstance<py::str>(pair[0])) {
-        throw InputError({file, 0, 0, path},
-                         "expected string keys, got the key " + py::repr(pair[0]).cast<std::string>());
+        throw InputError({file, 0, 0, path}, "expected string keys, got the key " +
+                                                 py::repr(pair[0]).cast<std::string>());
       }
       const std::string key = pair[0].cast<std::string>();
       node.members.emplace_back(key, to_node(pair[1], file, io::join_key(path, key)));
@@ -68,9 +69,9 @@ io::DocNode to_node(py::handle value, const std::string& file, const std::string
     return node;
   }
   if (py::hasattr(value, "tolist")) return to_node(value.attr("tolist")(), file, path);
-  throw InputError({file, 0, 0, path},
-                   "expected a number, a string, a boolean, a list or a mapping, got a " +
-                       type_name(value));
+  throw InputError(
+      {file, 0, 0, path},
+      "expected a number, a string, a boolean, a list or a mapping, got a " + type_name(value));
 }
 
 }  // namespace
@@ -87,7 +88,9 @@ py::object json_value(const std::string& json) {
 }
 
 std::string json_text(py::handle value) {
-  return py::module_::import("json").attr("dumps")(value, py::arg("indent") = 2).cast<std::string>() +
+  return py::module_::import("json")
+             .attr("dumps")(value, py::arg("indent") = 2)
+             .cast<std::string>() +
          "\n";
 }
 

@@ -62,9 +62,9 @@ void bind_errors(py::module_& m) {
       m, "OutputError", py::make_tuple(py::handle(g_error), py::handle(PyExc_OSError)), 1,
       "An output that cannot be written (disk full, file too large, a read-only folder). The "
       "same call succeeds once the cause is gone; a batch then resumes where it stopped.");
-  g_folder_busy_error = new_class(
-      m, "FolderBusyError", py::make_tuple(py::handle(g_output_error)), 1,
-      "Another batch holds the output folder; the message names its process and host.");
+  g_folder_busy_error =
+      new_class(m, "FolderBusyError", py::make_tuple(py::handle(g_output_error)), 1,
+                "Another batch holds the output folder; the message names its process and host.");
   g_render_error = new_class(
       m, "RenderError", py::make_tuple(py::handle(g_error), py::handle(PyExc_RuntimeError)), 1,
       "A replay that could not be drawn or encoded (ffmpeg missing or failing, OSMesa).");

@@ -6,8 +6,9 @@
 
 PYBIND11_MODULE(_relayfleet, m) {
   using namespace relayfleet::python;
-  m.doc() = "relayfleet's libraries: worlds, scenarios, planning methods, the validator, the "
-            "simulator, the check, replays and batch studies.";
+  m.doc() =
+      "relayfleet's libraries: worlds, scenarios, planning methods, the validator, the "
+      "simulator, the check, replays and batch studies.";
   m.attr("__version__") = relayfleet::kVersion;
   bind_errors(m);
   bind_scenarios(m);

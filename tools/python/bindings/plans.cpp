@@ -37,10 +37,14 @@ const methods::MethodInfo& method_named(const std::string& name) {
 
 const char* type_word(methods::ParamType t) {
   switch (t) {
-    case methods::ParamType::kBool: return "bool";
-    case methods::ParamType::kInt: return "int";
-    case methods::ParamType::kDouble: return "float";
-    case methods::ParamType::kChoice: return "choice";
+    case methods::ParamType::kBool:
+      return "bool";
+    case methods::ParamType::kInt:
+      return "int";
+    case methods::ParamType::kDouble:
+      return "float";
+    case methods::ParamType::kChoice:
+      return "choice";
   }
   return "";
 }
@@ -230,26 +234,30 @@ void bind_plans(py::module_& m) {
           },
           py::arg("text"), py::arg("name") = "a JSON string", "Reads a plan JSON text.")
       .def_property_readonly("method", [](const PyPlan& p) { return p.plan.method; })
-      .def_property_readonly("params", [](const PyPlan& p) { return params_dict(p.plan.params); },
-                             "The method's parameters, every one resolved (defaults filled in).")
+      .def_property_readonly(
+          "params", [](const PyPlan& p) { return params_dict(p.plan.params); },
+          "The method's parameters, every one resolved (defaults filled in).")
       .def_property_readonly("status", [](const PyPlan& p) { return to_string(p.plan.status); })
       .def_property_readonly("ok", [](const PyPlan& p) { return p.plan.status == PlanStatus::kOk; })
-      .def_property_readonly("reason", [](const PyPlan& p) { return p.plan.reason; },
-                             "Why the status is not ok: package, robot and amount ('' when ok).")
-      .def_property_readonly("reason_kind",
-                             [](const PyPlan& p) { return to_string(p.plan.reason_kind); },
-                             "'range', 'deadline', 'zone', 'makespan', 'method' or ''.")
-      .def_property_readonly("unserved", [](const PyPlan& p) { return p.plan.unserved; },
-                             "The packages the plan does not deliver, increasing.")
-      .def_property_readonly("fleet_distance",
-                             [](const PyPlan& p) { return p.plan.predicted.fleet_distance; },
-                             "m, predicted: the sum of robot_distance.")
-      .def_property_readonly("makespan", [](const PyPlan& p) { return p.plan.predicted.makespan; },
-                             "s, predicted end of the last delivery.")
+      .def_property_readonly(
+          "reason", [](const PyPlan& p) { return p.plan.reason; },
+          "Why the status is not ok: package, robot and amount ('' when ok).")
+      .def_property_readonly(
+          "reason_kind", [](const PyPlan& p) { return to_string(p.plan.reason_kind); },
+          "'range', 'deadline', 'zone', 'makespan', 'method' or ''.")
+      .def_property_readonly(
+          "unserved", [](const PyPlan& p) { return p.plan.unserved; },
+          "The packages the plan does not deliver, increasing.")
+      .def_property_readonly(
+          "fleet_distance", [](const PyPlan& p) { return p.plan.predicted.fleet_distance; },
+          "m, predicted: the sum of robot_distance.")
+      .def_property_readonly(
+          "makespan", [](const PyPlan& p) { return p.plan.predicted.makespan; },
+          "s, predicted end of the last delivery.")
       .def_property_readonly("packages_per_km",
                              [](const PyPlan& p) { return p.plan.predicted.packages_per_km; })
-      .def_property_readonly("handoffs", [](const PyPlan& p) { return p.plan.predicted.handoffs; },
-                             "Relay deposits.")
+      .def_property_readonly(
+          "handoffs", [](const PyPlan& p) { return p.plan.predicted.handoffs; }, "Relay deposits.")
       .def_property_readonly(
           "robot_distance",
           [](const PyPlan& p) { return numbers_array(p.plan.predicted.robot_distance); },
@@ -258,27 +266,34 @@ void bind_plans(py::module_& m) {
           "robot_finish",
           [](const PyPlan& p) { return numbers_array(p.plan.predicted.robot_finish); },
           "(robots,) array, s: the end of each robot's last action.")
-      .def_property_readonly("relays", [](const PyPlan& p) { return points_array(p.plan.relays); },
-                             "(relays, 2) array, m: relay positions by relay id.")
-      .def_property_readonly("planner_seconds", [](const PyPlan& p) { return p.plan.planner_seconds; },
-                             "s of wall clock the method took.")
-      .def_property_readonly("time_limit", [](const PyPlan& p) { return p.plan.budget.time_limit; },
-                             "s of planning time the method had (0: none).")
-      .def_property_readonly("stopped", [](const PyPlan& p) { return p.plan.budget.stopped; },
-                             "How the search ended: 'converged', 'time_limit' or 'complete'.")
-      .def_property_readonly("scenario_hash",
-                             [](const PyPlan& p) { return p.plan.source.scenario_hash; },
-                             "The hash of the scenario it was made for (0: not recorded).")
-      .def_property_readonly("hash", [](const PyPlan& p) { return io::plan_hash(p.plan); },
-                             "FNV-1a of its JSON without planner_seconds and its source: the "
-                             "plan_hash logs and summaries record.")
-      .def("actions", [](const PyPlan& p) { return action_records(p.plan); },
-           "Every action as a record (a dict): robot, index, kind ('travel', 'pickup', "
-           "'deposit', 'deliver', 'wait'), x and y (m, where it goes or happens), packages, "
-           "relay (-1: none), t_start and t_end (s). pandas.DataFrame(plan.actions()) tabulates "
-           "them.")
-      .def("to_json", [](const PyPlan& p) { return io::plan_to_json(p.plan); },
-           "The plan JSON, the bytes `relayfleet plan` writes.")
+      .def_property_readonly(
+          "relays", [](const PyPlan& p) { return points_array(p.plan.relays); },
+          "(relays, 2) array, m: relay positions by relay id.")
+      .def_property_readonly(
+          "planner_seconds", [](const PyPlan& p) { return p.plan.planner_seconds; },
+          "s of wall clock the method took.")
+      .def_property_readonly(
+          "time_limit", [](const PyPlan& p) { return p.plan.budget.time_limit; },
+          "s of planning time the method had (0: none).")
+      .def_property_readonly(
+          "stopped", [](const PyPlan& p) { return p.plan.budget.stopped; },
+          "How the search ended: 'converged', 'time_limit' or 'complete'.")
+      .def_property_readonly(
+          "scenario_hash", [](const PyPlan& p) { return p.plan.source.scenario_hash; },
+          "The hash of the scenario it was made for (0: not recorded).")
+      .def_property_readonly(
+          "hash", [](const PyPlan& p) { return io::plan_hash(p.plan); },
+          "FNV-1a of its JSON without planner_seconds and its source: the "
+          "plan_hash logs and summaries record.")
+      .def(
+          "actions", [](const PyPlan& p) { return action_records(p.plan); },
+          "Every action as a record (a dict): robot, index, kind ('travel', 'pickup', "
+          "'deposit', 'deliver', 'wait'), x and y (m, where it goes or happens), packages, "
+          "relay (-1: none), t_start and t_end (s). pandas.DataFrame(plan.actions()) tabulates "
+          "them.")
+      .def(
+          "to_json", [](const PyPlan& p) { return io::plan_to_json(p.plan); },
+          "The plan JSON, the bytes `relayfleet plan` writes.")
       .def("to_dict", [](const PyPlan& p) { return json_value(io::plan_to_json(p.plan)); })
       .def(
           "write",
@@ -295,7 +310,9 @@ void bind_plans(py::module_& m) {
 
   m.def(
       "load_plan",
-      [](const std::string& path) { return plan_from(io::load_json_file(path, io::kPlanFileLimit)); },
+      [](const std::string& path) {
+        return plan_from(io::load_json_file(path, io::kPlanFileLimit));
+      },
       py::arg("path"), "Reads a plan JSON file.");
 
   m.def("plan", &plan_scenario, py::arg("scenario"), py::arg("method"), py::kw_only(),
@@ -325,8 +342,7 @@ void bind_plans(py::module_& m) {
       .def_property_readonly(
           "text",
           [](const PyValidation& v) {
-            return study::format_violations(v.violations,
-                                            std::numeric_limits<std::size_t>::max());
+            return study::format_violations(v.violations, std::numeric_limits<std::size_t>::max());
           },
           "One line per violation, as `relayfleet validate` prints them.")
       .def("to_dict", &validation_dict, "{'valid': ..., 'violations': [...]}.")
@@ -353,16 +369,17 @@ void bind_plans(py::module_& m) {
   };
   py::class_<PyBounds>(m, "Bounds",
                        "Proven lower bounds on any plan's fleet distance, m (docs/bounds.md).")
-      .def_property_readonly("lower_bound",
-                             [](const PyBounds& b) { return b.report.bounds.lower_bound; },
-                             "m, the largest of the bounds below.")
+      .def_property_readonly(
+          "lower_bound", [](const PyBounds& b) { return b.report.bounds.lower_bound; },
+          "m, the largest of the bounds below.")
       .def_property_readonly("emst", [](const PyBounds& b) { return b.report.bounds.emst; })
       .def_property_readonly("steiner", [](const PyBounds& b) { return b.report.bounds.steiner; })
       .def_property_readonly("capacity", [](const PyBounds& b) { return b.report.bounds.capacity; })
       .def_property_readonly("radial", [](const PyBounds& b) { return b.report.bounds.radial; })
-      .def("to_json", [](const PyBounds& b) { return study::bound_report_json(b.report); },
-           "The JSON `relayfleet bound` prints, with what the limits prove when the scenario "
-           "has them.")
+      .def(
+          "to_json", [](const PyBounds& b) { return study::bound_report_json(b.report); },
+          "The JSON `relayfleet bound` prints, with what the limits prove when the scenario "
+          "has them.")
       .def("to_dict",
            [](const PyBounds& b) { return json_value(study::bound_report_json(b.report)); })
       .def("__repr__", [](const PyBounds& b) {

@@ -92,8 +92,8 @@ py::array_t<long long> pose_loads(const sim::SimLog& log) {
 std::string summary_repr(const sim::SimSummary& s) {
   std::ostringstream out;
   out << "<Summary " << s.method << ": " << study::fixed(s.fleet_distance, 1) << " m, makespan "
-      << study::fixed(s.makespan, 1) << " s, " << s.delivered << "/" << s.packages
-      << " delivered, " << s.violations << " violation" << (s.violations == 1 ? "" : "s") << ">";
+      << study::fixed(s.makespan, 1) << " s, " << s.delivered << "/" << s.packages << " delivered, "
+      << s.violations << " violation" << (s.violations == 1 ? "" : "s") << ">";
   return out.str();
 }
 
@@ -119,14 +119,16 @@ PySimLog run_simulation(const PyScenario& s, const PyPlan& p, std::optional<std:
   if (log_file) {
     // As `relayfleet sim`: poses go to the file as they are taken.
     sim::io::LogFileWriter writer(*log_file, sim::io::log_header(s.scenario, p.plan, config));
-    out.log = sim::io::stamped(sim::simulate(s.scenario, p.plan, config, &writer), s.scenario, p.plan);
+    out.log =
+        sim::io::stamped(sim::simulate(s.scenario, p.plan, config, &writer), s.scenario, p.plan);
     writer.finish(out.log.summary);
     out.source = *log_file;
   } else if (keep_poses) {
     out.log = sim::io::stamped(sim::simulate(s.scenario, p.plan, config), s.scenario, p.plan);
   } else {
     sim::DropLines drop;
-    out.log = sim::io::stamped(sim::simulate(s.scenario, p.plan, config, &drop), s.scenario, p.plan);
+    out.log =
+        sim::io::stamped(sim::simulate(s.scenario, p.plan, config, &drop), s.scenario, p.plan);
   }
   return out;
 }
@@ -212,32 +214,38 @@ void bind_runs(py::module_& m) {
   py::class_<PySummary>(m, "Summary",
                         "What a simulation measured (docs/simulator.md): odometry in m, times "
                         "in s, packages delivered and violations.")
-      .def_property_readonly("fleet_distance",
-                             [](const PySummary& s) { return s.summary.fleet_distance; },
-                             "m, odometry summed over the robots.")
-      .def_property_readonly("makespan", [](const PySummary& s) { return s.summary.makespan; },
-                             "s, the end of the last delivery.")
+      .def_property_readonly(
+          "fleet_distance", [](const PySummary& s) { return s.summary.fleet_distance; },
+          "m, odometry summed over the robots.")
+      .def_property_readonly(
+          "makespan", [](const PySummary& s) { return s.summary.makespan; },
+          "s, the end of the last delivery.")
       .def_property_readonly("delivered", [](const PySummary& s) { return s.summary.delivered; })
       .def_property_readonly("packages", [](const PySummary& s) { return s.summary.packages; })
       .def_property_readonly("violations", [](const PySummary& s) { return s.summary.violations; })
-      .def_property_readonly("violation_kinds",
-                             [](const PySummary& s) { return s.summary.violation_kinds; },
-                             "Violations counted by kind, e.g. {'over-capacity': 2}.")
+      .def_property_readonly(
+          "violation_kinds", [](const PySummary& s) { return s.summary.violation_kinds; },
+          "Violations counted by kind, e.g. {'over-capacity': 2}.")
       .def_property_readonly(
           "robot_distance",
           [](const PySummary& s) { return numbers_array(s.summary.robot_distance); },
           "(robots,) array, m, odometry per robot.")
-      .def_property_readonly("sim_seconds", [](const PySummary& s) { return s.summary.sim_seconds; },
-                             "s of simulated time at the end.")
-      .def_property_readonly("steps", [](const PySummary& s) { return s.summary.steps; },
-                             "Box2D steps taken (0: event to event).")
-      .def_property_readonly("late", [](const PySummary& s) { return s.summary.late; },
-                             "Packages delivered after the deadline.")
-      .def_property_readonly("undelivered", [](const PySummary& s) { return s.summary.undelivered; },
-                             "Packages not at their goal at the end (scenarios with limits).")
+      .def_property_readonly(
+          "sim_seconds", [](const PySummary& s) { return s.summary.sim_seconds; },
+          "s of simulated time at the end.")
+      .def_property_readonly(
+          "steps", [](const PySummary& s) { return s.summary.steps; },
+          "Box2D steps taken (0: event to event).")
+      .def_property_readonly(
+          "late", [](const PySummary& s) { return s.summary.late; },
+          "Packages delivered after the deadline.")
+      .def_property_readonly(
+          "undelivered", [](const PySummary& s) { return s.summary.undelivered; },
+          "Packages not at their goal at the end (scenarios with limits).")
       .def_property_readonly("method", [](const PySummary& s) { return s.summary.method; })
-      .def("to_json", [](const PySummary& s) { return sim::io::summary_to_json(s.summary); },
-           "The summary JSON, the bytes `relayfleet sim --summary` writes.")
+      .def(
+          "to_json", [](const PySummary& s) { return sim::io::summary_to_json(s.summary); },
+          "The summary JSON, the bytes `relayfleet sim --summary` writes.")
       .def("to_dict",
            [](const PySummary& s) { return json_value(sim::io::summary_to_json(s.summary)); })
       .def(
@@ -253,7 +261,8 @@ void bind_runs(py::module_& m) {
           [](const py::tuple& t) {
             const std::string source = t[1].cast<std::string>();
             return PySummary{
-                sim::io::summary_from_doc(io::parse_json(t[0].cast<std::string>(), source)), source};
+                sim::io::summary_from_doc(io::parse_json(t[0].cast<std::string>(), source)),
+                source};
           }))
       .def("__repr__", [](const PySummary& s) { return summary_repr(s.summary); });
 
@@ -261,25 +270,33 @@ void bind_runs(py::module_& m) {
                        "A simulation's log (docs/simulator.md): events as records, poses as "
                        "NumPy arrays and the summary.")
       .def_property_readonly("summary",
-                             [](const PySimLog& l) { return PySummary{l.log.summary, l.source}; })
+                             [](const PySimLog& l) {
+                               return PySummary{l.log.summary, l.source};
+                             })
       .def_property_readonly("method", [](const PySimLog& l) { return l.log.method; })
-      .def_property_readonly("config", [](const PySimLog& l) { return config_dict(l.log.config); },
-                             "The simulator settings of the run (docs/simulator.md).")
+      .def_property_readonly(
+          "config", [](const PySimLog& l) { return config_dict(l.log.config); },
+          "The simulator settings of the run (docs/simulator.md).")
       .def_property_readonly(
           "events", [](const PySimLog& l) { return event_records(l.log.events); },
           "Every event in time order as a record (a dict): t and t_start (s), robot, kind "
           "('pickup', 'deposit', 'deliver', 'wait', 'finish', 'violation'), packages, relay, "
           "x and y (m), action, and for violations violation and message.")
-      .def_property_readonly("times", [](const PySimLog& l) { return pose_times(l.log.poses); },
-                             "(samples,) array, s: when the poses were sampled.")
-      .def_property_readonly("positions", [](const PySimLog& l) { return pose_positions(l.log); },
-                             "(samples, robots, 2) array, m: every robot's position.")
-      .def_property_readonly("loads", [](const PySimLog& l) { return pose_loads(l.log); },
-                             "(samples, robots) int array: packages each robot carries.")
-      .def_property_readonly("source", [](const PySimLog& l) { return l.source; },
-                             "The log file it was read from or written to ('' when in memory).")
-      .def("to_jsonl", [](const PySimLog& l) { return sim::io::log_to_jsonl(l.log); },
-           "The log as JSON Lines, the bytes `relayfleet sim` writes (with the poses it holds).")
+      .def_property_readonly(
+          "times", [](const PySimLog& l) { return pose_times(l.log.poses); },
+          "(samples,) array, s: when the poses were sampled.")
+      .def_property_readonly(
+          "positions", [](const PySimLog& l) { return pose_positions(l.log); },
+          "(samples, robots, 2) array, m: every robot's position.")
+      .def_property_readonly(
+          "loads", [](const PySimLog& l) { return pose_loads(l.log); },
+          "(samples, robots) int array: packages each robot carries.")
+      .def_property_readonly(
+          "source", [](const PySimLog& l) { return l.source; },
+          "The log file it was read from or written to ('' when in memory).")
+      .def(
+          "to_jsonl", [](const PySimLog& l) { return sim::io::log_to_jsonl(l.log); },
+          "The log as JSON Lines, the bytes `relayfleet sim` writes (with the poses it holds).")
       .def(
           "write",
           [](const PySimLog& l, const std::string& path) { sim::io::save_log_file(path, l.log); },
@@ -311,11 +328,15 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "load_log",
-      [](const std::string& path) { return PySimLog{sim::io::load_log_file(path), path}; },
+      [](const std::string& path) {
+        return PySimLog{sim::io::load_log_file(path), path};
+      },
       py::arg("path"), "Reads a log written by `relayfleet sim` or simulate(log_file=...).");
   m.def(
       "load_summary",
-      [](const std::string& path) { return PySummary{sim::io::load_summary_file(path), path}; },
+      [](const std::string& path) {
+        return PySummary{sim::io::load_summary_file(path), path};
+      },
       py::arg("path"), "Reads a summary JSON file.");
 
   py::class_<PyCheck>(m, "CheckReport",
@@ -333,10 +354,10 @@ void bind_runs(py::module_& m) {
       .def("__repr__", [](const PyCheck& c) {
         std::size_t failed = 0;
         for (const auto& r : c.report.rows) failed += r.ok ? 0 : 1;
-        return c.report.passed ? std::string("<CheckReport: passed>")
-                               : "<CheckReport: FAILED, " + std::to_string(failed) + " of " +
-                                     std::to_string(c.report.rows.size()) +
-                                     " rows out of tolerance>";
+        return c.report.passed
+                   ? std::string("<CheckReport: passed>")
+                   : "<CheckReport: FAILED, " + std::to_string(failed) + " of " +
+                         std::to_string(c.report.rows.size()) + " rows out of tolerance>";
       });
 
   m.def(

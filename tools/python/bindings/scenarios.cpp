@@ -83,11 +83,12 @@ void bind_scenarios(py::module_& m) {
                       "sample() or World.sample().")
       .def_property_readonly("name", [](const PyWorld& w) { return w.world.name; })
       .def_property_readonly("description", [](const PyWorld& w) { return w.world.description; })
-      .def_property_readonly("source", [](const PyWorld& w) { return w.world.source; },
-                             "The file it was read from, or what made it.")
-      .def_property_readonly("workspace",
-                             [](const PyWorld& w) { return points_array(w.world.workspace); },
-                             "The workspace polygon, counter-clockwise, as an (n, 2) array in m.")
+      .def_property_readonly(
+          "source", [](const PyWorld& w) { return w.world.source; },
+          "The file it was read from, or what made it.")
+      .def_property_readonly(
+          "workspace", [](const PyWorld& w) { return points_array(w.world.workspace); },
+          "The workspace polygon, counter-clockwise, as an (n, 2) array in m.")
       .def("sample", &sample_scenario, py::arg("seed"),
            "The scenario this world gives with `seed` (an int in [0, 2**64)): the same world "
            "and seed give the same scenario, byte for byte, as `relayfleet sample`.")
@@ -133,9 +134,9 @@ void bind_scenarios(py::module_& m) {
           py::arg("data"), py::arg("name") = "a Python dict",
           "Reads a scenario from a mapping with the keys of a scenario JSON file (as "
           "to_dict() gives), with the same checks.")
-      .def_property_readonly("workspace",
-                             [](const PyScenario& s) { return points_array(s.scenario.workspace); },
-                             "(n, 2) array, m: the workspace polygon, counter-clockwise.")
+      .def_property_readonly(
+          "workspace", [](const PyScenario& s) { return points_array(s.scenario.workspace); },
+          "(n, 2) array, m: the workspace polygon, counter-clockwise.")
       .def_property_readonly(
           "depot",
           [](const PyScenario& s) {
@@ -143,14 +144,14 @@ void bind_scenarios(py::module_& m) {
                                                        : std::nullopt);
           },
           "(x, y) in m, or None when every package has its own origin.")
-      .def_property_readonly("goals",
-                             [](const PyScenario& s) { return points_array(s.scenario.goals); },
-                             "(packages, 2) array, m: goals[k] is package k's destination.")
+      .def_property_readonly(
+          "goals", [](const PyScenario& s) { return points_array(s.scenario.goals); },
+          "(packages, 2) array, m: goals[k] is package k's destination.")
       .def_property_readonly(
           "origins",
           [](const PyScenario& s) {
             return points_array(per_item<Vec2>(s.scenario.packages(),
-                                                [&](int k) { return s.scenario.origin_of(k); }));
+                                               [&](int k) { return s.scenario.origin_of(k); }));
           },
           "(packages, 2) array, m: where each package waits at time 0 (the depot unless it has "
           "an origin).")
@@ -161,9 +162,9 @@ void bind_scenarios(py::module_& m) {
                 per_item<int>(s.scenario.packages(), [&](int k) { return s.scenario.size_of(k); }));
           },
           "(packages,) int array: each package's size in capacity units.")
-      .def_property_readonly("robots",
-                             [](const PyScenario& s) { return points_array(s.scenario.robots); },
-                             "(robots, 2) array, m: each robot's start.")
+      .def_property_readonly(
+          "robots", [](const PyScenario& s) { return points_array(s.scenario.robots); },
+          "(robots, 2) array, m: each robot's start.")
       .def_property_readonly(
           "capacities",
           [](const PyScenario& s) {
@@ -200,25 +201,30 @@ void bind_scenarios(py::module_& m) {
             return out;
           },
           "Walls and shelves: a list of (n, 2) arrays, m, simple polygons.")
-      .def_property_readonly("robot_radius",
-                             [](const PyScenario& s) { return s.scenario.robot_radius; },
-                             "m, the robots' disc around obstacles (0: points).")
-      .def_property_readonly("capacity", [](const PyScenario& s) { return s.scenario.capacity; },
-                             "The fleet's capacity in size units (see capacities).")
-      .def_property_readonly("speed", [](const PyScenario& s) { return s.scenario.speed; },
-                             "The fleet's speed, m/s (see speeds).")
-      .def_property_readonly("service_time",
-                             [](const PyScenario& s) { return s.scenario.service_time; },
-                             "s, of every pickup, deposit and delivery.")
+      .def_property_readonly(
+          "robot_radius", [](const PyScenario& s) { return s.scenario.robot_radius; },
+          "m, the robots' disc around obstacles (0: points).")
+      .def_property_readonly(
+          "capacity", [](const PyScenario& s) { return s.scenario.capacity; },
+          "The fleet's capacity in size units (see capacities).")
+      .def_property_readonly(
+          "speed", [](const PyScenario& s) { return s.scenario.speed; },
+          "The fleet's speed, m/s (see speeds).")
+      .def_property_readonly(
+          "service_time", [](const PyScenario& s) { return s.scenario.service_time; },
+          "s, of every pickup, deposit and delivery.")
       .def_property_readonly("packages", [](const PyScenario& s) { return s.scenario.packages(); })
       .def_property_readonly("fleet_size",
                              [](const PyScenario& s) { return s.scenario.fleet_size(); })
-      .def_property_readonly("seed", [](const PyScenario& s) { return s.scenario.seed; },
-                             "The sampling seed (0 for a hand-written scenario).")
-      .def_property_readonly("world", [](const PyScenario& s) { return s.scenario.world; },
-                             "The world's name (\"\" for a hand-written scenario).")
-      .def_property_readonly("source", [](const PyScenario& s) { return s.source; },
-                             "The file it was read or sampled from, or what made it.")
+      .def_property_readonly(
+          "seed", [](const PyScenario& s) { return s.scenario.seed; },
+          "The sampling seed (0 for a hand-written scenario).")
+      .def_property_readonly(
+          "world", [](const PyScenario& s) { return s.scenario.world; },
+          "The world's name (\"\" for a hand-written scenario).")
+      .def_property_readonly(
+          "source", [](const PyScenario& s) { return s.source; },
+          "The file it was read or sampled from, or what made it.")
       .def_property_readonly(
           "has_limits", [](const PyScenario& s) { return s.scenario.has_limits(); },
           "True with zones, ranges or a deadline (docs/design.md §9).")
@@ -226,7 +232,8 @@ void bind_scenarios(py::module_& m) {
           "features",
           [](const PyScenario& s) {
             std::vector<std::string> out;
-            for (const FeatureUse& f : find_features(s.scenario)) out.emplace_back(to_string(f.feature));
+            for (const FeatureUse& f : find_features(s.scenario))
+              out.emplace_back(to_string(f.feature));
             return out;
           },
           "The features of the general form it uses: 'origins', 'sizes', 'ends', ... "
@@ -238,7 +245,8 @@ void bind_scenarios(py::module_& m) {
           "to_json", [](const PyScenario& s) { return io::scenario_to_json(s.scenario); },
           "The scenario JSON, the bytes `relayfleet sample` writes.")
       .def(
-          "to_dict", [](const PyScenario& s) { return json_value(io::scenario_to_json(s.scenario)); },
+          "to_dict",
+          [](const PyScenario& s) { return json_value(io::scenario_to_json(s.scenario)); },
           "The scenario JSON as Python values.")
       .def(
           "write",

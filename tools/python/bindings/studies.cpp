@@ -35,7 +35,8 @@ py::list batch(const std::string& path, const std::string& out, int threads,
   study::BatchControl control;
   study::BatchHooks hooks;
   hooks.control = &control;
-  if (!callback.empty()) hooks.progress = [&callback](const study::BatchProgress& p) { callback(p); };
+  if (!callback.empty())
+    hooks.progress = [&callback](const study::BatchProgress& p) { callback(p); };
   const auto& render = config.sections.render;
   hooks.replay = [&render](const study::Trial& t, const study::PipelineResult& r,
                            const std::string& dir) {
