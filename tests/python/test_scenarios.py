@@ -1,6 +1,7 @@
 """Worlds, sampling and scenarios from Python: the same bytes as the command line, arrays in m."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -89,3 +90,22 @@ def test_help_explains_the_functions():
     assert "m" in rf.Scenario.goals.__doc__
     with pytest.raises(AttributeError):
         rf.load_world(str(SOURCE / "worlds" / "small-sparse.yaml")).sample(1).goals = None
+
+
+def test_paths_may_be_strings_or_path_objects(sparse_world_file, tmp_path):
+    from_path = rf.load_world(Path(sparse_world_file))
+    assert from_path.source == sparse_world_file
+    expected = rf.load_world(sparse_world_file).sample(2).to_json()
+    assert from_path.sample(2).to_json() == expected
+    assert rf.sample(sparse_world_file, 2).to_json() == expected
+    assert rf.sample(Path(sparse_world_file), 2).to_json() == expected
+    scenario = from_path.sample(2)
+    scenario.write(tmp_path / "s.json")
+    assert rf.load_scenario(tmp_path / "s.json").to_json() == expected
+    plan = rf.plan(scenario, "hungarian")
+    plan.write(tmp_path / "p.json")
+    log = rf.simulate(scenario, rf.load_plan(tmp_path / "p.json"), log_file=tmp_path / "l.jsonl")
+    assert log.source == str(tmp_path / "l.jsonl")
+    assert rf.load_log(tmp_path / "l.jsonl").summary.to_json() == log.summary.to_json()
+    with pytest.raises(TypeError):
+        rf.load_world(42)

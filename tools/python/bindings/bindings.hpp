@@ -23,6 +23,12 @@ namespace relayfleet::python {
 
 namespace py = pybind11;
 
+/// A file path as given from Python: a str or an os.PathLike such as pathlib.Path.
+struct FilePath {
+  std::string text;
+  operator const std::string&() const { return text; }  // NOLINT: a path is its text
+};
+
 // The objects Python sees. Each is immutable from Python, so threads may share them. `source`
 // names where it came from in error messages (a file as the user gave it, or "a Python dict").
 
@@ -123,3 +129,27 @@ void bind_runs(py::module_& m);       // simulate, logs, summaries, check, rende
 void bind_studies(py::module_& m);    // batch files and results tables
 
 }  // namespace relayfleet::python
+
+namespace pybind11::detail {
+
+/// str and os.PathLike (not bytes) to FilePath, through os.fspath.
+template <>
+struct type_caster<relayfleet::python::FilePath> {
+  PYBIND11_TYPE_CASTER(relayfleet::python::FilePath, const_name("str | os.PathLike"));
+  bool load(handle src, bool /*convert*/) {
+    PyObject* fs = PyOS_FSPath(src.ptr());
+    if (fs == nullptr) {
+      PyErr_Clear();
+      return false;
+    }
+    const object text = reinterpret_steal<object>(fs);
+    if (!PyUnicode_Check(text.ptr())) return false;
+    value.text = text.cast<std::string>();
+    return true;
+  }
+  static handle cast(const relayfleet::python::FilePath& path, return_value_policy, handle) {
+    return pybind11::str(path.text).release();
+  }
+};
+
+}  // namespace pybind11::detail

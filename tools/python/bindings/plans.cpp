@@ -297,7 +297,7 @@ void bind_plans(py::module_& m) {
       .def("to_dict", [](const PyPlan& p) { return json_value(io::plan_to_json(p.plan)); })
       .def(
           "write",
-          [](const PyPlan& p, const std::string& path) {
+          [](const PyPlan& p, const FilePath& path) {
             io::write_file(path, io::plan_to_json(p.plan));
           },
           py::arg("path"), "Writes the plan JSON to `path`, whole or not at all.")
@@ -310,7 +310,7 @@ void bind_plans(py::module_& m) {
 
   m.def(
       "load_plan",
-      [](const std::string& path) {
+      [](const FilePath& path) {
         return plan_from(io::load_json_file(path, io::kPlanFileLimit));
       },
       py::arg("path"), "Reads a plan JSON file.");

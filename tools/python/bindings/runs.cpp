@@ -107,7 +107,7 @@ auto read_section(const py::kwargs& kwargs, const char* call, std::vector<std::s
   return read(f);
 }
 
-PySimLog run_simulation(const PyScenario& s, const PyPlan& p, std::optional<std::string> log_file,
+PySimLog run_simulation(const PyScenario& s, const PyPlan& p, std::optional<FilePath> log_file,
                         bool keep_poses, const py::kwargs& options) {
   const sim::SimConfig config =
       read_section(options, "simulate()", sim::io::sim_config_keys(),
@@ -122,7 +122,7 @@ PySimLog run_simulation(const PyScenario& s, const PyPlan& p, std::optional<std:
     out.log =
         sim::io::stamped(sim::simulate(s.scenario, p.plan, config, &writer), s.scenario, p.plan);
     writer.finish(out.log.summary);
-    out.source = *log_file;
+    out.source = log_file->text;
   } else if (keep_poses) {
     out.log = sim::io::stamped(sim::simulate(s.scenario, p.plan, config), s.scenario, p.plan);
   } else {
@@ -250,7 +250,7 @@ void bind_runs(py::module_& m) {
            [](const PySummary& s) { return json_value(sim::io::summary_to_json(s.summary)); })
       .def(
           "write",
-          [](const PySummary& s, const std::string& path) {
+          [](const PySummary& s, const FilePath& path) {
             sim::io::save_summary_file(path, s.summary);
           },
           py::arg("path"), "Writes the summary JSON to `path`, whole or not at all.")
@@ -299,7 +299,7 @@ void bind_runs(py::module_& m) {
           "The log as JSON Lines, the bytes `relayfleet sim` writes (with the poses it holds).")
       .def(
           "write",
-          [](const PySimLog& l, const std::string& path) { sim::io::save_log_file(path, l.log); },
+          [](const PySimLog& l, const FilePath& path) { sim::io::save_log_file(path, l.log); },
           py::arg("path"), "Writes the log as JSON Lines to `path`, whole or not at all.")
       .def(py::pickle(
           [](const PySimLog& l) { return py::make_tuple(sim::io::log_to_jsonl(l.log), l.source); },
@@ -328,14 +328,14 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "load_log",
-      [](const std::string& path) {
-        return PySimLog{sim::io::load_log_file(path), path};
+      [](const FilePath& path) {
+        return PySimLog{sim::io::load_log_file(path), path.text};
       },
       py::arg("path"), "Reads a log written by `relayfleet sim` or simulate(log_file=...).");
   m.def(
       "load_summary",
-      [](const std::string& path) {
-        return PySummary{sim::io::load_summary_file(path), path};
+      [](const FilePath& path) {
+        return PySummary{sim::io::load_summary_file(path), path.text};
       },
       py::arg("path"), "Reads a summary JSON file.");
 
@@ -387,11 +387,11 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "render",
-      [](const PyScenario& s, const PyPlan& p, const PySimLog& l, const std::string& path,
-         std::optional<std::string> still, std::optional<std::string> frames_dir,
+      [](const PyScenario& s, const PyPlan& p, const PySimLog& l, const FilePath& path,
+         std::optional<FilePath> still, std::optional<FilePath> frames_dir,
          py::object progress, const py::kwargs& options) {
         render::RenderOptions o = render_options(options, "render()");
-        if (frames_dir) o.frames_dir = *frames_dir;
+        if (frames_dir) o.frames_dir = frames_dir->text;
         Callback callback(std::move(progress));
         {
           py::gil_scoped_release release;
@@ -421,7 +421,7 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "render_still",
-      [](const PyScenario& s, const PyPlan& p, const PySimLog& l, const std::string& path,
+      [](const PyScenario& s, const PyPlan& p, const PySimLog& l, const FilePath& path,
          const py::kwargs& options) {
         const render::RenderOptions o = render_options(options, "render_still()");
         py::gil_scoped_release release;

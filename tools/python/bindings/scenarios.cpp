@@ -22,6 +22,10 @@ PyWorld world_from_doc(io::Document doc, std::string file) {
   return {io::load_world(*shared), shared, std::move(file)};
 }
 
+PyWorld load_world_file(const FilePath& path) {
+  return world_from_doc(io::load_yaml_file(path, io::kWorldFileLimit), path.text);
+}
+
 // As `relayfleet sample`: the scenario of the world and seed, refused when its zones leave
 // goals no method can serve.
 PyScenario sample_scenario(const PyWorld& w, std::uint64_t seed) {
@@ -94,12 +98,7 @@ void bind_scenarios(py::module_& m) {
            "and seed give the same scenario, byte for byte, as `relayfleet sample`.")
       .def("__repr__", &world_repr);
 
-  m.def(
-      "load_world",
-      [](const std::string& path) {
-        return world_from_doc(io::load_yaml_file(path, io::kWorldFileLimit), path);
-      },
-      py::arg("path"),
+  m.def("load_world", &load_world_file, py::arg("path"),
       "Reads a world YAML file (docs/worlds.md). Bad input raises InputError naming the file, "
       "line, column and key, with the command line's message.");
   m.def(
@@ -112,7 +111,14 @@ void bind_scenarios(py::module_& m) {
       "checked by the same reader. `name` names it in error messages. A map file it names is "
       "found relative to the working folder.");
   m.def("sample", &sample_scenario, py::arg("world"), py::arg("seed"),
-        "The scenario `world` (from load_world) gives with `seed`; as World.sample.");
+        "The scenario `world` (from load_world or world_from_dict, or the path of a world "
+        "YAML file) gives with `seed`; as World.sample.");
+  m.def(
+      "sample",
+      [](const FilePath& path, std::uint64_t seed) {
+        return sample_scenario(load_world_file(path), seed);
+      },
+      py::arg("world"), py::arg("seed"));
 
   py::class_<PyScenario>(m, "Scenario",
                          "One concrete problem (docs/design.md §1, docs/formats.md): where the "
@@ -250,7 +256,7 @@ void bind_scenarios(py::module_& m) {
           "The scenario JSON as Python values.")
       .def(
           "write",
-          [](const PyScenario& s, const std::string& path) {
+          [](const PyScenario& s, const FilePath& path) {
             io::write_file(path, io::scenario_to_json(s.scenario));
           },
           py::arg("path"), "Writes the scenario JSON to `path`, whole or not at all.")
@@ -268,7 +274,7 @@ void bind_scenarios(py::module_& m) {
 
   m.def(
       "load_scenario",
-      [](const std::string& path) {
+      [](const FilePath& path) {
         return scenario_from(io::load_json_file(path, io::kScenarioFileLimit));
       },
       py::arg("path"), "Reads a scenario JSON file (docs/formats.md).");
