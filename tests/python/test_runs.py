@@ -34,6 +34,16 @@ def test_a_simulation_gives_events_as_records_poses_as_arrays_and_the_summary(pl
     np.testing.assert_allclose(log.positions[0], scenario.robots)
     assert log.loads.max() <= scenario.capacity
     assert log.config["dt"] == 0.05 and log.config["collisions"] is False
+    poses = log.poses
+    np.testing.assert_array_equal(poses["t"], log.times)
+    np.testing.assert_array_equal(poses["pos"], log.positions)
+    np.testing.assert_array_equal(poses["load"], log.loads)
+    # The arrays hold what the log's pose lines hold.
+    lines = [json.loads(line) for line in log.to_jsonl().splitlines()]
+    pose_lines = [line for line in lines if line.get("type") == "poses"]
+    assert len(pose_lines) == n
+    np.testing.assert_array_equal(log.positions[5], np.array(pose_lines[5]["pos"]))
+    assert log.loads[5].tolist() == pose_lines[5]["load"]
 
 
 def test_the_check_passes_on_a_log_and_on_its_summary(planned):

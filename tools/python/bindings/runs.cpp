@@ -292,6 +292,17 @@ void bind_runs(py::module_& m) {
           "loads", [](const PySimLog& l) { return pose_loads(l.log); },
           "(samples, robots) int array: packages each robot carries.")
       .def_property_readonly(
+          "poses",
+          [](const PySimLog& l) {
+            py::dict d;
+            d["t"] = pose_times(l.log.poses);
+            d["pos"] = pose_positions(l.log);
+            d["load"] = pose_loads(l.log);
+            return d;
+          },
+          "The three pose arrays under the keys of the log's pose lines: 't' (times), 'pos' "
+          "(positions) and 'load' (loads).")
+      .def_property_readonly(
           "source", [](const PySimLog& l) { return l.source; },
           "The log file it was read from or written to ('' when in memory).")
       .def(
