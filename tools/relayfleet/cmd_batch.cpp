@@ -14,7 +14,6 @@
 #include "tools/relayfleet/commands.hpp"
 #include "tools/study/batch.hpp"
 #include "tools/study/config.hpp"
-#include "tools/study/run_files.hpp"
 
 namespace relayfleet::cli {
 namespace {
@@ -166,10 +165,7 @@ int batch_command(const BatchArgs& a, const std::string& program) {
             << shard.count << ", " << threads << " threads\n";
   study::BatchHooks hooks;
   hooks.progress = progress_printer();
-  const auto& render = config.sections.render;
-  hooks.replay = [&render](const study::Trial& t, const study::PipelineResult& r, const std::string& dir) {
-    study::write_run_files(t.scenario, r, dir, render.enabled ? &render.options : nullptr);
-  };
+  hooks.replay = study::run_files_hook(config);
   // A write past `ulimit -f` fails with EFBIG (reported with the file's name) instead of
   // killing the process.
   ::signal(SIGXFSZ, SIG_IGN);

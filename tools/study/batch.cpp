@@ -21,6 +21,7 @@
 #include "planner/io/text_file.hpp"
 #include "planner/io/world_yaml.hpp"
 #include "planner/world/world.hpp"
+#include "tools/study/run_files.hpp"
 
 namespace relayfleet::study {
 namespace {
@@ -313,6 +314,14 @@ BatchSummary run_batch(const BatchConfig& c, const std::string& out, int threads
   summary.rows = std::move(ordered);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
+}
+
+std::function<void(const Trial&, const PipelineResult&, const std::string& dir)> run_files_hook(
+    const BatchConfig& config) {
+  const render::io::RenderSettings render = config.sections.render;
+  return [render](const Trial& t, const PipelineResult& r, const std::string& dir) {
+    write_run_files(t.scenario, r, dir, render.enabled ? &render.options : nullptr);
+  };
 }
 
 }  // namespace relayfleet::study

@@ -86,6 +86,11 @@ struct BatchHooks {
   BatchControl* control = nullptr;  // lets the caller stop the batch; none: runs to the end
 };
 
+/// The replay hook a batch file asks for: the run's files (run_files.hpp) and, when its render:
+/// section is enabled, its replay and still.
+std::function<void(const Trial&, const PipelineResult&, const std::string& dir)> run_files_hook(
+    const BatchConfig& config);
+
 struct BatchSummary {
   std::size_t runs = 0;     // runs of this shard in total
   std::size_t skipped = 0;  // already in the journal

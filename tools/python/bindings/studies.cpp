@@ -12,7 +12,6 @@
 #include "tools/study/batch.hpp"
 #include "tools/study/config.hpp"
 #include "tools/study/results.hpp"
-#include "tools/study/run_files.hpp"
 #include "tools/study/text.hpp"
 
 namespace relayfleet::python {
@@ -37,11 +36,7 @@ py::list batch(const std::string& path, const std::string& out, int threads,
   hooks.control = &control;
   if (!callback.empty())
     hooks.progress = [&callback](const study::BatchProgress& p) { callback(p); };
-  const auto& render = config.sections.render;
-  hooks.replay = [&render](const study::Trial& t, const study::PipelineResult& r,
-                           const std::string& dir) {
-    study::write_run_files(t.scenario, r, dir, render.enabled ? &render.options : nullptr);
-  };
+  hooks.replay = study::run_files_hook(config);
 
   // The batch runs on a thread of its own while this one, the caller's, wakes every 0.1 s to
   // look for a signal: a KeyboardInterrupt (Ctrl-C, or a notebook's stop button) asks the batch
