@@ -52,6 +52,17 @@ def test_a_batch_gives_the_command_lines_table_as_records(tmp_path):
     assert rows_without_wall_clock(rf.read_results(tmp_path / "py")) == rows_without_wall_clock(rows)
 
 
+def test_a_batch_that_asks_for_replays_writes_them(tmp_path):
+    path = batch_file(tmp_path, trials=1, methods=("hungarian",))
+    path.write_text(path.read_text() + "replays: first\nrender: {width: 160, height: 120, fps: 5}\n")
+    rows = rf.run_batch(path, tmp_path / "out")
+    folder = tmp_path / "out" / "replays" / rows[0]["world"] / "hungarian"
+    assert (folder / "replay.mp4").read_bytes()[4:8] == b"ftyp"
+    assert (folder / "still.png").stat().st_size > 0
+    assert rf.load_plan(folder / "plan.json").hash == rf.plan(
+        rf.load_scenario(folder / "scenario.json"), "hungarian").hash
+
+
 def test_a_finished_batch_resumes_to_the_same_table(tmp_path):
     path = batch_file(tmp_path, trials=1)
     first = rf.run_batch(path, tmp_path / "out")
