@@ -141,8 +141,12 @@ ResultRow make_row(const Trial& trial, const MethodRun& method, const PipelineRe
 }
 
 BoundReport bound_report(const Scenario& scenario) {
+  return bound_report(scenario, bounds::compute_lower_bounds(scenario));
+}
+
+BoundReport bound_report(const Scenario& scenario, const bounds::LowerBounds& bounds) {
   BoundReport r;
-  r.bounds = bounds::compute_lower_bounds(scenario);
+  r.bounds = bounds;
   // Without limits the report is the bounds alone, as before limits existed. The limits'
   // certificate reasons from the depot, so a scenario of the general form has the bounds only.
   if (scenario.has_limits() && !r.bounds.general) r.certificate = limits::certify_limits(scenario);

@@ -74,6 +74,8 @@ struct BoundReport {
   std::optional<limits::LimitCertificate> certificate;
 };
 BoundReport bound_report(const Scenario& scenario);
+/// The same for bounds already computed (a trial's).
+BoundReport bound_report(const Scenario& scenario, const bounds::LowerBounds& bounds);
 /// The report as `relayfleet bound` prints it.
 std::string bound_report_json(const BoundReport& report);
 

@@ -5,12 +5,10 @@
 
 #include "planner/core/error.hpp"
 #include "planner/core/scenario.hpp"
-#include "planner/io/bounds_json.hpp"
 #include "planner/io/csv.hpp"
 #include "planner/io/scenario_json.hpp"
 #include "planner/io/text_file.hpp"
 #include "planner/io/world_yaml.hpp"
-#include "planner/limits/certificate.hpp"
 #include "planner/world/world.hpp"
 #include "render/replay.hpp"
 #include "tools/study/run_files.hpp"
@@ -87,13 +85,8 @@ RunJobResult run_job(const RunConfig& config, const std::string& out, bool rende
   const Scenario& s = job.trial.scenario;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(out) / name).string(); };
   io::write_file(path("scenario.json"), io::scenario_to_json(s));
-  // As `relayfleet bound` prints it: the limits' certificate only when there are limits, and
-  // not for the general form, where it would reason from a depot.
-  const std::optional<limits::LimitCertificate> certificate =
-      s.has_limits() && !job.trial.bounds.general ? std::optional(limits::certify_limits(s))
-                                                  : std::nullopt;
-  io::write_file(path("bound.json"),
-                 io::bounds_to_json(job.trial.bounds, certificate ? &*certificate : nullptr));
+  // As `relayfleet bound` prints it.
+  io::write_file(path("bound.json"), bound_report_json(bound_report(s, job.trial.bounds)));
   if (hooks.started) hooks.started(job.trial);
 
   render = render && config.sections.render.enabled;
