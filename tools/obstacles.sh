@@ -9,23 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 tools/build.sh
-batch=0
-tools/machine_stamp.sh out/obstacles tools/obstacles.sh "$@"
-build/relayfleet batch configs/obstacles.yaml -o out/obstacles "$@" || batch=$?
-if ((batch != 0 && batch != 3)); then
-  echo "obstacles: the batch failed (exit $batch); rerun to resume" >&2
-  exit "$batch"
-fi
-report=0
-build/relayfleet report out/obstacles -o out/obstacles-report --require-checks || report=$?
-if ((report == 3)); then
-  echo "obstacles: FAILED: not every run passed its check (see the section Checks of" \
-       "out/obstacles-report/report.md); docs/obstacles.md not updated" >&2
-  exit 3
-elif ((report != 0)); then
-  echo "obstacles: the report failed (exit $report)" >&2
-  exit "$report"
-fi
+source tools/study_steps.sh
+checked_study obstacles tools/obstacles.sh "$@"
 record=docs/figures/bench/paths.md
 build/relayfleet bench paths --markdown "$record"
 {
@@ -40,11 +25,7 @@ build/relayfleet bench paths --markdown "$record"
   sed -n '/^Shortest paths:/,/^```/p' "$record" | sed '$d'
   echo '```'
   echo
-  sed 's|](figures/|](figures/obstacles/|; s|^# Report: obstacles|## The report|' \
-    out/obstacles-report/report.md
+  report_section obstacles
 } > docs/obstacles.md.tmp
-mv docs/obstacles.md.tmp docs/obstacles.md
-rm -rf docs/figures/obstacles
-mkdir -p docs/figures/obstacles
-cp out/obstacles-report/figures/*.png out/obstacles-report/figures/*.svg docs/figures/obstacles/
+publish obstacles docs/obstacles.md
 echo "obstacles: every run passed its check; docs/obstacles.md and docs/figures/obstacles/ updated"

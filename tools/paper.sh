@@ -8,15 +8,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 tools/build.sh
+source tools/study_steps.sh
 tools/machine_stamp.sh out/paper tools/paper.sh "$@"
 build/relayfleet batch configs/paper.yaml -o out/paper "$@"
 build/relayfleet report out/paper -o out/paper-report
 {
   cat docs/results-intro.md
-  sed 's|](figures/|](figures/paper/|; s|^# Report: paper|## The report|' out/paper-report/report.md
+  report_section paper
 } > docs/results.md.tmp
-mv docs/results.md.tmp docs/results.md
-rm -rf docs/figures/paper
-mkdir -p docs/figures/paper
-cp out/paper-report/figures/*.png out/paper-report/figures/*.svg docs/figures/paper/
+publish paper docs/results.md
 echo "paper: docs/results.md and docs/figures/paper/ updated"

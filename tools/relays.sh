@@ -23,25 +23,8 @@ if ((keep_pdpt)) && [[ ! -f "$pdpt_record" ]]; then
 fi
 tools/setup.sh
 tools/build.sh
-# The batch exits 3 when its table is complete but some run failed its check; the report below
-# counts those runs, so carry on to it.
-batch=0
-tools/machine_stamp.sh out/relays tools/relays.sh "$@"
-build/relayfleet batch configs/relays.yaml -o out/relays "$@" || batch=$?
-if ((batch != 0 && batch != 3)); then
-  echo "relays: the batch failed (exit $batch); rerun to resume" >&2
-  exit "$batch"
-fi
-report=0
-build/relayfleet report out/relays -o out/relays-report --require-checks || report=$?
-if ((report == 3)); then
-  echo "relays: FAILED: not every run passed its check (counts above and in the section Checks" \
-       "of out/relays-report/report.md); docs/relays.md not updated" >&2
-  exit 3
-elif ((report != 0)); then
-  echo "relays: the report failed (exit $report)" >&2
-  exit "$report"
-fi
+source tools/study_steps.sh
+checked_study relays tools/relays.sh "$@"
 if ((!keep_pdpt)); then
   # Written atomically by the bench: an interrupted run leaves the old record.
   build/relayfleet bench pdpt --time-limit 10 --threads "$(nproc)" --markdown "$pdpt_record"
@@ -58,10 +41,7 @@ fi
   sed -n '/^method  *requests  *instances/,/^```/p' "$pdpt_record" | sed '$d'
   echo '```'
   echo
-  sed 's|](figures/|](figures/relays/|; s|^# Report: relays|## The report|' out/relays-report/report.md
+  report_section relays
 } > docs/relays.md.tmp
-mv docs/relays.md.tmp docs/relays.md
-rm -rf docs/figures/relays
-mkdir -p docs/figures/relays
-cp out/relays-report/figures/*.png out/relays-report/figures/*.svg docs/figures/relays/
+publish relays docs/relays.md
 echo "relays: every run passed its check; docs/relays.md and docs/figures/relays/ updated"
