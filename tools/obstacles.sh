@@ -21,9 +21,7 @@ build/relayfleet bench paths --markdown "$record"
   echo "From [figures/bench/paths.md](figures/bench/paths.md) (its head names the command, the"
   echo "date, the commit and the machine):"
   echo
-  echo '```text'
-  sed -n '/^Shortest paths:/,/^```/p' "$record" | sed '$d'
-  echo '```'
+  record_block "$record" '^Shortest paths:'
   echo
   report_section obstacles
 } > docs/obstacles.md.tmp

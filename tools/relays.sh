@@ -37,9 +37,7 @@ fi
   echo "The summary of [figures/bench/pdpt-relay.md](figures/bench/pdpt-relay.md) (its head names"
   echo "the command, the date, the commit and the machine; per instance figures are there):"
   echo
-  echo '```text'
-  sed -n '/^method  *requests  *instances/,/^```/p' "$pdpt_record" | sed '$d'
-  echo '```'
+  record_block "$pdpt_record" '^method  *requests  *instances'
   echo
   report_section relays
 } > docs/relays.md.tmp

@@ -31,6 +31,14 @@ checked_study() {
   fi
 }
 
+# record_block RECORD PATTERN: the table of a benchmark's record (docs/figures/bench/*.md) that
+# starts at the line matching PATTERN, to the end of its fenced block, as a fenced text block.
+record_block() {
+  echo '```text'
+  sed -n "/$2/,/^\`\`\`/p" "$1" | sed '$d'
+  echo '```'
+}
+
 # report_section NAME: out/NAME-report/report.md as the section "The report" of a page in docs/,
 # its figure links pointing into figures/NAME/.
 report_section() {
